@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(sdfc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SDFC_BUILD_TESTS "Build the test suite" ON)
+# Binaries carried to the GPU machine must not depend on this machine's C++ runtime.
+option(SDFC_STATIC_RUNTIME "Link libstdc++/libgcc statically" OFF)
+
+find_package(Threads REQUIRED)          # must precede glslang (Debian's package needs it)
+find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools CONFIG REQUIRED)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+if(SDFC_STATIC_RUNTIME)
+  add_link_options(-static-libstdc++ -static-libgcc)
+endif()
+
+include(cmake/EmbedFiles.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(compiler)
+add_subdirectory(reference)
+add_subdirectory(runtime)
+
+if(SDFC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

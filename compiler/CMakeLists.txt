@@ -1,0 +1,30 @@
+add_library(sdfc_compiler STATIC
+  diag/source.cpp
+  diag/diagnostics.cpp
+  syntax/lexer.cpp
+  syntax/parser.cpp
+  ir/ir.cpp
+  ir/affine.cpp
+  ir/camera_rays.cpp
+  ir/printer.cpp
+  ir/verifier.cpp
+  lower/property_reader.cpp
+  lower/lower.cpp
+  passes/rewrite.cpp
+  passes/fuse_transforms.cpp
+  passes/pipeline.cpp
+  codegen/glsl_literals.cpp
+  codegen/sdf_emitter.cpp
+  codegen/glsl_codegen.cpp
+  backend/spirv_backend.cpp
+  driver/compile.cpp
+  driver/output_file.cpp
+)
+target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sdfc_compiler
+  PUBLIC fmt::fmt-header-only
+  PRIVATE sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+          SPIRV-Tools-opt SPIRV-Tools-static)
+
+add_executable(sdfc cli/sdfc_main.cpp)
+target_link_libraries(sdfc PRIVATE sdfc_compiler CLI11::CLI11)

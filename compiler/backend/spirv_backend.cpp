@@ -1,0 +1,108 @@
+#include "backend/spirv_backend.h"
+
+#include <chrono>
+#include <mutex>
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+#include <spirv-tools/libspirv.hpp>
+#include <spirv-tools/optimizer.hpp>
+
+namespace sdfc::backend {
+
+namespace {
+
+constexpr spv_target_env kTargetEnv = SPV_ENV_VULKAN_1_1;
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// glslang keeps process-wide tables; initialise them once, thread-safely.
+void ensure_glslang_initialized() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+}  // namespace
+
+std::string validate_spirv(std::span<const std::uint32_t> words) {
+  spvtools::SpirvTools tools(kTargetEnv);
+  std::string messages;
+  tools.SetMessageConsumer([&messages](spv_message_level_t, const char*, const spv_position_t& pos, const char* text) {
+    messages += "word " + std::to_string(pos.index) + ": " + text + "\n";
+  });
+  if (tools.Validate(words.data(), words.size())) return {};
+  return messages.empty() ? std::string("spirv-val rejected the module\n") : messages;
+}
+
+std::string disassemble(std::span<const std::uint32_t> words) {
+  spvtools::SpirvTools tools(kTargetEnv);
+  std::string text;
+  if (!tools.Disassemble(words.data(), words.size(), &text,
+                         SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
+    return "; disassembly failed\n";
+  return text;
+}
+
+SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
+  ensure_glslang_initialized();
+  SpirvResult result;
+  auto start = std::chrono::steady_clock::now();
+
+  glslang::TShader shader(EShLangCompute);
+  const char* text = glsl.data();
+  const int length = static_cast<int>(glsl.size());
+  const char* name = "scene.comp";
+  shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+  shader.setEnvInput(glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan, 100);
+  shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
+  shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
+  const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+  if (!shader.parse(GetDefaultResources(), 450, false, messages)) {
+    result.error = std::string(shader.getInfoLog()) + shader.getInfoDebugLog();
+    return result;
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(messages)) {
+    result.error = std::string(program.getInfoLog()) + program.getInfoDebugLog();
+    return result;
+  }
+  glslang::SpvOptions spv_options;
+  spv_options.disableOptimizer = true;  // SPIRV-Tools runs below, timed on its own
+  spv_options.validate = false;
+  spv::SpvBuildLogger logger;
+  glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), result.words, &logger, &spv_options);
+  result.glslang_ms = ms_since(start);
+
+  if (options.optimize) {
+    start = std::chrono::steady_clock::now();
+    spvtools::Optimizer optimizer(kTargetEnv);
+    std::string opt_messages;
+    optimizer.SetMessageConsumer([&opt_messages](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
+      if (level <= SPV_MSG_ERROR) opt_messages += std::string(m) + "\n";
+    });
+    optimizer.RegisterPerformancePasses();
+    std::vector<std::uint32_t> optimized;
+    if (!optimizer.Run(result.words.data(), result.words.size(), &optimized)) {
+      result.error = "spirv-opt failed:\n" + opt_messages;
+      result.words.clear();
+      return result;
+    }
+    result.words = std::move(optimized);
+    result.optimize_ms = ms_since(start);
+  }
+
+  start = std::chrono::steady_clock::now();
+  result.error = validate_spirv(result.words);
+  if (!result.error.empty()) {
+    result.error = "spirv-val: " + result.error;
+    result.words.clear();
+  }
+  result.validate_ms = ms_since(start);
+  return result;
+}
+
+}  // namespace sdfc::backend

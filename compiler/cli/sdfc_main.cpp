@@ -1,0 +1,69 @@
+// sdfc: scene.sdf → SPIR-V (or GLSL, IR, SPIR-V assembly). Parses flags and
+// calls the library; nothing else lives here.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "backend/spirv_backend.h"
+#include "driver/compile.h"
+#include "driver/output_file.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sdfc: compiles a signed-distance-function scene into a specialized raymarching compute shader", "sdfc"};
+  std::string input, output, emit = "spirv";
+  int opt_level = 1;
+  std::vector<std::string> print_after;
+  bool print_after_all = false, show_time = false;
+  app.add_option("input", input, "scene file (.sdf)")->required();
+  app.add_option("-o", output, "output file ('-' for stdout); default: <input>.spv, or stdout for text");
+  app.add_option("--emit", emit, "what to write")->check(CLI::IsMember({"spirv", "glsl", "ir", "spvasm"}));
+  app.add_option("-O", opt_level, "optimization level: -O0 (none) or -O / -O1 (default)")
+      ->expected(0, 1)
+      ->default_str("1")
+      ->check(CLI::Range(0, 1));
+  app.add_option("--print-ir-after", print_after, "print the IR after PASS (or 'lower') to stderr");
+  app.add_flag("--print-ir-after-all", print_after_all, "print the IR after every pass to stderr");
+  app.add_flag("--time", show_time, "print compile-time breakdown to stderr");
+  app.set_version_flag("--version", "sdfc 0.1.0");
+  CLI11_PARSE(app, argc, argv);
+
+  sdfc::CompileOptions options;
+  options.optimize = opt_level != 0;
+  options.print_ir_after = print_after;
+  if (print_after_all) options.print_ir_after.push_back("all");
+  options.stop_after_glsl = emit == "glsl" || emit == "ir";
+
+  sdfc::CompileOutput result = sdfc::compile_file(input, options);
+  std::cerr << result.ir_dumps << result.diagnostics;
+  if (!result.ok) return 1;
+
+  std::string text;
+  if (emit == "glsl") text = result.glsl;
+  else if (emit == "ir") text = result.ir_text;
+  else if (emit == "spvasm") text = sdfc::backend::disassemble(result.spirv);
+
+  if (show_time) {
+    const sdfc::CompileTimings& t = result.timings;
+    std::cerr << fmt::format("frontend {:.2f} ms, passes {:.2f} ms, codegen {:.2f} ms, glslang {:.2f} ms, spirv-opt {:.2f} ms, "
+                             "spirv-val {:.2f} ms, total {:.2f} ms\n",
+                             t.frontend_ms, t.passes_ms, t.codegen_ms, t.glslang_ms, t.spirv_opt_ms, t.spirv_val_ms, t.total_ms());
+  }
+
+  bool binary = emit == "spirv";
+  if (output.empty()) output = binary ? std::filesystem::path(input).stem().string() + ".spv" : "-";
+  std::span<const char> bytes = binary ? std::span<const char>(reinterpret_cast<const char*>(result.spirv.data()),
+                                                               result.spirv.size() * sizeof(std::uint32_t))
+                                       : std::span<const char>(text.data(), text.size());
+  if (output == "-") {
+    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+    return 0;
+  }
+  if (std::string error = sdfc::write_file_atomically(output, bytes); !error.empty()) {
+    std::cerr << "sdfc: error: " << error << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,32 @@
+#include "codegen/glsl_literals.h"
+
+#include <charconv>
+
+#include <fmt/format.h>
+
+namespace sdfc::codegen {
+
+std::string float_literal(double value) {
+  char buf[64];
+  float f = static_cast<float>(value);
+  if (f == 0.0f) f = 0.0f;  // no "-0.0" in generated code
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, f);
+  std::string s(buf, end);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string vec3_literal(double x, double y, double z) {
+  return fmt::format("vec3({}, {}, {})", float_literal(x), float_literal(y), float_literal(z));
+}
+
+std::string vec3_literal(const ir::Vec3& v) { return vec3_literal(v.x, v.y, v.z); }
+
+std::string comment_safe(std::string_view text) {
+  std::string out;
+  for (char c : text)
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_') out += c;
+  return out;
+}
+
+}  // namespace sdfc::codegen

@@ -1,0 +1,18 @@
+// Text for GLSL literals and comments. All numbers and every piece of user text
+// that reaches GLSL go through here.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "ir/ir.h"
+
+namespace sdfc::codegen {
+
+// Shortest text that reads back as the same 32-bit float, always with a '.' or exponent.
+std::string float_literal(double value);
+std::string vec3_literal(const ir::Vec3& v);
+std::string vec3_literal(double x, double y, double z);
+// Keeps [A-Za-z0-9_] only, so DSL names can never end a comment or inject code.
+std::string comment_safe(std::string_view text);
+
+}  // namespace sdfc::codegen

@@ -1,0 +1,45 @@
+#include "diag/diagnostics.h"
+
+#include <fmt/format.h>
+
+namespace sdfc {
+
+void Diagnostics::add(Severity severity, Span span, std::string message) {
+  if (severity == Severity::Error) ++error_count_;
+  list_.push_back({severity, span, std::move(message)});
+}
+
+static const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    case Severity::Note: return "note";
+  }
+  return "error";
+}
+
+std::string render(const Diagnostic& d, const SourceFile& file) {
+  LineCol at = file.line_col(d.span.begin);
+  std::string out = fmt::format("{}:{}:{}: {}: {}\n", file.path(), at.line, at.column, severity_name(d.severity), d.message);
+  std::string_view line = file.line_text(at.line);
+  out += fmt::format("{}\n", line);
+  // Tabs are kept in the caret line so the caret stays aligned with the source.
+  std::string caret;
+  for (std::uint32_t i = 0; i + 1 < at.column && i < line.size(); ++i) caret += line[i] == '\t' ? '\t' : ' ';
+  std::uint32_t line_end_offset = d.span.begin - (at.column - 1) + static_cast<std::uint32_t>(line.size());
+  std::uint32_t end = std::min(d.span.end, line_end_offset);
+  caret += '^';
+  for (std::uint32_t i = d.span.begin + 1; i < end; ++i) caret += '~';
+  out += caret + "\n";
+  return out;
+}
+
+std::string render_all(const Diagnostics& diagnostics, const SourceFile& file) {
+  std::string out;
+  for (const Diagnostic& d : diagnostics.all()) out += render(d, file);
+  if (diagnostics.error_count() > 0)
+    out += fmt::format("{} error{} generated.\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s");
+  return out;
+}
+
+}  // namespace sdfc

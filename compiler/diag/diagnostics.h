@@ -1,0 +1,39 @@
+// Diagnostics as data: severity, span, message. Rendering is separate so tests
+// can assert on both the data and the exact clang-style text.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "diag/source.h"
+
+namespace sdfc {
+
+enum class Severity { Error, Warning, Note };
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  Span span;
+  std::string message;
+};
+
+class Diagnostics {
+ public:
+  void error(Span span, std::string message) { add(Severity::Error, span, std::move(message)); }
+  void warning(Span span, std::string message) { add(Severity::Warning, span, std::move(message)); }
+  void note(Span span, std::string message) { add(Severity::Note, span, std::move(message)); }
+  void add(Severity severity, Span span, std::string message);
+
+  bool has_errors() const { return error_count_ > 0; }
+  std::size_t error_count() const { return error_count_; }
+  const std::vector<Diagnostic>& all() const { return list_; }
+
+ private:
+  std::vector<Diagnostic> list_;
+  std::size_t error_count_ = 0;
+};
+
+// "file:line:col: error: message", the source line, and a caret under the span.
+std::string render(const Diagnostic& diagnostic, const SourceFile& file);
+std::string render_all(const Diagnostics& diagnostics, const SourceFile& file);
+
+}  // namespace sdfc

@@ -1,0 +1,101 @@
+#include "driver/compile.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "backend/spirv_backend.h"
+#include "codegen/glsl_codegen.h"
+#include "diag/diagnostics.h"
+#include "ir/printer.h"
+#include "ir/verifier.h"
+#include "lower/lower.h"
+#include "passes/pipeline.h"
+#include "syntax/parser.h"
+
+namespace sdfc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+// Where the generated GLSL goes when glslang rejects it, so the internal error is debuggable.
+std::string save_failed_glsl(std::string_view path, const std::string& glsl) {
+  std::error_code ec;
+  std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+  std::string stem = std::filesystem::path(path).stem().string();
+  std::string where = ((ec ? std::filesystem::path(".") : dir) / fmt::format("sdfc-{}.failed.comp", stem)).string();
+  std::ofstream f(where, std::ios::binary);
+  f << glsl;
+  return f ? where : std::string("(could not be written)");
+}
+
+}  // namespace
+
+CompileOutput compile_source(std::string_view path, std::string_view source, const CompileOptions& options) {
+  CompileOutput out;
+  SourceFile file{std::string(path), std::string(source)};
+  Diagnostics diags;
+
+  auto start = Clock::now();
+  ast::File tree = parse(file, diags);
+  std::optional<ir::Module> lowered;
+  if (!diags.has_errors()) lowered = lower(tree, diags);
+  out.timings.frontend_ms = ms_since(start);
+  out.diagnostics = render_all(diags, file);
+  if (!lowered) return out;
+
+  start = Clock::now();
+  passes::PipelineOptions pipeline_options;
+  pipeline_options.optimize = options.optimize;
+  pipeline_options.print_ir_after = options.print_ir_after;
+  passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
+  out.timings.passes_ms = ms_since(start);
+  out.ir_dumps = std::move(piped.dumps);
+  if (!piped.errors.empty()) {
+    for (const std::string& e : piped.errors) out.diagnostics += fmt::format("sdfc: error: {}\n", e);
+    return out;
+  }
+  out.ir_text = ir::print(piped.module);
+
+  start = Clock::now();
+  out.glsl = codegen::generate_glsl(piped.module, {&file});
+  out.timings.codegen_ms = ms_since(start);
+  if (options.stop_after_glsl) {
+    out.ok = true;
+    return out;
+  }
+
+  backend::SpirvResult spirv = backend::glsl_to_spirv(out.glsl, {options.optimize});
+  out.timings.glslang_ms = spirv.glslang_ms;
+  out.timings.spirv_opt_ms = spirv.optimize_ms;
+  out.timings.spirv_val_ms = spirv.validate_ms;
+  if (!spirv.ok()) {
+    out.diagnostics += fmt::format(
+        "{}: internal compiler error: the generated shader was rejected; this is a bug in sdfc.\n"
+        "generated GLSL written to {}\n{}",
+        path, save_failed_glsl(path, out.glsl), spirv.error);
+    return out;
+  }
+  out.spirv = std::move(spirv.words);
+  out.ok = true;
+  return out;
+}
+
+CompileOutput compile_file(const std::string& path, const CompileOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    CompileOutput out;
+    out.diagnostics = fmt::format("sdfc: error: cannot open '{}'\n", path);
+    return out;
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return compile_source(path, buffer.str(), options);
+}
+
+}  // namespace sdfc

@@ -1,0 +1,46 @@
+// The library entry point: one call from scene source to every artefact.
+// The sdfc and sdfr command-line tools are thin shells over this.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sdfc {
+
+struct CompileOptions {
+  bool optimize = true;                      // -O (default) / -O0
+  std::vector<std::string> print_ir_after;   // pass names; "all" for every pass
+  bool stop_after_glsl = false;              // skip glslang (for --emit glsl|ir)
+};
+
+struct CompileTimings {
+  double frontend_ms = 0;  // lex + parse + check + lower
+  double passes_ms = 0;
+  double codegen_ms = 0;
+  double glslang_ms = 0;
+  double spirv_opt_ms = 0;
+  double spirv_val_ms = 0;
+  double total_ms() const {
+    return frontend_ms + passes_ms + codegen_ms + glslang_ms + spirv_opt_ms + spirv_val_ms;
+  }
+};
+
+struct CompileOutput {
+  bool ok = false;
+  std::string diagnostics;            // rendered errors/warnings, clang style
+  std::string ir_text;                // IR after the pass pipeline
+  std::string ir_dumps;               // --print-ir-after output
+  std::string glsl;                   // generated compute shader
+  std::vector<std::uint32_t> spirv;   // validated SPIR-V
+  CompileTimings timings;
+};
+
+// `path` is used for diagnostics only.
+CompileOutput compile_source(std::string_view path, std::string_view source,
+                             const CompileOptions& options);
+
+// Reads `path`; an unreadable file is reported in `diagnostics`.
+CompileOutput compile_file(const std::string& path, const CompileOptions& options);
+
+}  // namespace sdfc

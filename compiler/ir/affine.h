@@ -1,0 +1,20 @@
+// Small double-precision affine helpers shared by the lowering, passes and the CPU reference.
+#pragma once
+#include <array>
+
+#include "ir/ir.h"
+
+namespace sdfc {
+
+using Mat3 = std::array<double, 9>;  // row-major
+
+Mat3 identity3();
+Mat3 multiply(const Mat3& a, const Mat3& b);
+Mat3 transpose(const Mat3& m);
+ir::Vec3 mat_vec(const Mat3& m, const ir::Vec3& v);
+// R = Rz * Ry * Rx: rotate about X, then Y, then Z (angles in degrees).
+Mat3 rotation_xyz_degrees(const ir::Vec3& degrees);
+ir::Vec3 normalize(const ir::Vec3& v);
+double length(const ir::Vec3& v);
+
+}  // namespace sdfc

@@ -1,0 +1,68 @@
+#include "ir/ir.h"
+
+#include <bit>
+#include <cassert>
+
+namespace sdfc::ir {
+
+int operand_count(Op op) {
+  switch (op) {
+    case Op::Sphere: case Op::Box: case Op::Torus: case Op::Plane: return 0;
+    case Op::Transform: return 1;
+    case Op::Union: case Op::Intersect: case Op::Subtract: return 2;
+  }
+  return 0;
+}
+
+bool is_primitive(Op op) { return operand_count(op) == 0; }
+
+const char* op_name(Op op) {
+  switch (op) {
+    case Op::Sphere: return "sphere";
+    case Op::Box: return "box";
+    case Op::Torus: return "torus";
+    case Op::Plane: return "plane";
+    case Op::Union: return "union";
+    case Op::Intersect: return "intersect";
+    case Op::Subtract: return "subtract";
+    case Op::Transform: return "transform";
+  }
+  return "?";
+}
+
+std::size_t Module::NodeHash::operator()(const Node& n) const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+  mix(static_cast<std::uint64_t>(n.op));
+  mix(n.material);
+  for (double p : n.params) mix(std::bit_cast<std::uint64_t>(p));
+  for (NodeId o : n.operands) mix(o.index);
+  return static_cast<std::size_t>(h);
+}
+
+NodeId Module::add(const Node& node, Span origin) {
+  Node canonical = node;
+  // -0.0 and 0.0 mean the same thing here; make them hash alike.
+  for (double& p : canonical.params) if (p == 0.0) p = 0.0;
+  if (is_primitive(canonical.op)) canonical.operands = {};
+  else canonical.material = 0;
+  for (int i = operand_count(canonical.op); i < 2; ++i) canonical.operands[i] = {};
+  if (auto it = interned_.find(canonical); it != interned_.end()) return it->second;
+  NodeId id{static_cast<std::uint32_t>(nodes_.size())};
+  nodes_.push_back(canonical);
+  origins_.push_back(origin);
+  interned_.emplace(canonical, id);
+  return id;
+}
+
+Module copy_without_nodes(const Module& m) {
+  Module out;
+  out.materials = m.materials;
+  out.lights = m.lights;
+  out.camera = m.camera;
+  out.settings = m.settings;
+  out.ambient = m.ambient;
+  return out;
+}
+
+}  // namespace sdfc::ir

@@ -1,0 +1,60 @@
+#include "ir/printer.h"
+
+#include <fmt/format.h>
+
+namespace sdfc::ir {
+
+namespace {
+
+// fmt prints the shortest text that reads back as the same double: stable and exact.
+std::string vec(const Vec3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
+
+std::string node_params(const Node& n) {
+  const auto& p = n.params;
+  switch (n.op) {
+    case Op::Sphere: return fmt::format(" radius {}", p[0]);
+    case Op::Box: return fmt::format(" half_size {} {} {}", p[0], p[1], p[2]);
+    case Op::Torus: return fmt::format(" radius {} tube {}", p[0], p[1]);
+    case Op::Plane: return fmt::format(" normal {} {} {}", p[0], p[1], p[2]);
+    case Op::Transform:
+      return fmt::format(" linear [{} {} {}; {} {} {}; {} {} {}] offset {} {} {} distance_scale {}", p[0], p[1], p[2], p[3],
+                         p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[12]);
+    default: return "";
+  }
+}
+
+}  // namespace
+
+std::string print(const Module& m) {
+  std::string out;
+  const Camera& c = m.camera;
+  out += fmt::format("camera position {} target {} up {} fov {}\n", vec(c.position), vec(c.target), vec(c.up), c.fov_degrees);
+  const RenderSettings& s = m.settings;
+  out += fmt::format("render max_steps {} epsilon {} max_distance {} background {}\n", s.max_steps, s.epsilon, s.max_distance,
+                     vec(s.background));
+  out += fmt::format("ambient {}\n", vec(m.ambient));
+  for (std::size_t i = 0; i < m.materials.size(); ++i) {
+    const Material& mat = m.materials[i];
+    out += fmt::format("material #{} {} diffuse {} specular {} shininess {}\n", i, mat.name, vec(mat.diffuse), mat.specular,
+                       mat.shininess);
+  }
+  for (std::size_t i = 0; i < m.lights.size(); ++i) {
+    const Light& l = m.lights[i];
+    std::string where = l.kind == LightKind::Directional ? fmt::format("directional direction {}", vec(l.direction))
+                                                         : fmt::format("point position {}", vec(l.position));
+    out += fmt::format("light #{} {} color {} intensity {} shadows {}\n", i, where, vec(l.color), l.intensity,
+                       l.shadows ? "on" : "off");
+  }
+  for (std::size_t i = 0; i < m.nodes().size(); ++i) {
+    const Node& n = m.nodes()[i];
+    out += fmt::format("%{} = {}", i, op_name(n.op));
+    for (int k = 0; k < operand_count(n.op); ++k) out += fmt::format(" %{}", n.operands[k].index);
+    out += node_params(n);
+    if (is_primitive(n.op)) out += fmt::format(" material #{}", n.material);
+    out += '\n';
+  }
+  out += m.root.valid() ? fmt::format("root %{}\n", m.root.index) : "root none\n";
+  return out;
+}
+
+}  // namespace sdfc::ir

@@ -1,0 +1,86 @@
+#include "ir/verifier.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace sdfc::ir {
+
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+double length(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+bool unit(const Vec3& v) { return std::abs(length(v) - 1.0) < 1e-9; }
+
+class Verifier {
+ public:
+  explicit Verifier(const Module& m) : m_(m) {}
+
+  std::vector<std::string> run() {
+    settings();
+    for (std::size_t i = 0; i < m_.materials.size(); ++i) material(i);
+    for (std::size_t i = 0; i < m_.lights.size(); ++i) light(i);
+    for (std::uint32_t i = 0; i < m_.nodes().size(); ++i) node(i);
+    if (!m_.root.valid() || m_.root.index >= m_.nodes().size()) fail("root is not a node");
+    if (m_.materials.empty()) fail("no materials (the default material must exist)");
+    return std::move(errors_);
+  }
+
+ private:
+  void settings() {
+    const RenderSettings& s = m_.settings;
+    if (s.max_steps == 0) fail("max_steps is 0");
+    if (!(s.epsilon > 0) || !std::isfinite(s.epsilon)) fail("epsilon must be positive and finite");
+    if (!(s.max_distance > s.epsilon) || !std::isfinite(s.max_distance)) fail("max_distance must exceed epsilon");
+    if (!finite(s.background)) fail("background is not finite");
+    const Camera& c = m_.camera;
+    if (!finite(c.position) || !finite(c.target) || !finite(c.up)) fail("camera is not finite");
+    if (!(c.fov_degrees > 0 && c.fov_degrees < 180)) fail("camera fov outside (0, 180)");
+    if (!finite(m_.ambient)) fail("ambient is not finite");
+  }
+  void material(std::size_t i) {
+    const Material& mat = m_.materials[i];
+    if (!finite(mat.diffuse) || !std::isfinite(mat.specular) || !(mat.shininess > 0) || !std::isfinite(mat.shininess))
+      fail(fmt::format("material #{} has a bad value", i));
+  }
+  void light(std::size_t i) {
+    const Light& l = m_.lights[i];
+    if (l.kind == LightKind::Directional && !unit(l.direction)) fail(fmt::format("light #{} direction is not unit length", i));
+    if (!finite(l.position) || !finite(l.color) || !std::isfinite(l.intensity))
+      fail(fmt::format("light #{} has a non-finite value", i));
+  }
+  void node(std::uint32_t i) {
+    const Node& n = m_.nodes()[i];
+    for (double p : n.params)
+      if (!std::isfinite(p)) fail(fmt::format("%{}: non-finite parameter", i));
+    for (int k = 0; k < operand_count(n.op); ++k) {
+      // Operands precede their users: the arena is in topological order.
+      if (!n.operands[k].valid() || n.operands[k].index >= i) fail(fmt::format("%{}: operand {} does not precede it", i, k));
+    }
+    const auto& p = n.params;
+    switch (n.op) {
+      case Op::Sphere: positive(i, p[0]); break;
+      case Op::Box: positive(i, p[0]), positive(i, p[1]), positive(i, p[2]); break;
+      case Op::Torus: positive(i, p[0]), positive(i, p[1]); break;
+      case Op::Plane:
+        if (!unit({p[0], p[1], p[2]})) fail(fmt::format("%{}: plane normal is not unit length", i));
+        break;
+      case Op::Transform: positive(i, p[12]); break;
+      default: break;
+    }
+    if (is_primitive(n.op) && n.material >= m_.materials.size()) fail(fmt::format("%{}: material #{} does not exist", i, n.material));
+  }
+  void positive(std::uint32_t i, double v) {
+    if (!(v > 0)) fail(fmt::format("%{}: size parameter {} is not positive", i, v));
+  }
+  void fail(std::string message) { errors_.push_back(std::move(message)); }
+
+  const Module& m_;
+  std::vector<std::string> errors_;
+};
+
+}  // namespace
+
+std::vector<std::string> verify(const Module& module) { return Verifier(module).run(); }
+
+}  // namespace sdfc::ir

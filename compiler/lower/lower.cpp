@@ -1,0 +1,280 @@
+#include "lower/lower.h"
+
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "ir/affine.h"
+#include "lower/property_reader.h"
+
+namespace sdfc {
+
+namespace {
+
+const std::vector<std::string> kObjectKeywords = {"sphere", "box", "torus", "plane", "group"};
+const std::vector<std::string> kSceneKeywords = {"camera", "render", "material", "directional_light", "point_light"};
+
+bool is_object(const std::string& keyword) {
+  return std::find(kObjectKeywords.begin(), kObjectKeywords.end(), keyword) != kObjectKeywords.end();
+}
+
+class Lowering {
+ public:
+  explicit Lowering(Diagnostics& diags) : diags_(diags) {}
+
+  std::optional<ir::Module> run(const ast::File& file) {
+    scene_properties(file.properties);
+    collect_materials(file.blocks);
+    std::vector<const ast::Block*> objects;
+    for (const ast::Block& b : file.blocks) {
+      if (is_object(b.keyword)) objects.push_back(&b);
+      else scene_block(b);
+    }
+    module_.root = combine_in_order(ir::NodeId{}, objects, kNoMaterial, "the scene");
+    if (objects.empty()) diags_.error(Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
+    for (const auto& [name, decl] : declared_materials_)
+      if (!decl.used) diags_.warning(decl.label_span, fmt::format("material '{}' is never used", name));
+    if (module_.materials.empty()) module_.materials.push_back(default_material_);  // scene had errors
+    if (diags_.has_errors()) return std::nullopt;
+    return std::move(module_);
+  }
+
+ private:
+  static constexpr std::uint32_t kNoMaterial = ~0u;
+
+  struct DeclaredMaterial {
+    ir::Material material;
+    Span label_span;
+    bool used = false;
+    std::uint32_t index = kNoMaterial;  // in module_.materials once used
+  };
+
+  void scene_properties(const std::vector<ast::Property>& props) {
+    PropertyReader r(props, "the scene", diags_);
+    module_.ambient = r.vec3("ambient", module_.ambient, Constraint::NonNegative, true);
+    r.finish();
+  }
+
+  void scene_block(const ast::Block& b) {
+    if (b.combine) diags_.error(b.combine_span, fmt::format("'{}' applies to objects, not to '{}'", ast::combine_keyword(*b.combine), b.keyword));
+    if (b.keyword == "material") return;  // collected up front
+    if (!b.label.empty()) diags_.error(b.label_span, fmt::format("'{}' takes no name", b.keyword));
+    reject_children(b);
+    if (b.keyword == "camera") camera(b);
+    else if (b.keyword == "render") render(b);
+    else if (b.keyword == "directional_light" || b.keyword == "point_light") light(b);
+    else {
+      std::vector<std::string> all = kSceneKeywords;
+      all.insert(all.end(), kObjectKeywords.begin(), kObjectKeywords.end());
+      diags_.error(b.keyword_span, fmt::format("unknown block '{}'{}", b.keyword, did_you_mean(b.keyword, all)));
+    }
+  }
+
+  void reject_children(const ast::Block& b) {
+    for (const ast::Block& child : b.blocks)
+      diags_.error(child.keyword_span, fmt::format("'{}' cannot appear inside '{}'", child.keyword, b.keyword));
+  }
+
+  void camera(const ast::Block& b) {
+    if (seen_camera_) diags_.error(b.keyword_span, "the scene has more than one camera");
+    seen_camera_ = true;
+    PropertyReader r(b.properties, "camera", diags_);
+    ir::Camera& c = module_.camera;
+    c.position = r.vec3("position", c.position);
+    c.target = r.vec3("target", c.target);
+    c.up = r.vec3("up", c.up, Constraint::NonZero);
+    c.fov_degrees = r.number_in("fov", c.fov_degrees, 0, 180, true, true);
+    r.finish();
+    ir::Vec3 forward{c.target.x - c.position.x, c.target.y - c.position.y, c.target.z - c.position.z};
+    double fl = length(forward);
+    if (!(fl > 0)) {
+      diags_.error(b.keyword_span, "camera 'position' and 'target' are the same point");
+      return;
+    }
+    ir::Vec3 f = normalize(forward), u = normalize(c.up);
+    double cosine = std::abs(f.x * u.x + f.y * u.y + f.z * u.z);
+    if (cosine > 1 - 1e-9) diags_.error(b.keyword_span, "camera 'up' is parallel to the view direction");
+  }
+
+  void render(const ast::Block& b) {
+    PropertyReader r(b.properties, "render", diags_);
+    ir::RenderSettings& s = module_.settings;
+    s.max_steps = r.integer_in("max_steps", s.max_steps, 1, 10000);
+    s.epsilon = r.number("epsilon", s.epsilon, Constraint::Positive);
+    s.max_distance = r.number("max_distance", s.max_distance, Constraint::Positive);
+    s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
+    r.finish();
+    if (s.epsilon >= s.max_distance) diags_.error(b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
+  }
+
+  void light(const ast::Block& b) {
+    ir::Light l;
+    PropertyReader r(b.properties, b.keyword, diags_);
+    if (b.keyword == "directional_light") {
+      l.kind = ir::LightKind::Directional;
+      l.direction = normalize(r.vec3("direction", {-0.5, -1, 0.5}, Constraint::NonZero));
+    } else {
+      l.kind = ir::LightKind::Point;
+      l.position = r.vec3("position", {0, 5, 0});
+    }
+    l.color = r.vec3("color", l.color, Constraint::NonNegative, true);
+    l.intensity = r.number("intensity", l.intensity, Constraint::NonNegative);
+    l.shadows = r.on_off("shadows", l.shadows);
+    r.finish();
+    module_.lights.push_back(l);
+  }
+
+  void collect_materials(const std::vector<ast::Block>& blocks) {
+    for (const ast::Block& b : blocks) {
+      if (b.keyword != "material") continue;
+      reject_children(b);
+      if (b.label.empty()) {
+        diags_.error(b.keyword_span, "a material needs a name, e.g. 'material red { diffuse 1 0 0 }'");
+        continue;
+      }
+      if (auto it = declared_materials_.find(b.label); it != declared_materials_.end()) {
+        diags_.error(b.label_span, fmt::format("material '{}' is defined more than once", b.label));
+        diags_.note(it->second.label_span, "first defined here");
+        continue;
+      }
+      PropertyReader r(b.properties, fmt::format("material '{}'", b.label), diags_);
+      ir::Material m;
+      m.name = b.label;
+      m.diffuse = r.vec3("diffuse", m.diffuse, Constraint::NonNegative, true);
+      m.specular = r.number("specular", m.specular, Constraint::NonNegative);
+      m.shininess = r.number("shininess", m.shininess, Constraint::Positive);
+      r.finish();
+      declared_materials_[b.label] = {m, b.label_span};
+    }
+  }
+
+  std::uint32_t use_material(const std::string& name) {
+    DeclaredMaterial& d = declared_materials_.at(name);
+    d.used = true;
+    if (d.index == kNoMaterial) {
+      d.index = static_cast<std::uint32_t>(module_.materials.size());
+      module_.materials.push_back(d.material);
+    }
+    return d.index;
+  }
+
+  std::uint32_t default_material_index() {
+    if (declared_materials_.count("default")) return use_material("default");
+    if (default_index_ == kNoMaterial) {
+      default_index_ = static_cast<std::uint32_t>(module_.materials.size());
+      module_.materials.push_back(default_material_);
+    }
+    return default_index_;
+  }
+
+  // Left fold in source order: acc = op_i(acc, object_i). This is the seed's
+  // parent–child rule: a node's children join it first, then the result joins its siblings.
+  ir::NodeId combine_in_order(ir::NodeId acc, const std::vector<const ast::Block*>& objects, std::uint32_t material,
+                              std::string_view where) {
+    for (const ast::Block* child : objects) {
+      ir::NodeId shape = object(*child, material);
+      ast::Combine how = child->combine.value_or(ast::Combine::Union);
+      if (!acc.valid()) {
+        if (how != ast::Combine::Union)
+          diags_.error(child->combine_span, fmt::format("'{}' has nothing before it in {} to act on", ast::combine_keyword(how), where));
+        acc = shape;
+        continue;
+      }
+      if (!shape.valid()) continue;
+      ir::Node n;
+      n.op = how == ast::Combine::Union ? ir::Op::Union : how == ast::Combine::Intersect ? ir::Op::Intersect : ir::Op::Subtract;
+      n.operands = {acc, shape};
+      acc = module_.add(n, child->span);
+    }
+    return acc;
+  }
+
+  ir::NodeId object(const ast::Block& b, std::uint32_t inherited_material) {
+    PropertyReader r(b.properties, fmt::format("'{}'", b.keyword), diags_);
+    ir::Vec3 position = r.vec3("position", {});
+    ir::Vec3 rotate = r.vec3("rotate", {});
+    double scale = r.number("scale", 1, Constraint::Positive);
+    std::uint32_t material = inherited_material;
+    if (const ast::Value* m = r.name("material")) {
+      if (declared_materials_.count(m->name)) {
+        material = use_material(m->name);
+      } else {
+        std::vector<std::string> names;
+        for (const auto& [name, decl] : declared_materials_) names.push_back(name);
+        diags_.error(m->span, fmt::format("unknown material '{}'{}", m->name, did_you_mean(m->name, names)));
+      }
+    }
+    ir::NodeId own = primitive(b, r, material);
+    r.finish();
+
+    std::vector<const ast::Block*> children;
+    for (const ast::Block& child : b.blocks) {
+      if (is_object(child.keyword)) {
+        children.push_back(&child);
+      } else {
+        diags_.error(child.keyword_span, fmt::format("'{}' cannot appear inside an object", child.keyword));
+      }
+    }
+    ir::NodeId shape = combine_in_order(own, children, material, fmt::format("this '{}'", b.keyword));
+    if (b.keyword == "group" && children.empty()) diags_.error(b.keyword_span, "a group needs at least one object inside it");
+    if (!shape.valid()) return shape;
+    return transformed(shape, position, rotate, scale, b.span);
+  }
+
+  ir::NodeId primitive(const ast::Block& b, PropertyReader& r, std::uint32_t& material) {
+    ir::Node n;
+    if (b.keyword == "group") return {};
+    if (b.keyword == "sphere") {
+      n.op = ir::Op::Sphere;
+      n.params[0] = r.number("radius", 1, Constraint::Positive);
+    } else if (b.keyword == "box") {
+      n.op = ir::Op::Box;
+      ir::Vec3 size = r.vec3("size", {1, 1, 1}, Constraint::Positive, true);
+      n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
+    } else if (b.keyword == "torus") {
+      n.op = ir::Op::Torus;
+      n.params[0] = r.number("radius", 1, Constraint::Positive);
+      n.params[1] = r.number("tube", 0.25, Constraint::Positive);
+    } else if (b.keyword == "plane") {
+      n.op = ir::Op::Plane;
+      ir::Vec3 normal = normalize(r.vec3("normal", {0, 1, 0}, Constraint::NonZero));
+      n.params[0] = normal.x, n.params[1] = normal.y, n.params[2] = normal.z;
+    }
+    if (material == kNoMaterial) material = default_material_index();
+    n.material = material;
+    return module_.add(n, b.keyword_span);
+  }
+
+  // world = position + rotate(scale * local), so local = R^T (p - position) / scale.
+  ir::NodeId transformed(ir::NodeId child, const ir::Vec3& position, const ir::Vec3& rotate_degrees, double scale, Span span) {
+    if (position == ir::Vec3{} && rotate_degrees == ir::Vec3{} && scale == 1) return child;
+    Mat3 rt = transpose(rotation_xyz_degrees(rotate_degrees));
+    ir::Vec3 offset = mat_vec(rt, position);
+    ir::Node n;
+    n.op = ir::Op::Transform;
+    for (int i = 0; i < 9; ++i) n.params[i] = rt[i] / scale;
+    n.params[9] = -offset.x / scale, n.params[10] = -offset.y / scale, n.params[11] = -offset.z / scale;
+    n.params[12] = scale;
+    for (double p : n.params)
+      if (!std::isfinite(p)) {
+        diags_.error(span, "this object's position, rotation and scale give a non-finite transform");
+        return child;
+      }
+    n.operands[0] = child;
+    return module_.add(n, span);
+  }
+
+  Diagnostics& diags_;
+  ir::Module module_;
+  std::map<std::string, DeclaredMaterial> declared_materials_;  // ordered: deterministic output
+  ir::Material default_material_{"default"};
+  std::uint32_t default_index_ = kNoMaterial;
+  bool seen_camera_ = false;
+};
+
+}  // namespace
+
+std::optional<ir::Module> lower(const ast::File& file, Diagnostics& diagnostics) { return Lowering(diagnostics).run(file); }
+
+}  // namespace sdfc

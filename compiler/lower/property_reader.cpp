@@ -1,0 +1,195 @@
+#include "lower/property_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+namespace sdfc {
+
+namespace {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), 0);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string describe_value(const ast::Value& v) {
+  return v.kind == ast::Value::Kind::Number ? fmt::format("the number {}", v.number) : fmt::format("the name '{}'", v.name);
+}
+
+}  // namespace
+
+std::string suggest(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = word.size() <= 3 ? 1 : 2;
+  for (const std::string& c : candidates) {
+    std::size_t d = edit_distance(word, c);
+    if (d <= best_distance && (best.empty() || d < best_distance)) best = c, best_distance = d;
+  }
+  return best;
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string s = suggest(word, candidates);
+  return s.empty() ? "" : fmt::format("; did you mean '{}'?", s);
+}
+
+PropertyReader::PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics)
+    : props_(properties), context_(std::move(context)), diags_(diagnostics) {}
+
+const ast::Property* PropertyReader::find(std::string_view name) const {
+  for (const ast::Property& p : props_)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+const ast::Property* PropertyReader::take(std::string_view name) {
+  known_.emplace_back(name);
+  return find(name);
+}
+
+bool PropertyReader::arity(const ast::Property& p, std::size_t want, std::string_view what) {
+  if (p.values.size() == want) return true;
+  Span at = p.values.empty() ? p.name_span : Span::cover(p.values.front().span, p.values.back().span);
+  diags_.error(at, fmt::format("'{}' takes {}, but {} value{} given", p.name, what, p.values.size(),
+                               p.values.size() == 1 ? " was" : "s were"));
+  return false;
+}
+
+bool PropertyReader::check_number(const ast::Value& v, std::string_view property, Constraint c) {
+  if (v.kind != ast::Value::Kind::Number) {
+    diags_.error(v.span, fmt::format("'{}' expects a number, found {}", property, describe_value(v)));
+    return false;
+  }
+  // Every value ends up in a 32-bit float on the GPU: keep far from its limits.
+  if (std::abs(v.number) > 1e30) {
+    diags_.error(v.span, fmt::format("'{}' value {} is too large (the GPU computes in 32-bit floats; keep |value| <= 1e30)", property, v.number));
+    return false;
+  }
+  const char* problem = nullptr;
+  switch (c) {
+    case Constraint::Any: break;
+    case Constraint::Positive:
+      if (!(v.number > 0)) problem = "must be greater than 0";
+      else if (v.number < 1e-30) problem = "is too small for the GPU's 32-bit floats (keep it >= 1e-30)";
+      break;
+    case Constraint::NonNegative: if (!(v.number >= 0)) problem = "must not be negative"; break;
+    case Constraint::NonZero: if (v.number == 0) problem = "must not be 0"; break;
+  }
+  if (problem) {
+    diags_.error(v.span, fmt::format("'{}' {} (got {})", property, problem, v.number));
+    return false;
+  }
+  return true;
+}
+
+double PropertyReader::number(std::string_view name, double fallback, Constraint constraint) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, 1, "one number") || !check_number(p->values[0], name, constraint)) return fallback;
+  return p->values[0].number;
+}
+
+double PropertyReader::number_in(std::string_view name, double fallback, double low, double high, bool low_open,
+                                 bool high_open) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, 1, "one number") || !check_number(p->values[0], name, Constraint::Any)) return fallback;
+  double v = p->values[0].number;
+  bool ok = (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+  if (!ok) {
+    diags_.error(p->values[0].span, fmt::format("'{}' must be in {}{}, {}{} (got {})", name, low_open ? "(" : "[", low, high,
+                                                high_open ? ")" : "]", v));
+    return fallback;
+  }
+  return v;
+}
+
+std::uint32_t PropertyReader::integer_in(std::string_view name, std::uint32_t fallback, std::uint32_t low, std::uint32_t high) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, 1, "one whole number") || !check_number(p->values[0], name, Constraint::Any)) return fallback;
+  double v = p->values[0].number;
+  if (v != std::floor(v) || v < low || v > high) {
+    diags_.error(p->values[0].span, fmt::format("'{}' must be a whole number from {} to {} (got {})", name, low, high, v));
+    return fallback;
+  }
+  return static_cast<std::uint32_t>(v);
+}
+
+ir::Vec3 PropertyReader::vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint, bool allow_single) {
+  const ast::Property* p = take(name);
+  if (!p) return fallback;
+  if (allow_single && p->values.size() == 1) {
+    if (!check_number(p->values[0], name, constraint == Constraint::NonZero ? Constraint::Any : constraint)) return fallback;
+    double v = p->values[0].number;
+    if (constraint == Constraint::NonZero && v == 0) {
+      diags_.error(p->values[0].span, fmt::format("'{}' must not be zero", name));
+      return fallback;
+    }
+    return {v, v, v};
+  }
+  if (!arity(*p, 3, allow_single ? "one or three numbers" : "three numbers (x y z)")) return fallback;
+  Constraint per_component = constraint == Constraint::NonZero ? Constraint::Any : constraint;
+  bool ok = true;
+  for (const ast::Value& v : p->values) ok = check_number(v, name, per_component) && ok;
+  if (!ok) return fallback;
+  ir::Vec3 out{p->values[0].number, p->values[1].number, p->values[2].number};
+  if (constraint == Constraint::NonZero && out.x == 0 && out.y == 0 && out.z == 0) {
+    diags_.error(Span::cover(p->values.front().span, p->values.back().span), fmt::format("'{}' must not be the zero vector", name));
+    return fallback;
+  }
+  // Components are finite, but their length may still overflow (1e200 1e200 1e200).
+  if (!std::isfinite(out.x * out.x + out.y * out.y + out.z * out.z)) {
+    diags_.error(Span::cover(p->values.front().span, p->values.back().span), fmt::format("'{}' is too large", name));
+    return fallback;
+  }
+  return out;
+}
+
+bool PropertyReader::on_off(std::string_view name, bool fallback) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, 1, "'on' or 'off'")) return fallback;
+  const ast::Value& v = p->values[0];
+  if (v.kind == ast::Value::Kind::Name && (v.name == "on" || v.name == "off")) return v.name == "on";
+  diags_.error(v.span, fmt::format("'{}' expects 'on' or 'off', found {}", name, describe_value(v)));
+  return fallback;
+}
+
+const ast::Value* PropertyReader::name(std::string_view name) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, 1, "one name")) return nullptr;
+  const ast::Value& v = p->values[0];
+  if (v.kind != ast::Value::Kind::Name) {
+    diags_.error(v.span, fmt::format("'{}' expects a name, found {}", name, describe_value(v)));
+    return nullptr;
+  }
+  return &v;
+}
+
+void PropertyReader::finish() {
+  for (std::size_t i = 0; i < props_.size(); ++i) {
+    const ast::Property& p = props_[i];
+    if (std::find(known_.begin(), known_.end(), p.name) == known_.end()) {
+      diags_.error(p.name_span, fmt::format("unknown property '{}' in {}{}", p.name, context_, did_you_mean(p.name, known_)));
+      continue;
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (props_[j].name == p.name) {
+        diags_.error(p.name_span, fmt::format("'{}' is set more than once in {}", p.name, context_));
+        diags_.note(props_[j].name_span, "first set here");
+        break;
+      }
+  }
+}
+
+}  // namespace sdfc

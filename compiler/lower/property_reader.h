@@ -1,0 +1,52 @@
+// Typed, checked access to the properties of one block. Every lookup declares
+// a property as known; finish() reports the rest as unknown, with a suggestion.
+#pragma once
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "diag/diagnostics.h"
+#include "ir/ir.h"
+#include "syntax/ast.h"
+
+namespace sdfc {
+
+enum class Constraint { Any, Positive, NonNegative, NonZero };
+
+class PropertyReader {
+ public:
+  PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics);
+
+  // Each returns `fallback` when the property is absent or wrong (after reporting).
+  double number(std::string_view name, double fallback, Constraint constraint = Constraint::Any);
+  double number_in(std::string_view name, double fallback, double low, double high, bool low_open, bool high_open);
+  std::uint32_t integer_in(std::string_view name, std::uint32_t fallback, std::uint32_t low, std::uint32_t high);
+  // Three numbers; with `allow_single`, one number n means (n, n, n).
+  ir::Vec3 vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint = Constraint::Any, bool allow_single = false);
+  bool on_off(std::string_view name, bool fallback);
+  // A name value (e.g. a material); nullptr when absent or wrong.
+  const ast::Value* name(std::string_view name);
+
+  bool has(std::string_view name) const { return find(name) != nullptr; }
+  const ast::Property* find(std::string_view name) const;
+
+  // Reports unknown and repeated properties.
+  void finish();
+
+ private:
+  const ast::Property* take(std::string_view name);
+  bool check_number(const ast::Value& v, std::string_view property, Constraint c);
+  bool arity(const ast::Property& p, std::size_t want, std::string_view what);
+
+  const std::vector<ast::Property>& props_;
+  std::string context_;
+  Diagnostics& diags_;
+  std::vector<std::string> known_;
+};
+
+// The closest candidate within a small edit distance, or empty.
+std::string suggest(std::string_view word, const std::vector<std::string>& candidates);
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+
+}  // namespace sdfc

@@ -1,0 +1,30 @@
+#include "passes/rewrite.h"
+
+#include <vector>
+
+namespace sdfc::passes {
+
+ir::Module rewrite(const ir::Module& in, const NodeRewriter& rewriter) {
+  ir::Module out = ir::copy_without_nodes(in);
+  if (!in.root.valid()) return out;
+  // Operands precede users in the arena, so one forward sweep over the
+  // reachable set visits every node after its operands: no recursion needed.
+  std::vector<bool> reachable(in.nodes().size(), false);
+  reachable[in.root.index] = true;
+  for (std::size_t i = in.nodes().size(); i-- > 0;) {
+    if (!reachable[i]) continue;
+    const ir::Node& n = in.nodes()[i];
+    for (int k = 0; k < ir::operand_count(n.op); ++k) reachable[n.operands[k].index] = true;
+  }
+  std::vector<ir::NodeId> mapped(in.nodes().size());
+  for (std::size_t i = 0; i < in.nodes().size(); ++i) {
+    if (!reachable[i]) continue;
+    ir::Node n = in.nodes()[i];
+    for (int k = 0; k < ir::operand_count(n.op); ++k) n.operands[k] = mapped[n.operands[k].index];
+    mapped[i] = rewriter(out, n, in.origin(ir::NodeId{static_cast<std::uint32_t>(i)}));
+  }
+  out.root = mapped[in.root.index];
+  return out;
+}
+
+}  // namespace sdfc::passes

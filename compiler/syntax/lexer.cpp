@@ -1,0 +1,143 @@
+#include "syntax/lexer.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+namespace sdfc {
+
+const char* token_kind_name(TokenKind kind) {
+  switch (kind) {
+    case TokenKind::Identifier: return "a name";
+    case TokenKind::Number: return "a number";
+    case TokenKind::LBrace: return "'{'";
+    case TokenKind::RBrace: return "'}'";
+    case TokenKind::Semicolon: return "';'";
+    case TokenKind::Newline: return "end of line";
+    case TokenKind::EndOfFile: return "end of file";
+  }
+  return "?";
+}
+
+namespace {
+
+bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+class Lexer {
+ public:
+  Lexer(const SourceFile& file, Diagnostics& diags) : src_(file.text()), diags_(diags) {}
+
+  std::vector<Token> run() {
+    while (pos_ < src_.size()) step();
+    emit(TokenKind::EndOfFile, pos_, pos_);
+    return std::move(tokens_);
+  }
+
+ private:
+  void step() {
+    char c = src_[pos_];
+    if (c == '#') {  // comment to end of line; the newline itself stays a token
+      while (pos_ < src_.size() && src_[pos_] != '\n') ++pos_;
+    } else if (c == '\n') {
+      emit(TokenKind::Newline, pos_, pos_ + 1);
+      ++pos_;
+    } else if (c == ' ' || c == '\t' || c == '\r') {
+      ++pos_;
+    } else if (c == '{') {
+      emit(TokenKind::LBrace, pos_, pos_ + 1), ++pos_;
+    } else if (c == '}') {
+      emit(TokenKind::RBrace, pos_, pos_ + 1), ++pos_;
+    } else if (c == ';') {
+      emit(TokenKind::Semicolon, pos_, pos_ + 1), ++pos_;
+    } else if (is_ident_start(c)) {
+      std::size_t begin = pos_;
+      while (pos_ < src_.size() && is_ident_char(src_[pos_])) ++pos_;
+      emit(TokenKind::Identifier, begin, pos_);
+    } else if (is_digit(c) || c == '.' || ((c == '-' || c == '+') && starts_number(pos_ + 1))) {
+      number();
+    } else {
+      std::size_t begin = pos_;
+      // Report a whole UTF-8 sequence as one character.
+      ++pos_;
+      while (pos_ < src_.size() && (static_cast<unsigned char>(src_[pos_]) & 0xC0) == 0x80) ++pos_;
+      std::string shown(src_.substr(begin, pos_ - begin));
+      diags_.error(span(begin, pos_), std::isprint(static_cast<unsigned char>(c))
+                                          ? fmt::format("unexpected character '{}'", shown)
+                                          : std::string("unexpected character"));
+    }
+  }
+
+  bool starts_number(std::size_t at) const {
+    return at < src_.size() && (is_digit(src_[at]) || (src_[at] == '.' && at + 1 < src_.size() && is_digit(src_[at + 1])));
+  }
+
+  void number() {
+    std::size_t begin = pos_;
+    if (src_[pos_] == '-' || src_[pos_] == '+') ++pos_;
+    while (pos_ < src_.size() && is_digit(src_[pos_])) ++pos_;
+    if (pos_ < src_.size() && src_[pos_] == '.') {
+      ++pos_;
+      while (pos_ < src_.size() && is_digit(src_[pos_])) ++pos_;
+    }
+    if (pos_ < src_.size() && (src_[pos_] == 'e' || src_[pos_] == 'E')) {
+      std::size_t save = pos_++;
+      if (pos_ < src_.size() && (src_[pos_] == '-' || src_[pos_] == '+')) ++pos_;
+      if (pos_ < src_.size() && is_digit(src_[pos_])) {
+        while (pos_ < src_.size() && is_digit(src_[pos_])) ++pos_;
+      } else {
+        pos_ = save;  // "2e" is the number 2 followed by the name e
+      }
+    }
+    // A number glued to letters ("1.5m", "3x") is a typo, not two tokens.
+    std::size_t end = pos_;
+    while (pos_ < src_.size() && is_ident_char(src_[pos_])) ++pos_;
+    if (pos_ != end) {
+      diags_.error(span(begin, pos_), fmt::format("invalid number '{}'", src_.substr(begin, pos_ - begin)));
+      return;
+    }
+    std::string_view text = src_.substr(begin, end - begin);
+    if (text == "." || text == "-." || text == "+.") {
+      diags_.error(span(begin, end), fmt::format("invalid number '{}'", text));
+      return;
+    }
+    const char* first = text.data() + (text[0] == '+' ? 1 : 0);
+    double value = 0;
+    auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), value);
+    if (ec == std::errc::result_out_of_range || !std::isfinite(value)) {
+      // from_chars reports underflow as out of range too; a tiny value is still a value.
+      bool underflow = ec == std::errc::result_out_of_range && std::strtod(std::string(text).c_str(), nullptr) == 0.0;
+      if (!underflow) {
+        diags_.error(span(begin, end), fmt::format("number '{}' is out of range", text));
+        return;
+      }
+      value = 0.0;
+    } else if (ec != std::errc() || ptr != text.data() + text.size()) {
+      diags_.error(span(begin, end), fmt::format("invalid number '{}'", text));
+      return;
+    }
+    Token& t = emit(TokenKind::Number, begin, end);
+    t.number = value;
+  }
+
+  Token& emit(TokenKind kind, std::size_t begin, std::size_t end) {
+    tokens_.push_back({kind, span(begin, end), src_.substr(begin, end - begin), 0});
+    return tokens_.back();
+  }
+  static Span span(std::size_t b, std::size_t e) { return {static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e)}; }
+
+  std::string_view src_;
+  Diagnostics& diags_;
+  std::size_t pos_ = 0;
+  std::vector<Token> tokens_;
+};
+
+}  // namespace
+
+std::vector<Token> lex(const SourceFile& file, Diagnostics& diagnostics) { return Lexer(file, diagnostics).run(); }
+
+}  // namespace sdfc

@@ -1,0 +1,12 @@
+// Recursive-descent parser for the grammar in grammar/sdf.ebnf.
+#pragma once
+#include "diag/diagnostics.h"
+#include "syntax/ast.h"
+
+namespace sdfc {
+
+// Parses a whole file. Recovers at line and brace boundaries so one run reports
+// several errors; the tree is partial when diagnostics has errors.
+ast::File parse(const SourceFile& file, Diagnostics& diagnostics);
+
+}  // namespace sdfc

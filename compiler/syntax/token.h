@@ -1,0 +1,19 @@
+#pragma once
+#include <string_view>
+
+#include "diag/source.h"
+
+namespace sdfc {
+
+enum class TokenKind { Identifier, Number, LBrace, RBrace, Semicolon, Newline, EndOfFile };
+
+struct Token {
+  TokenKind kind = TokenKind::EndOfFile;
+  Span span;
+  std::string_view text;  // view into the SourceFile
+  double number = 0;      // for Number
+};
+
+const char* token_kind_name(TokenKind kind);
+
+}  // namespace sdfc

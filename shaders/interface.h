@@ -1,0 +1,41 @@
+// The shader interface: bindings, workgroup size and push constants.
+// This one file is included by the C++ runtime and spliced verbatim into every
+// generated GLSL shader, so the two sides cannot disagree.
+#ifndef SDFC_SHADER_INTERFACE_H
+#define SDFC_SHADER_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+namespace sdfc::iface {
+using uint = std::uint32_t;
+#define SDFC_PUSH_CONSTANTS struct PushConstants
+#define SDFC_PUSH_INSTANCE
+#else
+#define SDFC_PUSH_CONSTANTS layout(push_constant) uniform PushConstants
+#define SDFC_PUSH_INSTANCE pc
+#endif
+
+// Storage buffer of vec4 per pixel, row-major, top row first:
+// rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
+// the ray, or -1 for a ray that hit nothing.
+const uint kOutputBinding = 0;
+const uint kWorkgroupSizeX = 8;
+const uint kWorkgroupSizeY = 8;
+
+// What the shader writes to rgb.
+const uint kViewShaded = 0;    // Phong shading with shadows
+const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+
+SDFC_PUSH_CONSTANTS {
+  uint width;
+  uint height;
+  uint view_mode;
+  uint reserved;
+} SDFC_PUSH_INSTANCE;
+
+#ifdef __cplusplus
+static_assert(sizeof(PushConstants) == 16);
+}  // namespace sdfc::iface
+#endif
+
+#endif  // SDFC_SHADER_INTERFACE_H

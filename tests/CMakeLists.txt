@@ -1,0 +1,7 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(compiler)
+add_subdirectory(reference)
+add_subdirectory(runtime)
+add_subdirectory(render)
