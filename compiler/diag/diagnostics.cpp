@@ -1,5 +1,7 @@
 #include "diag/diagnostics.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace sdfc {
@@ -35,8 +37,17 @@ std::string render(const Diagnostic& d, const SourceFile& file) {
 }
 
 std::string render_all(const Diagnostics& diagnostics, const SourceFile& file) {
+  // In source order, like a compiler reading top to bottom; a note stays with
+  // the diagnostic it explains. Stable, so equal positions keep report order.
+  std::vector<std::vector<const Diagnostic*>> groups;
+  for (const Diagnostic& d : diagnostics.all()) {
+    if (d.severity == Severity::Note && !groups.empty()) groups.back().push_back(&d);
+    else groups.push_back({&d});
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a[0]->span.begin < b[0]->span.begin; });
   std::string out;
-  for (const Diagnostic& d : diagnostics.all()) out += render(d, file);
+  for (const auto& group : groups)
+    for (const Diagnostic* d : group) out += render(*d, file);
   if (diagnostics.error_count() > 0)
     out += fmt::format("{} error{} generated.\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s");
   return out;

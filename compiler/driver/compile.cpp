@@ -43,8 +43,9 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
 
   auto start = Clock::now();
   ast::File tree = parse(file, diags);
-  std::optional<ir::Module> lowered;
-  if (!diags.has_errors()) lowered = lower(tree, diags);
+  // Lower even after syntax errors: the parser recovers, so meaning errors
+  // elsewhere in the file are reported in the same run.
+  std::optional<ir::Module> lowered = lower(tree, diags);
   out.timings.frontend_ms = ms_since(start);
   out.diagnostics = render_all(diags, file);
   if (!lowered) return out;
@@ -65,6 +66,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   start = Clock::now();
   out.glsl = codegen::generate_glsl(piped.module, {&file});
   out.timings.codegen_ms = ms_since(start);
+  out.module = std::move(piped.module);
   if (options.stop_after_glsl) {
     out.ok = true;
     return out;

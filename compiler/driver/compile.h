@@ -2,9 +2,12 @@
 // The sdfc and sdfr command-line tools are thin shells over this.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "ir/ir.h"
 
 namespace sdfc {
 
@@ -29,7 +32,8 @@ struct CompileTimings {
 struct CompileOutput {
   bool ok = false;
   std::string diagnostics;            // rendered errors/warnings, clang style
-  std::string ir_text;                // IR after the pass pipeline
+  std::optional<ir::Module> module;   // IR after the pass pipeline (what the shader was made from)
+  std::string ir_text;                // its text form
   std::string ir_dumps;               // --print-ir-after output
   std::string glsl;                   // generated compute shader
   std::vector<std::uint32_t> spirv;   // validated SPIR-V

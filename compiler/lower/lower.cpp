@@ -32,7 +32,9 @@ class Lowering {
       else scene_block(b);
     }
     module_.root = combine_in_order(ir::NodeId{}, objects, kNoMaterial, "the scene");
-    if (objects.empty()) diags_.error(Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
+    // After other errors (an unknown block may be a misspelt object) this would only add noise.
+    if (objects.empty() && !diags_.has_errors())
+      diags_.error(Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
     for (const auto& [name, decl] : declared_materials_)
       if (!decl.used) diags_.warning(decl.label_span, fmt::format("material '{}' is never used", name));
     if (module_.materials.empty()) module_.materials.push_back(default_material_);  // scene had errors

@@ -57,14 +57,22 @@ const ast::Property* PropertyReader::find(std::string_view name) const {
 
 const ast::Property* PropertyReader::take(std::string_view name) {
   known_.emplace_back(name);
-  return find(name);
+  const ast::Property* p = find(name);
+  if (!p) return nullptr;
+  for (const ast::Value& v : p->values)
+    if (v.kind == ast::Value::Kind::Invalid) return nullptr;  // reported by the lexer; use the default
+  return p;
 }
 
 bool PropertyReader::arity(const ast::Property& p, std::size_t want, std::string_view what) {
   if (p.values.size() == want) return true;
   Span at = p.values.empty() ? p.name_span : Span::cover(p.values.front().span, p.values.back().span);
-  diags_.error(at, fmt::format("'{}' takes {}, but {} value{} given", p.name, what, p.values.size(),
-                               p.values.size() == 1 ? " was" : "s were"));
+  // `camera { position 0 0 0 target 0 0 1 }` reads as one property: say why.
+  bool swallowed_a_name = p.values.size() > want && std::any_of(p.values.begin() + static_cast<long>(want), p.values.end(),
+                                                                [](const ast::Value& v) { return v.kind == ast::Value::Kind::Name; });
+  diags_.error(at, fmt::format("'{}' takes {}, but {} value{} given{}", p.name, what, p.values.size(),
+                               p.values.size() == 1 ? " was" : "s were",
+                               swallowed_a_name ? " (end each property with a new line or ';')" : ""));
   return false;
 }
 

@@ -4,7 +4,9 @@
 
 namespace sdfc::passes {
 
-ir::Module rewrite(const ir::Module& in, const NodeRewriter& rewriter) {
+namespace {
+
+ir::Module rebuild(const ir::Module& in, const NodeRewriter& rewriter) {
   ir::Module out = ir::copy_without_nodes(in);
   if (!in.root.valid()) return out;
   // Operands precede users in the arena, so one forward sweep over the
@@ -25,6 +27,15 @@ ir::Module rewrite(const ir::Module& in, const NodeRewriter& rewriter) {
   }
   out.root = mapped[in.root.index];
   return out;
+}
+
+}  // namespace
+
+ir::Module rewrite(const ir::Module& in, const NodeRewriter& rewriter) {
+  // A rewriter may add nodes that a later replacement makes unreachable (a
+  // fused transform absorbed by the next one); a second, identity rebuild drops them.
+  ir::Module rewritten = rebuild(in, rewriter);
+  return rebuild(rewritten, [](ir::Module& out, const ir::Node& node, Span origin) { return out.add(node, origin); });
 }
 
 }  // namespace sdfc::passes

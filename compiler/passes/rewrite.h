@@ -1,6 +1,6 @@
 // The common shape of an IR → IR pass: rebuild the reachable DAG bottom-up into
-// a fresh module, letting the pass replace each node. Rebuilding drops dead
-// nodes and keeps the arena topologically ordered and hash-consed.
+// a fresh module, letting the pass replace each node. The result holds only
+// reachable nodes, topologically ordered and hash-consed.
 #pragma once
 #include <functional>
 

@@ -10,7 +10,8 @@
 namespace sdfc::ast {
 
 struct Value {
-  enum class Kind { Number, Name } kind = Kind::Number;
+  // Invalid: a malformed number, already reported; checks skip it without a second error.
+  enum class Kind { Number, Name, Invalid } kind = Kind::Number;
   double number = 0;
   std::string name;
   Span span;

@@ -98,11 +98,13 @@ class Lexer {
     while (pos_ < src_.size() && is_ident_char(src_[pos_])) ++pos_;
     if (pos_ != end) {
       diags_.error(span(begin, pos_), fmt::format("invalid number '{}'", src_.substr(begin, pos_ - begin)));
+      emit(TokenKind::Number, begin, pos_).invalid = true;
       return;
     }
     std::string_view text = src_.substr(begin, end - begin);
     if (text == "." || text == "-." || text == "+.") {
       diags_.error(span(begin, end), fmt::format("invalid number '{}'", text));
+      emit(TokenKind::Number, begin, end).invalid = true;
       return;
     }
     const char* first = text.data() + (text[0] == '+' ? 1 : 0);
@@ -113,11 +115,13 @@ class Lexer {
       bool underflow = ec == std::errc::result_out_of_range && std::strtod(std::string(text).c_str(), nullptr) == 0.0;
       if (!underflow) {
         diags_.error(span(begin, end), fmt::format("number '{}' is out of range", text));
+        emit(TokenKind::Number, begin, end).invalid = true;
         return;
       }
       value = 0.0;
     } else if (ec != std::errc() || ptr != text.data() + text.size()) {
       diags_.error(span(begin, end), fmt::format("invalid number '{}'", text));
+      emit(TokenKind::Number, begin, end).invalid = true;
       return;
     }
     Token& t = emit(TokenKind::Number, begin, end);

@@ -118,7 +118,7 @@ class Parser {
       ast::Value v;
       v.span = t.span;
       if (t.kind == TokenKind::Number) {
-        v.kind = ast::Value::Kind::Number;
+        v.kind = t.invalid ? ast::Value::Kind::Invalid : ast::Value::Kind::Number;
         v.number = t.number;
       } else {
         v.kind = ast::Value::Kind::Name;

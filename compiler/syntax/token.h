@@ -12,6 +12,7 @@ struct Token {
   Span span;
   std::string_view text;  // view into the SourceFile
   double number = 0;      // for Number
+  bool invalid = false;   // a Number that was reported bad; later stages skip it silently
 };
 
 const char* token_kind_name(TokenKind kind);

@@ -1,0 +1,17 @@
+add_executable(compiler_tests
+  lexer_test.cpp
+  parser_test.cpp
+  lower_test.cpp
+  diagnostics_test.cpp
+  ir_test.cpp
+  passes_test.cpp
+  codegen_test.cpp
+  golden_test.cpp
+  cli_test.cpp
+  scene_helpers.cpp)
+target_link_libraries(compiler_tests PRIVATE sdfc_compiler GTest::gtest_main)
+target_compile_definitions(compiler_tests PRIVATE
+  SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SDFC_BINARY="$<TARGET_FILE:sdfc>")
+add_dependencies(compiler_tests sdfc)
+gtest_discover_tests(compiler_tests WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

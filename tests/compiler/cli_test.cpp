@@ -1,0 +1,124 @@
+// The sdfc command line, run as a user would run it.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "scene_helpers.h"
+
+namespace sdfc {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sdfc_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+
+  CliRun sdfc(const std::string& args) const {
+    std::string cmd = std::string(SDFC_BINARY) + " " + args + " >" + path("stdout") + " 2>" + path("stderr");
+    int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_file(path("stdout")), test::read_file(path("stderr"))};
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, CompilesToValidatedSpirv) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  CliRun r = sdfc(path("s.sdf") + " -o " + path("s.spv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string bytes = test::read_file(path("s.spv"));
+  ASSERT_GE(bytes.size(), 20u);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[0]), 0x03);  // 0x07230203 little-endian
+  EXPECT_EQ(static_cast<unsigned char>(bytes[3]), 0x07);
+  EXPECT_FALSE(fs::exists(path("s.spv.tmp")));
+}
+
+TEST_F(Cli, ErrorsExitNonZeroAndWriteNothing) {
+  write("bad.sdf", "sphere {\n  radius -1\n}\n");
+  CliRun r = sdfc(path("bad.sdf") + " -o " + path("bad.spv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.sdf:2:10: error: 'radius' must be greater than 0 (got -1)\n  radius -1\n         ^~\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("bad.spv")));
+  EXPECT_FALSE(fs::exists(path("bad.spv.tmp")));
+}
+
+TEST_F(Cli, FailedCompileLeavesAnExistingOutputUntouched) {
+  write("bad.sdf", "sphere { radius 0 }");
+  write("out.spv", "previous");
+  EXPECT_EQ(sdfc(path("bad.sdf") + " -o " + path("out.spv")).exit_code, 1);
+  EXPECT_EQ(test::read_file(path("out.spv")), "previous");
+}
+
+TEST_F(Cli, MissingInputAndUnwritableOutputAreErrors) {
+  CliRun missing = sdfc(path("nope.sdf"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
+  write("s.sdf", "sphere { }");
+  CliRun unwritable = sdfc(path("s.sdf") + " -o " + path("no/such/dir/s.spv"));
+  EXPECT_EQ(unwritable.exit_code, 1);
+  EXPECT_NE(unwritable.err.find("cannot write"), std::string::npos) << unwritable.err;
+}
+
+TEST_F(Cli, EmitsTextForms) {
+  write("s.sdf", "sphere { }\n");
+  CliRun ir = sdfc(path("s.sdf") + " --emit ir");
+  ASSERT_EQ(ir.exit_code, 0) << ir.err;
+  EXPECT_NE(ir.out.find("%0 = sphere radius 1 material #0"), std::string::npos) << ir.out;
+  CliRun glsl = sdfc(path("s.sdf") + " --emit glsl");
+  EXPECT_EQ(glsl.out.rfind("#version 450", 0), 0u);
+  CliRun asm_text = sdfc(path("s.sdf") + " --emit spvasm -O0");
+  EXPECT_NE(asm_text.out.find("OpEntryPoint GLCompute"), std::string::npos);
+  CliRun bad_emit = sdfc(path("s.sdf") + " --emit png");
+  EXPECT_NE(bad_emit.exit_code, 0);
+}
+
+TEST_F(Cli, PrintsIrAfterPasses) {
+  write("s.sdf", "group { position 1 0 0\n sphere { } }\n");
+  CliRun r = sdfc(path("s.sdf") + " --emit ir --print-ir-after=fuse-transforms -o " + path("ir.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; IR after fuse-transforms\n"), std::string::npos) << r.err;
+  CliRun all = sdfc(path("s.sdf") + " --print-ir-after-all -o " + path("x.spv"));
+  EXPECT_NE(all.err.find("; IR after lower\n"), std::string::npos) << all.err;
+  CliRun unknown = sdfc(path("s.sdf") + " --print-ir-after=nonsense");
+  EXPECT_EQ(unknown.exit_code, 1);
+}
+
+TEST_F(Cli, VersionAndHelp) {
+  CliRun v = sdfc("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.out.find("sdfc 0.1.0"), std::string::npos);
+  CliRun h = sdfc("--help");
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.out.find("--emit"), std::string::npos);
+}
+
+TEST_F(Cli, OptimizationLevels) {
+  write("s.sdf", "sphere { }\nunion box { position 2 0 0 }\n");
+  ASSERT_EQ(sdfc(path("s.sdf") + " -O0 -o " + path("o0.spv")).exit_code, 0);
+  ASSERT_EQ(sdfc(path("s.sdf") + " -O -o " + path("o1.spv")).exit_code, 0);
+  EXPECT_NE(test::read_file(path("o0.spv")), test::read_file(path("o1.spv")));
+}
+
+}  // namespace
+}  // namespace sdfc

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include "ir/printer.h"
+#include "ir/verifier.h"
+#include "scene_helpers.h"
+
+namespace sdfc {
+namespace {
+
+ir::Module two_spheres() {
+  ir::Module m;
+  m.materials.push_back({"default"});
+  ir::Node s;
+  s.op = ir::Op::Sphere;
+  s.params[0] = 1;
+  ir::NodeId a = m.add(s);
+  ir::Node u;
+  u.op = ir::Op::Union;
+  u.operands = {a, a};
+  m.root = m.add(u);
+  return m;
+}
+
+TEST(Ir, HashConsingMergesIdenticalNodes) {
+  ir::Module m;
+  ir::Node s;
+  s.op = ir::Op::Sphere;
+  s.params[0] = 2;
+  ir::NodeId a = m.add(s), b = m.add(s);
+  EXPECT_EQ(a, b);
+  s.params[0] = 3;
+  EXPECT_NE(m.add(s), a);
+  // -0 and +0 are the same parameter.
+  ir::Node p;
+  p.op = ir::Op::Plane;
+  p.params = {0.0, 1.0, -0.0};
+  ir::Node q = p;
+  q.params[2] = 0.0;
+  EXPECT_EQ(m.add(p), m.add(q));
+  EXPECT_EQ(m.nodes().size(), 3u);
+}
+
+TEST(Ir, MaterialDistinguishesPrimitives) {
+  ir::Module m;
+  ir::Node s;
+  s.op = ir::Op::Sphere;
+  s.params[0] = 1;
+  ir::NodeId a = m.add(s);
+  s.material = 1;
+  EXPECT_NE(m.add(s), a);
+}
+
+TEST(Ir, VerifierAcceptsWellFormedModules) { EXPECT_TRUE(ir::verify(two_spheres()).empty()); }
+
+TEST(Ir, VerifierRejectsBrokenInvariants) {
+  ir::Module m = two_spheres();
+  m.root = ir::NodeId{};
+  EXPECT_FALSE(ir::verify(m).empty());
+
+  ir::Module bad_material = two_spheres();
+  bad_material.materials.clear();
+  EXPECT_FALSE(ir::verify(bad_material).empty());
+
+  ir::Module bad_size;
+  bad_size.materials.push_back({"default"});
+  ir::Node s;
+  s.op = ir::Op::Sphere;
+  s.params[0] = -1;
+  bad_size.root = bad_size.add(s);
+  auto errors = ir::verify(bad_size);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("not positive"), std::string::npos);
+
+  ir::Module bad_settings = two_spheres();
+  bad_settings.settings.epsilon = 0;
+  EXPECT_FALSE(ir::verify(bad_settings).empty());
+
+  ir::Module bad_light = two_spheres();
+  bad_light.lights.push_back({});
+  bad_light.lights[0].direction = {0, -2, 0};
+  EXPECT_FALSE(ir::verify(bad_light).empty());
+}
+
+TEST(Ir, TextFormIsStable) {
+  std::string text = ir::print(two_spheres());
+  EXPECT_EQ(text, ir::print(two_spheres()));
+  EXPECT_NE(text.find("%0 = sphere radius 1 material #0\n%1 = union %0 %0\nroot %1\n"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace sdfc

@@ -1,0 +1,54 @@
+#include "scene_helpers.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "driver/compile.h"
+#include "lower/lower.h"
+#include "syntax/parser.h"
+
+namespace sdfc::test {
+
+Lowered lower_text(const std::string& source, const std::string& path) {
+  SourceFile file(path, source);
+  Diagnostics diags;
+  ast::File tree = parse(file, diags);
+  Lowered out;
+  out.module = lower(tree, diags);
+  out.diagnostics = render_all(diags, file);
+  return out;
+}
+
+ir::Module module_from(const std::string& source) {
+  Lowered l = lower_text(source);
+  EXPECT_TRUE(l.module.has_value()) << l.diagnostics;
+  if (!l.module) return ir::Module{};
+  return std::move(*l.module);
+}
+
+std::string errors_of(const std::string& source, const std::string& path) {
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  return compile_source(path, source, options).diagnostics;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> example_names() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SDFC_SOURCE_DIR) + "/examples"))
+    if (e.path().extension() == ".sdf") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace sdfc::test

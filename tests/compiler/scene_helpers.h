@@ -1,0 +1,28 @@
+// Shared by the compiler tests: scene text → tokens, AST, IR, diagnostics.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diag/diagnostics.h"
+#include "ir/ir.h"
+#include "syntax/ast.h"
+#include "syntax/token.h"
+
+namespace sdfc::test {
+
+struct Lowered {
+  std::optional<ir::Module> module;
+  std::string diagnostics;  // rendered
+};
+
+Lowered lower_text(const std::string& source, const std::string& path = "test.sdf");
+// Lowers and asserts success (fails the test with the diagnostics otherwise).
+ir::Module module_from(const std::string& source);
+// The rendered diagnostics of a full compile to GLSL.
+std::string errors_of(const std::string& source, const std::string& path = "test.sdf");
+
+std::string read_file(const std::string& path);
+std::vector<std::string> example_names();  // examples/*.sdf stems, sorted
+
+}  // namespace sdfc::test

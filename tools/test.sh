@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds, and runs the whole test suite (ctest).
+# GPU tests run on Mesa's lavapipe with the Khronos validation layer on.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./tools/install-deps.sh
+build=${BUILD_DIR:-build}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build "$build" -j"$(nproc)"
+# Tests pick lavapipe and fail on any validation-layer message.
+export SDFC_DEVICE=${SDFC_DEVICE:-cpu}
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 600
