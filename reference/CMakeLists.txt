@@ -1,0 +1,8 @@
+# The CPU reference: a double-precision evaluator and sphere tracer of the IR,
+# independent of the code generator, for checking what the GPU renders.
+add_library(sdfc_reference STATIC
+  evaluator.cpp
+  tracer.cpp
+  analytic.cpp)
+target_include_directories(sdfc_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sdfc_reference PUBLIC sdfc_compiler PRIVATE Threads::Threads)
