@@ -1,0 +1,108 @@
+#include "image_output.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION  // the single definition in the program
+#include <stb/stb_image_write.h>
+
+#include "interface.h"
+
+namespace sdfc::rt {
+namespace {
+
+constexpr float kFarthestHitBrightness = 0.15f;  // keeps far hits distinguishable from misses
+
+// NaN maps to 0 as well: !(x > 0) is true for it.
+std::uint8_t to_unorm8(float unit) {
+  const float clamped = unit > 0.0f ? std::min(unit, 1.0f) : 0.0f;
+  return static_cast<std::uint8_t>(std::lround(clamped * 255.0f));
+}
+
+float srgb_encode(float linear) {
+  const float c = linear > 0.0f ? std::min(linear, 1.0f) : 0.0f;
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+bool is_hit(float t) { return std::isfinite(t) && t >= 0.0f; }  // misses store t = -1
+
+}  // namespace
+
+Rgba8Image to_rgba8(const Frame& frame, std::uint32_t view_mode) {
+  if (view_mode != iface::kViewShaded && view_mode != iface::kViewDistance)
+    throw std::invalid_argument(fmt::format("unknown view mode {}", view_mode));
+  const std::size_t count = std::size_t{frame.width} * frame.height;
+  if (frame.pixels.size() != count * 4)
+    throw std::invalid_argument(fmt::format("{}x{} frame holds {} floats, expected {}", frame.width,
+                                            frame.height, frame.pixels.size(), count * 4));
+  Rgba8Image image{frame.width, frame.height, std::vector<std::uint8_t>(count * 4)};
+
+  float t_min = std::numeric_limits<float>::max();
+  float t_max = std::numeric_limits<float>::lowest();
+  for (std::size_t i = 0; i < count; ++i) {
+    const float t = frame.pixels[i * 4 + 3];
+    if (is_hit(t)) {
+      t_min = std::min(t_min, t);
+      t_max = std::max(t_max, t);
+    }
+  }
+  const float t_range = t_max - t_min;
+
+  for (std::size_t i = 0; i < count; ++i) {
+    const float* in = &frame.pixels[i * 4];
+    std::uint8_t* out = &image.pixels[i * 4];
+    if (view_mode == iface::kViewShaded) {
+      for (int c = 0; c < 3; ++c) out[c] = to_unorm8(srgb_encode(in[c]));
+    } else {
+      float brightness = 0.0f;
+      if (is_hit(in[3])) {
+        const float along = t_range > 0.0f ? (in[3] - t_min) / t_range : 0.0f;  // 0 nearest .. 1 farthest
+        brightness = 1.0f + (kFarthestHitBrightness - 1.0f) * along;
+      }
+      out[0] = out[1] = out[2] = to_unorm8(brightness);
+    }
+    out[3] = 255;
+  }
+  return image;
+}
+
+std::string write_png(const std::filesystem::path& path, const Rgba8Image& image) {
+  if (image.width == 0 || image.height == 0 ||
+      image.pixels.size() != std::size_t{image.width} * image.height * 4)
+    return fmt::format("cannot write '{}': malformed {}x{} image", path.string(), image.width, image.height);
+
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  errno = 0;
+  const int width = static_cast<int>(image.width);
+  const int written = stbi_write_png(tmp.c_str(), width, static_cast<int>(image.height), 4,
+                                     image.pixels.data(), width * 4);
+  std::error_code ignored;
+  if (written == 0) {
+    const int error = errno;  // stb reports no reason; fopen/fwrite leave one in errno
+    std::filesystem::remove(tmp, ignored);
+    return fmt::format("cannot write '{}'{}", path.string(),
+                       error != 0 ? ": " + std::string(std::strerror(error)) : "");
+  }
+  std::error_code renamed;
+  std::filesystem::rename(tmp, path, renamed);
+  if (renamed) {
+    std::filesystem::remove(tmp, ignored);
+    return fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path.string(), renamed.message());
+  }
+  return {};
+}
+
+std::size_t count_non_finite(const Frame& frame) {
+  return static_cast<std::size_t>(
+      std::ranges::count_if(frame.pixels, [](float v) { return !std::isfinite(v); }));
+}
+
+}  // namespace sdfc::rt

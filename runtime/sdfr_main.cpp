@@ -1,0 +1,209 @@
+// sdfr: renders a scene (.sdf, compiled in-process) or a compiled shader (.spv)
+// to a PNG. Only parses flags and reports; the work is in sdfc_runtime.
+#include <charconv>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "backend/spirv_backend.h"
+#include "compute_pipeline.h"
+#include "driver/compile.h"
+#include "image_output.h"
+#include "interface.h"
+#include "renderer.h"
+#include "spirv_file.h"
+#include "vulkan_check.h"
+#include "vulkan_context.h"
+
+namespace {
+
+namespace rt = sdfc::rt;
+
+// Exit codes.
+constexpr int kOk = 0;
+constexpr int kUserError = 1;
+constexpr int kVulkanError = 2;
+constexpr int kValidationFailed = 3;
+
+struct Options {
+  std::filesystem::path input;
+  std::filesystem::path output;
+  std::string size = "512x512";
+  std::string view = "shaded";
+  std::string device = "auto";
+  bool validation = false;
+  int frames = 1;
+  int opt_level = 1;
+};
+
+struct ImageSize {
+  std::uint32_t width;
+  std::uint32_t height;
+};
+
+std::optional<std::uint32_t> parse_positive(std::string_view text) {
+  std::uint32_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value == 0) return std::nullopt;
+  return value;
+}
+
+// "WxH" with both positive, e.g. "640x480".
+std::optional<ImageSize> parse_size(std::string_view text) {
+  const auto x = text.find('x');
+  if (x == std::string_view::npos) return std::nullopt;
+  const auto width = parse_positive(text.substr(0, x));
+  const auto height = parse_positive(text.substr(x + 1));
+  if (!width || !height) return std::nullopt;
+  return ImageSize{*width, *height};
+}
+
+// "shaded" | "distance" as the shader's view_mode push constant.
+std::optional<std::uint32_t> parse_view(std::string_view text) {
+  if (text == "shaded") return sdfc::iface::kViewShaded;
+  if (text == "distance") return sdfc::iface::kViewDistance;
+  return std::nullopt;
+}
+
+// A CLI11 check from one of the parse_* functions: "" when it accepts the text.
+template <typename Parse>
+CLI::Validator accepted_by(Parse parse, std::string expected) {
+  return CLI::Validator(
+      [parse, expected](const std::string& text) {
+        return parse(text) ? std::string() : fmt::format("must be {} (got '{}')", expected, text);
+      },
+      "");
+}
+
+// The shader's SPIR-V, or nullopt after printing why there is none.
+std::optional<std::vector<std::uint32_t>> load_shader(const Options& options) {
+  if (options.input.extension() == ".sdf") {
+    sdfc::CompileOptions compile_options;
+    compile_options.optimize = options.opt_level > 0;
+    sdfc::CompileOutput compiled = sdfc::compile_file(options.input.string(), compile_options);
+    fmt::print(stderr, "{}", compiled.diagnostics);
+    if (!compiled.ok) return std::nullopt;
+    fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
+    return std::move(compiled.spirv);
+  }
+  rt::SpirvFile file = rt::load_spirv_file(options.input);
+  if (!file.ok()) {
+    fmt::print(stderr, "error: {}\n", file.error);
+    return std::nullopt;
+  }
+  // Drivers may crash rather than fail on a malformed module: reject it here.
+  if (const std::string error = sdfc::backend::validate_spirv(file.words); !error.empty()) {
+    fmt::print(stderr, "error: '{}' is not a valid SPIR-V module:\n{}", options.input.string(), error);
+    return std::nullopt;
+  }
+  return std::move(file.words);
+}
+
+// Pipeline and renderer live only inside this function, so that any validation
+// messages their destruction triggers are recorded before the caller checks.
+int render_to_png(const rt::VulkanContext& context, std::span<const std::uint32_t> spirv,
+                  const Options& options, ImageSize size) {
+  const rt::ComputePipeline pipeline(context, spirv);
+  fmt::print("pipeline creation: {:.3f} ms\n", pipeline.creation_ms());
+
+  rt::Renderer renderer(context, pipeline);
+  const std::uint32_t view = *parse_view(options.view);  // validated by CLI11
+  const rt::Frame frame = renderer.render(size.width, size.height, view, options.frames);
+  if (frame.gpu_ms.empty())
+    fmt::print("gpu time: unavailable (the queue has no timestamp support)\n");
+  else if (options.frames > 1)
+    fmt::print("gpu time: {:.3f} ms (median of {} frames)\n", frame.median_gpu_ms(), options.frames);
+  else
+    fmt::print("gpu time: {:.3f} ms\n", frame.median_gpu_ms());
+
+  if (const std::size_t bad = rt::count_non_finite(frame); bad > 0)
+    fmt::print(stderr, "warning: the shader wrote {} non-finite values\n", bad);
+
+  if (const std::string error = rt::write_png(options.output, rt::to_rgba8(frame, view)); !error.empty()) {
+    fmt::print(stderr, "error: {}\n", error);
+    return kUserError;
+  }
+  return kOk;
+}
+
+// Prints what the validation layer reported; true when there was anything.
+bool report_validation(const rt::VulkanContext& context) {
+  const std::vector<std::string>& messages = context.validation_messages();
+  if (!context.validation_enabled() || messages.empty()) return false;
+  fmt::print(stderr, "{} validation message(s):\n", messages.size());
+  for (const std::string& message : messages) fmt::print(stderr, "  {}\n", message);
+  return true;
+}
+
+int run(const Options& options) {
+  const ImageSize size = *parse_size(options.size);  // validated by CLI11
+  const std::optional<std::vector<std::uint32_t>> spirv = load_shader(options);
+  if (!spirv) return kUserError;
+
+  const rt::VulkanContext context(
+      {.device = *rt::parse_device_preference(options.device), .validation = options.validation});
+  fmt::print("device: {}\n", context.device_name());
+  int status = kOk;
+  try {
+    status = render_to_png(context, *spirv, options, size);
+  } catch (...) {
+    report_validation(context);  // often says why the driver call failed
+    throw;
+  }
+  return report_validation(context) ? kValidationFailed : status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"Renders a signed-distance scene (.sdf) or a compiled shader (.spv) to a PNG."};
+  app.add_option("input", options.input, "scene.sdf, or any other file as a SPIR-V binary")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("-o,--output", options.output, "PNG file to write")->required();
+  app.add_option("--size", options.size, "image size WxH")
+      ->capture_default_str()
+      ->check(accepted_by(parse_size, "WxH with positive integers, e.g. 512x512"));
+  app.add_option("--view", options.view, "shaded | distance")
+      ->capture_default_str()
+      ->check(accepted_by(parse_view, "shaded or distance"));
+  app.add_option("--device", options.device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
+      ->capture_default_str()
+      ->check(accepted_by(rt::parse_device_preference, "auto, gpu or cpu"));
+  app.add_flag("--validation", options.validation,
+               "enable the Khronos validation layer; any message makes the exit code 3");
+  app.add_option("--frames", options.frames, "frames to render; > 1 reports the median GPU time")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  app.add_option("-O", options.opt_level, "-O0 skips spirv-opt when compiling a .sdf")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kUserError;  // --help is not an error
+  }
+
+  try {
+    return run(options);
+  } catch (const rt::VulkanError& e) {
+    fmt::print(stderr, "vulkan error: {}\n", e.what());
+    return kVulkanError;
+  } catch (const std::invalid_argument& e) {  // e.g. a size the device cannot hold
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kUserError;
+  } catch (const std::exception& e) {  // anything else failed at run time, not in the user's input
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kVulkanError;
+  }
+}

@@ -1,0 +1,30 @@
+// Every VkResult goes through VK_CHECK, so a failing Vulkan call can never be
+// ignored: it becomes a VulkanError naming the call and the result code.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vulkan/vulkan.h>
+
+namespace sdfc::rt {
+
+class VulkanError : public std::runtime_error {
+ public:
+  VulkanError(const std::string& message, VkResult result)
+      : std::runtime_error(message), result_(result) {}
+  VkResult result() const noexcept { return result_; }
+
+ private:
+  VkResult result_;
+};
+
+// "VK_ERROR_DEVICE_LOST"; "VkResult(<n>)" for a code this table does not know.
+std::string result_name(VkResult result);
+
+// Throws VulkanError("<function> failed: <result>") unless `result` is VK_SUCCESS.
+// `call` is the call's source text; only the function name before '(' is kept.
+void check(VkResult result, std::string_view call);
+
+}  // namespace sdfc::rt
+
+#define VK_CHECK(call) ::sdfc::rt::check((call), #call)

@@ -1,0 +1,258 @@
+#include "vulkan_context.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "vulkan_check.h"
+
+namespace sdfc::rt {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+// The environment only refines an Auto request; an explicit choice always wins.
+DevicePreference resolve_preference(DevicePreference requested) {
+  if (requested != DevicePreference::Auto) return requested;
+  const char* env = std::getenv("SDFC_DEVICE");
+  if (env == nullptr || *env == '\0') return requested;
+  if (auto preference = parse_device_preference(env)) return *preference;
+  throw std::invalid_argument(fmt::format("SDFC_DEVICE must be auto, gpu or cpu (got '{}')", env));
+}
+
+bool validation_forced_by_env() {
+  const char* env = std::getenv("SDFC_VALIDATION");
+  return env != nullptr && std::string_view(env) == "1";
+}
+
+bool validation_layer_available() {
+  std::uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  std::vector<VkLayerProperties> layers(count);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  return std::ranges::any_of(layers, [](const VkLayerProperties& layer) {
+    return std::string_view(layer.layerName) == kValidationLayer;
+  });
+}
+
+// Higher is better for Auto/Gpu; 0 means "not a real GPU".
+int gpu_rank(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 1;
+    default: return 0;
+  }
+}
+
+struct QueueChoice {
+  std::uint32_t family;
+  std::uint32_t timestamp_valid_bits;  // 0: this family cannot write timestamps
+};
+
+// The first compute-capable queue family, preferring one that supports timestamps.
+std::optional<QueueChoice> compute_queue_family(VkPhysicalDevice device) {
+  std::uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  std::optional<QueueChoice> best;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) == 0) continue;
+    if (!best || (best->timestamp_valid_bits == 0 && families[i].timestampValidBits > 0))
+      best = QueueChoice{i, families[i].timestampValidBits};
+  }
+  return best;
+}
+
+struct Candidate {
+  VkPhysicalDevice device;
+  VkPhysicalDeviceProperties properties;
+  QueueChoice queue;
+};
+
+// Every physical device with a compute queue.
+std::vector<Candidate> compute_devices(VkInstance instance) {
+  std::uint32_t count = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+  std::vector<VkPhysicalDevice> devices(count);
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+  std::vector<Candidate> candidates;
+  for (VkPhysicalDevice device : devices) {
+    const std::optional<QueueChoice> queue = compute_queue_family(device);
+    if (!queue) continue;
+    Candidate candidate{device, {}, *queue};
+    vkGetPhysicalDeviceProperties(device, &candidate.properties);
+    candidates.push_back(candidate);
+  }
+  return candidates;
+}
+
+std::string describe(const std::vector<Candidate>& candidates) {
+  if (candidates.empty()) return "none";
+  std::string text;
+  for (const Candidate& c : candidates) {
+    if (!text.empty()) text += ", ";
+    text += fmt::format("{}{}", c.properties.deviceName,
+                        c.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? " (cpu)" : "");
+  }
+  return text;
+}
+
+}  // namespace
+
+std::optional<DevicePreference> parse_device_preference(std::string_view text) {
+  if (text == "auto") return DevicePreference::Auto;
+  if (text == "gpu") return DevicePreference::Gpu;
+  if (text == "cpu") return DevicePreference::Cpu;
+  return std::nullopt;
+}
+
+VulkanContext::VulkanContext(const ContextOptions& options) {
+  const DevicePreference preference = resolve_preference(options.device);
+  // A constructor that throws runs no destructor: release what exists so far.
+  try {
+    create_instance(options.validation || validation_forced_by_env());
+    pick_physical_device(preference);
+    create_device();
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+VulkanContext::~VulkanContext() { destroy(); }
+
+void VulkanContext::destroy() noexcept {
+  if (command_pool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device_, command_pool_, nullptr);
+  if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
+  if (messenger_ != VK_NULL_HANDLE) {
+    auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy_messenger(instance_, messenger_, nullptr);
+  }
+  if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+  command_pool_ = VK_NULL_HANDLE;
+  device_ = VK_NULL_HANDLE;
+  messenger_ = VK_NULL_HANDLE;
+  instance_ = VK_NULL_HANDLE;
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::on_debug_message(
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user_data) {
+  // Vulkan calls this synchronously on the thread making the offending call;
+  // this runtime makes all its calls from one thread, so no lock is needed.
+  auto* messages = static_cast<std::vector<std::string>*>(user_data);
+  const char* level = severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
+  messages->push_back(fmt::format("[{}] {}", level, data->pMessage));
+  return VK_FALSE;  // never abort the call that triggered the message
+}
+
+void VulkanContext::create_instance(bool validation) {
+  if (validation && !validation_layer_available())
+    throw VulkanError(fmt::format("validation requested but {} is not installed", kValidationLayer),
+                      VK_ERROR_LAYER_NOT_PRESENT);
+
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "sdfr";
+  app.pEngineName = "sdfc";
+  app.apiVersion = VK_API_VERSION_1_1;
+
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = &VulkanContext::on_debug_message;
+  messenger_info.pUserData = &messages_;
+
+  const char* layers[] = {kValidationLayer};
+  const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pApplicationInfo = &app;
+  if (validation) {
+    info.pNext = &messenger_info;  // also covers vkCreateInstance/vkDestroyInstance themselves
+    info.enabledLayerCount = 1;
+    info.ppEnabledLayerNames = layers;
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = extensions;
+  }
+  VK_CHECK(vkCreateInstance(&info, nullptr, &instance_));
+
+  if (validation) {
+    auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (create_messenger == nullptr)
+      throw VulkanError("vkCreateDebugUtilsMessengerEXT is not available", VK_ERROR_EXTENSION_NOT_PRESENT);
+    VK_CHECK(create_messenger(instance_, &messenger_info, nullptr, &messenger_));
+  }
+}
+
+void VulkanContext::pick_physical_device(DevicePreference preference) {
+  const std::vector<Candidate> candidates = compute_devices(instance_);
+  const Candidate* chosen = nullptr;
+  auto best_gpu = std::ranges::max_element(candidates, {}, [](const Candidate& c) {
+    return gpu_rank(c.properties.deviceType);
+  });
+  if (preference != DevicePreference::Cpu && best_gpu != candidates.end() &&
+      gpu_rank(best_gpu->properties.deviceType) > 0)
+    chosen = &*best_gpu;
+  if (chosen == nullptr && preference != DevicePreference::Gpu) {
+    auto cpu = std::ranges::find(candidates, VK_PHYSICAL_DEVICE_TYPE_CPU,
+                                 [](const Candidate& c) { return c.properties.deviceType; });
+    if (cpu != candidates.end()) chosen = &*cpu;
+  }
+  if (chosen == nullptr) {
+    const char* wanted = preference == DevicePreference::Gpu   ? "GPU"
+                         : preference == DevicePreference::Cpu ? "CPU"
+                                                               : "GPU or CPU";
+    throw VulkanError(fmt::format("no {} Vulkan device with a compute queue (devices found: {})",
+                                  wanted, describe(candidates)),
+                      VK_ERROR_INITIALIZATION_FAILED);
+  }
+  physical_device_ = chosen->device;
+  properties_ = chosen->properties;
+  queue_family_ = chosen->queue.family;
+  timestamp_valid_bits_ = chosen->queue.timestamp_valid_bits;
+}
+
+void VulkanContext::create_device() {
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue_info.queueFamilyIndex = queue_family_;
+  queue_info.queueCount = 1;
+  queue_info.pQueuePriorities = &priority;
+
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue_info;
+  VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // re-recorded per render
+  pool_info.queueFamilyIndex = queue_family_;
+  VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
+}
+
+std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags required,
+                                              VkMemoryPropertyFlags preferred) const {
+  VkPhysicalDeviceMemoryProperties memory{};
+  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory);
+  std::optional<std::uint32_t> fallback;
+  for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = memory.memoryTypes[i].propertyFlags;
+    if ((type_bits & (1u << i)) == 0 || (flags & required) != required) continue;
+    if ((flags & preferred) == preferred) return i;
+    if (!fallback) fallback = i;
+  }
+  if (fallback) return *fallback;
+  throw VulkanError(fmt::format("no memory type with property flags {:#x}", required),
+                    VK_ERROR_OUT_OF_DEVICE_MEMORY);
+}
+
+}  // namespace sdfc::rt

@@ -1,0 +1,82 @@
+// The Vulkan instance, the chosen physical device, a logical device with one
+// compute queue and a command pool: everything a compute dispatch needs that
+// does not depend on the shader.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+#include <vulkan/vulkan.h>
+
+namespace sdfc::rt {
+
+enum class DevicePreference {
+  Auto,  // a real GPU (discrete > integrated > virtual) if present, else a CPU device
+  Gpu,   // a real GPU or an error
+  Cpu,   // a CPU implementation such as lavapipe
+};
+
+// "auto" | "gpu" | "cpu" (as used by --device and SDFC_DEVICE); nullopt otherwise.
+std::optional<DevicePreference> parse_device_preference(std::string_view text);
+
+struct ContextOptions {
+  // Auto defers to the SDFC_DEVICE environment variable when it is set.
+  DevicePreference device = DevicePreference::Auto;
+  // SDFC_VALIDATION=1 in the environment forces this on.
+  bool validation = false;
+};
+
+class VulkanContext {
+ public:
+  // Throws VulkanError when no suitable device exists or a Vulkan call fails
+  // (VK_ERROR_LAYER_NOT_PRESENT when validation is asked for but not installed),
+  // std::invalid_argument for a bad SDFC_DEVICE value.
+  explicit VulkanContext(const ContextOptions& options = {});
+  ~VulkanContext();
+  // The debug messenger keeps a pointer to this object: neither copyable nor movable.
+  VulkanContext(const VulkanContext&) = delete;
+  VulkanContext& operator=(const VulkanContext&) = delete;
+
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  VkCommandPool command_pool() const { return command_pool_; }
+  const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+
+  std::string device_name() const { return properties_.deviceName; }
+  bool is_cpu() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
+  float timestamp_period() const { return properties_.limits.timestampPeriod; }  // ns per tick
+  std::uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }   // 0: no timestamps
+
+  bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
+  // Every warning and error the validation layer (or loader) reported so far.
+  const std::vector<std::string>& validation_messages() const { return messages_; }
+
+  // A memory type allowed by `type_bits` with all `required` flags, preferring
+  // one that also has `preferred`; throws VulkanError when there is none.
+  std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags required,
+                                 VkMemoryPropertyFlags preferred = 0) const;
+
+ private:
+  void create_instance(bool validation);
+  void pick_physical_device(DevicePreference preference);
+  void create_device();
+  void destroy() noexcept;
+
+  static VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(
+      VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
+      const VkDebugUtilsMessengerCallbackDataEXT* data, void* user_data);
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  std::uint32_t queue_family_ = 0;
+  std::uint32_t timestamp_valid_bits_ = 0;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  std::vector<std::string> messages_;
+};
+
+}  // namespace sdfc::rt
