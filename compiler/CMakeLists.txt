@@ -4,16 +4,20 @@ add_library(sdfc_compiler STATIC
   syntax/lexer.cpp
   syntax/parser.cpp
   ir/ir.cpp
+  ir/op_info.cpp
+  ir/primitives.cpp
   ir/affine.cpp
   ir/camera_rays.cpp
   ir/printer.cpp
   ir/verifier.cpp
   lower/property_reader.cpp
+  lower/primitives.cpp
   lower/lower.cpp
   passes/rewrite.cpp
   passes/fuse_transforms.cpp
   passes/pipeline.cpp
   codegen/glsl_literals.cpp
+  codegen/primitive_calls.cpp
   codegen/sdf_emitter.cpp
   codegen/glsl_codegen.cpp
   backend/spirv_backend.cpp

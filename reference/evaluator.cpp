@@ -5,26 +5,12 @@
 #include <cmath>
 
 #include "dual.h"
+#include "primitives.h"
+#include "vec.h"
 
 namespace sdfc::reference {
 
 namespace {
-
-// Unqualified calls below resolve to these for double and to Dual's friends by ADL.
-using std::abs;
-using std::max;
-using std::min;
-using std::sqrt;
-
-template <class T>
-struct Point {
-  T x, y, z;
-};
-
-template <class T>
-T length(const Point<T>& v) {
-  return sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-}
 
 template <class T>
 struct Value {
@@ -40,18 +26,8 @@ template <class T>
 Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
   const ir::Node& n = m.node(id);
   const auto& k = n.params;
+  if (ir::is_primitive(n.op)) return {primitive_distance(n, p), n.material};
   switch (n.op) {
-    case ir::Op::Sphere: return {length(p) - k[0], n.material};
-    case ir::Op::Box: {  // IQ's sdBox
-      Point<T> q{abs(p.x) - k[0], abs(p.y) - k[1], abs(p.z) - k[2]};
-      Point<T> outside{max(q.x, T(0)), max(q.y, T(0)), max(q.z, T(0))};
-      return {length(outside) + min(max(q.x, max(q.y, q.z)), T(0)), n.material};
-    }
-    case ir::Op::Torus: {
-      T ring = sqrt(p.x * p.x + p.z * p.z) - k[0];
-      return {sqrt(ring * ring + p.y * p.y) - k[1], n.material};
-    }
-    case ir::Op::Plane: return {p.x * k[0] + p.y * k[1] + p.z * k[2], n.material};
     // CSG picks one operand whole: its distance is the min/max and its material
     // the GPU's choice (same comparisons, same tie side as GLSL's min/max).
     case ir::Op::Union: {

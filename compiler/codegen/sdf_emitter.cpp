@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "codegen/glsl_literals.h"
+#include "codegen/primitive_calls.h"
 
 namespace sdfc::codegen {
 
@@ -46,12 +47,8 @@ class Emitter {
     const auto& k = n.params;
     std::string where = describe_(id);
     std::string comment = where.empty() ? "" : fmt::format("  // {}", where);
+    if (ir::is_primitive(n.op)) return primitive(n, primitive_call(n, p), comment);
     switch (n.op) {
-      case ir::Op::Sphere: return primitive(n, fmt::format("sd_sphere({}, {})", p, float_literal(k[0])), comment);
-      case ir::Op::Box: return primitive(n, fmt::format("sd_box({}, {})", p, vec3_literal(k[0], k[1], k[2])), comment);
-      case ir::Op::Torus:
-        return primitive(n, fmt::format("sd_torus({}, vec2({}, {}))", p, float_literal(k[0]), float_literal(k[1])), comment);
-      case ir::Op::Plane: return primitive(n, fmt::format("sd_plane({}, {})", p, vec3_literal(k[0], k[1], k[2])), comment);
       case ir::Op::Union: return binary(n, p, "min({a}, {b})", "{a} <= {b}", comment);
       case ir::Op::Intersect: return binary(n, p, "max({a}, {b})", "{a} >= {b}", comment);
       case ir::Op::Subtract: return binary(n, p, "max({a}, -{b})", "{a} >= -{b}", comment);

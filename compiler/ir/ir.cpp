@@ -3,32 +3,15 @@
 #include <bit>
 #include <cassert>
 
+#include "ir/op_info.h"
+
 namespace sdfc::ir {
 
-int operand_count(Op op) {
-  switch (op) {
-    case Op::Sphere: case Op::Box: case Op::Torus: case Op::Plane: return 0;
-    case Op::Transform: return 1;
-    case Op::Union: case Op::Intersect: case Op::Subtract: return 2;
-  }
-  return 0;
-}
+int operand_count(Op op) { return op_info(op).operands; }
 
 bool is_primitive(Op op) { return operand_count(op) == 0; }
 
-const char* op_name(Op op) {
-  switch (op) {
-    case Op::Sphere: return "sphere";
-    case Op::Box: return "box";
-    case Op::Torus: return "torus";
-    case Op::Plane: return "plane";
-    case Op::Union: return "union";
-    case Op::Intersect: return "intersect";
-    case Op::Subtract: return "subtract";
-    case Op::Transform: return "transform";
-  }
-  return "?";
-}
+const char* op_name(Op op) { return op_info(op).name; }
 
 std::size_t Module::NodeHash::operator()(const Node& n) const {
   std::uint64_t h = 1469598103934665603ull;

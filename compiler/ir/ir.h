@@ -25,17 +25,49 @@ struct Vec3 {
 };
 
 enum class Op : std::uint8_t {
-  // Primitives (leaves), in local coordinates; params as listed.
-  Sphere,     // radius
-  Box,        // half extents x y z
-  Torus,      // ring radius, tube radius (ring in the XZ plane)
-  Plane,      // unit normal x y z; surface through the origin
-  // Binary CSG: operands[0] is the shape so far, operands[1] the joining one.
+  // ---- Primitives (leaves), in local coordinates. Parameter layouts and
+  // exactness are in ir/primitives.cpp, the one table of them.
+  Sphere,
+  Box,
+  RoundBox,
+  BoxFrame,
+  Torus,
+  CappedTorus,
+  Link,
+  InfiniteCylinder,
+  Cylinder,
+  RoundedCylinder,
+  Cone,
+  CappedCone,
+  RoundCone,
+  Plane,
+  HexPrism,
+  TriPrism,
+  Capsule,
+  Ellipsoid,
+  Octahedron,
+  Pyramid,
+  // ---- Binary CSG: operands[0] is the shape so far, operands[1] the joining one.
   Union,
   Intersect,
   Subtract,
+  SmoothUnion,      // params: k (blend radius > 0)
+  SmoothIntersect,  // params: k
+  SmoothSubtract,   // params: k
+  ChamferUnion,     // params: r
+  StairsUnion,      // params: r, n (number of steps)
+  // ---- Unary: operands[0] is the shape being altered.
+  Round,      // d - r; params: r
+  Onion,      // |d| - t; params: t
+  Elongate,   // child at p - clamp(p, -h, h); params: h.xyz
+  Displace,   // d + a·sin(f x)·sin(f y)·sin(f z); params: a, f
+  Twist,      // rotate about `axis` by rate·coordinate; params: rate (radians per unit), axis (0 x, 1 y, 2 z)
+  Bend,       // rotate the XY plane by rate·x; params: rate (radians per unit)
+  Repeat,     // params: period.xyz (0 = axis not repeated), count.xyz (0 = infinite)
+  Mirror,     // p.axis = |p.axis| where flagged; params: flags.xyz (0 or 1)
   // operands[0] evaluated at q = L p + o, its distance multiplied by s.
-  // params: L row-major [0..8], o [9..11], s [12].
+  // params: L row-major [0..8], o [9..11], s [12]. A non-uniform scale keeps s
+  // conservative (the smallest scale), so the result is a distance bound.
   Transform,
 };
 

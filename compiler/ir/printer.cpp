@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "ir/op_info.h"
+
 namespace sdfc::ir {
 
 namespace {
@@ -9,18 +11,15 @@ namespace {
 // fmt prints the shortest text that reads back as the same double: stable and exact.
 std::string vec(const Vec3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
 
+// "name v" or "name x y z" for each parameter field, from the op table.
 std::string node_params(const Node& n) {
-  const auto& p = n.params;
-  switch (n.op) {
-    case Op::Sphere: return fmt::format(" radius {}", p[0]);
-    case Op::Box: return fmt::format(" half_size {} {} {}", p[0], p[1], p[2]);
-    case Op::Torus: return fmt::format(" radius {} tube {}", p[0], p[1]);
-    case Op::Plane: return fmt::format(" normal {} {} {}", p[0], p[1], p[2]);
-    case Op::Transform:
-      return fmt::format(" linear [{} {} {}; {} {} {}; {} {} {}] offset {} {} {} distance_scale {}", p[0], p[1], p[2], p[3],
-                         p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[12]);
-    default: return "";
+  std::string out;
+  int at = 0;
+  for (const ParamField& field : op_info(n.op).params) {
+    out += fmt::format(" {}", field.name);
+    for (int i = 0; i < field.width; ++i) out += fmt::format(" {}", n.params[at++]);
   }
+  return out;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "ir/op_info.h"
+
 namespace sdfc::ir {
 
 namespace {
@@ -57,21 +59,33 @@ class Verifier {
       // Operands precede their users: the arena is in topological order.
       if (!n.operands[k].valid() || n.operands[k].index >= i) fail(fmt::format("%{}: operand {} does not precede it", i, k));
     }
+    int at = 0;
+    for (const ParamField& field : op_info(n.op).params)
+      for (int c = 0; c < field.width; ++c, ++at)
+        if (field.positive && !(n.params[at] > 0))
+          fail(fmt::format("%{}: {} {} is not positive", i, field.name, n.params[at]));
+    for (; at < kMaxParams; ++at)
+      if (n.params[at] != 0) fail(fmt::format("%{}: parameter {} is unused but not 0", i, at));
     const auto& p = n.params;
     switch (n.op) {
-      case Op::Sphere: positive(i, p[0]); break;
-      case Op::Box: positive(i, p[0]), positive(i, p[1]), positive(i, p[2]); break;
-      case Op::Torus: positive(i, p[0]), positive(i, p[1]); break;
       case Op::Plane:
         if (!unit({p[0], p[1], p[2]})) fail(fmt::format("%{}: plane normal is not unit length", i));
         break;
-      case Op::Transform: positive(i, p[12]); break;
+      case Op::Twist:
+        if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: twist axis must be 0, 1 or 2", i));
+        break;
+      case Op::Repeat:
+        for (int c = 0; c < 3; ++c)
+          if (p[c] < 0 || p[3 + c] < 0 || p[3 + c] != std::floor(p[3 + c]) || (p[3 + c] > 0 && p[c] == 0))
+            fail(fmt::format("%{}: repeat axis {} has a bad period or count", i, c));
+        break;
+      case Op::Mirror:
+        for (int c = 0; c < 3; ++c)
+          if (p[c] != 0 && p[c] != 1) fail(fmt::format("%{}: mirror flags must be 0 or 1", i));
+        break;
       default: break;
     }
     if (is_primitive(n.op) && n.material >= m_.materials.size()) fail(fmt::format("%{}: material #{} does not exist", i, n.material));
-  }
-  void positive(std::uint32_t i, double v) {
-    if (!(v > 0)) fail(fmt::format("%{}: size parameter {} is not positive", i, v));
   }
   void fail(std::string message) { errors_.push_back(std::move(message)); }
 

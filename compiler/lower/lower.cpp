@@ -6,17 +6,27 @@
 #include <fmt/format.h>
 
 #include "ir/affine.h"
+#include "lower/primitives.h"
 #include "lower/property_reader.h"
 
 namespace sdfc {
 
 namespace {
 
-const std::vector<std::string> kObjectKeywords = {"sphere", "box", "torus", "plane", "group"};
 const std::vector<std::string> kSceneKeywords = {"camera", "render", "material", "directional_light", "point_light"};
 
+const std::vector<std::string>& object_keywords() {
+  static const std::vector<std::string> keywords = [] {
+    std::vector<std::string> k = primitive_keywords();
+    k.push_back("group");
+    return k;
+  }();
+  return keywords;
+}
+
 bool is_object(const std::string& keyword) {
-  return std::find(kObjectKeywords.begin(), kObjectKeywords.end(), keyword) != kObjectKeywords.end();
+  const auto& k = object_keywords();
+  return std::find(k.begin(), k.end(), keyword) != k.end();
 }
 
 class Lowering {
@@ -68,7 +78,7 @@ class Lowering {
     else if (b.keyword == "directional_light" || b.keyword == "point_light") light(b);
     else {
       std::vector<std::string> all = kSceneKeywords;
-      all.insert(all.end(), kObjectKeywords.begin(), kObjectKeywords.end());
+      all.insert(all.end(), object_keywords().begin(), object_keywords().end());
       diags_.error(b.keyword_span, fmt::format("unknown block '{}'{}", b.keyword, did_you_mean(b.keyword, all)));
     }
   }
@@ -226,23 +236,7 @@ class Lowering {
 
   ir::NodeId primitive(const ast::Block& b, PropertyReader& r, std::uint32_t& material) {
     ir::Node n;
-    if (b.keyword == "group") return {};
-    if (b.keyword == "sphere") {
-      n.op = ir::Op::Sphere;
-      n.params[0] = r.number("radius", 1, Constraint::Positive);
-    } else if (b.keyword == "box") {
-      n.op = ir::Op::Box;
-      ir::Vec3 size = r.vec3("size", {1, 1, 1}, Constraint::Positive, true);
-      n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
-    } else if (b.keyword == "torus") {
-      n.op = ir::Op::Torus;
-      n.params[0] = r.number("radius", 1, Constraint::Positive);
-      n.params[1] = r.number("tube", 0.25, Constraint::Positive);
-    } else if (b.keyword == "plane") {
-      n.op = ir::Op::Plane;
-      ir::Vec3 normal = normalize(r.vec3("normal", {0, 1, 0}, Constraint::NonZero));
-      n.params[0] = normal.x, n.params[1] = normal.y, n.params[2] = normal.z;
-    }
+    if (!lower_primitive(b.keyword, r, n)) return {};  // a group
     if (material == kNoMaterial) material = default_material_index();
     n.material = material;
     return module_.add(n, b.keyword_span);

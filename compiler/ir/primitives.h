@@ -1,0 +1,22 @@
+// Facts about each primitive that passes and back ends need: exactness,
+// Lipschitz bound and extent. Parameter layouts are in op_info.cpp.
+#pragma once
+#include <span>
+#include <string_view>
+
+#include "ir/ir.h"
+
+namespace sdfc::ir {
+
+struct PrimitiveFacts {
+  Op op;
+  bool exact;        // the Euclidean distance; otherwise a bound (never larger than it)
+  double lipschitz;  // upper bound on the gradient magnitude of the field
+  // Radius of an origin-centred sphere enclosing the shape; infinity when unbounded.
+  double (*bounding_radius)(const Node& node);
+};
+
+const PrimitiveFacts& primitive_facts(Op op);
+std::span<const PrimitiveFacts> all_primitive_facts();
+
+}  // namespace sdfc::ir
