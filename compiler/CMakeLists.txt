@@ -12,10 +12,15 @@ add_library(sdfc_compiler STATIC
   ir/verifier.cpp
   lower/property_reader.cpp
   lower/primitives.cpp
+  lower/modifiers.cpp
   lower/lower.cpp
   passes/rewrite.cpp
   passes/fuse_transforms.cpp
+  passes/zero_blends.cpp
+  passes/step_scale.cpp
   passes/pipeline.cpp
+  analysis/bounds.cpp
+  analysis/lipschitz.cpp
   codegen/glsl_literals.cpp
   codegen/primitive_calls.cpp
   codegen/sdf_emitter.cpp

@@ -48,6 +48,7 @@ const uint kMaxSteps = 128u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
 const vec3 kCameraPosition = vec3(0.0, 3.2, -8.0);
 const vec3 kCameraForward = vec3(0.0, -0.33035043, 0.9438584);
@@ -55,10 +56,16 @@ const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.9438584, 0.33035043);
 const float kTanHalfFov = 0.46630767;
 
-// Exact distance to a sphere of radius r at the origin.
-float sd_sphere(vec3 p, float r) {
-  return length(p) - r;
-}
+// Per-object surface properties for the Phong model.
+struct Material {
+  vec3 diffuse;
+  float specular;
+  float shininess;
+};
+
+const Material kMaterial0 = Material(vec3(0.5, 0.5, 0.5), 0.05, 32.0);  // floor
+const Material kMaterial1 = Material(vec3(0.85, 0.2, 0.15), 0.5, 32.0);  // box_red
+const Material kMaterial2 = Material(vec3(0.2, 0.4, 0.9), 0.5, 32.0);  // sphere_blue
 
 // Exact distance to an axis-aligned box with half extents b.
 float sd_box(vec3 p, vec3 b) {
@@ -69,6 +76,11 @@ float sd_box(vec3 p, vec3 b) {
 // Exact signed distance to the plane through the origin with unit normal n.
 float sd_plane(vec3 p, vec3 n) {
   return dot(p, n);
+}
+
+// Exact distance to a sphere of radius r at the origin.
+float sd_sphere(vec3 p, float r) {
+  return length(p) - r;
 }
 
 float scene_distance(vec3 p) {
@@ -94,7 +106,8 @@ float scene_distance(vec3 p) {
   return d18;
 }
 
-uint scene_material_id(vec3 p) {
+// The material at p, evaluated once per shaded point.
+Material scene_material(vec3 p) {
   vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 21
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
   vec3 p2 = p + vec3(3.0, 0.0, 0.0);  // line 24
@@ -102,42 +115,25 @@ uint scene_material_id(vec3 p) {
   vec3 p4 = p2 + vec3(-0.6, -0.6, 0.6);  // line 28
   float d5 = sd_sphere(p4, 1.0);  // line 28
   float d6 = min(d3, d5);  // line 28
-  uint m7 = d3 <= d5 ? 1u : 2u;
+  Material m7 = d3 <= d5 ? kMaterial1 : kMaterial2;
   float d8 = min(d1, d6);  // line 24
-  uint m9 = d1 <= d6 ? 0u : m7;
+  Material m9 = d1 <= d6 ? kMaterial0 : m7;
   float d10 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
   vec3 p11 = p + vec3(-0.6, -0.6, 0.6);  // line 28
   float d12 = sd_sphere(p11, 1.0);  // line 28
   float d13 = max(d10, d12);  // line 35
-  uint m14 = d10 >= d12 ? 1u : 2u;
+  Material m14 = d10 >= d12 ? kMaterial1 : kMaterial2;
   float d15 = min(d8, d13);  // line 32
-  uint m16 = d8 <= d13 ? m9 : m14;
+  Material m16 = d8 <= d13 ? m9 : m14;
   vec3 p17 = p + vec3(-3.0, 0.0, 0.0);  // line 39
   float d18 = sd_box(p17, vec3(0.8, 0.8, 0.8));  // line 24
   vec3 p19 = p17 + vec3(-0.6, -0.6, 0.6);  // line 28
   float d20 = sd_sphere(p19, 1.0);  // line 28
   float d21 = max(d18, -d20);  // line 43
-  uint m22 = d18 >= -d20 ? 1u : 2u;
+  Material m22 = d18 >= -d20 ? kMaterial1 : kMaterial2;
   float d23 = min(d15, d21);  // line 39
-  uint m24 = d15 <= d21 ? m16 : m22;
+  Material m24 = d15 <= d21 ? m16 : m22;
   return m24;
-}
-
-struct Material {
-  vec3 diffuse;
-  float specular;
-  float shininess;
-};
-
-const Material kMaterials[3] = Material[](
-  Material(vec3(0.5, 0.5, 0.5), 0.05, 32.0),  // 0: floor
-  Material(vec3(0.85, 0.2, 0.15), 0.5, 32.0),  // 1: box_red
-  Material(vec3(0.2, 0.4, 0.9), 0.5, 32.0)  // 2: sphere_blue
-);
-
-// The closest object's material, evaluated once per shaded point.
-Material scene_material(vec3 p) {
-  return kMaterials[scene_material_id(p)];
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -156,7 +152,7 @@ float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return 0.0;
-    t += d;
+    t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
   return 1.0;  // out of steps without reaching a surface: lit
@@ -204,7 +200,7 @@ float march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return t;
-    t += d;
+    t += d * kStepScale;
     if (t > kMaxDistance) break;
   }
   return -1.0;

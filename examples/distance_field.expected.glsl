@@ -48,6 +48,7 @@ const uint kMaxSteps = 128u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
 const vec3 kCameraPosition = vec3(0.0, 3.0, -7.0);
 const vec3 kCameraForward = vec3(0.0, -0.3939193, 0.91914505);
@@ -55,15 +56,24 @@ const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.91914505, 0.3939193);
 const float kTanHalfFov = 0.52056706;
 
-// Exact distance to a sphere of radius r at the origin.
-float sd_sphere(vec3 p, float r) {
-  return length(p) - r;
-}
+// Per-object surface properties for the Phong model.
+struct Material {
+  vec3 diffuse;
+  float specular;
+  float shininess;
+};
+
+const Material kMaterial0 = Material(vec3(0.8, 0.8, 0.8), 0.5, 32.0);  // default
 
 // Exact distance to an axis-aligned box with half extents b.
 float sd_box(vec3 p, vec3 b) {
   vec3 q = abs(p) - b;
   return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
+}
+
+// Exact distance to a sphere of radius r at the origin.
+float sd_sphere(vec3 p, float r) {
+  return length(p) - r;
 }
 
 // Exact distance to a torus in the XZ plane: ring radius t.x, tube radius t.y.
@@ -84,15 +94,9 @@ float scene_distance(vec3 p) {
   return d7;
 }
 
-struct Material {
-  vec3 diffuse;
-  float specular;
-  float shininess;
-};
-
-// The scene's one material: default
+// The scene's one material.
 Material scene_material(vec3 p) {
-  return Material(vec3(0.8, 0.8, 0.8), 0.5, 32.0);
+  return kMaterial0;
 }
 
 vec3 scene_normal(vec3 p);
@@ -129,7 +133,7 @@ float march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return t;
-    t += d;
+    t += d * kStepScale;
     if (t > kMaxDistance) break;
   }
   return -1.0;

@@ -48,6 +48,7 @@ const uint kMaxSteps = 128u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
 const vec3 kCameraPosition = vec3(2.5, 3.0, -5.0);
 const vec3 kCameraForward = vec3(-0.39405522, -0.47286624, 0.78811044);
@@ -55,15 +56,25 @@ const vec3 kCameraRight = vec3(0.8944272, 0.0, 0.4472136);
 const vec3 kCameraUp = vec3(-0.21147221, 0.8811342, 0.42294443);
 const float kTanHalfFov = 0.46630767;
 
-// Exact distance to a sphere of radius r at the origin.
-float sd_sphere(vec3 p, float r) {
-  return length(p) - r;
-}
+// Per-object surface properties for the Phong model.
+struct Material {
+  vec3 diffuse;
+  float specular;
+  float shininess;
+};
+
+const Material kMaterial0 = Material(vec3(0.75, 0.7, 0.65), 0.5, 32.0);  // stone
+const Material kMaterial1 = Material(vec3(0.85, 0.6, 0.25), 0.8, 64.0);  // brass
 
 // Exact distance to an axis-aligned box with half extents b.
 float sd_box(vec3 p, vec3 b) {
   vec3 q = abs(p) - b;
   return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
+}
+
+// Exact distance to a sphere of radius r at the origin.
+float sd_sphere(vec3 p, float r) {
+  return length(p) - r;
 }
 
 // Exact distance to a torus in the XZ plane: ring radius t.x, tube radius t.y.
@@ -82,31 +93,16 @@ float scene_distance(vec3 p) {
   return d5;
 }
 
-uint scene_material_id(vec3 p) {
+// The material at p, evaluated once per shaded point.
+Material scene_material(vec3 p) {
   float d0 = sd_box(p, vec3(1.0, 1.0, 1.0));  // line 16
   vec3 p1 = p + vec3(-0.6, -0.6, 0.6);  // line 19
   float d2 = sd_sphere(p1, 1.35);  // line 19
   float d3 = max(d0, -d2);  // line 19
   float d4 = sd_torus(p, vec2(1.3, 0.25));  // line 22
   float d5 = min(d3, d4);  // line 22
-  uint m6 = d3 <= d4 ? 0u : 1u;
+  Material m6 = d3 <= d4 ? kMaterial0 : kMaterial1;
   return m6;
-}
-
-struct Material {
-  vec3 diffuse;
-  float specular;
-  float shininess;
-};
-
-const Material kMaterials[2] = Material[](
-  Material(vec3(0.75, 0.7, 0.65), 0.5, 32.0),  // 0: stone
-  Material(vec3(0.85, 0.6, 0.25), 0.8, 64.0)  // 1: brass
-);
-
-// The closest object's material, evaluated once per shaded point.
-Material scene_material(vec3 p) {
-  return kMaterials[scene_material_id(p)];
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -125,7 +121,7 @@ float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return 0.0;
-    t += d;
+    t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
   return 1.0;  // out of steps without reaching a surface: lit
@@ -173,7 +169,7 @@ float march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return t;
-    t += d;
+    t += d * kStepScale;
     if (t > kMaxDistance) break;
   }
   return -1.0;

@@ -48,6 +48,7 @@ const uint kMaxSteps = 128u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
 const vec3 kCameraPosition = vec3(0.0, 2.5, -6.0);
 const vec3 kCameraForward = vec3(0.0, -0.31622776, 0.9486833);
@@ -55,10 +56,14 @@ const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.9486833, 0.31622776);
 const float kTanHalfFov = 0.46630767;
 
-// Exact distance to a sphere of radius r at the origin.
-float sd_sphere(vec3 p, float r) {
-  return length(p) - r;
-}
+// Per-object surface properties for the Phong model.
+struct Material {
+  vec3 diffuse;
+  float specular;
+  float shininess;
+};
+
+const Material kMaterial0 = Material(vec3(0.8, 0.8, 0.8), 0.5, 32.0);  // default
 
 // Exact distance to an axis-aligned box with half extents b.
 float sd_box(vec3 p, vec3 b) {
@@ -69,6 +74,11 @@ float sd_box(vec3 p, vec3 b) {
 // Exact signed distance to the plane through the origin with unit normal n.
 float sd_plane(vec3 p, vec3 n) {
   return dot(p, n);
+}
+
+// Exact distance to a sphere of radius r at the origin.
+float sd_sphere(vec3 p, float r) {
+  return length(p) - r;
 }
 
 float scene_distance(vec3 p) {
@@ -82,15 +92,9 @@ float scene_distance(vec3 p) {
   return d6;
 }
 
-struct Material {
-  vec3 diffuse;
-  float specular;
-  float shininess;
-};
-
-// The scene's one material: default
+// The scene's one material.
 Material scene_material(vec3 p) {
-  return Material(vec3(0.8, 0.8, 0.8), 0.5, 32.0);
+  return kMaterial0;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -109,7 +113,7 @@ float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return 0.0;
-    t += d;
+    t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
   return 1.0;  // out of steps without reaching a surface: lit
@@ -157,7 +161,7 @@ float march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return t;
-    t += d;
+    t += d * kStepScale;
     if (t > kMaxDistance) break;
   }
   return -1.0;

@@ -1,10 +1,10 @@
 #include "evaluator.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
 
 #include "dual.h"
+#include "dual_trig.h"
 #include "primitives.h"
 #include "vec.h"
 
@@ -12,11 +12,80 @@ namespace sdfc::reference {
 
 namespace {
 
+using std::cos;
+using std::floor;
+using std::sin;
+
+// Material parameters, blended by smooth operators (values only: no gradient).
+struct MaterialMix {
+  ir::Vec3 diffuse;
+  double specular = 0, shininess = 0;
+
+  static MaterialMix of(const ir::Material& m) { return {m.diffuse, m.specular, m.shininess}; }
+  // (1 - t)·a + t·b, like GLSL's mix.
+  static MaterialMix mix(const MaterialMix& a, const MaterialMix& b, double t) {
+    auto f = [t](double x, double y) { return x * (1 - t) + y * t; };
+    return {{f(a.diffuse.x, b.diffuse.x), f(a.diffuse.y, b.diffuse.y), f(a.diffuse.z, b.diffuse.z)},
+            f(a.specular, b.specular), f(a.shininess, b.shininess)};
+  }
+};
+
 template <class T>
 struct Value {
   T distance;
-  std::uint32_t material;
+  std::uint32_t material;  // the dominant operand's index
+  MaterialMix mix;
 };
+
+double value_of(double v) { return v; }
+double value_of(const Dual& v) { return v.value; }
+
+// Quilez's polynomial smooth minimum; h is the weight of a (as shaders/ops/smooth.glsl).
+template <class T>
+T smooth_weight(const T& a, const T& b, double k) {
+  return clamp(T(0.5) + T(0.5) * (b - a) / T(k), T(0), T(1));
+}
+
+template <class T>
+Value<T> smooth_min(const Value<T>& a, const Value<T>& b, double k) {
+  T h = smooth_weight(a.distance, b.distance, k);
+  T d = b.distance * (T(1) - h) + a.distance * h - T(k) * h * (T(1) - h);
+  double w = value_of(h);
+  return {d, w >= 0.5 ? a.material : b.material, MaterialMix::mix(b.mix, a.mix, w)};
+}
+
+template <class T>
+Value<T> negated(Value<T> v) {
+  v.distance = -v.distance;
+  return v;
+}
+
+// GLSL's x - y·floor(x/y).
+template <class T>
+T glsl_mod(const T& x, double y) {
+  return x - T(y) * floor(x / T(y));
+}
+
+// Rotates (u, v) counter-clockwise by angle (as shaders/ops/rotate2.glsl).
+template <class T>
+void rotate2(T& u, T& v, const T& angle) {
+  T c = cos(angle), s = sin(angle);
+  T nu = c * u - s * v, nv = s * u + c * v;
+  u = nu, v = nv;
+}
+
+template <class T>
+T repeat_axis(const T& x, double c, double count) {
+  if (c == 0) return x;
+  if (count == 0) return x - T(c) * floor(x / T(c) + T(0.5));
+  double half_span = 0.5 * (count - 1);
+  return x - T(c) * (clamp(floor(x / T(c) + T(0.5 + half_span)), T(0), T(count - 1)) - T(half_span));
+}
+
+template <class T>
+T& axis_of(Point<T>& p, int axis) {
+  return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+}
 
 // One evaluation, written once for double and Dual. Each call carries its own
 // point, so a hash-consed subtree reached under two transforms is evaluated at
@@ -26,31 +95,100 @@ template <class T>
 Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
   const ir::Node& n = m.node(id);
   const auto& k = n.params;
-  if (ir::is_primitive(n.op)) return {primitive_distance(n, p), n.material};
+  if (ir::is_primitive(n.op)) return {primitive_distance(n, p), n.material, MaterialMix::of(m.materials[n.material])};
+  auto child = [&](const Point<T>& q) { return eval(m, n.operands[0], q); };
+  auto both = [&] { return std::make_pair(eval(m, n.operands[0], p), eval(m, n.operands[1], p)); };
   switch (n.op) {
-    // CSG picks one operand whole: its distance is the min/max and its material
-    // the GPU's choice (same comparisons, same tie side as GLSL's min/max).
+    // Hard CSG picks one operand whole: its distance and its material, with
+    // the GPU's comparisons and tie side.
     case ir::Op::Union: {
-      Value<T> a = eval(m, n.operands[0], p), b = eval(m, n.operands[1], p);
+      auto [a, b] = both();
       return a.distance <= b.distance ? a : b;
     }
     case ir::Op::Intersect: {
-      Value<T> a = eval(m, n.operands[0], p), b = eval(m, n.operands[1], p);
+      auto [a, b] = both();
       return a.distance >= b.distance ? a : b;
     }
     case ir::Op::Subtract: {
-      Value<T> a = eval(m, n.operands[0], p), b = eval(m, n.operands[1], p);
-      return a.distance >= -b.distance ? a : Value<T>{-b.distance, b.material};
+      auto [a, b] = both();
+      return a.distance >= -b.distance ? a : negated(b);
     }
+    // k = 0 is the hard operator, as the code generator emits it.
+    case ir::Op::SmoothUnion: {
+      auto [a, b] = both();
+      if (k[0] == 0) return a.distance <= b.distance ? a : b;
+      return smooth_min(a, b, k[0]);
+    }
+    case ir::Op::SmoothIntersect: {  // smax(a, b) = -smin(-a, -b)
+      auto [a, b] = both();
+      if (k[0] == 0) return a.distance >= b.distance ? a : b;
+      return negated(smooth_min(negated(a), negated(b), k[0]));
+    }
+    case ir::Op::SmoothSubtract: {  // smax(a, -b) = -smin(-a, b)
+      auto [a, b] = both();
+      if (k[0] == 0) return a.distance >= -b.distance ? a : negated(b);
+      return negated(smooth_min(negated(a), b, k[0]));
+    }
+    case ir::Op::ChamferUnion: {  // hg_sdf fOpUnionChamfer
+      auto [a, b] = both();
+      Value<T> v = a.distance <= b.distance ? a : b;
+      v.distance = min(v.distance, (a.distance - T(k[0]) + b.distance) * T(std::sqrt(0.5)));
+      return v;
+    }
+    case ir::Op::StairsUnion: {  // hg_sdf fOpUnionStairs
+      auto [a, b] = both();
+      Value<T> v = a.distance <= b.distance ? a : b;
+      double s = k[0] / k[1];
+      T u = b.distance - T(k[0]);
+      v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
+      return v;
+    }
+    case ir::Op::Round: {
+      Value<T> v = child(p);
+      v.distance = v.distance - T(k[0]);
+      return v;
+    }
+    case ir::Op::Onion: {
+      Value<T> v = child(p);
+      v.distance = abs(v.distance) - T(k[0]);
+      return v;
+    }
+    case ir::Op::Displace: {
+      Value<T> v = child(p);
+      T f(k[1]);
+      v.distance = v.distance + T(k[0]) * (sin(f * p.x) * sin(f * p.y) * sin(f * p.z));
+      return v;
+    }
+    case ir::Op::Elongate:  // the seed's q = p - clamp(p, -h, h)
+      return child({p.x - clamp(p.x, T(-k[0]), T(k[0])), p.y - clamp(p.y, T(-k[1]), T(k[1])),
+                    p.z - clamp(p.z, T(-k[2]), T(k[2]))});
+    case ir::Op::Twist: {  // rotate the plane across `axis` by rate × (coordinate along it)
+      int axis = static_cast<int>(k[1]);
+      Point<T> q = p;
+      int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;  // x: (y, z), y: (x, z), z: (x, y)
+      rotate2(axis_of(q, u), axis_of(q, v), T(k[0]) * axis_of(q, axis));
+      return child(q);
+    }
+    case ir::Op::Bend: {  // rotate the XY plane by rate × x
+      Point<T> q = p;
+      rotate2(q.x, q.y, T(k[0]) * p.x);
+      return child(q);
+    }
+    case ir::Op::Repeat:
+      return child({repeat_axis(p.x, k[0], k[3]), repeat_axis(p.y, k[1], k[4]), repeat_axis(p.z, k[2], k[5])});
+    case ir::Op::Mirror:
+      return child({k[0] != 0 ? abs(p.x) : p.x, k[1] != 0 ? abs(p.y) : p.y, k[2] != 0 ? abs(p.z) : p.z});
     case ir::Op::Transform: {
       Point<T> q{k[0] * p.x + k[1] * p.y + k[2] * p.z + k[9], k[3] * p.x + k[4] * p.y + k[5] * p.z + k[10],
                  k[6] * p.x + k[7] * p.y + k[8] * p.z + k[11]};
-      Value<T> v = eval(m, n.operands[0], q);
-      return {v.distance * k[12], v.material};
+      Value<T> v = child(q);
+      v.distance = v.distance * T(k[12]);
+      return v;
     }
+    default: break;
   }
-  assert(false && "unknown op");
-  return {T(0), 0};
+  assert(false && "op without a reference evaluation");
+  return {T(0), 0, {}};
 }
 
 }  // namespace
@@ -59,7 +197,10 @@ Sample evaluate(const ir::Module& module, ir::Vec3 p) {
   assert(module.root.valid());
   Point<Dual> x{Dual::variable(p.x, 0), Dual::variable(p.y, 1), Dual::variable(p.z, 2)};
   Value<Dual> v = eval(module, module.root, x);
-  return {v.distance.value, {v.distance.grad[0], v.distance.grad[1], v.distance.grad[2]}, v.material};
+  return {v.distance.value,
+          {v.distance.grad[0], v.distance.grad[1], v.distance.grad[2]},
+          v.material,
+          {"", v.mix.diffuse, v.mix.specular, v.mix.shininess}};
 }
 
 double distance(const ir::Module& module, ir::Vec3 p) {

@@ -11,6 +11,8 @@ struct Sample {
   double distance = 0;
   ir::Vec3 gradient;           // exact (automatic differentiation); a branch's at creases
   std::uint32_t material = 0;  // index into Module::materials, by the GPU's selection rules
+  // The material as shaded: smooth operators blend it with the distances' weight.
+  ir::Material blended;
 };
 
 // The scene (module.root) at world point p.

@@ -24,7 +24,7 @@ float march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return t;
-    t += d;
+    t += d * kStepScale;
     if (t > kMaxDistance) break;
   }
   return -1.0;

@@ -14,23 +14,21 @@ namespace {
 
 struct Value {
   std::string distance;
-  std::string material;  // empty when materials are not tracked
+  std::string material;  // a GLSL expression of type Material; empty when not tracked
 };
 
 class Emitter {
  public:
-  Emitter(const ir::Module& m, bool track_materials, const std::function<std::string(ir::NodeId)>& describe)
-      : m_(m), track_(track_materials), describe_(describe) {}
+  Emitter(const ir::Module& m, bool track_materials, const std::function<std::string(ir::NodeId)>& describe,
+          const std::function<std::string(std::uint32_t)>& material_name)
+      : m_(m), track_(track_materials), describe_(describe), material_name_(material_name) {}
 
   std::string function(const char* signature, bool return_material) {
-    body_.clear();
-    memo_.clear();
-    counter_ = 0;
     Value v = node(m_.root, "p");
     return fmt::format("{} {{\n{}  return {};\n}}\n", signature, body_, return_material ? v.material : v.distance);
   }
 
-  std::set<ir::Op> used;
+  std::set<std::string> snippets;
 
  private:
   // A node under a different point variable is a different evaluation.
@@ -46,45 +44,134 @@ class Emitter {
     const ir::Node& n = m_.node(id);
     const auto& k = n.params;
     std::string where = describe_(id);
-    std::string comment = where.empty() ? "" : fmt::format("  // {}", where);
-    if (ir::is_primitive(n.op)) return primitive(n, primitive_call(n, p), comment);
+    comment_ = where.empty() ? "" : fmt::format("  // {}", where);
+    if (ir::is_primitive(n.op)) {
+      snippets.insert(primitive_snippet(n.op));
+      return {define("float", "d", primitive_call(n, p), comment_), track_ ? material_name_(n.material) : ""};
+    }
     switch (n.op) {
-      case ir::Op::Union: return binary(n, p, "min({a}, {b})", "{a} <= {b}", comment);
-      case ir::Op::Intersect: return binary(n, p, "max({a}, {b})", "{a} >= {b}", comment);
-      case ir::Op::Subtract: return binary(n, p, "max({a}, -{b})", "{a} >= -{b}", comment);
-      case ir::Op::Transform: return transform(n, p, comment);
+      case ir::Op::Union: return select(n, p, "min({a}, {b})", "{a} <= {b}");
+      case ir::Op::Intersect: return select(n, p, "max({a}, {b})", "{a} >= {b}");
+      case ir::Op::Subtract: return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
+      // k = 0 is the hard operator exactly: the blend would divide by k.
+      case ir::Op::SmoothUnion:
+        if (k[0] == 0) return select(n, p, "min({a}, {b})", "{a} <= {b}");
+        return smooth(n, p, "smooth_min({a}, {b}, {k})", "smooth_weight({a}, {b}, {k})");
+      case ir::Op::SmoothIntersect:
+        if (k[0] == 0) return select(n, p, "max({a}, {b})", "{a} >= {b}");
+        return smooth(n, p, "-smooth_min(-{a}, -{b}, {k})", "smooth_weight(-{a}, -{b}, {k})");
+      case ir::Op::SmoothSubtract:
+        if (k[0] == 0) return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
+        return smooth(n, p, "-smooth_min(-{a}, {b}, {k})", "smooth_weight(-{a}, {b}, {k})");
+      case ir::Op::ChamferUnion:
+        snippets.insert("ops/chamfer.glsl");
+        return select(n, p, fmt::format("chamfer_union({{a}}, {{b}}, {})", float_literal(k[0])), "{a} <= {b}");
+      case ir::Op::StairsUnion:
+        snippets.insert("ops/stairs.glsl");
+        return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])), "{a} <= {b}");
+      case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", float_literal(k[0])));
+      case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[0])));
+      case ir::Op::Displace: {
+        std::string f = float_literal(k[1]);
+        return distance_op(n, p, fmt::format("{{d}} + {} * (sin({f} * {p}.x) * sin({f} * {p}.y) * sin({f} * {p}.z))",
+                                             float_literal(k[0]), fmt::arg("f", f), fmt::arg("p", p)));
+      }
+      case ir::Op::Elongate: {
+        std::string h = vec3_literal(k[0], k[1], k[2]);
+        return domain_op(n, fmt::format("{p} - clamp({p}, -{h}, {h})", fmt::arg("p", p), fmt::arg("h", h)));
+      }
+      case ir::Op::Twist: {
+        snippets.insert("ops/rotate2.glsl");
+        static constexpr const char* kPlane[3] = {"yz", "xz", "xy"};
+        static constexpr const char* kAxis[3] = {"x", "y", "z"};
+        int axis = static_cast<int>(k[1]);
+        return rotate_plane(n, p, kPlane[axis], fmt::format("{} * {}.{}", float_literal(k[0]), p, kAxis[axis]));
+      }
+      case ir::Op::Bend:
+        snippets.insert("ops/rotate2.glsl");
+        return rotate_plane(n, p, "xy", fmt::format("{} * {}.x", float_literal(k[0]), p));
+      case ir::Op::Repeat: return repeat(n, p);
+      case ir::Op::Mirror: {
+        std::string c[3];
+        for (int i = 0; i < 3; ++i) c[i] = k[i] != 0 ? fmt::format("abs({}.{})", p, "xyz"[i]) : fmt::format("{}.{}", p, "xyz"[i]);
+        return domain_op(n, fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]));
+      }
+      case ir::Op::Transform: return transform(n, p);
+      default: break;
     }
-    return {};
+    throw std::logic_error(fmt::format("internal compiler error: no GLSL for '{}'", ir::op_name(n.op)));
   }
 
-  Value primitive(const ir::Node& n, const std::string& call, const std::string& comment) {
-    used.insert(n.op);
-    Value v{define("float", "d", call, comment), ""};
-    if (track_) v.material = fmt::format("{}u", n.material);
+  // A binary op whose material is one operand's: `choose_a` true picks a's.
+  Value select(const ir::Node& n, const std::string& p, std::string_view combine, std::string_view choose_a) {
+    std::string comment = comment_;
+    Value a = node(n.operands[0], p), b = node(n.operands[1], p);
+    Value v{define("float", "d", substitute(combine, a.distance, b.distance), comment), ""};
+    if (track_)
+      v.material = a.material == b.material ? a.material
+                                            : define("Material", "m",
+                                                     fmt::format("{} ? {} : {}", substitute(choose_a, a.distance, b.distance),
+                                                                 a.material, b.material));
     return v;
   }
 
-  // `select` is true when operand a supplies the surface (and so the material).
-  Value binary(const ir::Node& n, const std::string& p, std::string_view combine, std::string_view select,
-               const std::string& comment) {
-    Value a = node(n.operands[0], p);
-    Value b = node(n.operands[1], p);
-    Value v{define("float", "d", fmt::format(fmt::runtime(combine), fmt::arg("a", a.distance), fmt::arg("b", b.distance)), comment), ""};
+  // A smooth binary op: materials mix with the same weight as the distances.
+  Value smooth(const ir::Node& n, const std::string& p, std::string_view combine, std::string_view weight_of_a) {
+    snippets.insert("ops/smooth.glsl");
+    std::string comment = comment_, k = float_literal(n.params[0]);
+    Value a = node(n.operands[0], p), b = node(n.operands[1], p);
+    auto with_k = [&](std::string_view pattern) {
+      return fmt::format(fmt::runtime(pattern), fmt::arg("a", a.distance), fmt::arg("b", b.distance), fmt::arg("k", k));
+    };
+    Value v{define("float", "d", with_k(combine), comment), ""};
     if (track_) {
-      v.material = a.material == b.material
-                       ? a.material
-                       : define("uint", "m",
-                                fmt::format("{} ? {} : {}", fmt::format(fmt::runtime(select), fmt::arg("a", a.distance), fmt::arg("b", b.distance)),
-                                            a.material, b.material),
-                                "");
+      if (a.material == b.material) {
+        v.material = a.material;
+      } else {
+        snippets.insert("material_mix.glsl");
+        v.material = define("Material", "m", fmt::format("mix_material({}, {}, {})", b.material, a.material, with_k(weight_of_a)));
+      }
     }
     return v;
   }
 
-  Value transform(const ir::Node& n, const std::string& p, const std::string& comment) {
+  // A unary op on the child's distance; {d} is the child's distance.
+  Value distance_op(const ir::Node& n, const std::string& p, const std::string& pattern) {
+    std::string comment = comment_;
+    Value c = node(n.operands[0], p);
+    return {define("float", "d", fmt::format(fmt::runtime(pattern), fmt::arg("d", c.distance)), comment), c.material};
+  }
+
+  // A unary op that moves the point: the child is evaluated at `q`.
+  Value domain_op(const ir::Node& n, const std::string& q_expr) {
+    std::string q = define("vec3", "p", q_expr);
+    return node(n.operands[0], q);
+  }
+
+  Value rotate_plane(const ir::Node& n, const std::string& p, const char* plane, const std::string& angle) {
+    std::string q = define("vec3", "p", p);
+    body_ += fmt::format("  {q}.{s} = rotate2({p}.{s}, {a});\n", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", p), fmt::arg("a", angle));
+    return node(n.operands[0], q);
+  }
+
+  Value repeat(const ir::Node& n, const std::string& p) {
+    snippets.insert("ops/repeat.glsl");
+    const auto& k = n.params;
+    std::string c[3];
+    for (int i = 0; i < 3; ++i) {
+      std::string x = fmt::format("{}.{}", p, "xyz"[i]);
+      if (k[i] == 0) c[i] = x;
+      else if (k[3 + i] == 0) c[i] = fmt::format("repeat_axis({}, {})", x, float_literal(k[i]));
+      else c[i] = fmt::format("repeat_axis_limited({}, {}, {})", x, float_literal(k[i]), float_literal(k[3 + i]));
+    }
+    return domain_op(n, fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]));
+  }
+
+  Value transform(const ir::Node& n, const std::string& p) {
     const auto& k = n.params;
     bool linear_is_identity = k[0] == 1 && k[1] == 0 && k[2] == 0 && k[3] == 0 && k[4] == 1 && k[5] == 0 && k[6] == 0 &&
                               k[7] == 0 && k[8] == 1;
+    std::string comment = comment_;
     std::string q;
     if (linear_is_identity) {
       q = define("vec3", "p", fmt::format("{} + {}", p, vec3_literal(k[9], k[10], k[11])), comment);
@@ -98,10 +185,14 @@ class Emitter {
     }
     Value inner = node(n.operands[0], q);
     if (k[12] == 1) return inner;
-    return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(k[12])), ""), inner.material};
+    return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(k[12]))), inner.material};
   }
 
-  std::string define(const char* type, const char* prefix, const std::string& expr, const std::string& comment) {
+  static std::string substitute(std::string_view pattern, const std::string& a, const std::string& b) {
+    return fmt::format(fmt::runtime(pattern), fmt::arg("a", a), fmt::arg("b", b));
+  }
+
+  std::string define(const char* type, const char* prefix, const std::string& expr, const std::string& comment = "") {
     std::string name = fmt::format("{}{}", prefix, counter_++);
     body_ += fmt::format("  {} {} = {};{}\n", type, name, expr, comment);
     return name;
@@ -110,21 +201,25 @@ class Emitter {
   const ir::Module& m_;
   bool track_;
   const std::function<std::string(ir::NodeId)>& describe_;
+  const std::function<std::string(std::uint32_t)>& material_name_;
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
   std::string body_;
+  std::string comment_;  // the current node's origin, taken before operands overwrite it
   int counter_ = 0;
 };
 
 }  // namespace
 
-SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe) {
+SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
+                                const std::function<std::string(std::uint32_t)>& material_name) {
   SdfFunctions out;
-  Emitter distance(module, false, describe);
+  Emitter distance(module, false, describe, material_name);
   out.distance = distance.function("float scene_distance(vec3 p)", false);
-  out.primitives_used = distance.used;
+  out.snippets = distance.snippets;
   if (module.materials.size() > 1) {
-    Emitter material(module, true, describe);
-    out.material_id = material.function("uint scene_material_id(vec3 p)", true);
+    Emitter material(module, true, describe, material_name);
+    out.material = material.function("Material scene_material(vec3 p)", true);
+    out.snippets.insert(material.snippets.begin(), material.snippets.end());
   }
   return out;
 }

@@ -10,12 +10,17 @@
 namespace sdfc::codegen {
 
 struct SdfFunctions {
-  std::string distance;     // float scene_distance(vec3 p)
-  std::string material_id;  // uint scene_material_id(vec3 p); empty for one-material scenes
-  std::set<ir::Op> primitives_used;  // ordered: snippets are spliced deterministically
+  std::string distance;  // float scene_distance(vec3 p)
+  // Material scene_material(vec3 p): the material at p by the operators'
+  // selection and blending rules; empty for a one-material scene.
+  std::string material;
+  // shaders/ files the functions call, ordered so splicing is deterministic.
+  std::set<std::string> snippets;
 };
 
 // `describe` turns a node origin into a short comment ("line 4"), or "".
-SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe);
+// `material_name(i)` is the GLSL constant holding material i.
+SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
+                                const std::function<std::string(std::uint32_t)>& material_name);
 
 }  // namespace sdfc::codegen

@@ -57,6 +57,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
   out.timings.passes_ms = ms_since(start);
   out.ir_dumps = std::move(piped.dumps);
+  out.diagnostics += render_all(piped.diagnostics, file);
   if (!piped.errors.empty()) {
     for (const std::string& e : piped.errors) out.diagnostics += fmt::format("sdfc: error: {}\n", e);
     return out;

@@ -15,6 +15,14 @@ ir::Vec3 mat_vec(const Mat3& m, const ir::Vec3& v);
 // R = Rz * Ry * Rx: rotate about X, then Y, then Z (angles in degrees).
 Mat3 rotation_xyz_degrees(const ir::Vec3& degrees);
 ir::Vec3 normalize(const ir::Vec3& v);
+Mat3 inverse(const Mat3& m);  // m must be invertible
+
+// The largest and smallest singular values: how much m can stretch and shrink a vector.
+struct SingularValues {
+  double largest = 0;
+  double smallest = 0;
+};
+SingularValues singular_values(const Mat3& m);
 double length(const ir::Vec3& v);
 
 }  // namespace sdfc

@@ -115,6 +115,10 @@ struct RenderSettings {
   std::uint32_t max_steps = 128;
   double epsilon = 0.001;
   double max_distance = 100;
+  // Each march step is distance × step_scale: 1 / (the Lipschitz bound of the
+  // field), set by the lipschitz pass unless the user chose one.
+  double step_scale = 1;
+  bool step_scale_from_user = false;
   Vec3 background{0.05, 0.05, 0.08};
 };
 

@@ -29,8 +29,8 @@ std::string print(const Module& m) {
   const Camera& c = m.camera;
   out += fmt::format("camera position {} target {} up {} fov {}\n", vec(c.position), vec(c.target), vec(c.up), c.fov_degrees);
   const RenderSettings& s = m.settings;
-  out += fmt::format("render max_steps {} epsilon {} max_distance {} background {}\n", s.max_steps, s.epsilon, s.max_distance,
-                     vec(s.background));
+  out += fmt::format("render max_steps {} epsilon {} max_distance {} step_scale {}{} background {}\n", s.max_steps, s.epsilon,
+                     s.max_distance, s.step_scale, s.step_scale_from_user ? " (user)" : "", vec(s.background));
   out += fmt::format("ambient {}\n", vec(m.ambient));
   for (std::size_t i = 0; i < m.materials.size(); ++i) {
     const Material& mat = m.materials[i];

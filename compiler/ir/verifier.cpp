@@ -35,6 +35,7 @@ class Verifier {
     if (!(s.epsilon > 0) || !std::isfinite(s.epsilon)) fail("epsilon must be positive and finite");
     if (!(s.max_distance > s.epsilon) || !std::isfinite(s.max_distance)) fail("max_distance must exceed epsilon");
     if (!finite(s.background)) fail("background is not finite");
+    if (!(s.step_scale > 0 && s.step_scale <= 1)) fail("step_scale must be in (0, 1]");
     const Camera& c = m_.camera;
     if (!finite(c.position) || !finite(c.target) || !finite(c.up)) fail("camera is not finite");
     if (!(c.fov_degrees > 0 && c.fov_degrees < 180)) fail("camera fov outside (0, 180)");

@@ -1,11 +1,13 @@
 #include "lower/lower.h"
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
 
 #include "ir/affine.h"
+#include "lower/modifiers.h"
 #include "lower/primitives.h"
 #include "lower/property_reader.h"
 
@@ -116,6 +118,12 @@ class Lowering {
     s.epsilon = r.number("epsilon", s.epsilon, Constraint::Positive);
     s.max_distance = r.number("max_distance", s.max_distance, Constraint::Positive);
     s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
+    if (r.has("step_scale")) {
+      s.step_scale = r.number_in("step_scale", 1, 0, 1, true, false);
+      s.step_scale_from_user = true;
+    } else {
+      r.number("step_scale", 1);
+    }
     r.finish();
     if (s.epsilon >= s.max_distance) diags_.error(b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
   }
@@ -185,28 +193,66 @@ class Lowering {
   ir::NodeId combine_in_order(ir::NodeId acc, const std::vector<const ast::Block*>& objects, std::uint32_t material,
                               std::string_view where) {
     for (const ast::Block* child : objects) {
-      ir::NodeId shape = object(*child, material);
+      auto [shape, blend] = object(*child, material);
       ast::Combine how = child->combine.value_or(ast::Combine::Union);
       if (!acc.valid()) {
         if (how != ast::Combine::Union)
           diags_.error(child->combine_span, fmt::format("'{}' has nothing before it in {} to act on", ast::combine_keyword(how), where));
+        else if (blend.kind != Blend::Kind::None)
+          diags_.error(blend.span, fmt::format("'blend' has nothing before it in {} to blend with", where));
         acc = shape;
         continue;
       }
       if (!shape.valid()) continue;
-      ir::Node n;
-      n.op = how == ast::Combine::Union ? ir::Op::Union : how == ast::Combine::Intersect ? ir::Op::Intersect : ir::Op::Subtract;
-      n.operands = {acc, shape};
-      acc = module_.add(n, child->span);
+      std::optional<ir::Node> n = combine_node(how, blend);
+      if (!n) continue;
+      n->operands = {acc, shape};
+      acc = module_.add(*n, child->span);
     }
     return acc;
   }
 
-  ir::NodeId object(const ast::Block& b, std::uint32_t inherited_material) {
+  // The IR op for `how` with `blend`; chamfer and stairs exist for union only.
+  std::optional<ir::Node> combine_node(ast::Combine how, const Blend& blend) {
+    ir::Node n;
+    using K = Blend::Kind;
+    switch (blend.kind) {
+      case K::None:
+        n.op = how == ast::Combine::Union ? ir::Op::Union : how == ast::Combine::Intersect ? ir::Op::Intersect : ir::Op::Subtract;
+        return n;
+      case K::Smooth:
+        // k = 0 is kept as a smooth node here; the zero-blend pass and the code
+        // generator both turn it into the exact hard operator.
+        n.op = how == ast::Combine::Union       ? ir::Op::SmoothUnion
+               : how == ast::Combine::Intersect ? ir::Op::SmoothIntersect
+                                                : ir::Op::SmoothSubtract;
+        n.params[0] = blend.radius;
+        return n;
+      case K::Chamfer:
+      case K::Stairs:
+        if (how != ast::Combine::Union) {
+          diags_.error(blend.span, fmt::format("'blend {}' works with union only", blend.kind == K::Chamfer ? "chamfer" : "stairs"));
+          return std::nullopt;
+        }
+        n.op = blend.kind == K::Chamfer ? ir::Op::ChamferUnion : ir::Op::StairsUnion;
+        n.params[0] = blend.radius;
+        n.params[1] = blend.steps;
+        return n;
+    }
+    return std::nullopt;
+  }
+
+  struct LoweredObject {
+    ir::NodeId shape;
+    Blend blend;  // how it joins the shape before it
+  };
+
+  LoweredObject object(const ast::Block& b, std::uint32_t inherited_material) {
     PropertyReader r(b.properties, fmt::format("'{}'", b.keyword), diags_);
     ir::Vec3 position = r.vec3("position", {});
     ir::Vec3 rotate = r.vec3("rotate", {});
-    double scale = r.number("scale", 1, Constraint::Positive);
+    ir::Vec3 scale = r.vec3("scale", {1, 1, 1}, Constraint::Positive, true);
+    Modifiers modifiers = read_modifiers(r, diags_);
     std::uint32_t material = inherited_material;
     if (const ast::Value* m = r.name("material")) {
       if (declared_materials_.count(m->name)) {
@@ -230,8 +276,10 @@ class Lowering {
     }
     ir::NodeId shape = combine_in_order(own, children, material, fmt::format("this '{}'", b.keyword));
     if (b.keyword == "group" && children.empty()) diags_.error(b.keyword_span, "a group needs at least one object inside it");
-    if (!shape.valid()) return shape;
-    return transformed(shape, position, rotate, scale, b.span);
+    if (!shape.valid()) return {shape, modifiers.blend};
+    // Modifiers, like the transform, act on the object together with its children.
+    shape = apply_modifiers(module_, shape, modifiers);
+    return {transformed(shape, position, rotate, scale, b.span), modifiers.blend};
   }
 
   ir::NodeId primitive(const ast::Block& b, PropertyReader& r, std::uint32_t& material) {
@@ -242,16 +290,23 @@ class Lowering {
     return module_.add(n, b.keyword_span);
   }
 
-  // world = position + rotate(scale * local), so local = R^T (p - position) / scale.
-  ir::NodeId transformed(ir::NodeId child, const ir::Vec3& position, const ir::Vec3& rotate_degrees, double scale, Span span) {
-    if (position == ir::Vec3{} && rotate_degrees == ir::Vec3{} && scale == 1) return child;
+  // world = position + R (S local), so local = S⁻¹ Rᵀ (p - position). The
+  // distance is scaled by the smallest scale: exact for a uniform scale, a
+  // conservative bound for a non-uniform one.
+  ir::NodeId transformed(ir::NodeId child, const ir::Vec3& position, const ir::Vec3& rotate_degrees, const ir::Vec3& scale,
+                         Span span) {
+    if (position == ir::Vec3{} && rotate_degrees == ir::Vec3{} && scale == ir::Vec3{1, 1, 1}) return child;
     Mat3 rt = transpose(rotation_xyz_degrees(rotate_degrees));
-    ir::Vec3 offset = mat_vec(rt, position);
+    const double inv[3] = {1 / scale.x, 1 / scale.y, 1 / scale.z};
+    Mat3 linear = rt;
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) linear[row * 3 + col] *= inv[row];
+    ir::Vec3 offset = mat_vec(linear, position);
     ir::Node n;
     n.op = ir::Op::Transform;
-    for (int i = 0; i < 9; ++i) n.params[i] = rt[i] / scale;
-    n.params[9] = -offset.x / scale, n.params[10] = -offset.y / scale, n.params[11] = -offset.z / scale;
-    n.params[12] = scale;
+    for (int i = 0; i < 9; ++i) n.params[i] = linear[i];
+    n.params[9] = -offset.x, n.params[10] = -offset.y, n.params[11] = -offset.z;
+    n.params[12] = std::min({scale.x, scale.y, scale.z});
     for (double p : n.params)
       if (!std::isfinite(p)) {
         diags_.error(span, "this object's position, rotation and scale give a non-finite transform");

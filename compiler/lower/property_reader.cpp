@@ -164,6 +164,74 @@ ir::Vec3 PropertyReader::vec3(std::string_view name, ir::Vec3 fallback, Constrai
   return out;
 }
 
+std::vector<double> PropertyReader::positive_numbers(std::string_view name) {
+  const ast::Property* p = take(name);
+  if (!p) return {};
+  if (p->values.empty()) {
+    diags_.error(p->name_span, fmt::format("'{}' takes one or more numbers", name));
+    return {};
+  }
+  std::vector<double> out;
+  for (const ast::Value& v : p->values) {
+    if (!check_number(v, name, Constraint::Positive)) return {};
+    out.push_back(v.number);
+  }
+  return out;
+}
+
+std::vector<double> PropertyReader::numbers(std::string_view name, std::size_t count, std::string_view what) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, count, what)) return {};
+  std::vector<double> out;
+  for (const ast::Value& v : p->values) {
+    if (!check_number(v, name, Constraint::Any)) return {};
+    out.push_back(v.number);
+  }
+  return out;
+}
+
+static int axis_index(std::string_view s) { return s == "x" ? 0 : s == "y" ? 1 : s == "z" ? 2 : -1; }
+
+std::optional<PropertyReader::NumberAndAxis> PropertyReader::number_and_axis(std::string_view name, int default_axis) {
+  const ast::Property* p = take(name);
+  if (!p) return std::nullopt;
+  if (p->values.empty() || p->values.size() > 2) {
+    diags_.error(p->span, fmt::format("'{}' takes a number and optionally an axis (x, y or z)", name));
+    return std::nullopt;
+  }
+  if (!check_number(p->values[0], name, Constraint::Any)) return std::nullopt;
+  int axis = default_axis;
+  if (p->values.size() == 2) {
+    const ast::Value& a = p->values[1];
+    axis = a.kind == ast::Value::Kind::Name ? axis_index(a.name) : -1;
+    if (axis < 0) {
+      diags_.error(a.span, fmt::format("'{}' axis must be x, y or z, found {}", name, describe_value(a)));
+      return std::nullopt;
+    }
+  }
+  return NumberAndAxis{p->values[0].number, axis};
+}
+
+ir::Vec3 PropertyReader::axes(std::string_view name) {
+  const ast::Property* p = take(name);
+  if (!p) return {};
+  double flags[3] = {0, 0, 0};
+  if (p->values.empty()) diags_.error(p->name_span, fmt::format("'{}' takes one or more axes: x, y, z", name));
+  for (const ast::Value& v : p->values) {
+    int axis = v.kind == ast::Value::Kind::Name ? axis_index(v.name) : -1;
+    if (axis < 0) {
+      diags_.error(v.span, fmt::format("'{}' expects the axes x, y or z, found {}", name, describe_value(v)));
+      return {};
+    }
+    if (flags[axis] != 0) {
+      diags_.error(v.span, fmt::format("'{}' names the {} axis twice", name, v.name));
+      return {};
+    }
+    flags[axis] = 1;
+  }
+  return {flags[0], flags[1], flags[2]};
+}
+
 bool PropertyReader::on_off(std::string_view name, bool fallback) {
   const ast::Property* p = take(name);
   if (!p || !arity(*p, 1, "'on' or 'off'")) return fallback;

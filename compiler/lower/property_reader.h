@@ -28,6 +28,21 @@ class PropertyReader {
   // A name value (e.g. a material); nullptr when absent or wrong.
   const ast::Value* name(std::string_view name);
 
+  // Any number (at least one) of positive numbers; empty when absent.
+  std::vector<double> positive_numbers(std::string_view name);
+  // Exactly `count` numbers; empty when absent or wrong.
+  std::vector<double> numbers(std::string_view name, std::size_t count, std::string_view what);
+  // `name N` or `name N axis` with axis one of x, y, z.
+  struct NumberAndAxis {
+    double number;
+    int axis;
+  };
+  std::optional<NumberAndAxis> number_and_axis(std::string_view name, int default_axis);
+  // `name x z`: flags (1 or 0) for the axes named; zero vector when absent.
+  ir::Vec3 axes(std::string_view name);
+  // The property itself, for values parsed by the caller; marks it known.
+  const ast::Property* take_raw(std::string_view name) { return take(name); }
+
   bool has(std::string_view name) const { return find(name) != nullptr; }
   const ast::Property* find(std::string_view name) const;
 

@@ -7,13 +7,22 @@
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "passes/fuse_transforms.h"
+#include "passes/step_scale.h"
+#include "passes/zero_blends.h"
 
 namespace sdfc::passes {
 
 namespace {
 
+template <ir::Module (*F)(const ir::Module&)>
+ir::Module no_context(const ir::Module& m, PassContext&) {
+  return F(m);
+}
+
 constexpr Pass kPipeline[] = {
-    {"fuse-transforms", "merge chains of transforms into one affine map; drop identities", fuse_transforms},
+    {"lower-zero-blends", "smooth operators with k = 0 become the exact hard operators", no_context<lower_zero_blends>},
+    {"fuse-transforms", "merge chains of transforms into one affine map; drop identities", no_context<fuse_transforms>},
+    {"step-scale", "bound the field's Lipschitz constant L and march with steps d / L", set_step_scale, true},
 };
 
 bool wants_dump(const PipelineOptions& o, std::string_view name) {
@@ -23,7 +32,7 @@ bool wants_dump(const PipelineOptions& o, std::string_view name) {
 
 }  // namespace
 
-std::span<const Pass> optimization_pipeline() { return kPipeline; }
+std::span<const Pass> pass_pipeline() { return kPipeline; }
 
 PipelineResult run_pipeline(ir::Module module, const PipelineOptions& options) {
   PipelineResult result;
@@ -33,15 +42,18 @@ PipelineResult run_pipeline(ir::Module module, const PipelineOptions& options) {
     if (!known) result.errors.push_back(fmt::format("unknown pass '{}' in --print-ir-after", requested));
   }
   if (wants_dump(options, "lower")) result.dumps += fmt::format("; IR after lower\n{}", ir::print(module));
-  if (options.optimize) {
-    for (const Pass& pass : kPipeline) {
-      module = pass.run(module);
+  PassContext context;
+  for (const Pass& pass : kPipeline) {
+    if (!options.optimize && !pass.always) continue;
+    {
+      module = pass.run(module, context);
       if (options.verify_each)
         for (const std::string& e : ir::verify(module)) result.errors.push_back(fmt::format("after {}: {}", pass.name, e));
       if (wants_dump(options, pass.name)) result.dumps += fmt::format("; IR after {}\n{}", pass.name, ir::print(module));
     }
   }
   result.module = std::move(module);
+  result.diagnostics = std::move(context.diagnostics);
   return result;
 }
 

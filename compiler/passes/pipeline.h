@@ -6,17 +6,19 @@
 #include <vector>
 
 #include "ir/ir.h"
+#include "passes/pass_context.h"
 
 namespace sdfc::passes {
 
 struct Pass {
-  const char* name;         // as used by --print-ir-after
+  const char* name;  // as used by --print-ir-after
   const char* description;
-  ir::Module (*run)(const ir::Module&);
+  ir::Module (*run)(const ir::Module&, PassContext&);
+  bool always = false;  // part of the meaning (runs at -O0 too), not an optimization
 };
 
-// In the order they run under -O. -O0 runs none.
-std::span<const Pass> optimization_pipeline();
+// Every pass, in the order they run. -O0 runs only those marked `always`.
+std::span<const Pass> pass_pipeline();
 
 struct PipelineOptions {
   bool optimize = true;
@@ -28,6 +30,7 @@ struct PipelineResult {
   ir::Module module;
   std::string dumps;                  // requested --print-ir-after text
   std::vector<std::string> errors;    // verifier failures ("after PASS: ...") or unknown pass names
+  Diagnostics diagnostics;            // warnings from passes, with source spans
 };
 
 PipelineResult run_pipeline(ir::Module module, const PipelineOptions& options);

@@ -4,7 +4,7 @@ float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = scene_distance(ro + rd * t);
     if (d < kEpsilon) return 0.0;
-    t += d;
+    t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
   return 1.0;  // out of steps without reaching a surface: lit

@@ -50,11 +50,13 @@ TEST(Codegen, ShadowCodeOnlyForLightsThatCastShadows) {
 
 TEST(Codegen, SingleMaterialSceneHasNoMaterialSelection) {
   std::string one = glsl_of("sphere { }\nunion box { }");
-  EXPECT_FALSE(has(one, "scene_material_id"));
-  EXPECT_FALSE(has(one, "kMaterials"));
+  EXPECT_TRUE(has(one, "Material scene_material(vec3 p) {\n  return kMaterial0;\n}"));
+  EXPECT_FALSE(has(one, "kMaterial1"));
+  EXPECT_FALSE(has(one, " ? kMaterial"));
   std::string two = glsl_of("material a { }\nmaterial b { }\nsphere { material a }\nunion box { material b }");
-  EXPECT_TRUE(has(two, "uint scene_material_id(vec3 p)"));
-  EXPECT_TRUE(has(two, "const Material kMaterials[2]"));
+  EXPECT_TRUE(has(two, "const Material kMaterial1 = "));
+  EXPECT_TRUE(has(two, " ? kMaterial0 : kMaterial1;")) << two;
+  EXPECT_FALSE(has(two, "mix_material"));
 }
 
 TEST(Codegen, SceneConstantsAreBakedAsLiterals) {
@@ -68,7 +70,7 @@ TEST(Codegen, SceneConstantsAreBakedAsLiterals) {
 TEST(Codegen, DslNamesNeverReachGlslUnescaped) {
   EXPECT_EQ(codegen::comment_safe("a*/b\nc"), "abc");
   std::string g = glsl_of("material weird_NAME_1 { }\nmaterial other { }\nsphere { material weird_NAME_1 }\nunion box { material other }");
-  EXPECT_TRUE(has(g, "// 0: weird_NAME_1"));
+  EXPECT_TRUE(has(g, ";  // weird_NAME_1\n"));
   // Material names appear only in comments, never as identifiers.
   EXPECT_FALSE(has(g, "weird_NAME_1 ="));
 }

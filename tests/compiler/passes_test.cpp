@@ -78,8 +78,9 @@ TEST(Pipeline, O0RunsNoPass) {
 TEST(Pipeline, EveryPassKeepsEveryExampleVerified) {
   for (const std::string& name : test::example_names()) {
     ir::Module m = module_from(test::read_file(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf"));
-    for (const passes::Pass& pass : passes::optimization_pipeline()) {
-      m = pass.run(m);
+    for (const passes::Pass& pass : passes::pass_pipeline()) {
+      passes::PassContext context;
+      m = pass.run(m, context);
       auto errors = ir::verify(m);
       EXPECT_TRUE(errors.empty()) << name << " after " << pass.name << ": " << (errors.empty() ? "" : errors[0]);
     }

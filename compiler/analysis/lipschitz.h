@@ -1,0 +1,22 @@
+// An upper bound L on the gradient magnitude of every node's field: 1 for an
+// exact distance; twist, bend, displacement and some blends raise it. Sphere
+// tracing with steps d / L never passes through a surface.
+#pragma once
+#include <vector>
+
+#include "ir/ir.h"
+
+namespace sdfc::analysis {
+
+struct LipschitzBounds {
+  std::vector<double> bound;      // indexed by NodeId::index; infinity = cannot be bounded
+  std::vector<double> own_factor;  // what the node itself multiplies (or adds to) its operands' bound by
+};
+
+LipschitzBounds lipschitz_bounds(const ir::Module& module);
+
+// ‖J‖ of a rotation by angle rate·s at distance r from its axis:
+// rate·r/2 + sqrt(1 + (rate·r/2)²), the largest singular value of the map's Jacobian.
+double rotation_rate_stretch(double rate, double radius);
+
+}  // namespace sdfc::analysis

@@ -1,0 +1,115 @@
+#include "lower/modifiers.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace sdfc {
+
+namespace {
+
+constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+
+Span property_span(const PropertyReader& r, std::string_view name) {
+  const ast::Property* p = r.find(name);
+  return p ? p->span : Span{};
+}
+
+Blend read_blend(PropertyReader& r, Diagnostics& diags) {
+  Blend blend;
+  const ast::Property* p = r.take_raw("blend");  // mixed names and numbers: parsed here
+  if (!p) return blend;
+  blend.span = p->span;
+  auto fail = [&](Span at, const std::string& message) {
+    diags.error(at, message);
+    return Blend{};
+  };
+  if (p->values.empty() || p->values[0].kind != ast::Value::Kind::Name)
+    return fail(p->name_span, "'blend' takes a style and a radius: 'blend smooth 0.5', 'blend chamfer 0.2' or 'blend stairs 0.3 4'");
+  const std::string& style = p->values[0].name;
+  std::size_t want = style == "stairs" ? 3 : 2;
+  if (style == "smooth") blend.kind = Blend::Kind::Smooth;
+  else if (style == "chamfer") blend.kind = Blend::Kind::Chamfer;
+  else if (style == "stairs") blend.kind = Blend::Kind::Stairs;
+  else
+    return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, {"smooth", "chamfer", "stairs"})));
+  if (p->values.size() != want)
+    return fail(p->span, fmt::format("'blend {}' takes {}", style, style == "stairs" ? "a radius and a number of steps" : "one radius"));
+  for (std::size_t i = 1; i < want; ++i)
+    if (p->values[i].kind != ast::Value::Kind::Number) return fail(p->values[i].span, fmt::format("'blend {}' expects numbers", style));
+  blend.radius = p->values[1].number;
+  if (!(blend.radius >= 0) || blend.radius > 1e30)
+    return fail(p->values[1].span, fmt::format("blend radius must not be negative (got {})", blend.radius));
+  if (blend.kind != Blend::Kind::Smooth && blend.radius == 0)
+    return fail(p->values[1].span, fmt::format("'blend {}' needs a radius greater than 0", style));
+  if (blend.kind == Blend::Kind::Stairs) {
+    blend.steps = p->values[2].number;
+    if (blend.steps != std::floor(blend.steps) || blend.steps < 1 || blend.steps > 100)
+      return fail(p->values[2].span, fmt::format("stairs need a whole number of steps from 1 to 100 (got {})", blend.steps));
+  }
+  return blend;
+}
+
+void push(Modifiers& m, ir::Op op, std::initializer_list<double> params, Span span) {
+  Modifier mod;
+  mod.node.op = op;
+  int i = 0;
+  for (double v : params) mod.node.params[i++] = v;
+  mod.span = span;
+  m.wrap.push_back(mod);
+}
+
+}  // namespace
+
+Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
+  Modifiers m;
+  m.blend = read_blend(r, diags);
+
+  // Innermost first: elongate the shape, round and hollow it, bend and twist
+  // it, displace its surface, then repeat and mirror the result.
+  if (ir::Vec3 h = r.vec3("elongate", {}, Constraint::NonNegative); h != ir::Vec3{})
+    push(m, ir::Op::Elongate, {h.x, h.y, h.z}, property_span(r, "elongate"));
+  if (double radius = r.number("round", 0, Constraint::NonNegative); radius > 0)
+    push(m, ir::Op::Round, {radius}, property_span(r, "round"));
+  // Each thickness hollows the previous result again: 'onion 0.2 0.05' nests.
+  for (double t : r.positive_numbers("onion")) push(m, ir::Op::Onion, {t}, property_span(r, "onion"));
+  if (double degrees = r.number("bend", 0); degrees != 0)
+    push(m, ir::Op::Bend, {degrees * kRadiansPerDegree}, property_span(r, "bend"));
+  if (auto twist = r.number_and_axis("twist", 1); twist && twist->number != 0)
+    push(m, ir::Op::Twist, {twist->number * kRadiansPerDegree, static_cast<double>(twist->axis)}, property_span(r, "twist"));
+  if (auto values = r.numbers("displace", 2, "an amplitude and a frequency"); values.size() == 2) {
+    if (!(values[1] > 0))
+      diags.error(property_span(r, "displace"), fmt::format("displacement frequency must be greater than 0 (got {})", values[1]));
+    else if (values[0] != 0)
+      push(m, ir::Op::Displace, {values[0], values[1]}, property_span(r, "displace"));
+  }
+  ir::Vec3 period = r.vec3("repeat", {}, Constraint::NonNegative);
+  ir::Vec3 count = r.vec3("repeat_count", {}, Constraint::NonNegative);
+  if (r.has("repeat_count")) {
+    const double c[3] = {count.x, count.y, count.z}, per[3] = {period.x, period.y, period.z};
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c[axis] != std::floor(c[axis]) || c[axis] > 1e6)
+        diags.error(property_span(r, "repeat_count"), "'repeat_count' takes whole numbers (0 = repeat forever on that axis)");
+      else if (c[axis] > 0 && per[axis] == 0)
+        diags.error(property_span(r, "repeat_count"),
+                    fmt::format("'repeat_count' on the {} axis needs a 'repeat' period on that axis", "xyz"[axis]));
+    }
+  }
+  if (period != ir::Vec3{})
+    push(m, ir::Op::Repeat, {period.x, period.y, period.z, count.x, count.y, count.z}, property_span(r, "repeat"));
+  if (auto axes = r.axes("mirror"); axes != ir::Vec3{})
+    push(m, ir::Op::Mirror, {axes.x, axes.y, axes.z}, property_span(r, "mirror"));
+  return m;
+}
+
+ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers) {
+  for (const Modifier& mod : modifiers.wrap) {
+    ir::Node n = mod.node;
+    n.operands[0] = shape;
+    shape = module.add(n, mod.span);
+  }
+  return shape;
+}
+
+}  // namespace sdfc
