@@ -10,4 +10,10 @@ namespace sdfc::analysis {
 // Indexed by NodeId::index.
 std::vector<double> bounding_radii(const ir::Module& module);
 
+// Twist and bend stretch space more the farther a point is from their axis, so
+// their field is only evaluated within this radius of a child with bounding
+// radius r; beyond it the distance to the bounding sphere (a true lower bound)
+// stands in. That keeps their Lipschitz bound finite: see lipschitz.cpp.
+inline double distortion_guard_radius(double child_radius) { return 2 * child_radius; }
+
 }  // namespace sdfc::analysis

@@ -49,8 +49,10 @@ LipschitzBounds lipschitz_bounds(const ir::Module& m) {
         break;
       case ir::Op::Twist:
       case ir::Op::Bend: {
+        // Within the guard radius the stretch is at most that at the guard;
+        // beyond it the 1-Lipschitz bounding-sphere distance is used.
         double radius = radii[n.operands[0].index];
-        own = std::isfinite(radius) ? rotation_rate_stretch(k[0], radius) : INFINITY;
+        own = std::isfinite(radius) ? rotation_rate_stretch(k[0], distortion_guard_radius(radius)) : INFINITY;
         out.bound[i] = a * own;
         break;
       }

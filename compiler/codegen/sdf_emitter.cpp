@@ -1,10 +1,12 @@
 #include "codegen/sdf_emitter.h"
 
+#include <cmath>
 #include <map>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "analysis/bounds.h"
 #include "codegen/glsl_literals.h"
 #include "codegen/primitive_calls.h"
 
@@ -21,7 +23,7 @@ class Emitter {
  public:
   Emitter(const ir::Module& m, bool track_materials, const std::function<std::string(ir::NodeId)>& describe,
           const std::function<std::string(std::uint32_t)>& material_name)
-      : m_(m), track_(track_materials), describe_(describe), material_name_(material_name) {}
+      : m_(m), track_(track_materials), describe_(describe), material_name_(material_name), radii_(analysis::bounding_radii(m)) {}
 
   std::string function(const char* signature, bool return_material) {
     Value v = node(m_.root, "p");
@@ -148,10 +150,18 @@ class Emitter {
     return node(n.operands[0], q);
   }
 
+  // Twist and bend: the child at the rotated point, guarded by its bounding
+  // sphere (analysis::distortion_guard_radius) so the field stays bounded.
   Value rotate_plane(const ir::Node& n, const std::string& p, const char* plane, const std::string& angle) {
     std::string q = define("vec3", "p", p);
     body_ += fmt::format("  {q}.{s} = rotate2({p}.{s}, {a});\n", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", p), fmt::arg("a", angle));
-    return node(n.operands[0], q);
+    Value v = node(n.operands[0], q);
+    double radius = radii_[n.operands[0].index];
+    if (!std::isfinite(radius)) return v;
+    std::string outside = define("float", "b", fmt::format("length({}) - {}", p, float_literal(radius)));
+    v.distance = define("float", "d", fmt::format("{} > {} ? {} : {}", outside,
+                                                  float_literal(analysis::distortion_guard_radius(radius) - radius), outside, v.distance));
+    return v;
   }
 
   Value repeat(const ir::Node& n, const std::string& p) {
@@ -202,6 +212,7 @@ class Emitter {
   bool track_;
   const std::function<std::string(ir::NodeId)>& describe_;
   const std::function<std::string(std::uint32_t)>& material_name_;
+  std::vector<double> radii_;  // per node, for the distortion guards
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
   std::string body_;
   std::string comment_;  // the current node's origin, taken before operands overwrite it

@@ -15,6 +15,27 @@ constexpr F kSphere[] = {{"radius", 1, true}};
 constexpr F kBox[] = {{"half_size", 3, true}};
 constexpr F kTorus[] = {{"radius", 1, true}, {"tube", 1, true}};
 constexpr F kPlane[] = {{"normal", 3}};
+constexpr F kRoundBox[] = {{"half_size", 3, true}, {"rounding"}};
+constexpr F kBoxFrame[] = {{"half_size", 3, true}, {"half_thickness", 1, true}};
+// The arc spans ±half_angle about +z; its sine and cosine, so the GPU needs no trigonometry.
+constexpr F kCappedTorus[] = {{"radius", 1, true}, {"tube", 1, true}, {"sin_half_angle"}, {"cos_half_angle"}};
+constexpr F kLink[] = {{"half_length"}, {"radius", 1, true}, {"tube", 1, true}};
+constexpr F kInfiniteCylinder[] = {{"radius", 1, true}};
+constexpr F kCylinder[] = {{"radius", 1, true}, {"half_height", 1, true}};
+// The solid cylinder (core) that, grown by `rounding`, gives the shape.
+constexpr F kRoundedCylinder[] = {{"core_radius"}, {"core_half_height"}, {"rounding"}};
+constexpr F kCone[] = {{"radius", 1, true}, {"height", 1, true}};
+constexpr F kCappedCone[] = {{"half_height", 1, true}, {"bottom_radius"}, {"top_radius"}};
+// Spheres at y = bottom_y and bottom_y + length; (side_nx, side_ny) is the
+// unit normal of the tangent cone's side in the (radial, y) plane.
+constexpr F kRoundCone[] = {{"bottom_radius", 1, true}, {"top_radius", 1, true}, {"bottom_y"},
+                            {"length", 1, true},        {"side_nx", 1, true},    {"side_ny"}};
+constexpr F kPrism[] = {{"apothem", 1, true}, {"half_height", 1, true}};
+constexpr F kCapsule[] = {{"half_length"}, {"radius", 1, true}};
+constexpr F kEllipsoid[] = {{"radii", 3, true}};
+constexpr F kOctahedron[] = {{"radius", 1, true}};
+// Quilez's pyramid has a unit base; the shader scales it by `base`.
+constexpr F kPyramid[] = {{"base", 1, true}, {"height_over_base", 1, true}};
 // Operators.
 constexpr F kBlend[] = {{"k", 1, true}};
 constexpr F kRadius[] = {{"r", 1, true}};
@@ -28,28 +49,28 @@ constexpr F kRepeat[] = {{"period", 3}, {"count", 3}};
 constexpr F kMirror[] = {{"axes", 3}};
 constexpr F kTransform[] = {{"linear", 9}, {"offset", 3}, {"distance_scale", 1, true}};
 
-// Filled in by the primitive catalogue work; every Op must appear exactly once, in enum order.
+// Every Op must appear exactly once, in enum order.
 constexpr OpInfo kOps[] = {
     {Op::Sphere, "sphere", 0, kSphere},
     {Op::Box, "box", 0, kBox},
-    {Op::RoundBox, "round_box", 0, {}},
-    {Op::BoxFrame, "box_frame", 0, {}},
+    {Op::RoundBox, "round_box", 0, kRoundBox},
+    {Op::BoxFrame, "box_frame", 0, kBoxFrame},
     {Op::Torus, "torus", 0, kTorus},
-    {Op::CappedTorus, "capped_torus", 0, {}},
-    {Op::Link, "link", 0, {}},
-    {Op::InfiniteCylinder, "infinite_cylinder", 0, {}},
-    {Op::Cylinder, "cylinder", 0, {}},
-    {Op::RoundedCylinder, "rounded_cylinder", 0, {}},
-    {Op::Cone, "cone", 0, {}},
-    {Op::CappedCone, "capped_cone", 0, {}},
-    {Op::RoundCone, "round_cone", 0, {}},
+    {Op::CappedTorus, "capped_torus", 0, kCappedTorus},
+    {Op::Link, "link", 0, kLink},
+    {Op::InfiniteCylinder, "infinite_cylinder", 0, kInfiniteCylinder},
+    {Op::Cylinder, "cylinder", 0, kCylinder},
+    {Op::RoundedCylinder, "rounded_cylinder", 0, kRoundedCylinder},
+    {Op::Cone, "cone", 0, kCone},
+    {Op::CappedCone, "capped_cone", 0, kCappedCone},
+    {Op::RoundCone, "round_cone", 0, kRoundCone},
     {Op::Plane, "plane", 0, kPlane},
-    {Op::HexPrism, "hex_prism", 0, {}},
-    {Op::TriPrism, "tri_prism", 0, {}},
-    {Op::Capsule, "capsule", 0, {}},
-    {Op::Ellipsoid, "ellipsoid", 0, {}},
-    {Op::Octahedron, "octahedron", 0, {}},
-    {Op::Pyramid, "pyramid", 0, {}},
+    {Op::HexPrism, "hex_prism", 0, kPrism},
+    {Op::TriPrism, "tri_prism", 0, kPrism},
+    {Op::Capsule, "capsule", 0, kCapsule},
+    {Op::Ellipsoid, "ellipsoid", 0, kEllipsoid},
+    {Op::Octahedron, "octahedron", 0, kOctahedron},
+    {Op::Pyramid, "pyramid", 0, kPyramid},
     {Op::Union, "union", 2, {}},
     {Op::Intersect, "intersect", 2, {}},
     {Op::Subtract, "subtract", 2, {}},

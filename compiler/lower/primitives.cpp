@@ -1,5 +1,9 @@
 #include "lower/primitives.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "ir/affine.h"
 #include "ir/op_info.h"
 
@@ -32,11 +36,138 @@ void plane(PropertyReader& r, ir::Node& n) {
   n.params[0] = normal.x, n.params[1] = normal.y, n.params[2] = normal.z;
 }
 
+// Readers for the catalogue below. Sizes are full sizes and angles degrees in
+// the DSL; the IR holds what each formula wants (op_info.cpp). A property
+// bounded by another (a rounding by the size it rounds) is read after it, and
+// its default scales with it, so a default is never out of range.
+constexpr double kRadiansPerDegree = std::numbers::pi / 180;
+
+double smallest(const ir::Vec3& v) { return std::min({v.x, v.y, v.z}); }
+
+ir::Vec3 half_size(PropertyReader& r, ir::Node& n) {
+  ir::Vec3 size = r.vec3("size", {1, 1, 1}, Constraint::Positive, true);
+  n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
+  return size;
+}
+
+// Rounding the box's edges by more than half its smallest size leaves nothing to round.
+void round_box(PropertyReader& r, ir::Node& n) {
+  double limit = smallest(half_size(r, n)) / 2;
+  n.params[3] = r.number_in("rounding", limit / 5, 0, limit, false, false);
+}
+
+// Bars of `thickness` along the 12 edges; at half the smallest size or more they fill the faces.
+void box_frame(PropertyReader& r, ir::Node& n) {
+  double limit = smallest(half_size(r, n)) / 2;
+  n.params[3] = r.number_in("thickness", limit / 5, 0, limit, true, true) / 2;
+}
+
+// A tube at least as thick as the ring's radius closes the hole and overlaps itself.
+double tube(PropertyReader& r, double radius) { return r.number_in("tube", radius / 4, 0, radius, true, true); }
+
+void capped_torus(PropertyReader& r, ir::Node& n) {
+  double radius = r.number("radius", 1, Constraint::Positive);
+  n.params[0] = radius;
+  n.params[1] = tube(r, radius);
+  double half_angle = r.number_in("angle", 270, 0, 360, true, false) / 2 * kRadiansPerDegree;
+  n.params[2] = std::sin(half_angle), n.params[3] = std::cos(half_angle);
+}
+
+void link(PropertyReader& r, ir::Node& n) {
+  n.params[0] = r.number("length", 1, Constraint::NonNegative) / 2;
+  double radius = r.number("radius", 0.4, Constraint::Positive);
+  n.params[1] = radius;
+  n.params[2] = tube(r, radius);
+}
+
+void infinite_cylinder(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("radius", 0.5, Constraint::Positive); }
+
+void cylinder(PropertyReader& r, ir::Node& n) {
+  n.params[0] = r.number("radius", 0.5, Constraint::Positive);
+  n.params[1] = r.number("height", 1, Constraint::Positive) / 2;
+}
+
+void rounded_cylinder(PropertyReader& r, ir::Node& n) {
+  double radius = r.number("radius", 0.5, Constraint::Positive);
+  double half_height = r.number("height", 1, Constraint::Positive) / 2;
+  double limit = std::min(radius, half_height);
+  double rounding = r.number_in("rounding", limit / 5, 0, limit, false, false);
+  n.params[0] = radius - rounding, n.params[1] = half_height - rounding, n.params[2] = rounding;
+}
+
+void cone(PropertyReader& r, ir::Node& n) {
+  n.params[0] = r.number("radius", 0.5, Constraint::Positive);
+  n.params[1] = r.number("height", 1, Constraint::Positive);
+}
+
+// Either end may be a point, not both (that is a line, with no inside).
+void capped_cone(PropertyReader& r, ir::Node& n) {
+  n.params[0] = r.number("height", 1, Constraint::Positive) / 2;
+  n.params[1] = r.number("bottom_radius", 0.5, Constraint::NonNegative);
+  n.params[2] = r.number("top_radius", 0.25, n.params[1] > 0 ? Constraint::NonNegative : Constraint::Positive);
+}
+
+// `height` is the whole height; each sphere must be narrower than it, or one
+// sphere swallows the other and the cone between them does not exist.
+void round_cone(PropertyReader& r, ir::Node& n) {
+  double height = r.number("height", 1, Constraint::Positive);
+  double r1 = r.number_in("bottom_radius", 0.3 * height, 0, height / 2, true, true);
+  double r2 = r.number_in("top_radius", 0.15 * height, 0, height / 2, true, true);
+  double length = height - r1 - r2;  // between the centres
+  double ny = (r1 - r2) / length;    // sine of the side's slope
+  n.params[0] = r1, n.params[1] = r2, n.params[2] = -height / 2 + r1, n.params[3] = length;
+  n.params[4] = std::sqrt(1 - ny * ny), n.params[5] = ny;
+}
+
+// `radius` is from the axis to a corner; the formulas want the apothem (to a side's middle).
+void prism(PropertyReader& r, ir::Node& n, double apothem_per_radius) {
+  n.params[0] = r.number("radius", 0.5, Constraint::Positive) * apothem_per_radius;
+  n.params[1] = r.number("height", 1, Constraint::Positive) / 2;
+}
+void hex_prism(PropertyReader& r, ir::Node& n) { prism(r, n, std::sqrt(3.0) / 2); }
+void tri_prism(PropertyReader& r, ir::Node& n) { prism(r, n, 0.5); }
+
+// `height` is tip to tip, so the caps take up 2 × radius of it.
+void capsule(PropertyReader& r, ir::Node& n) {
+  double height = r.number("height", 1, Constraint::Positive);
+  double radius = r.number_in("radius", height / 4, 0, height / 2, true, false);
+  n.params[0] = height / 2 - radius, n.params[1] = radius;
+}
+
+void ellipsoid(PropertyReader& r, ir::Node& n) {
+  ir::Vec3 size = r.vec3("size", {1, 0.5, 0.75}, Constraint::Positive, true);
+  n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
+}
+
+void octahedron(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("size", 1, Constraint::Positive) / 2; }
+
+void pyramid(PropertyReader& r, ir::Node& n) {
+  double base = r.number("size", 1, Constraint::Positive);
+  n.params[0] = base;
+  n.params[1] = r.number("height", 1, Constraint::Positive) / base;
+}
+
 const PrimitiveSyntax kSyntax[] = {
     {ir::Op::Sphere, sphere},
     {ir::Op::Box, box},
+    {ir::Op::RoundBox, round_box},
+    {ir::Op::BoxFrame, box_frame},
     {ir::Op::Torus, torus},
+    {ir::Op::CappedTorus, capped_torus},
+    {ir::Op::Link, link},
+    {ir::Op::InfiniteCylinder, infinite_cylinder},
+    {ir::Op::Cylinder, cylinder},
+    {ir::Op::RoundedCylinder, rounded_cylinder},
+    {ir::Op::Cone, cone},
+    {ir::Op::CappedCone, capped_cone},
+    {ir::Op::RoundCone, round_cone},
     {ir::Op::Plane, plane},
+    {ir::Op::HexPrism, hex_prism},
+    {ir::Op::TriPrism, tri_prism},
+    {ir::Op::Capsule, capsule},
+    {ir::Op::Ellipsoid, ellipsoid},
+    {ir::Op::Octahedron, octahedron},
+    {ir::Op::Pyramid, pyramid},
 };
 
 }  // namespace

@@ -6,6 +6,7 @@ add_executable(reference_tests
   csg_test.cpp
   transform_test.cpp
   analytic_test.cpp
-  tracer_test.cpp)
+  tracer_test.cpp
+  operators_test.cpp)
 target_link_libraries(reference_tests PRIVATE GTest::gtest_main sdfc_reference sdfc_compiler)
 gtest_discover_tests(reference_tests)

@@ -1,0 +1,236 @@
+// Every operator, alteration and distortion of the reference evaluator against
+// values computed independently here (closed forms, brute force).
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "analysis/lipschitz.h"
+#include "evaluator.h"
+#include "scenes.h"
+
+namespace sdfc::reference {
+namespace {
+
+using testing::scene;
+
+double len(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+
+std::vector<ir::Vec3> samples(int n, double extent, unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-extent, extent);
+  std::vector<ir::Vec3> out;
+  for (int i = 0; i < n; ++i) out.push_back({u(rng), u(rng), u(rng)});
+  return out;
+}
+
+TEST(Operators, SmoothUnionIsQuilezPolynomialAndBoundedByMin) {
+  ir::Module m = scene("sphere { position -0.8 0 0 }\nsphere { position 0.8 0 0; blend smooth 0.5 }");
+  for (const ir::Vec3& p : samples(300, 3)) {
+    double a = len(p.x + 0.8, p.y, p.z) - 1, b = len(p.x - 0.8, p.y, p.z) - 1, k = 0.5;
+    double h = std::clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0);
+    double expected = b * (1 - h) + a * h - k * h * (1 - h);
+    EXPECT_NEAR(distance(m, p), expected, 1e-12);
+    EXPECT_LE(distance(m, p), std::min(a, b) + 1e-12);
+    EXPECT_GE(distance(m, p), std::min(a, b) - k / 4 - 1e-12);
+  }
+}
+
+TEST(Operators, SmoothIntersectAndSubtractAreTheDualForms) {
+  ir::Module i = scene("sphere { position -0.5 0 0 }\nintersect sphere { position 0.5 0 0; blend smooth 0.4 }");
+  ir::Module s = scene("sphere { position -0.5 0 0 }\nsubtract sphere { position 0.5 0 0; blend smooth 0.4 }");
+  for (const ir::Vec3& p : samples(300, 3)) {
+    double a = len(p.x + 0.5, p.y, p.z) - 1, b = len(p.x - 0.5, p.y, p.z) - 1, k = 0.4;
+    auto smin = [k](double x, double y) {
+      double h = std::clamp(0.5 + 0.5 * (y - x) / k, 0.0, 1.0);
+      return y * (1 - h) + x * h - k * h * (1 - h);
+    };
+    EXPECT_NEAR(distance(i, p), -smin(-a, -b), 1e-12);
+    EXPECT_NEAR(distance(s, p), -smin(-a, b), 1e-12);
+    EXPECT_GE(distance(i, p), std::max(a, b) - 1e-12);
+  }
+}
+
+TEST(Operators, ZeroBlendIsExactlyTheHardOperator) {
+  const char* ops[] = {"union", "intersect", "subtract"};
+  for (const char* op : ops) {
+    std::string hard = std::string("sphere { }\n") + op + " box { position 0.7 0 0 }";
+    std::string soft = std::string("sphere { }\n") + op + " box { position 0.7 0 0; blend smooth 0 }";
+    ir::Module a = scene(hard), b = scene(soft);
+    for (const ir::Vec3& p : samples(200, 2)) EXPECT_EQ(distance(a, p), distance(b, p)) << op;
+  }
+}
+
+TEST(Operators, SmoothBlendMixesMaterialsWithTheDistanceWeight) {
+  ir::Module m = scene(
+      "material red { diffuse 1 0 0 }\nmaterial blue { diffuse 0 0 1 }\n"
+      "sphere { position -1 0 0; material red }\nsphere { position 1 0 0; material blue; blend smooth 1 }");
+  // On the mid plane both distances are equal: h = 1/2, an even mix.
+  Sample mid = evaluate(m, {0, 0.3, 0.2});
+  EXPECT_NEAR(mid.blended.diffuse.x, 0.5, 1e-12);
+  EXPECT_NEAR(mid.blended.diffuse.z, 0.5, 1e-12);
+  // Far to the left only red counts.
+  Sample left = evaluate(m, {-2.5, 0, 0});
+  EXPECT_EQ(left.blended.diffuse.x, 1.0);
+  EXPECT_EQ(left.material, 0u);
+}
+
+TEST(Operators, ChamferAndStairsFollowHgSdf) {
+  ir::Module c = scene("box { size 2 }\nbox { size 2; position 1.5 1.5 0; blend chamfer 0.3 }");
+  ir::Module s = scene("box { size 2 }\nbox { size 2; position 1.5 1.5 0; blend stairs 0.4 3 }");
+  auto box = [](double x, double y, double z) {
+    double qx = std::abs(x) - 1, qy = std::abs(y) - 1, qz = std::abs(z) - 1;
+    return len(std::max(qx, 0.0), std::max(qy, 0.0), std::max(qz, 0.0)) + std::min(std::max(qx, std::max(qy, qz)), 0.0);
+  };
+  for (const ir::Vec3& p : samples(300, 3)) {
+    double a = box(p.x, p.y, p.z), b = box(p.x - 1.5, p.y - 1.5, p.z);
+    EXPECT_NEAR(distance(c, p), std::min(std::min(a, b), (a - 0.3 + b) * std::sqrt(0.5)), 1e-12);
+    double r = 0.4, n = 3, st = r / n, u = b - r;
+    double m = std::fmod(u - a + st, 2 * st);
+    if (m < 0) m += 2 * st;
+    EXPECT_NEAR(distance(s, p), std::min(std::min(a, b), 0.5 * (u + a + std::abs(m - st))), 1e-9);
+  }
+}
+
+TEST(Alterations, ElongatedSphereIsACapsule) {
+  ir::Module m = scene("sphere { radius 0.5; elongate 0 1 0 }");
+  for (const ir::Vec3& p : samples(300, 3)) {
+    double y = std::clamp(p.y, -1.0, 1.0);
+    EXPECT_NEAR(distance(m, p), len(p.x, p.y - y, p.z) - 0.5, 1e-12);
+  }
+}
+
+TEST(Alterations, RoundAndNestedOnion) {
+  ir::Module rounded = scene("sphere { radius 1; round 0.25 }");
+  ir::Module onion = scene("sphere { radius 1; onion 0.2 0.05 }");
+  for (const ir::Vec3& p : samples(300, 3)) {
+    double s = len(p.x, p.y, p.z) - 1;
+    EXPECT_NEAR(distance(rounded, p), s - 0.25, 1e-12);
+    EXPECT_NEAR(distance(onion, p), std::abs(std::abs(s) - 0.2) - 0.05, 1e-12);
+  }
+}
+
+TEST(Distortions, DisplacementAddsTheSinePattern) {
+  ir::Module m = scene("sphere { displace 0.1 4 }");
+  for (const ir::Vec3& p : samples(300, 2))
+    EXPECT_NEAR(distance(m, p), len(p.x, p.y, p.z) - 1 + 0.1 * std::sin(4 * p.x) * std::sin(4 * p.y) * std::sin(4 * p.z), 1e-12);
+}
+
+// Twist and bend use the distance to the child's bounding sphere (radius r)
+// beyond twice that radius, where their stretch would be unbounded.
+double guarded(const ir::Vec3& p, double r, double field) {
+  double outside = len(p.x, p.y, p.z) - r;
+  return outside > r ? outside : field;
+}
+
+TEST(Distortions, TwistRotatesEachSliceByRateTimesHeight) {
+  ir::Module m = scene("box { size 2 0.2 0.2; twist 90 }");  // 90 degrees per unit of y
+  for (const ir::Vec3& p : samples(300, 2)) {
+    double a = M_PI / 2 * p.y;
+    double x = std::cos(a) * p.x - std::sin(a) * p.z, z = std::sin(a) * p.x + std::cos(a) * p.z;
+    double qx = std::abs(x) - 1, qy = std::abs(p.y) - 0.1, qz = std::abs(z) - 0.1;
+    double box = len(std::max(qx, 0.0), std::max(qy, 0.0), std::max(qz, 0.0)) + std::min(std::max(qx, std::max(qy, qz)), 0.0);
+    EXPECT_NEAR(distance(m, p), guarded(p, len(1, 0.1, 0.1), box), 1e-12);
+  }
+  // A sphere on the axis is unchanged by any twist.
+  ir::Module twisted = scene("sphere { twist 300 z }"), plain = scene("sphere { }");
+  for (const ir::Vec3& p : samples(100, 2)) EXPECT_NEAR(distance(twisted, p), distance(plain, p), 1e-12);
+}
+
+TEST(Distortions, BendRotatesTheXyPlaneByRateTimesX) {
+  ir::Module m = scene("box { size 4 0.2 0.2; bend 30 }");
+  for (const ir::Vec3& p : samples(300, 2)) {
+    double a = M_PI / 6 * p.x;
+    double x = std::cos(a) * p.x - std::sin(a) * p.y, y = std::sin(a) * p.x + std::cos(a) * p.y;
+    double qx = std::abs(x) - 2, qy = std::abs(y) - 0.1, qz = std::abs(p.z) - 0.1;
+    double box = len(std::max(qx, 0.0), std::max(qy, 0.0), std::max(qz, 0.0)) + std::min(std::max(qx, std::max(qy, qz)), 0.0);
+    EXPECT_NEAR(distance(m, p), guarded(p, len(2, 0.1, 0.1), box), 1e-12);
+  }
+}
+
+TEST(Repetition, InfiniteRepetitionIsTheNearestCopy) {
+  ir::Module m = scene("sphere { radius 0.5; repeat 2 0 3 }");
+  for (const ir::Vec3& p : samples(300, 10)) {
+    double best = 1e9;
+    for (int i = -8; i <= 8; ++i)
+      for (int j = -8; j <= 8; ++j) best = std::min(best, len(p.x - 2 * i, p.y, p.z - 3 * j) - 0.5);
+    EXPECT_NEAR(distance(m, p), best, 1e-9);
+  }
+}
+
+TEST(Repetition, SeedFormulaInItsCorrectedForm) {
+  // mod(p + c/2, c) - c/2 with GLSL's mod, at cell centres, edges and negatives.
+  ir::Module m = scene("sphere { radius 0.1; repeat 4 0 0 }");
+  for (double x : {-9.0, -6.0, -2.0, -1.9, 0.0, 1.0, 2.0, 5.5, 7.9}) {
+    double q = std::fmod(x + 2, 4.0);
+    if (q < 0) q += 4;
+    q -= 2;
+    EXPECT_NEAR(distance(m, {x, 0.3, 0}), len(q, 0.3, 0) - 0.1, 1e-12) << x;
+  }
+}
+
+TEST(Repetition, LimitedRepetitionMakesCountCopies) {
+  ir::Module m = scene("sphere { radius 0.3; repeat 1 0 0; repeat_count 4 0 0 }");  // copies at -1.5, -0.5, 0.5, 1.5
+  for (const ir::Vec3& p : samples(300, 4)) {
+    double best = 1e9;
+    for (double c : {-1.5, -0.5, 0.5, 1.5}) best = std::min(best, len(p.x - c, p.y, p.z) - 0.3);
+    EXPECT_NEAR(distance(m, p), best, 1e-12);
+  }
+}
+
+TEST(Repetition, MirrorReflectsAcrossTheChosenAxes) {
+  ir::Module m = scene("group { mirror x z\n sphere { radius 0.5; position 1 0 2 } }");
+  for (const ir::Vec3& p : samples(300, 4)) {
+    double best = 1e9;
+    for (double sx : {-1.0, 1.0})
+      for (double sz : {-1.0, 1.0}) best = std::min(best, len(p.x - sx, p.y, p.z - 2 * sz) - 0.5);
+    EXPECT_NEAR(distance(m, p), best, 1e-12);
+  }
+}
+
+TEST(Scale, NonUniformScaleIsAConservativeBound) {
+  ir::Module m = scene("sphere { scale 2 1 0.5 }");  // an ellipsoid with radii 2, 1, 0.5
+  // True distance to the ellipsoid by dense sampling of its surface.
+  std::vector<ir::Vec3> surface;
+  for (int i = 0; i <= 120; ++i)
+    for (int j = 0; j < 240; ++j) {
+      double th = M_PI * i / 120, ph = 2 * M_PI * j / 240;
+      surface.push_back({2 * std::sin(th) * std::cos(ph), std::cos(th), 0.5 * std::sin(th) * std::sin(ph)});
+    }
+  for (const ir::Vec3& p : samples(60, 4)) {
+    double inside = (p.x / 2) * (p.x / 2) + p.y * p.y + (p.z / 0.5) * (p.z / 0.5) < 1;
+    double d = distance(m, p);
+    EXPECT_EQ(d < 0, static_cast<bool>(inside));
+    if (inside) continue;
+    double truth = 1e9;
+    for (const ir::Vec3& s : surface) truth = std::min(truth, len(p.x - s.x, p.y - s.y, p.z - s.z));
+    EXPECT_LE(d, truth + 0.02);  // sampling error of the surface grid
+    EXPECT_GT(d, 0);
+  }
+}
+
+// The Lipschitz analysis's bound holds: the exact gradient never exceeds it.
+TEST(Lipschitz, SampledGradientsStayWithinTheComputedBound) {
+  const char* scenes[] = {
+      "box { size 0.8 2.2 0.8; twist 70 }",
+      "box { size 3 0.3 0.3; bend 40 }",
+      "sphere { displace 0.1 9 }",
+      "box { size 1 }\nbox { size 1; position 0.8 0.8 0; blend chamfer 0.3 }",
+      "sphere { scale 3 1 0.5 }",
+      "torus { twist 120 x }",
+  };
+  for (const char* text : scenes) {
+    ir::Module m = scene(text);
+    double bound = analysis::lipschitz_bounds(m).bound[m.root.index];
+    double worst = 0;
+    for (const ir::Vec3& p : samples(4000, 2.5)) {
+      Sample s = evaluate(m, p);
+      worst = std::max(worst, len(s.gradient.x, s.gradient.y, s.gradient.z));
+    }
+    EXPECT_LE(worst, bound * (1 + 1e-9)) << text;
+    EXPECT_GT(worst, 0.5) << text;
+  }
+}
+
+}  // namespace
+}  // namespace sdfc::reference
