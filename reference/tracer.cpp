@@ -33,7 +33,7 @@ TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direct
       r.normal = len > 0 ? ir::Vec3{hit.gradient.x / len, hit.gradient.y / len, hit.gradient.z / len} : ir::Vec3{0, 1, 0};
       return r;
     }
-    t += d;
+    t += d * s.step_scale;  // the compiler's Lipschitz step reduction, as the GPU does
     if (t > s.max_distance) break;
   }
   return r;

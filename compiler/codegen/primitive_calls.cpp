@@ -1,33 +1,64 @@
 #include "codegen/primitive_calls.h"
 
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "codegen/glsl_literals.h"
+#include "ir/op_info.h"
 
 namespace sdfc::codegen {
 
+namespace {
+
+std::string vec2_literal(double x, double y) { return fmt::format("vec2({}, {})", float_literal(x), float_literal(y)); }
+
+}  // namespace
+
+// Argument order follows each sd_ function in shaders/sdf/; the params are
+// laid out in ir/op_info.cpp.
 std::string primitive_call(const ir::Node& n, std::string_view p) {
   const auto& k = n.params;
+  auto f = [&](int i) { return float_literal(k[i]); };
+  auto v3 = [&](int i) { return vec3_literal(k[i], k[i + 1], k[i + 2]); };
   switch (n.op) {
-    case ir::Op::Sphere: return fmt::format("sd_sphere({}, {})", p, float_literal(k[0]));
-    case ir::Op::Box: return fmt::format("sd_box({}, {})", p, vec3_literal(k[0], k[1], k[2]));
-    case ir::Op::Torus: return fmt::format("sd_torus({}, vec2({}, {}))", p, float_literal(k[0]), float_literal(k[1]));
-    case ir::Op::Plane: return fmt::format("sd_plane({}, {})", p, vec3_literal(k[0], k[1], k[2]));
+    case ir::Op::Sphere: return fmt::format("sd_sphere({}, {})", p, f(0));
+    case ir::Op::Box: return fmt::format("sd_box({}, {})", p, v3(0));
+    case ir::Op::RoundBox: return fmt::format("sd_round_box({}, {}, {})", p, v3(0), f(3));
+    case ir::Op::BoxFrame: return fmt::format("sd_box_frame({}, {}, {})", p, v3(0), f(3));
+    case ir::Op::Torus: return fmt::format("sd_torus({}, {})", p, vec2_literal(k[0], k[1]));
+    case ir::Op::CappedTorus:
+      return fmt::format("sd_capped_torus({}, {}, {}, {})", p, vec2_literal(k[2], k[3]), f(0), f(1));
+    case ir::Op::Link: return fmt::format("sd_link({}, {}, {}, {})", p, f(0), f(1), f(2));
+    case ir::Op::InfiniteCylinder: return fmt::format("sd_infinite_cylinder({}, {})", p, f(0));
+    case ir::Op::Cylinder: return fmt::format("sd_cylinder({}, {}, {})", p, f(0), f(1));
+    case ir::Op::RoundedCylinder: return fmt::format("sd_rounded_cylinder({}, {}, {}, {})", p, f(0), f(1), f(2));
+    case ir::Op::Cone: return fmt::format("sd_cone({}, {}, {})", p, f(0), f(1));
+    case ir::Op::CappedCone: return fmt::format("sd_capped_cone({}, {}, {}, {})", p, f(0), f(1), f(2));
+    case ir::Op::RoundCone:
+      return fmt::format("sd_round_cone({}, {}, {}, {}, {}, {})", p, f(0), f(1), f(2), f(3), vec2_literal(k[4], k[5]));
+    case ir::Op::Plane: return fmt::format("sd_plane({}, {})", p, v3(0));
+    case ir::Op::HexPrism: return fmt::format("sd_hex_prism({}, {})", p, vec2_literal(k[0], k[1]));
+    case ir::Op::TriPrism: return fmt::format("sd_tri_prism({}, {})", p, vec2_literal(k[0], k[1]));
+    case ir::Op::Capsule: return fmt::format("sd_capsule({}, {}, {})", p, f(0), f(1));
+    case ir::Op::Ellipsoid: return fmt::format("sd_ellipsoid({}, {})", p, v3(0));
+    case ir::Op::Octahedron: return fmt::format("sd_octahedron({}, {})", p, f(0));
+    case ir::Op::Pyramid: return fmt::format("sd_pyramid({}, {}, {})", p, f(0), f(1));
     default: break;
   }
   throw std::logic_error(fmt::format("internal compiler error: no GLSL for primitive '{}'", ir::op_name(n.op)));
 }
 
+// Every primitive's function is in sdf/<keyword>.glsl; primitives lead the Op enum, so the op indexes the table.
 const char* primitive_snippet(ir::Op op) {
-  switch (op) {
-    case ir::Op::Sphere: return "sdf/sphere.glsl";
-    case ir::Op::Box: return "sdf/box.glsl";
-    case ir::Op::Torus: return "sdf/torus.glsl";
-    case ir::Op::Plane: return "sdf/plane.glsl";
-    default: break;
-  }
+  static const std::vector<std::string> paths = [] {
+    std::vector<std::string> out;
+    for (const ir::OpInfo& info : ir::all_ops())
+      if (ir::is_primitive(info.op)) out.push_back(fmt::format("sdf/{}.glsl", info.name));
+    return out;
+  }();
+  if (ir::is_primitive(op) && static_cast<std::size_t>(op) < paths.size()) return paths[static_cast<std::size_t>(op)].c_str();
   throw std::logic_error(fmt::format("internal compiler error: no GLSL snippet for '{}'", ir::op_name(op)));
 }
 

@@ -37,7 +37,7 @@ constexpr F kOctahedron[] = {{"radius", 1, true}};
 // Quilez's pyramid has a unit base; the shader scales it by `base`.
 constexpr F kPyramid[] = {{"base", 1, true}, {"height_over_base", 1, true}};
 // Operators.
-constexpr F kBlend[] = {{"k", 1, true}};
+constexpr F kBlend[] = {{"k"}};  // k = 0 is allowed: the hard operator (checked in the verifier)
 constexpr F kRadius[] = {{"r", 1, true}};
 constexpr F kStairs[] = {{"r", 1, true}, {"steps", 1, true}};
 constexpr F kThickness[] = {{"t", 1, true}};

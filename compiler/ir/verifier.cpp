@@ -72,6 +72,11 @@ class Verifier {
       case Op::Plane:
         if (!unit({p[0], p[1], p[2]})) fail(fmt::format("%{}: plane normal is not unit length", i));
         break;
+      case Op::SmoothUnion:
+      case Op::SmoothIntersect:
+      case Op::SmoothSubtract:
+        if (!(p[0] >= 0)) fail(fmt::format("%{}: blend radius k must not be negative", i));
+        break;
       case Op::Twist:
         if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: twist axis must be 0, 1 or 2", i));
         break;

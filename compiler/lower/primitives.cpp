@@ -20,11 +20,14 @@ struct PrimitiveSyntax {
 
 void sphere(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("radius", 1, Constraint::Positive); }
 
-// `size` is the full edge length; the IR holds half extents.
-void box(PropertyReader& r, ir::Node& n) {
-  ir::Vec3 size = r.vec3("size", {1, 1, 1}, Constraint::Positive, true);
+// `size` is the full extent along each axis; the IR holds half extents. Returns `size`.
+ir::Vec3 half_size(PropertyReader& r, ir::Node& n, ir::Vec3 fallback = {1, 1, 1}) {
+  ir::Vec3 size = r.vec3("size", fallback, Constraint::Positive, true);
   n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
+  return size;
 }
+
+void box(PropertyReader& r, ir::Node& n) { half_size(r, n); }
 
 void torus(PropertyReader& r, ir::Node& n) {
   n.params[0] = r.number("radius", 1, Constraint::Positive);
@@ -43,12 +46,6 @@ void plane(PropertyReader& r, ir::Node& n) {
 constexpr double kRadiansPerDegree = std::numbers::pi / 180;
 
 double smallest(const ir::Vec3& v) { return std::min({v.x, v.y, v.z}); }
-
-ir::Vec3 half_size(PropertyReader& r, ir::Node& n) {
-  ir::Vec3 size = r.vec3("size", {1, 1, 1}, Constraint::Positive, true);
-  n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
-  return size;
-}
 
 // Rounding the box's edges by more than half its smallest size leaves nothing to round.
 void round_box(PropertyReader& r, ir::Node& n) {
@@ -134,10 +131,7 @@ void capsule(PropertyReader& r, ir::Node& n) {
   n.params[0] = height / 2 - radius, n.params[1] = radius;
 }
 
-void ellipsoid(PropertyReader& r, ir::Node& n) {
-  ir::Vec3 size = r.vec3("size", {1, 0.5, 0.75}, Constraint::Positive, true);
-  n.params[0] = size.x / 2, n.params[1] = size.y / 2, n.params[2] = size.z / 2;
-}
+void ellipsoid(PropertyReader& r, ir::Node& n) { half_size(r, n, {1, 0.5, 0.75}); }
 
 void octahedron(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("size", 1, Constraint::Positive) / 2; }
 

@@ -8,6 +8,8 @@ add_executable(compiler_tests
   codegen_test.cpp
   golden_test.cpp
   cli_test.cpp
+  modifiers_test.cpp
+  lipschitz_test.cpp
   scene_helpers.cpp)
 target_link_libraries(compiler_tests PRIVATE sdfc_compiler GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE

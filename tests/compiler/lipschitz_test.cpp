@@ -1,0 +1,90 @@
+// The Lipschitz analysis, the bounding radii it relies on, and the step-scale
+// pass that turns them into the march's step factor and warnings.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "analysis/bounds.h"
+#include "analysis/lipschitz.h"
+#include "driver/compile.h"
+#include "passes/step_scale.h"
+#include "scene_helpers.h"
+
+namespace sdfc {
+namespace {
+
+using test::module_from;
+
+double root_bound(const std::string& source) {
+  ir::Module m = module_from(source);
+  return analysis::lipschitz_bounds(m).bound[m.root.index];
+}
+
+TEST(Lipschitz, ExactFieldsAndCsgHaveBoundOne) {
+  EXPECT_EQ(root_bound("sphere { }\nsubtract box { }\nintersect torus { blend smooth 0.5 }"), 1.0);
+  EXPECT_EQ(root_bound("sphere { scale 3; rotate 10 20 30; position 1 2 3; round 0.1; onion 0.1; repeat 3 0 3; mirror x }"), 1.0);
+}
+
+TEST(Lipschitz, NonUniformScaleStaysAtOne) {
+  EXPECT_NEAR(root_bound("sphere { scale 4 1 0.25 }"), 1.0, 1e-12);
+}
+
+TEST(Lipschitz, DistortionsRaiseTheBoundByTheirFormula) {
+  EXPECT_NEAR(root_bound("sphere { displace 0.1 5 }"), 1.5, 1e-12);
+  EXPECT_NEAR(root_bound("sphere { }\nbox { blend chamfer 0.2 }"), std::sqrt(2.0), 1e-12);
+  // A unit box twisted 90 degrees per unit: guard radius 2·(√3/2), stretch h + √(1 + h²), h = rate·r/2.
+  double rate = M_PI / 2, r = 2 * std::sqrt(3.0) / 2, h = rate * r / 2;
+  EXPECT_NEAR(root_bound("box { twist 90 }"), h + std::sqrt(1 + h * h), 1e-9);
+  EXPECT_NEAR(root_bound("box { bend 90 }"), h + std::sqrt(1 + h * h), 1e-9);
+}
+
+TEST(Bounds, RadiiEncloseTransformedAndModifiedShapes) {
+  ir::Module m = module_from("sphere { radius 0.5; position 3 4 0; round 0.5 }");
+  EXPECT_NEAR(analysis::bounding_radii(m)[m.root.index], 6.0, 1e-12);
+  ir::Module rep = module_from("sphere { repeat 2 0 0 }");
+  EXPECT_TRUE(std::isinf(analysis::bounding_radii(rep)[rep.root.index]));
+  ir::Module limited = module_from("sphere { repeat 2 0 0; repeat_count 3 0 0 }");
+  EXPECT_NEAR(analysis::bounding_radii(limited)[limited.root.index], 3.0, 1e-12);
+  EXPECT_TRUE(std::isinf(analysis::bounding_radii(module_from("plane { }"))[0]));
+}
+
+CompileOutput compile(const std::string& source, bool optimize = true) {
+  CompileOptions options;
+  options.optimize = optimize;
+  options.stop_after_glsl = true;
+  return compile_source("t.sdf", source, options);
+}
+
+TEST(StepScale, IsOneOverTheRootBoundAtEveryOptLevel) {
+  for (bool optimize : {true, false}) {
+    CompileOutput out = compile("sphere { displace 0.1 5 }", optimize);
+    ASSERT_TRUE(out.ok) << out.diagnostics;
+    EXPECT_NEAR(out.module->settings.step_scale, 1 / 1.5, 1e-12);
+    EXPECT_NE(out.glsl.find("const float kStepScale = 0.6666667;"), std::string::npos);
+  }
+}
+
+TEST(StepScale, TheUserOverrideWins) {
+  CompileOutput out = compile("render { step_scale 0.9 }\nsphere { displace 0.1 5 }");
+  EXPECT_EQ(out.module->settings.step_scale, 0.9);
+  EXPECT_NE(out.ir_text.find("step_scale 0.9 (user)"), std::string::npos) << out.ir_text;
+}
+
+TEST(StepScale, WarnsAtTheNodeThatMakesTheMarchSlow) {
+  CompileOutput out = compile("sphere { }\nbox {\n  size 1 3 1\n  twist 400\n}");
+  ASSERT_TRUE(out.ok);
+  EXPECT_NE(out.diagnostics.find("t.sdf:4:3: warning: this twist raises the distance field's Lipschitz bound to"),
+            std::string::npos)
+      << out.diagnostics;
+  EXPECT_EQ(compile("box { twist 10 }").diagnostics, "");
+}
+
+TEST(StepScale, WarnsWhenADistortionCannotBeBounded) {
+  CompileOutput out = compile("plane { twist 30 }");
+  ASSERT_TRUE(out.ok);
+  EXPECT_NE(out.diagnostics.find("warning: this twist acts on an unbounded shape"), std::string::npos) << out.diagnostics;
+  EXPECT_EQ(out.module->settings.step_scale, passes::kUnboundedStepScale);
+}
+
+}  // namespace
+}  // namespace sdfc

@@ -1,0 +1,131 @@
+// Blends, alterations, distortions and repetition: lowering, checks, the
+// zero-blend pass and what the code generator emits for them.
+#include <gtest/gtest.h>
+
+#include "driver/compile.h"
+#include "ir/verifier.h"
+#include "passes/zero_blends.h"
+#include "scene_helpers.h"
+
+namespace sdfc {
+namespace {
+
+using test::errors_of;
+using test::module_from;
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+std::string glsl_of(const std::string& source, bool optimize = true) {
+  CompileOptions options;
+  options.optimize = optimize;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("t.sdf", source, options);
+  EXPECT_TRUE(out.ok) << out.diagnostics;
+  return out.glsl;
+}
+
+TEST(Modifiers, BlendsLowerToTheirOperators) {
+  struct Case { const char* source; ir::Op op; double p0; };
+  const Case cases[] = {
+      {"sphere { }\nbox { blend smooth 0.5 }", ir::Op::SmoothUnion, 0.5},
+      {"sphere { }\nintersect box { blend smooth 0.25 }", ir::Op::SmoothIntersect, 0.25},
+      {"sphere { }\nsubtract box { blend smooth 0.125 }", ir::Op::SmoothSubtract, 0.125},
+      {"sphere { }\nbox { blend chamfer 0.2 }", ir::Op::ChamferUnion, 0.2},
+      {"sphere { }\nbox { blend stairs 0.3 4 }", ir::Op::StairsUnion, 0.3},
+  };
+  for (const Case& c : cases) {
+    ir::Module m = module_from(c.source);
+    EXPECT_TRUE(ir::verify(m).empty()) << c.source;
+    EXPECT_EQ(m.node(m.root).op, c.op) << c.source;
+    EXPECT_EQ(m.node(m.root).params[0], c.p0) << c.source;
+  }
+  EXPECT_EQ(module_from("sphere { }\nbox { blend stairs 0.3 4 }").node(ir::NodeId{2}).params[1], 4.0);
+}
+
+TEST(Modifiers, ModifiersWrapInsideTheTransformInTheDocumentedOrder) {
+  ir::Module m = module_from(
+      "sphere { position 1 0 0; elongate 1 0 0; round 0.1; onion 0.2 0.05; bend 10; twist 20; displace 0.1 3; repeat 4 0 0; "
+      "mirror z }");
+  std::vector<ir::Op> chain;
+  for (ir::NodeId id = m.root; ir::operand_count(m.node(id).op) == 1; id = m.node(id).operands[0]) chain.push_back(m.node(id).op);
+  std::vector<ir::Op> want = {ir::Op::Transform, ir::Op::Mirror, ir::Op::Repeat, ir::Op::Displace, ir::Op::Twist,
+                              ir::Op::Bend,      ir::Op::Onion,  ir::Op::Onion,  ir::Op::Round,    ir::Op::Elongate};
+  EXPECT_EQ(chain, want);
+}
+
+TEST(Modifiers, ModifiersApplyToTheObjectWithItsChildren) {
+  ir::Module m = module_from("box { round 0.1\n subtract sphere { radius 0.6 } }");
+  const ir::Node& r = m.node(m.root);
+  ASSERT_EQ(r.op, ir::Op::Round);
+  EXPECT_EQ(m.node(r.operands[0]).op, ir::Op::Subtract);
+}
+
+TEST(Modifiers, NonUniformScaleKeepsTheSmallestScaleAsDistanceFactor) {
+  ir::Module m = module_from("sphere { scale 2 1 0.5 }");
+  const ir::Node& t = m.node(m.root);
+  ASSERT_EQ(t.op, ir::Op::Transform);
+  EXPECT_EQ(t.params[0], 0.5);
+  EXPECT_EQ(t.params[4], 1.0);
+  EXPECT_EQ(t.params[8], 2.0);
+  EXPECT_EQ(t.params[12], 0.5);
+}
+
+TEST(Modifiers, BadModifierValuesAreCompileErrors) {
+  struct Case { const char* source; const char* message; };
+  const Case cases[] = {
+      {"sphere { blend smooth 1 }", "'blend' has nothing before it in the scene to blend with"},
+      {"sphere { }\nsubtract box { blend chamfer 0.1 }", "'blend chamfer' works with union only"},
+      {"sphere { }\nbox { blend smoth 1 }", "unknown blend style 'smoth'; did you mean 'smooth'?"},
+      {"sphere { }\nbox { blend smooth -1 }", "blend radius must not be negative"},
+      {"sphere { }\nbox { blend stairs 0.2 2.5 }", "stairs need a whole number of steps"},
+      {"sphere { }\nbox { blend chamfer 0 }", "'blend chamfer' needs a radius greater than 0"},
+      {"sphere { }\nbox { blend 0.5 }", "'blend' takes a style and a radius"},
+      {"box { twist 30 w }", "'twist' axis must be x, y or z"},
+      {"box { mirror x x }", "'mirror' names the x axis twice"},
+      {"box { mirror 1 }", "'mirror' expects the axes x, y or z"},
+      {"box { repeat_count 3 0 0 }", "'repeat_count' on the x axis needs a 'repeat' period"},
+      {"box { repeat 2 0 0; repeat_count 1.5 0 0 }", "'repeat_count' takes whole numbers"},
+      {"box { repeat -1 0 0 }", "'repeat' must not be negative"},
+      {"box { displace 0.1 0 }", "displacement frequency must be greater than 0"},
+      {"box { displace 0.1 }", "'displace' takes an amplitude and a frequency"},
+      {"box { onion 0 }", "'onion' must be greater than 0"},
+      {"box { round -0.1 }", "'round' must not be negative"},
+      {"box { elongate 1 -1 0 }", "'elongate' must not be negative"},
+      {"box { scale 1 0 1 }", "'scale' must be greater than 0"},
+      {"render { step_scale 0 }\nbox { }", "'step_scale' must be in (0, 1]"},
+  };
+  for (const Case& c : cases) {
+    std::string text = errors_of(c.source);
+    EXPECT_TRUE(has(text, c.message)) << "source: " << c.source << "\ngot:\n" << text;
+  }
+}
+
+TEST(ZeroBlends, SmoothWithZeroRadiusBecomesTheHardOperator) {
+  ir::Module m = module_from("sphere { }\nbox { blend smooth 0 }\nintersect torus { blend smooth 0 }");
+  ir::Module out = passes::lower_zero_blends(m);
+  EXPECT_TRUE(ir::verify(out).empty());
+  EXPECT_EQ(out.node(out.root).op, ir::Op::Intersect);
+  EXPECT_EQ(out.node(out.node(out.root).operands[0]).op, ir::Op::Union);
+  // Without the pass (-O0) the code generator still emits the exact hard op: no division by k.
+  std::string g = glsl_of("sphere { }\nbox { blend smooth 0 }", false);
+  EXPECT_FALSE(has(g, "smooth_min"));
+  EXPECT_TRUE(has(g, "= min(d"));
+}
+
+TEST(Modifiers, OnlyTheHelpersAModifierNeedsAreEmitted) {
+  std::string plain = glsl_of("sphere { }\nbox { }");
+  for (const char* helper : {"smooth_min", "chamfer_union", "stairs_union", "rotate2", "repeat_axis", "mix_material"})
+    EXPECT_FALSE(has(plain, helper)) << helper;
+  EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend smooth 0.3 }"), "float smooth_min("));
+  EXPECT_FALSE(has(glsl_of("sphere { }\nbox { blend smooth 0.3 }"), "mix_material"));  // one material: nothing to mix
+  EXPECT_TRUE(has(glsl_of("material a { }\nmaterial b { }\nsphere { material a }\nbox { material b; blend smooth 0.3 }"),
+                  "Material mix_material("));
+  EXPECT_TRUE(has(glsl_of("box { twist 30 }"), "vec2 rotate2("));
+  std::string rep = glsl_of("box { repeat 2 0 0 }");
+  EXPECT_TRUE(has(rep, "repeat_axis(p.x, 2.0)"));
+  EXPECT_TRUE(has(glsl_of("box { repeat 2 0 0; repeat_count 5 0 0 }"), "repeat_axis_limited(p.x, 2.0, 5.0)"));
+  EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend chamfer 0.1 }"), "float chamfer_union("));
+}
+
+}  // namespace
+}  // namespace sdfc

@@ -1,0 +1,121 @@
+// One small scene per modeling feature, rendered on the GPU and traced by the
+// CPU reference (tolerances in render_support.h), plus checks of what a
+// feature must do to the picture.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "evaluator.h"
+#include "image_output.h"
+#include "interface.h"
+#include "ir/camera_rays.h"
+#include "render_support.h"
+
+namespace sdfc {
+namespace {
+
+using namespace test;
+constexpr std::uint32_t kSize = 64;
+
+struct Feature {
+  const char* name;
+  const char* scene;  // objects only; camera and light are added
+};
+
+const Feature kFeatures[] = {
+    {"smooth_union", "box { size 1.2 }\nsphere { radius 0.7; position 0.6 0.5 -0.5; blend smooth 0.5 }"},
+    {"smooth_intersect", "box { size 1.2 }\nintersect sphere { radius 0.8; position 0.3 0.3 -0.3; blend smooth 0.3 }"},
+    {"smooth_subtract", "box { size 1.2 }\nsubtract sphere { radius 0.7; position 0.5 0.5 -0.5; blend smooth 0.3 }"},
+    {"smooth_zero", "box { size 1.2 }\nsphere { radius 0.7; position 0.6 0.5 -0.5; blend smooth 0 }"},
+    {"chamfer_union", "box { size 1.2 }\nbox { size 1; position 0.7 0.6 0; blend chamfer 0.2 }"},
+    {"stairs_union", "box { size 1.2 }\nbox { size 1; position 0.7 0.6 0; blend stairs 0.3 3 }"},
+    {"elongate", "torus { radius 0.5; tube 0.15; elongate 0.4 0 0.1; rotate -60 0 0 }"},
+    {"round", "box { size 1.2; round 0.15 }"},
+    {"onion", "sphere { radius 1; onion 0.1 0.03\n subtract box { size 1.2; position 0 0 -0.8 } }"},
+    {"displace", "sphere { radius 1; displace 0.08 8 }"},
+    {"twist", "box { size 0.7 2 0.7; twist 60 }"},
+    {"bend", "box { size 2.6 0.5 0.8; bend 35 }"},
+    {"repeat_infinite", "sphere { radius 0.3; repeat 1 0 1 }"},
+    {"repeat_limited", "box { size 0.3; repeat 0.6 0.6 0; repeat_count 3 3 0 }"},
+    {"mirror", "group { mirror x\n sphere { radius 0.5; position 0.8 0 0 } }"},
+    {"non_uniform_scale", "sphere { scale 1.6 0.8 0.5; rotate 0 30 20 }"},
+    {"nested_modifiers", "group { twist 30\n box { size 0.8 1.6 0.8; round 0.1\n subtract sphere { radius 0.55; blend smooth 0.1 } } }"},
+};
+
+void PrintTo(const Feature& f, std::ostream* os) { *os << f.name; }
+
+std::string with_camera(const char* objects) {
+  return std::string("camera { position 0 1.5 -4; target 0 0 0; fov 55 }\nrender { max_steps 200 }\n"
+                     "directional_light { direction -0.4 -1 0.5; shadows on }\n") +
+         objects + "\n";
+}
+
+class FeatureRender : public ::testing::TestWithParam<Feature> {};
+
+TEST_P(FeatureRender, GpuMatchesCpuReference) {
+  const Feature& f = GetParam();
+  CompileOutput out = compile(with_camera(f.scene));
+  ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
+  rt::Frame frame = render(out, iface::kViewShaded, kSize, kSize);
+  EXPECT_EQ(rt::count_non_finite(frame), 0u) << f.name;
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < std::size_t{kSize} * kSize; ++i) hits += frame.pixels[4 * i + 3] >= 0;
+  EXPECT_GT(hits, std::size_t{kSize} * kSize / 20) << f.name << ": the shape should be in view";
+  expect_matches_reference(f.name, frame, *out.module);
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Features, FeatureRender, ::testing::ValuesIn(kFeatures),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(FeatureRender, ZeroBlendRendersExactlyLikeTheHardOperator) {
+  rt::Frame hard = render(compile(with_camera("box { size 1.2 }\nsphere { radius 0.7; position 0.6 0.5 -0.5 }")),
+                          iface::kViewShaded, kSize, kSize);
+  rt::Frame zero = render(compile(with_camera(kFeatures[3].scene)), iface::kViewShaded, kSize, kSize);
+  EXPECT_EQ(hard.pixels, zero.pixels);
+}
+
+// With full ambient light and no lights, a pixel's colour is its material's
+// diffuse colour: across a smooth union it must follow the reference's blend.
+TEST(FeatureRender, SmoothUnionBlendsMaterialsLikeTheReference) {
+  CompileOutput out = compile(
+      "camera { position 0 0 -5; target 0 0 0; fov 40 }\nambient 1\n"
+      "material red { diffuse 1 0 0 }\nmaterial blue { diffuse 0 0 1 }\n"
+      "sphere { radius 0.8; position -0.6 0 0; material red }\n"
+      "sphere { radius 0.8; position 0.6 0 0; material blue; blend smooth 0.8 }\n");
+  rt::Frame f = render(out, iface::kViewShaded, kSize, kSize);
+  ir::CameraBasis cam = ir::camera_basis(out.module->camera);
+  std::size_t checked = 0, mixed = 0;
+  double worst = 0;
+  for (std::uint32_t y = 0; y < kSize; ++y)
+    for (std::uint32_t x = 0; x < kSize; ++x) {
+      const float* px = &f.pixels[4 * (std::size_t{y} * kSize + x)];
+      if (px[3] < 0) continue;
+      ir::Vec3 d = ir::camera_ray(cam, x, y, kSize, kSize);
+      ir::Vec3 p{cam.position.x + px[3] * d.x, cam.position.y + px[3] * d.y, cam.position.z + px[3] * d.z};
+      reference::Sample s = reference::evaluate(*out.module, p);
+      worst = std::max({worst, std::abs(px[0] - s.blended.diffuse.x), std::abs(px[2] - s.blended.diffuse.z)});
+      mixed += px[0] > 0.2f && px[2] > 0.2f;
+      ++checked;
+    }
+  EXPECT_GT(checked, 500u);
+  EXPECT_GT(mixed, 20u) << "the seam should show blended colours";
+  EXPECT_LT(worst, 0.02) << "GPU colour vs the reference's blended material";
+}
+
+// Without the compiler's step reduction a strong twist overshoots and tears;
+// with it, the render matches the reference. Forcing step_scale 1 must be worse.
+TEST(FeatureRender, StepReductionIsWhatMakesDistortionsRenderRight) {
+  const char* twisted = "box { size 0.6 2.2 0.6; twist 150 }";
+  CompileOutput bounded = compile(with_camera(twisted));
+  ASSERT_LT(bounded.module->settings.step_scale, 0.5);
+  CompileOutput forced = compile(std::string("render { step_scale 1 }\n") + with_camera(twisted));
+  reference::TraceImage cpu = reference::trace(*bounded.module, kSize, kSize);
+  Comparison good = compare(render(bounded, iface::kViewShaded, kSize, kSize), cpu);
+  Comparison bad = compare(render(forced, iface::kViewShaded, kSize, kSize), cpu);
+  std::cout << "bounded: " << good.summary() << "\nstep_scale 1: " << bad.summary() << "\n";
+  EXPECT_LT(good.mask_differs + good.depth_out_of_tolerance, bad.mask_differs + bad.depth_out_of_tolerance);
+}
+
+}  // namespace
+}  // namespace sdfc
