@@ -48,5 +48,8 @@ void main() {
   float t = march(kCameraPosition, rd);
   vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
   if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+#ifdef SDFC_INSTRUMENTED
+  color = vec3(float(g_primitive_evaluations), 0.0, 0.0);
+#endif
   out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
 }

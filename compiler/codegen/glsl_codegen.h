@@ -9,6 +9,7 @@ namespace sdfc::codegen {
 
 struct GlslOptions {
   const SourceFile* source = nullptr;  // for "line N" comments; optional
+  bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
 };
 
 // Throws std::logic_error when the module fails the verifier: back ends accept

@@ -31,6 +31,7 @@ class Emitter {
   }
 
   std::set<std::string> snippets;
+  void instrument() { instrument_ = true; }
 
  private:
   // A node under a different point variable is a different evaluation.
@@ -49,6 +50,7 @@ class Emitter {
     comment_ = where.empty() ? "" : fmt::format("  // {}", where);
     if (ir::is_primitive(n.op)) {
       snippets.insert(primitive_snippet(n.op));
+      if (instrument_ && !track_) body_ += "  g_primitive_evaluations += 1u;\n";
       return {define("float", "d", primitive_call(n, p), comment_), track_ ? material_name_(n.material) : ""};
     }
     switch (n.op) {
@@ -212,6 +214,7 @@ class Emitter {
   bool track_;
   const std::function<std::string(ir::NodeId)>& describe_;
   const std::function<std::string(std::uint32_t)>& material_name_;
+  bool instrument_ = false;
   std::vector<double> radii_;  // per node, for the distortion guards
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
   std::string body_;
@@ -222,9 +225,10 @@ class Emitter {
 }  // namespace
 
 SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
-                                const std::function<std::string(std::uint32_t)>& material_name) {
+                                const std::function<std::string(std::uint32_t)>& material_name, bool instrument) {
   SdfFunctions out;
   Emitter distance(module, false, describe, material_name);
+  if (instrument) distance.instrument();
   out.distance = distance.function("float scene_distance(vec3 p)", false);
   out.snippets = distance.snippets;
   if (module.materials.size() > 1) {

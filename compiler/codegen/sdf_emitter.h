@@ -21,6 +21,6 @@ struct SdfFunctions {
 // `describe` turns a node origin into a short comment ("line 4"), or "".
 // `material_name(i)` is the GLSL constant holding material i.
 SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
-                                const std::function<std::string(std::uint32_t)>& material_name);
+                                const std::function<std::string(std::uint32_t)>& material_name, bool instrument = false);
 
 }  // namespace sdfc::codegen

@@ -119,3 +119,27 @@ TEST(FeatureRender, StepReductionIsWhatMakesDistortionsRenderRight) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// The instrumented build counts primitive evaluations: in the distance view
+// (no shading) that is primitives × march steps, and the CPU reference counts
+// the same steps.
+TEST(InstrumentedRender, CountsPrimitiveEvaluationsPerPixel) {
+  CompileOptions options;
+  options.instrument_evaluations = true;
+  CompileOutput out = compile_source("t.sdf",
+                                     "camera { position 0 1 -4; target 0 0 0 }\nsphere { position -0.8 0 0 }\n"
+                                     "union box { position 0.8 0 0 }\n",
+                                     options);
+  ASSERT_TRUE(out.ok) << out.diagnostics;
+  rt::Frame f = test::render(out, iface::kViewDistance, 48, 48);
+  reference::TraceImage cpu = reference::trace(*out.module, 48, 48);
+  std::size_t equal = 0;
+  for (std::size_t i = 0; i < 48 * 48; ++i) equal += f.pixels[4 * i] == 2.0f * cpu.steps[i];
+  EXPECT_GE(equal, 48u * 48u * 99 / 100) << equal << " of " << 48 * 48 << " pixels count 2 x the reference's steps";
+}
+
+}  // namespace
+}  // namespace sdfc
