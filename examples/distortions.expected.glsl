@@ -20,7 +20,8 @@ using uint = std::uint32_t;
 
 // Storage buffer of vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing.
+// the ray, or -1 for a ray that hit nothing. A shader compiled with
+// instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -214,5 +215,8 @@ void main() {
   float t = march(kCameraPosition, rd);
   vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
   if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+#ifdef SDFC_INSTRUMENTED
+  color = vec3(float(g_primitive_evaluations), 0.0, 0.0);
+#endif
   out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
 }

@@ -8,60 +8,103 @@
 
 namespace sdfc::analysis {
 
-std::vector<double> bounding_radii(const ir::Module& m) {
-  std::vector<double> r(m.nodes().size());
+namespace {
+
+constexpr BoundingSphere kUnbounded{{}, INFINITY};
+
+ir::Vec3 sub(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+// The smallest sphere enclosing both.
+BoundingSphere enclose(const BoundingSphere& a, const BoundingSphere& b) {
+  if (!a.bounded() || !b.bounded()) return kUnbounded;
+  ir::Vec3 d = sub(b.center, a.center);
+  double dist = length(d);
+  if (dist + b.radius <= a.radius) return a;
+  if (dist + a.radius <= b.radius) return b;
+  double radius = (dist + a.radius + b.radius) / 2;
+  double t = (radius - a.radius) / dist;
+  return {{a.center.x + d.x * t, a.center.y + d.y * t, a.center.z + d.z * t}, radius};
+}
+
+BoundingSphere grow(BoundingSphere s, double by) {
+  s.radius += by;
+  return s;
+}
+
+BoundingSphere smaller(const BoundingSphere& a, const BoundingSphere& b) { return a.radius <= b.radius ? a : b; }
+
+}  // namespace
+
+bool BoundingSphere::bounded() const { return std::isfinite(radius); }
+
+std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
+  std::vector<BoundingSphere> s(m.nodes().size());
   // Operands precede users, so one forward sweep sees every operand first.
   for (std::size_t i = 0; i < m.nodes().size(); ++i) {
     const ir::Node& n = m.nodes()[i];
     const auto& k = n.params;
     if (ir::is_primitive(n.op)) {
-      r[i] = ir::primitive_facts(n.op).bounding_radius(n);
+      double r = ir::primitive_facts(n.op).bounding_radius(n);
+      s[i] = std::isfinite(r) ? BoundingSphere{{}, r} : kUnbounded;
       continue;
     }
-    double a = r[n.operands[0].index];
-    double b = ir::operand_count(n.op) == 2 ? r[n.operands[1].index] : 0;
+    const BoundingSphere& a = s[n.operands[0].index];
+    const BoundingSphere& b = ir::operand_count(n.op) == 2 ? s[n.operands[1].index] : kUnbounded;
     switch (n.op) {
-      case ir::Op::Union: r[i] = std::max(a, b); break;
+      case ir::Op::Union: s[i] = enclose(a, b); break;
       // A blend lowers the distance by at most k/4 (the polynomial's peak), so
       // the surface grows by at most that much.
-      case ir::Op::SmoothUnion: r[i] = std::max(a, b) + k[0] / 4; break;
-      case ir::Op::ChamferUnion: r[i] = std::max(a, b) + k[0] / 2; break;
-      case ir::Op::StairsUnion: r[i] = std::max(a, b) + k[0]; break;
+      case ir::Op::SmoothUnion: s[i] = grow(enclose(a, b), k[0] / 4); break;
+      case ir::Op::ChamferUnion: s[i] = grow(enclose(a, b), k[0] / 2); break;
+      case ir::Op::StairsUnion: s[i] = grow(enclose(a, b), k[0]); break;
+      // The result lies inside both operands: either sphere encloses it.
       case ir::Op::Intersect:
-      case ir::Op::SmoothIntersect: r[i] = std::min(a, b); break;
+      case ir::Op::SmoothIntersect: s[i] = smaller(a, b); break;
       case ir::Op::Subtract:
-      case ir::Op::SmoothSubtract: r[i] = a; break;
+      case ir::Op::SmoothSubtract: s[i] = a; break;
       case ir::Op::Round:
-      case ir::Op::Onion: r[i] = a + k[0]; break;
-      case ir::Op::Elongate: r[i] = a + length({k[0], k[1], k[2]}); break;
-      case ir::Op::Displace: r[i] = a + std::abs(k[0]); break;
-      // Rotations about axes through the origin and reflections keep |p|.
+      case ir::Op::Onion: s[i] = grow(a, k[0]); break;
+      case ir::Op::Elongate: s[i] = grow(a, length({k[0], k[1], k[2]})); break;
+      case ir::Op::Displace: s[i] = grow(a, std::abs(k[0])); break;
+      // Rotations about axes through the origin and reflections keep |p|:
+      // the origin-centred sphere through the child's farthest point encloses them.
       case ir::Op::Twist:
       case ir::Op::Bend:
-      case ir::Op::Mirror: r[i] = a; break;
+      case ir::Op::Mirror: s[i] = a.bounded() ? BoundingSphere{{}, length(a.center) + a.radius} : kUnbounded; break;
       case ir::Op::Repeat: {
         double span2 = 0;
+        bool infinite = false;
         for (int axis = 0; axis < 3; ++axis) {
           if (k[axis] == 0) continue;
-          if (k[3 + axis] == 0) span2 = INFINITY;
+          if (k[3 + axis] == 0) infinite = true;
           double half = k[axis] * (k[3 + axis] - 1) / 2;
           span2 += half * half;
         }
-        r[i] = a + std::sqrt(span2);
+        // Each copy is the child's cell content, which lies within |p| ≤ |c| + r of its cell centre.
+        s[i] = infinite || !a.bounded() ? kUnbounded : BoundingSphere{{}, std::sqrt(span2) + length(a.center) + a.radius};
         break;
       }
       case ir::Op::Transform: {
-        // The child's origin sits at -L⁻¹o in this frame; L⁻¹ stretches by at most 1/σmin(L).
+        if (!a.bounded()) {
+          s[i] = kUnbounded;
+          break;
+        }
+        // q = L p + o, so the child's centre c is at L⁻¹(c - o) here; L⁻¹ stretches by at most 1/σmin(L).
         Mat3 l;
         for (int j = 0; j < 9; ++j) l[j] = k[j];
-        Mat3 inv = inverse(l);
-        ir::Vec3 centre = mat_vec(inv, {-k[9], -k[10], -k[11]});
-        r[i] = length(centre) + a / singular_values(l).smallest;
+        ir::Vec3 centre = mat_vec(inverse(l), sub(a.center, {k[9], k[10], k[11]}));
+        s[i] = {centre, a.radius / singular_values(l).smallest};
         break;
       }
-      default: r[i] = INFINITY; break;
+      default: s[i] = kUnbounded; break;
     }
   }
+  return s;
+}
+
+std::vector<double> bounding_radii(const ir::Module& module) {
+  std::vector<double> r;
+  for (const BoundingSphere& s : bounding_spheres(module)) r.push_back(s.bounded() ? length(s.center) + s.radius : INFINITY);
   return r;
 }
 

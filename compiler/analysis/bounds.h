@@ -1,5 +1,5 @@
-// Conservative extents of every node's shape: the radius of a sphere centred
-// on the node's local origin that encloses it (infinity when unbounded).
+// Conservative extents of every node's shape, in the node's own frame: a
+// sphere that encloses it (radius infinity when unbounded).
 #pragma once
 #include <vector>
 
@@ -7,7 +7,16 @@
 
 namespace sdfc::analysis {
 
+struct BoundingSphere {
+  ir::Vec3 center;
+  double radius = 0;  // infinity: unbounded
+  bool bounded() const;
+};
+
 // Indexed by NodeId::index.
+std::vector<BoundingSphere> bounding_spheres(const ir::Module& module);
+
+// Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);
 
 // Twist and bend stretch space more the farther a point is from their axis, so
