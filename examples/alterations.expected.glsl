@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -89,45 +90,65 @@ float sd_torus(vec3 p, vec2 t) {
 float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 0.8, 0.0);  // line 15
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 15
-  vec3 p2 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 0.0, 0.0);  // line 17
-  vec3 p3 = p2 - clamp(p2, -vec3(0.4, 0.0, 0.0), vec3(0.4, 0.0, 0.0));
-  float d4 = sd_torus(p3, vec2(0.5, 0.2));  // line 17
-  float d5 = min(d1, d4);  // line 17
-  float d6 = sd_box(p, vec3(0.55, 0.55, 0.55));  // line 26
-  float d7 = d6 - 0.2;  // line 28
-  float d8 = min(d5, d7);  // line 26
-  vec3 p9 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-2.4432008, 0.0, 0.88925236);  // line 32
-  float d10 = sd_box(p9, vec3(0.7, 0.7, 0.7));  // line 32
-  vec3 p11 = p9 + vec3(0.7, -0.7, 0.7);  // line 38
-  float d12 = sd_box(p11, vec3(0.5, 0.5, 0.5));  // line 38
-  float d13 = max(d10, -d12);  // line 38
-  float d14 = abs(d13) - 0.06;  // line 34
-  float d15 = min(d8, d14);  // line 32
-  return d15;
+  float d2 = d1;  // line 32
+  if (length(p - vec3(0.08621778, 0.0, 0.0)) - 3.7862177 < d2) {
+    if (length(p - vec3(-2.6, 0.0, 0.0)) - 1.1 < d2) {
+      vec3 p3 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 0.0, 0.0);  // line 17
+      vec3 p4 = p3 - clamp(p3, -vec3(0.4, 0.0, 0.0), vec3(0.4, 0.0, 0.0));
+      float d5 = sd_torus(p4, vec2(0.5, 0.2));  // line 17
+      d2 = min(d2, d5);
+    }
+    if (length(p - vec3(1.3599038, 0.0, 0.0)) - 2.5125318 < d2) {
+      if (length(p) - 1.152628 < d2) {
+        float d6 = sd_box(p, vec3(0.55, 0.55, 0.55));  // line 26
+        float d7 = d6 - 0.2;  // line 28
+        d2 = min(d2, d7);
+      }
+      if (length(p - vec3(2.6, 0.0, 0.0)) - 1.2724355 < d2) {
+        vec3 p8 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-2.4432008, 0.0, 0.88925236);  // line 32
+        float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 32
+        vec3 p10 = p8 + vec3(0.7, -0.7, 0.7);  // line 38
+        float d11 = sd_box(p10, vec3(0.5, 0.5, 0.5));  // line 38
+        float d12 = max(d9, -d11);  // line 38
+        float d13 = abs(d12) - 0.06;  // line 34
+        d2 = min(d2, d13);
+      }
+    }
+  }
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   vec3 p0 = p + vec3(0.0, 0.8, 0.0);  // line 15
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 15
-  vec3 p2 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 0.0, 0.0);  // line 17
-  vec3 p3 = p2 - clamp(p2, -vec3(0.4, 0.0, 0.0), vec3(0.4, 0.0, 0.0));
-  float d4 = sd_torus(p3, vec2(0.5, 0.2));  // line 17
-  float d5 = min(d1, d4);  // line 17
-  Material m6 = d1 <= d4 ? kMaterial0 : kMaterial1;
-  float d7 = sd_box(p, vec3(0.55, 0.55, 0.55));  // line 26
-  float d8 = d7 - 0.2;  // line 28
-  float d9 = min(d5, d8);  // line 26
-  Material m10 = d5 <= d8 ? m6 : kMaterial2;
-  vec3 p11 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-2.4432008, 0.0, 0.88925236);  // line 32
-  float d12 = sd_box(p11, vec3(0.7, 0.7, 0.7));  // line 32
-  vec3 p13 = p11 + vec3(0.7, -0.7, 0.7);  // line 38
-  float d14 = sd_box(p13, vec3(0.5, 0.5, 0.5));  // line 38
-  float d15 = max(d12, -d14);  // line 38
-  float d16 = abs(d15) - 0.06;  // line 34
-  float d17 = min(d9, d16);  // line 32
-  Material m18 = d9 <= d16 ? m10 : kMaterial3;
-  return m18;
+  float d2 = d1;  // line 32
+  Material m3 = kMaterial0;
+  if (length(p - vec3(0.08621778, 0.0, 0.0)) - 3.7862177 < d2) {
+    if (length(p - vec3(-2.6, 0.0, 0.0)) - 1.1 < d2) {
+      vec3 p4 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 0.0, 0.0);  // line 17
+      vec3 p5 = p4 - clamp(p4, -vec3(0.4, 0.0, 0.0), vec3(0.4, 0.0, 0.0));
+      float d6 = sd_torus(p5, vec2(0.5, 0.2));  // line 17
+      if (d6 < d2) { d2 = d6; m3 = kMaterial1; }
+    }
+    if (length(p - vec3(1.3599038, 0.0, 0.0)) - 2.5125318 < d2) {
+      if (length(p) - 1.152628 < d2) {
+        float d7 = sd_box(p, vec3(0.55, 0.55, 0.55));  // line 26
+        float d8 = d7 - 0.2;  // line 28
+        if (d8 < d2) { d2 = d8; m3 = kMaterial2; }
+      }
+      if (length(p - vec3(2.6, 0.0, 0.0)) - 1.2724355 < d2) {
+        vec3 p9 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-2.4432008, 0.0, 0.88925236);  // line 32
+        float d10 = sd_box(p9, vec3(0.7, 0.7, 0.7));  // line 32
+        vec3 p11 = p9 + vec3(0.7, -0.7, 0.7);  // line 38
+        float d12 = sd_box(p11, vec3(0.5, 0.5, 0.5));  // line 38
+        float d13 = max(d10, -d12);  // line 38
+        float d14 = abs(d13) - 0.06;  // line 34
+        if (d14 < d2) { d2 = d14; m3 = kMaterial3; }
+      }
+    }
+  }
+  return m3;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

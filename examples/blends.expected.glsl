@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -116,82 +117,116 @@ float sd_sphere(vec3 p, float r) {
 float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 13
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
-  vec3 p2 = p + vec3(4.2, 0.0, 0.0);  // line 16
-  float d3 = sd_box(p2, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p4 = p2 + vec3(-0.7, -0.6, 0.6);  // line 20
-  float d5 = sd_sphere(p4, 0.9);  // line 20
-  float d6 = smooth_min(d3, d5, 1.0);  // line 20
-  float d7 = min(d1, d6);  // line 16
-  vec3 p8 = p + vec3(2.1, 0.0, 0.0);  // line 23
-  float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p10 = p8 + vec3(-0.5, -0.4, 0.4);  // line 27
-  float d11 = sd_sphere(p10, 0.9);  // line 20
-  float d12 = -smooth_min(-d9, -d11, 0.3);  // line 27
-  float d13 = min(d7, d12);  // line 23
-  float d14 = sd_box(p, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p15 = p + vec3(-0.6, -0.6, 0.6);  // line 33
-  float d16 = sd_sphere(p15, 0.9);  // line 20
-  float d17 = -smooth_min(-d14, d16, 0.3);  // line 33
-  float d18 = min(d13, d17);  // line 30
-  vec3 p19 = p + vec3(-2.1, 0.0, 0.0);  // line 36
-  float d20 = sd_box(p19, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p21 = p19 + vec3(-0.7, -0.6, 0.6);  // line 20
-  float d22 = sd_sphere(p21, 0.9);  // line 20
-  float d23 = chamfer_union(d20, d22, 0.3);  // line 40
-  float d24 = min(d18, d23);  // line 36
-  vec3 p25 = p + vec3(-4.2, 0.0, 0.0);  // line 43
-  float d26 = sd_box(p25, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p27 = p25 + vec3(-0.7, -0.6, 0.6);  // line 20
-  float d28 = sd_sphere(p27, 0.9);  // line 20
-  float d29 = stairs_union(d26, d28, 0.5, 4.0);  // line 47
-  float d30 = min(d24, d29);  // line 43
-  return d30;
+  float d2 = d1;  // line 43
+  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1860323 < d2) {
+    if (length(p - vec3(-3.2498708, 0.26993674, -0.26993674)) - 2.5600922 < d2) {
+      if (length(p - vec3(-3.9494114, 0.2147903, -0.2147903)) - 1.8562177 < d2) {
+        vec3 p3 = p + vec3(4.2, 0.0, 0.0);  // line 16
+        float d4 = sd_box(p3, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p5 = p3 + vec3(-0.7, -0.6, 0.6);  // line 20
+        float d6 = sd_sphere(p5, 0.9);  // line 20
+        float d7 = smooth_min(d4, d6, 1.0);  // line 20
+        d2 = min(d2, d7);
+      }
+      if (length(p - vec3(-1.6, 0.4, -0.4)) - 0.9 < d2) {
+        vec3 p8 = p + vec3(2.1, 0.0, 0.0);  // line 23
+        float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p10 = p8 + vec3(-0.5, -0.4, 0.4);  // line 27
+        float d11 = sd_sphere(p10, 0.9);  // line 20
+        float d12 = -smooth_min(-d9, -d11, 0.3);  // line 27
+        d2 = min(d2, d12);
+      }
+    }
+    if (length(p - vec3(2.6690114, 0.16033101, -0.16033101)) - 3.8910608 < d2) {
+      if (length(p) - 1.2124356 < d2) {
+        float d13 = sd_box(p, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p14 = p + vec3(-0.6, -0.6, 0.6);  // line 33
+        float d15 = sd_sphere(p14, 0.9);  // line 20
+        float d16 = -smooth_min(-d13, d15, 0.3);  // line 33
+        d2 = min(d2, d16);
+      }
+      if (length(p - vec3(3.5755887, 0.2147903, -0.2147903)) - 2.9812179 < d2) {
+        if (length(p - vec3(2.3505888, 0.2147903, -0.2147903)) - 1.7562178 < d2) {
+          vec3 p17 = p + vec3(-2.1, 0.0, 0.0);  // line 36
+          float d18 = sd_box(p17, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p19 = p17 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d20 = sd_sphere(p19, 0.9);  // line 20
+          float d21 = chamfer_union(d18, d20, 0.3);  // line 40
+          d2 = min(d2, d21);
+        }
+        if (length(p - vec3(4.4505887, 0.2147903, -0.2147903)) - 2.1062179 < d2) {
+          vec3 p22 = p + vec3(-4.2, 0.0, 0.0);  // line 43
+          float d23 = sd_box(p22, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p24 = p22 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d25 = sd_sphere(p24, 0.9);  // line 20
+          float d26 = stairs_union(d23, d25, 0.5, 4.0);  // line 47
+          d2 = min(d2, d26);
+        }
+      }
+    }
+  }
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 13
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
-  vec3 p2 = p + vec3(4.2, 0.0, 0.0);  // line 16
-  float d3 = sd_box(p2, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p4 = p2 + vec3(-0.7, -0.6, 0.6);  // line 20
-  float d5 = sd_sphere(p4, 0.9);  // line 20
-  float d6 = smooth_min(d3, d5, 1.0);  // line 20
-  Material m7 = mix_material(kMaterial2, kMaterial1, smooth_weight(d3, d5, 1.0));
-  float d8 = min(d1, d6);  // line 16
-  Material m9 = d1 <= d6 ? kMaterial0 : m7;
-  vec3 p10 = p + vec3(2.1, 0.0, 0.0);  // line 23
-  float d11 = sd_box(p10, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p12 = p10 + vec3(-0.5, -0.4, 0.4);  // line 27
-  float d13 = sd_sphere(p12, 0.9);  // line 20
-  float d14 = -smooth_min(-d11, -d13, 0.3);  // line 27
-  Material m15 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d11, -d13, 0.3));
-  float d16 = min(d8, d14);  // line 23
-  Material m17 = d8 <= d14 ? m9 : m15;
-  float d18 = sd_box(p, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p19 = p + vec3(-0.6, -0.6, 0.6);  // line 33
-  float d20 = sd_sphere(p19, 0.9);  // line 20
-  float d21 = -smooth_min(-d18, d20, 0.3);  // line 33
-  Material m22 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d18, d20, 0.3));
-  float d23 = min(d16, d21);  // line 30
-  Material m24 = d16 <= d21 ? m17 : m22;
-  vec3 p25 = p + vec3(-2.1, 0.0, 0.0);  // line 36
-  float d26 = sd_box(p25, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p27 = p25 + vec3(-0.7, -0.6, 0.6);  // line 20
-  float d28 = sd_sphere(p27, 0.9);  // line 20
-  float d29 = chamfer_union(d26, d28, 0.3);  // line 40
-  Material m30 = d26 <= d28 ? kMaterial1 : kMaterial2;
-  float d31 = min(d23, d29);  // line 36
-  Material m32 = d23 <= d29 ? m24 : m30;
-  vec3 p33 = p + vec3(-4.2, 0.0, 0.0);  // line 43
-  float d34 = sd_box(p33, vec3(0.7, 0.7, 0.7));  // line 16
-  vec3 p35 = p33 + vec3(-0.7, -0.6, 0.6);  // line 20
-  float d36 = sd_sphere(p35, 0.9);  // line 20
-  float d37 = stairs_union(d34, d36, 0.5, 4.0);  // line 47
-  Material m38 = d34 <= d36 ? kMaterial1 : kMaterial2;
-  float d39 = min(d31, d37);  // line 43
-  Material m40 = d31 <= d37 ? m32 : m38;
-  return m40;
+  float d2 = d1;  // line 43
+  Material m3 = kMaterial0;
+  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1860323 < d2) {
+    if (length(p - vec3(-3.2498708, 0.26993674, -0.26993674)) - 2.5600922 < d2) {
+      if (length(p - vec3(-3.9494114, 0.2147903, -0.2147903)) - 1.8562177 < d2) {
+        vec3 p4 = p + vec3(4.2, 0.0, 0.0);  // line 16
+        float d5 = sd_box(p4, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p6 = p4 + vec3(-0.7, -0.6, 0.6);  // line 20
+        float d7 = sd_sphere(p6, 0.9);  // line 20
+        float d8 = smooth_min(d5, d7, 1.0);  // line 20
+        Material m9 = mix_material(kMaterial2, kMaterial1, smooth_weight(d5, d7, 1.0));
+        if (d8 < d2) { d2 = d8; m3 = m9; }
+      }
+      if (length(p - vec3(-1.6, 0.4, -0.4)) - 0.9 < d2) {
+        vec3 p10 = p + vec3(2.1, 0.0, 0.0);  // line 23
+        float d11 = sd_box(p10, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p12 = p10 + vec3(-0.5, -0.4, 0.4);  // line 27
+        float d13 = sd_sphere(p12, 0.9);  // line 20
+        float d14 = -smooth_min(-d11, -d13, 0.3);  // line 27
+        Material m15 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d11, -d13, 0.3));
+        if (d14 < d2) { d2 = d14; m3 = m15; }
+      }
+    }
+    if (length(p - vec3(2.6690114, 0.16033101, -0.16033101)) - 3.8910608 < d2) {
+      if (length(p) - 1.2124356 < d2) {
+        float d16 = sd_box(p, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p17 = p + vec3(-0.6, -0.6, 0.6);  // line 33
+        float d18 = sd_sphere(p17, 0.9);  // line 20
+        float d19 = -smooth_min(-d16, d18, 0.3);  // line 33
+        Material m20 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d16, d18, 0.3));
+        if (d19 < d2) { d2 = d19; m3 = m20; }
+      }
+      if (length(p - vec3(3.5755887, 0.2147903, -0.2147903)) - 2.9812179 < d2) {
+        if (length(p - vec3(2.3505888, 0.2147903, -0.2147903)) - 1.7562178 < d2) {
+          vec3 p21 = p + vec3(-2.1, 0.0, 0.0);  // line 36
+          float d22 = sd_box(p21, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p23 = p21 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d24 = sd_sphere(p23, 0.9);  // line 20
+          float d25 = chamfer_union(d22, d24, 0.3);  // line 40
+          Material m26 = d22 <= d24 ? kMaterial1 : kMaterial2;
+          if (d25 < d2) { d2 = d25; m3 = m26; }
+        }
+        if (length(p - vec3(4.4505887, 0.2147903, -0.2147903)) - 2.1062179 < d2) {
+          vec3 p27 = p + vec3(-4.2, 0.0, 0.0);  // line 43
+          float d28 = sd_box(p27, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p29 = p27 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d30 = sd_sphere(p29, 0.9);  // line 20
+          float d31 = stairs_union(d28, d30, 0.5, 4.0);  // line 47
+          Material m32 = d28 <= d30 ? kMaterial1 : kMaterial2;
+          if (d31 < d2) { d2 = d31; m3 = m32; }
+        }
+      }
+    }
+  }
+  return m3;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -87,54 +88,80 @@ float sd_sphere(vec3 p, float r) {
 float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 21
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
-  vec3 p2 = p + vec3(3.0, 0.0, 0.0);  // line 24
-  float d3 = sd_box(p2, vec3(0.8, 0.8, 0.8));  // line 24
-  vec3 p4 = p2 + vec3(-0.6, -0.6, 0.6);  // line 28
-  float d5 = sd_sphere(p4, 1.0);  // line 28
-  float d6 = min(d3, d5);  // line 28
-  float d7 = min(d1, d6);  // line 24
-  float d8 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
-  vec3 p9 = p + vec3(-0.6, -0.6, 0.6);  // line 28
-  float d10 = sd_sphere(p9, 1.0);  // line 28
-  float d11 = max(d8, d10);  // line 35
-  float d12 = min(d7, d11);  // line 32
-  vec3 p13 = p + vec3(-3.0, 0.0, 0.0);  // line 39
-  float d14 = sd_box(p13, vec3(0.8, 0.8, 0.8));  // line 24
-  vec3 p15 = p13 + vec3(-0.6, -0.6, 0.6);  // line 28
-  float d16 = sd_sphere(p15, 1.0);  // line 28
-  float d17 = max(d14, -d16);  // line 43
-  float d18 = min(d12, d17);  // line 39
-  return d18;
+  float d2 = d1;  // line 39
+  if (length(p - vec3(-0.038248695, 0.22678834, -0.22678834)) - 4.4860353 < d2) {
+    if (length(p - vec3(-2.8113248, 0.18867514, -0.18867514)) - 1.7124356 < d2) {
+      vec3 p3 = p + vec3(3.0, 0.0, 0.0);  // line 24
+      float d4 = sd_box(p3, vec3(0.8, 0.8, 0.8));  // line 24
+      float d5 = d4;  // line 28
+      if (length(p3 - vec3(0.6, 0.6, -0.6)) - 1.0 < d5) {
+        vec3 p6 = p3 + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d7 = sd_sphere(p6, 1.0);  // line 28
+        d5 = min(d5, d7);
+      }
+      d2 = min(d2, d5);
+    }
+    if (length(p - vec3(1.9817927, 0.25455183, -0.25455183)) - 2.4656124 < d2) {
+      if (length(p - vec3(0.6, 0.6, -0.6)) - 1.0 < d2) {
+        float d8 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p9 = p + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d10 = sd_sphere(p9, 1.0);  // line 28
+        float d11 = max(d8, d10);  // line 35
+        d2 = min(d2, d11);
+      }
+      if (length(p - vec3(3.0, 0.0, 0.0)) - 1.3856406 < d2) {
+        vec3 p12 = p + vec3(-3.0, 0.0, 0.0);  // line 39
+        float d13 = sd_box(p12, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p14 = p12 + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d15 = sd_sphere(p14, 1.0);  // line 28
+        float d16 = max(d13, -d15);  // line 43
+        d2 = min(d2, d16);
+      }
+    }
+  }
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 21
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
-  vec3 p2 = p + vec3(3.0, 0.0, 0.0);  // line 24
-  float d3 = sd_box(p2, vec3(0.8, 0.8, 0.8));  // line 24
-  vec3 p4 = p2 + vec3(-0.6, -0.6, 0.6);  // line 28
-  float d5 = sd_sphere(p4, 1.0);  // line 28
-  float d6 = min(d3, d5);  // line 28
-  Material m7 = d3 <= d5 ? kMaterial1 : kMaterial2;
-  float d8 = min(d1, d6);  // line 24
-  Material m9 = d1 <= d6 ? kMaterial0 : m7;
-  float d10 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
-  vec3 p11 = p + vec3(-0.6, -0.6, 0.6);  // line 28
-  float d12 = sd_sphere(p11, 1.0);  // line 28
-  float d13 = max(d10, d12);  // line 35
-  Material m14 = d10 >= d12 ? kMaterial1 : kMaterial2;
-  float d15 = min(d8, d13);  // line 32
-  Material m16 = d8 <= d13 ? m9 : m14;
-  vec3 p17 = p + vec3(-3.0, 0.0, 0.0);  // line 39
-  float d18 = sd_box(p17, vec3(0.8, 0.8, 0.8));  // line 24
-  vec3 p19 = p17 + vec3(-0.6, -0.6, 0.6);  // line 28
-  float d20 = sd_sphere(p19, 1.0);  // line 28
-  float d21 = max(d18, -d20);  // line 43
-  Material m22 = d18 >= -d20 ? kMaterial1 : kMaterial2;
-  float d23 = min(d15, d21);  // line 39
-  Material m24 = d15 <= d21 ? m16 : m22;
-  return m24;
+  float d2 = d1;  // line 39
+  Material m3 = kMaterial0;
+  if (length(p - vec3(-0.038248695, 0.22678834, -0.22678834)) - 4.4860353 < d2) {
+    if (length(p - vec3(-2.8113248, 0.18867514, -0.18867514)) - 1.7124356 < d2) {
+      vec3 p4 = p + vec3(3.0, 0.0, 0.0);  // line 24
+      float d5 = sd_box(p4, vec3(0.8, 0.8, 0.8));  // line 24
+      float d6 = d5;  // line 28
+      Material m7 = kMaterial1;
+      if (length(p4 - vec3(0.6, 0.6, -0.6)) - 1.0 < d6) {
+        vec3 p8 = p4 + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d9 = sd_sphere(p8, 1.0);  // line 28
+        if (d9 < d6) { d6 = d9; m7 = kMaterial2; }
+      }
+      if (d6 < d2) { d2 = d6; m3 = m7; }
+    }
+    if (length(p - vec3(1.9817927, 0.25455183, -0.25455183)) - 2.4656124 < d2) {
+      if (length(p - vec3(0.6, 0.6, -0.6)) - 1.0 < d2) {
+        float d10 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p11 = p + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d12 = sd_sphere(p11, 1.0);  // line 28
+        float d13 = max(d10, d12);  // line 35
+        Material m14 = d10 >= d12 ? kMaterial1 : kMaterial2;
+        if (d13 < d2) { d2 = d13; m3 = m14; }
+      }
+      if (length(p - vec3(3.0, 0.0, 0.0)) - 1.3856406 < d2) {
+        vec3 p15 = p + vec3(-3.0, 0.0, 0.0);  // line 39
+        float d16 = sd_box(p15, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p17 = p15 + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d18 = sd_sphere(p17, 1.0);  // line 28
+        float d19 = max(d16, -d18);  // line 43
+        Material m20 = d16 >= -d18 ? kMaterial1 : kMaterial2;
+        if (d19 < d2) { d2 = d19; m3 = m20; }
+      }
+    }
+  }
+  return m3;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

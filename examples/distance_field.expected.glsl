@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -86,13 +87,18 @@ float sd_torus(vec3 p, vec2 t) {
 float scene_distance(vec3 p) {
   vec3 p0 = mat3(1.0, 0.0, 0.0, 0.0, 0.5, 0.8660254, 0.0, -0.8660254, 0.5) * p + vec3(2.6, 0.0, 0.0);  // line 10
   float d1 = sd_torus(p0, vec2(1.0, 0.3));  // line 10
-  vec3 p2 = mat3(0.81915206, 0.1961747, 0.53898555, 0.0, 0.9396926, -0.34202015, -0.57357645, 0.2801665, 0.76975113) * p + vec3(0.0, 0.0, 0.0);  // line 17
-  float d3 = sd_box(p2, vec3(0.75, 0.75, 0.75));  // line 17
-  float d4 = min(d1, d3);  // line 17
-  vec3 p5 = p + vec3(-2.6, 0.0, 0.0);  // line 22
-  float d6 = sd_sphere(p5, 1.0);  // line 22
-  float d7 = min(d4, d6);  // line 22
-  return d7;
+  float d2 = d1;  // line 22
+  if (length(p) - 1.299038 < d2) {
+    vec3 p3 = mat3(0.81915206, 0.1961747, 0.53898555, 0.0, 0.9396926, -0.34202015, -0.57357645, 0.2801665, 0.76975113) * p + vec3(0.0, 0.0, 0.0);  // line 17
+    float d4 = sd_box(p3, vec3(0.75, 0.75, 0.75));  // line 17
+    d2 = min(d2, d4);
+  }
+  if (length(p - vec3(2.6, 0.0, 0.0)) - 1.0 < d2) {
+    vec3 p5 = p + vec3(-2.6, 0.0, 0.0);  // line 22
+    float d6 = sd_sphere(p5, 1.0);  // line 22
+    d2 = min(d2, d6);
+  }
+  return d2;
 }
 
 // The scene's one material.

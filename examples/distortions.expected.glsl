@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -93,38 +94,47 @@ float sd_sphere(vec3 p, float r) {
 float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 0.9, 0.0);  // line 14
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 14
-  vec3 p2 = p + vec3(1.5, -0.2, 0.0);  // line 16
-  vec3 p3 = p2;
-  p3.xz = rotate2(p2.xz, 1.2217305 * p2.y);
-  float d4 = sd_box(p3, vec3(0.4, 1.1, 0.4));  // line 16
-  float b5 = length(p2) - 1.2369317;
-  float d6 = b5 > 1.2369317 ? b5 : d4;
-  float d7 = min(d1, d6);  // line 16
-  vec3 p8 = p + vec3(-1.5, -0.2, 0.0);  // line 23
-  float d9 = sd_sphere(p8, 1.0);  // line 23
-  float d10 = d9 + 0.08 * (sin(9.0 * p8.x) * sin(9.0 * p8.y) * sin(9.0 * p8.z));  // line 25
-  float d11 = min(d7, d10);  // line 23
-  return d11;
+  float d2 = d1;  // line 23
+  if (length(p - vec3(-1.5, 0.2, 0.0)) - 1.2369317 < d2) {
+    vec3 p3 = p + vec3(1.5, -0.2, 0.0);  // line 16
+    vec3 p4 = p3;
+    p4.xz = rotate2(p3.xz, 1.2217305 * p3.y);
+    float d5 = sd_box(p4, vec3(0.4, 1.1, 0.4));  // line 16
+    float b6 = length(p3) - 1.2369317;
+    float d7 = b6 > 1.2369317 ? b6 : d5;
+    d2 = min(d2, d7);
+  }
+  if (length(p - vec3(1.5, 0.2, 0.0)) - 1.08 < d2) {
+    vec3 p8 = p + vec3(-1.5, -0.2, 0.0);  // line 23
+    float d9 = sd_sphere(p8, 1.0);  // line 23
+    float d10 = d9 + 0.08 * (sin(9.0 * p8.x) * sin(9.0 * p8.y) * sin(9.0 * p8.z));  // line 25
+    d2 = min(d2, d10);
+  }
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   vec3 p0 = p + vec3(0.0, 0.9, 0.0);  // line 14
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 14
-  vec3 p2 = p + vec3(1.5, -0.2, 0.0);  // line 16
-  vec3 p3 = p2;
-  p3.xz = rotate2(p2.xz, 1.2217305 * p2.y);
-  float d4 = sd_box(p3, vec3(0.4, 1.1, 0.4));  // line 16
-  float b5 = length(p2) - 1.2369317;
-  float d6 = b5 > 1.2369317 ? b5 : d4;
-  float d7 = min(d1, d6);  // line 16
-  Material m8 = d1 <= d6 ? kMaterial0 : kMaterial1;
-  vec3 p9 = p + vec3(-1.5, -0.2, 0.0);  // line 23
-  float d10 = sd_sphere(p9, 1.0);  // line 23
-  float d11 = d10 + 0.08 * (sin(9.0 * p9.x) * sin(9.0 * p9.y) * sin(9.0 * p9.z));  // line 25
-  float d12 = min(d7, d11);  // line 23
-  Material m13 = d7 <= d11 ? m8 : kMaterial2;
-  return m13;
+  float d2 = d1;  // line 23
+  Material m3 = kMaterial0;
+  if (length(p - vec3(-1.5, 0.2, 0.0)) - 1.2369317 < d2) {
+    vec3 p4 = p + vec3(1.5, -0.2, 0.0);  // line 16
+    vec3 p5 = p4;
+    p5.xz = rotate2(p4.xz, 1.2217305 * p4.y);
+    float d6 = sd_box(p5, vec3(0.4, 1.1, 0.4));  // line 16
+    float b7 = length(p4) - 1.2369317;
+    float d8 = b7 > 1.2369317 ? b7 : d6;
+    if (d8 < d2) { d2 = d8; m3 = kMaterial1; }
+  }
+  if (length(p - vec3(1.5, 0.2, 0.0)) - 1.08 < d2) {
+    vec3 p9 = p + vec3(-1.5, -0.2, 0.0);  // line 23
+    float d10 = sd_sphere(p9, 1.0);  // line 23
+    float d11 = d10 + 0.08 * (sin(9.0 * p9.x) * sin(9.0 * p9.y) * sin(9.0 * p9.z));  // line 25
+    if (d11 < d2) { d2 = d11; m3 = kMaterial2; }
+  }
+  return m3;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -93,34 +94,54 @@ float sd_torus(vec3 p, vec2 t) {
 
 float scene_distance(vec3 p) {
   float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 37
-  vec3 p1 = p + vec3(2.2, -0.9, 0.0);  // line 39
-  float d2 = sd_sphere(p1, 0.9);  // line 39
-  float d3 = min(d0, d2);  // line 39
-  vec3 p4 = p + vec3(0.0, -0.3, 0.0);  // line 45
-  float d5 = sd_torus(p4, vec2(0.8, 0.3));  // line 45
-  float d6 = min(d3, d5);  // line 45
-  vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(-1.9938772, -0.7, -0.92976016);  // line 52
-  float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 52
-  float d9 = min(d6, d8);  // line 52
-  return d9;
+  float d1 = d0;  // line 52
+  if (length(p - vec3(0.16018759, 0.6257066, -4.1010983e-17)) - 3.276073 < d1) {
+    if (length(p - vec3(-2.2, 0.9, 0.0)) - 0.9 < d1) {
+      vec3 p2 = p + vec3(2.2, -0.9, 0.0);  // line 39
+      float d3 = sd_sphere(p2, 0.9);  // line 39
+      d1 = min(d1, d3);
+    }
+    if (length(p - vec3(1.155311, 0.51005656, -5.83024e-17)) - 2.2742517 < d1) {
+      if (length(p - vec3(0.0, 0.3, 0.0)) - 1.1 < d1) {
+        vec3 p4 = p + vec3(0.0, -0.3, 0.0);  // line 45
+        float d5 = sd_torus(p4, vec2(0.8, 0.3));  // line 45
+        d1 = min(d1, d5);
+      }
+      if (length(p - vec3(2.2, 0.7, -1.110223e-16)) - 1.2124356 < d1) {
+        vec3 p6 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(-1.9938772, -0.7, -0.92976016);  // line 52
+        float d7 = sd_box(p6, vec3(0.7, 0.7, 0.7));  // line 52
+        d1 = min(d1, d7);
+      }
+    }
+  }
+  return d1;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 37
-  vec3 p1 = p + vec3(2.2, -0.9, 0.0);  // line 39
-  float d2 = sd_sphere(p1, 0.9);  // line 39
-  float d3 = min(d0, d2);  // line 39
-  Material m4 = d0 <= d2 ? kMaterial0 : kMaterial1;
-  vec3 p5 = p + vec3(0.0, -0.3, 0.0);  // line 45
-  float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 45
-  float d7 = min(d3, d6);  // line 45
-  Material m8 = d3 <= d6 ? m4 : kMaterial2;
-  vec3 p9 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(-1.9938772, -0.7, -0.92976016);  // line 52
-  float d10 = sd_box(p9, vec3(0.7, 0.7, 0.7));  // line 52
-  float d11 = min(d7, d10);  // line 52
-  Material m12 = d7 <= d10 ? m8 : kMaterial3;
-  return m12;
+  float d1 = d0;  // line 52
+  Material m2 = kMaterial0;
+  if (length(p - vec3(0.16018759, 0.6257066, -4.1010983e-17)) - 3.276073 < d1) {
+    if (length(p - vec3(-2.2, 0.9, 0.0)) - 0.9 < d1) {
+      vec3 p3 = p + vec3(2.2, -0.9, 0.0);  // line 39
+      float d4 = sd_sphere(p3, 0.9);  // line 39
+      if (d4 < d1) { d1 = d4; m2 = kMaterial1; }
+    }
+    if (length(p - vec3(1.155311, 0.51005656, -5.83024e-17)) - 2.2742517 < d1) {
+      if (length(p - vec3(0.0, 0.3, 0.0)) - 1.1 < d1) {
+        vec3 p5 = p + vec3(0.0, -0.3, 0.0);  // line 45
+        float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 45
+        if (d6 < d1) { d1 = d6; m2 = kMaterial2; }
+      }
+      if (length(p - vec3(2.2, 0.7, -1.110223e-16)) - 1.2124356 < d1) {
+        vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(-1.9938772, -0.7, -0.92976016);  // line 52
+        float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 52
+        if (d8 < d1) { d1 = d8; m2 = kMaterial3; }
+      }
+    }
+  }
+  return m2;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -87,24 +88,26 @@ float sd_torus(vec3 p, vec2 t) {
 
 float scene_distance(vec3 p) {
   float d0 = sd_box(p, vec3(1.0, 1.0, 1.0));  // line 16
-  float d1 = sd_torus(p, vec2(1.3, 0.25));  // line 19
-  float d2 = min(d0, d1);  // line 19
+  float d1 = d0;  // line 19
+  float d2 = sd_torus(p, vec2(1.3, 0.25));  // line 19
+  d1 = min(d1, d2);
   vec3 p3 = p + vec3(-0.6, -0.6, 0.6);  // line 22
   float d4 = sd_sphere(p3, 1.35);  // line 22
-  float d5 = max(d2, -d4);  // line 22
+  float d5 = max(d1, -d4);  // line 22
   return d5;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   float d0 = sd_box(p, vec3(1.0, 1.0, 1.0));  // line 16
-  float d1 = sd_torus(p, vec2(1.3, 0.25));  // line 19
-  float d2 = min(d0, d1);  // line 19
-  Material m3 = d0 <= d1 ? kMaterial0 : kMaterial1;
+  float d1 = d0;  // line 19
+  Material m2 = kMaterial0;
+  float d3 = sd_torus(p, vec2(1.3, 0.25));  // line 19
+  if (d3 < d1) { d1 = d3; m2 = kMaterial1; }
   vec3 p4 = p + vec3(-0.6, -0.6, 0.6);  // line 22
   float d5 = sd_sphere(p4, 1.35);  // line 22
-  float d6 = max(d2, -d5);  // line 22
-  Material m7 = d2 >= -d5 ? m3 : kMaterial2;
+  float d6 = max(d1, -d5);  // line 22
+  Material m7 = d1 >= -d5 ? m2 : kMaterial2;
   return m7;
 }
 

@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -89,9 +90,10 @@ float scene_distance(vec3 p) {
   vec3 p1 = p + vec3(-0.6, -0.6, 0.6);  // line 19
   float d2 = sd_sphere(p1, 1.35);  // line 19
   float d3 = max(d0, -d2);  // line 19
-  float d4 = sd_torus(p, vec2(1.3, 0.25));  // line 22
-  float d5 = min(d3, d4);  // line 22
-  return d5;
+  float d4 = d3;  // line 22
+  float d5 = sd_torus(p, vec2(1.3, 0.25));  // line 22
+  d4 = min(d4, d5);
+  return d4;
 }
 
 // The material at p, evaluated once per shaded point.
@@ -100,10 +102,11 @@ Material scene_material(vec3 p) {
   vec3 p1 = p + vec3(-0.6, -0.6, 0.6);  // line 19
   float d2 = sd_sphere(p1, 1.35);  // line 19
   float d3 = max(d0, -d2);  // line 19
-  float d4 = sd_torus(p, vec2(1.3, 0.25));  // line 22
-  float d5 = min(d3, d4);  // line 22
-  Material m6 = d3 <= d4 ? kMaterial0 : kMaterial1;
-  return m6;
+  float d4 = d3;  // line 22
+  Material m5 = kMaterial0;
+  float d6 = sd_torus(p, vec2(1.3, 0.25));  // line 22
+  if (d6 < d4) { d4 = d6; m5 = kMaterial1; }
+  return m5;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

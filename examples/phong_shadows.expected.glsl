@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -84,13 +85,18 @@ float sd_sphere(vec3 p, float r) {
 
 float scene_distance(vec3 p) {
   float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 18
-  vec3 p1 = p + vec3(1.2, -1.0, 0.0);  // line 20
-  float d2 = sd_sphere(p1, 1.0);  // line 20
-  float d3 = min(d0, d2);  // line 20
-  vec3 p4 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(-0.87583303, -0.7, -1.0830127);  // line 25
-  float d5 = sd_box(p4, vec3(0.7, 0.7, 0.7));  // line 25
-  float d6 = min(d3, d5);  // line 25
-  return d6;
+  float d1 = d0;  // line 25
+  if (length(p - vec3(-1.2, 1.0, 0.0)) - 1.0 < d1) {
+    vec3 p2 = p + vec3(1.2, -1.0, 0.0);  // line 20
+    float d3 = sd_sphere(p2, 1.0);  // line 20
+    d1 = min(d1, d3);
+  }
+  if (length(p - vec3(1.3, 0.7, 0.5)) - 1.2124356 < d1) {
+    vec3 p4 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(-0.87583303, -0.7, -1.0830127);  // line 25
+    float d5 = sd_box(p4, vec3(0.7, 0.7, 0.7));  // line 25
+    d1 = min(d1, d5);
+  }
+  return d1;
 }
 
 // The scene's one material.

@@ -23,6 +23,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -124,93 +125,126 @@ float sd_sphere(vec3 p, float r) {
 
 float scene_distance(vec3 p) {
   float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 18
-  vec3 p1 = p + vec3(0.0, -0.9, 0.0);  // line 23
-  float d2 = sd_sphere(p1, 1.0);  // line 23
-  vec3 p3 = p + vec3(0.0, -2.2, 0.0);  // line 24
-  float d4 = sd_sphere(p3, 0.7);  // line 24
-  float d5 = smooth_min(d2, d4, 0.4);  // line 24
-  vec3 p6 = p + vec3(0.0, -3.2, 0.0);  // line 25
-  float d7 = sd_sphere(p6, 0.5);  // line 25
-  vec3 p8 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p6 + vec3(0.0, 0.0, 0.17142858);  // line 29
-  float d9 = sd_sphere(p8, 0.12);  // line 29
-  float d10 = min(d7, d9);  // line 29
-  float d11 = smooth_min(d5, d10, 0.3);  // line 25
-  float d12 = min(d0, d11);  // line 21
-  vec3 p13 = vec3(abs(p.x), p.y, p.z);
-  vec3 p14 = p13 + vec3(-3.0, -1.5, 0.0);  // line 36
-  vec3 p15 = vec3(p14.x, p14.y, repeat_axis_limited(p14.z, 2.0, 4.0));
-  float d16 = sd_box(p15, vec3(0.2, 1.5, 0.2));  // line 36
-  float d17 = d16 - 0.05;  // line 36
-  float d18 = min(d12, d17);  // line 34
-  vec3 p19 = p + vec3(0.0, -0.4, 2.6);  // line 40
-  vec3 p20 = p19;
-  p20.xy = rotate2(p19.xy, 0.34906584 * p19.x);
-  float d21 = sd_box(p20, vec3(1.5, 0.125, 0.125));  // line 40
-  float d22 = d21 - 0.05;  // line 40
-  float b23 = length(p19) - 1.5603807;
-  float d24 = b23 > 1.5603807 ? b23 : d22;
-  float d25 = min(d18, d24);  // line 40
-  vec3 p26 = p + vec3(0.0, -0.8, -3.0);  // line 43
-  vec3 p27 = p26;
-  p27.xz = rotate2(p26.xz, 0.7853982 * p26.y);
-  float d28 = sd_box(p27, vec3(0.5, 0.8, 0.5));  // line 43
-  vec3 p29 = p27 + vec3(0.0, -0.8, 0.0);  // line 49
-  float d30 = sd_box(p29, vec3(1.0, 0.25, 1.0));  // line 49
-  float d31 = max(d28, -d30);  // line 49
-  float d32 = abs(d31) - 0.05;  // line 46
-  float b33 = length(p26) - 1.1177078;
-  float d34 = b33 > 1.1177078 ? b33 : d32;
-  float d35 = min(d25, d34);  // line 43
-  return d35;
+  float d1 = d0;  // line 43
+  if (length(p) - 7.930536 < d1) {
+    if (length(p - vec3(0.0, 1.2949649, -1.0745142)) - 3.3290157 < d1) {
+      if (length(p - vec3(0.0, 0.4, -2.6)) - 1.5603807 < d1) {
+        vec3 p2 = p + vec3(0.0, -0.4, 2.6);  // line 40
+        vec3 p3 = p2;
+        p3.xy = rotate2(p2.xy, 0.34906584 * p2.x);
+        float d4 = sd_box(p3, vec3(1.5, 0.125, 0.125));  // line 40
+        float d5 = d4 - 0.05;  // line 40
+        float b6 = length(p2) - 1.5603807;
+        float d7 = b6 > 1.5603807 ? b6 : d5;
+        d1 = min(d1, d7);
+      }
+      if (length(p - vec3(0.0, 1.8843141, -0.06995648)) - 2.1643405 < d1) {
+        vec3 p8 = p + vec3(0.0, -0.9, 0.0);  // line 23
+        float d9 = sd_sphere(p8, 1.0);  // line 23
+        vec3 p10 = p + vec3(0.0, -2.2, 0.0);  // line 24
+        float d11 = sd_sphere(p10, 0.7);  // line 24
+        float d12 = smooth_min(d9, d11, 0.4);  // line 24
+        vec3 p13 = p + vec3(0.0, -3.2, 0.0);  // line 25
+        float d14 = sd_sphere(p13, 0.5);  // line 25
+        float d15 = d14;  // line 29
+        if (length(p13 - vec3(0.0, 0.0, -0.6)) - 0.42 < d15) {
+          vec3 p16 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p13 + vec3(0.0, 0.0, 0.17142858);  // line 29
+          float d17 = sd_sphere(p16, 0.12);  // line 29
+          d15 = min(d15, d17);
+        }
+        float d18 = smooth_min(d12, d15, 0.3);  // line 25
+        d1 = min(d1, d18);
+      }
+    }
+    if (length(p) - 7.930536 < d1) {
+      if (length(p) - 7.930536 < d1) {
+        vec3 p19 = vec3(abs(p.x), p.y, p.z);
+        vec3 p20 = p19 + vec3(-3.0, -1.5, 0.0);  // line 36
+        vec3 p21 = vec3(p20.x, p20.y, repeat_axis_limited(p20.z, 2.0, 4.0));
+        float d22 = sd_box(p21, vec3(0.2, 1.5, 0.2));  // line 36
+        float d23 = d22 - 0.05;  // line 36
+        d1 = min(d1, d23);
+      }
+      if (length(p - vec3(0.0, 0.8, 3.0)) - 1.1177078 < d1) {
+        vec3 p24 = p + vec3(0.0, -0.8, -3.0);  // line 43
+        vec3 p25 = p24;
+        p25.xz = rotate2(p24.xz, 0.7853982 * p24.y);
+        float d26 = sd_box(p25, vec3(0.5, 0.8, 0.5));  // line 43
+        vec3 p27 = p25 + vec3(0.0, -0.8, 0.0);  // line 49
+        float d28 = sd_box(p27, vec3(1.0, 0.25, 1.0));  // line 49
+        float d29 = max(d26, -d28);  // line 49
+        float d30 = abs(d29) - 0.05;  // line 46
+        float b31 = length(p24) - 1.1177078;
+        float d32 = b31 > 1.1177078 ? b31 : d30;
+        d1 = min(d1, d32);
+      }
+    }
+  }
+  return d1;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
   float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 18
-  vec3 p1 = p + vec3(0.0, -0.9, 0.0);  // line 23
-  float d2 = sd_sphere(p1, 1.0);  // line 23
-  vec3 p3 = p + vec3(0.0, -2.2, 0.0);  // line 24
-  float d4 = sd_sphere(p3, 0.7);  // line 24
-  float d5 = smooth_min(d2, d4, 0.4);  // line 24
-  vec3 p6 = p + vec3(0.0, -3.2, 0.0);  // line 25
-  float d7 = sd_sphere(p6, 0.5);  // line 25
-  vec3 p8 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p6 + vec3(0.0, 0.0, 0.17142858);  // line 29
-  float d9 = sd_sphere(p8, 0.12);  // line 29
-  float d10 = min(d7, d9);  // line 29
-  Material m11 = d7 <= d9 ? kMaterial1 : kMaterial2;
-  float d12 = smooth_min(d5, d10, 0.3);  // line 25
-  Material m13 = mix_material(m11, kMaterial1, smooth_weight(d5, d10, 0.3));
-  float d14 = min(d0, d12);  // line 21
-  Material m15 = d0 <= d12 ? kMaterial0 : m13;
-  vec3 p16 = vec3(abs(p.x), p.y, p.z);
-  vec3 p17 = p16 + vec3(-3.0, -1.5, 0.0);  // line 36
-  vec3 p18 = vec3(p17.x, p17.y, repeat_axis_limited(p17.z, 2.0, 4.0));
-  float d19 = sd_box(p18, vec3(0.2, 1.5, 0.2));  // line 36
-  float d20 = d19 - 0.05;  // line 36
-  float d21 = min(d14, d20);  // line 34
-  Material m22 = d14 <= d20 ? m15 : kMaterial3;
-  vec3 p23 = p + vec3(0.0, -0.4, 2.6);  // line 40
-  vec3 p24 = p23;
-  p24.xy = rotate2(p23.xy, 0.34906584 * p23.x);
-  float d25 = sd_box(p24, vec3(1.5, 0.125, 0.125));  // line 40
-  float d26 = d25 - 0.05;  // line 40
-  float b27 = length(p23) - 1.5603807;
-  float d28 = b27 > 1.5603807 ? b27 : d26;
-  float d29 = min(d21, d28);  // line 40
-  Material m30 = d21 <= d28 ? m22 : kMaterial4;
-  vec3 p31 = p + vec3(0.0, -0.8, -3.0);  // line 43
-  vec3 p32 = p31;
-  p32.xz = rotate2(p31.xz, 0.7853982 * p31.y);
-  float d33 = sd_box(p32, vec3(0.5, 0.8, 0.5));  // line 43
-  vec3 p34 = p32 + vec3(0.0, -0.8, 0.0);  // line 49
-  float d35 = sd_box(p34, vec3(1.0, 0.25, 1.0));  // line 49
-  float d36 = max(d33, -d35);  // line 49
-  float d37 = abs(d36) - 0.05;  // line 46
-  float b38 = length(p31) - 1.1177078;
-  float d39 = b38 > 1.1177078 ? b38 : d37;
-  float d40 = min(d29, d39);  // line 43
-  Material m41 = d29 <= d39 ? m30 : kMaterial3;
-  return m41;
+  float d1 = d0;  // line 43
+  Material m2 = kMaterial0;
+  if (length(p) - 7.930536 < d1) {
+    if (length(p - vec3(0.0, 1.2949649, -1.0745142)) - 3.3290157 < d1) {
+      if (length(p - vec3(0.0, 0.4, -2.6)) - 1.5603807 < d1) {
+        vec3 p3 = p + vec3(0.0, -0.4, 2.6);  // line 40
+        vec3 p4 = p3;
+        p4.xy = rotate2(p3.xy, 0.34906584 * p3.x);
+        float d5 = sd_box(p4, vec3(1.5, 0.125, 0.125));  // line 40
+        float d6 = d5 - 0.05;  // line 40
+        float b7 = length(p3) - 1.5603807;
+        float d8 = b7 > 1.5603807 ? b7 : d6;
+        if (d8 < d1) { d1 = d8; m2 = kMaterial4; }
+      }
+      if (length(p - vec3(0.0, 1.8843141, -0.06995648)) - 2.1643405 < d1) {
+        vec3 p9 = p + vec3(0.0, -0.9, 0.0);  // line 23
+        float d10 = sd_sphere(p9, 1.0);  // line 23
+        vec3 p11 = p + vec3(0.0, -2.2, 0.0);  // line 24
+        float d12 = sd_sphere(p11, 0.7);  // line 24
+        float d13 = smooth_min(d10, d12, 0.4);  // line 24
+        vec3 p14 = p + vec3(0.0, -3.2, 0.0);  // line 25
+        float d15 = sd_sphere(p14, 0.5);  // line 25
+        float d16 = d15;  // line 29
+        Material m17 = kMaterial1;
+        if (length(p14 - vec3(0.0, 0.0, -0.6)) - 0.42 < d16) {
+          vec3 p18 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p14 + vec3(0.0, 0.0, 0.17142858);  // line 29
+          float d19 = sd_sphere(p18, 0.12);  // line 29
+          if (d19 < d16) { d16 = d19; m17 = kMaterial2; }
+        }
+        float d20 = smooth_min(d13, d16, 0.3);  // line 25
+        Material m21 = mix_material(m17, kMaterial1, smooth_weight(d13, d16, 0.3));
+        if (d20 < d1) { d1 = d20; m2 = m21; }
+      }
+    }
+    if (length(p) - 7.930536 < d1) {
+      if (length(p) - 7.930536 < d1) {
+        vec3 p22 = vec3(abs(p.x), p.y, p.z);
+        vec3 p23 = p22 + vec3(-3.0, -1.5, 0.0);  // line 36
+        vec3 p24 = vec3(p23.x, p23.y, repeat_axis_limited(p23.z, 2.0, 4.0));
+        float d25 = sd_box(p24, vec3(0.2, 1.5, 0.2));  // line 36
+        float d26 = d25 - 0.05;  // line 36
+        if (d26 < d1) { d1 = d26; m2 = kMaterial3; }
+      }
+      if (length(p - vec3(0.0, 0.8, 3.0)) - 1.1177078 < d1) {
+        vec3 p27 = p + vec3(0.0, -0.8, -3.0);  // line 43
+        vec3 p28 = p27;
+        p28.xz = rotate2(p27.xz, 0.7853982 * p27.y);
+        float d29 = sd_box(p28, vec3(0.5, 0.8, 0.5));  // line 43
+        vec3 p30 = p28 + vec3(0.0, -0.8, 0.0);  // line 49
+        float d31 = sd_box(p30, vec3(1.0, 0.25, 1.0));  // line 49
+        float d32 = max(d29, -d31);  // line 49
+        float d33 = abs(d32) - 0.05;  // line 46
+        float b34 = length(p27) - 1.1177078;
+        float d35 = b34 > 1.1177078 ? b34 : d33;
+        if (d35 < d1) { d1 = d35; m2 = kMaterial3; }
+      }
+    }
+  }
+  return m2;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

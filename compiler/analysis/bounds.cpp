@@ -37,68 +37,64 @@ BoundingSphere smaller(const BoundingSphere& a, const BoundingSphere& b) { retur
 
 bool BoundingSphere::bounded() const { return std::isfinite(radius); }
 
-std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
-  std::vector<BoundingSphere> s(m.nodes().size());
-  // Operands precede users, so one forward sweep sees every operand first.
-  for (std::size_t i = 0; i < m.nodes().size(); ++i) {
-    const ir::Node& n = m.nodes()[i];
-    const auto& k = n.params;
-    if (ir::is_primitive(n.op)) {
-      double r = ir::primitive_facts(n.op).bounding_radius(n);
-      s[i] = std::isfinite(r) ? BoundingSphere{{}, r} : kUnbounded;
-      continue;
-    }
-    const BoundingSphere& a = s[n.operands[0].index];
-    const BoundingSphere& b = ir::operand_count(n.op) == 2 ? s[n.operands[1].index] : kUnbounded;
-    switch (n.op) {
-      case ir::Op::Union: s[i] = enclose(a, b); break;
-      // A blend lowers the distance by at most k/4 (the polynomial's peak), so
-      // the surface grows by at most that much.
-      case ir::Op::SmoothUnion: s[i] = grow(enclose(a, b), k[0] / 4); break;
-      case ir::Op::ChamferUnion: s[i] = grow(enclose(a, b), k[0] / 2); break;
-      case ir::Op::StairsUnion: s[i] = grow(enclose(a, b), k[0]); break;
-      // The result lies inside both operands: either sphere encloses it.
-      case ir::Op::Intersect:
-      case ir::Op::SmoothIntersect: s[i] = smaller(a, b); break;
-      case ir::Op::Subtract:
-      case ir::Op::SmoothSubtract: s[i] = a; break;
-      case ir::Op::Round:
-      case ir::Op::Onion: s[i] = grow(a, k[0]); break;
-      case ir::Op::Elongate: s[i] = grow(a, length({k[0], k[1], k[2]})); break;
-      case ir::Op::Displace: s[i] = grow(a, std::abs(k[0])); break;
-      // Rotations about axes through the origin and reflections keep |p|:
-      // the origin-centred sphere through the child's farthest point encloses them.
-      case ir::Op::Twist:
-      case ir::Op::Bend:
-      case ir::Op::Mirror: s[i] = a.bounded() ? BoundingSphere{{}, length(a.center) + a.radius} : kUnbounded; break;
-      case ir::Op::Repeat: {
-        double span2 = 0;
-        bool infinite = false;
-        for (int axis = 0; axis < 3; ++axis) {
-          if (k[axis] == 0) continue;
-          if (k[3 + axis] == 0) infinite = true;
-          double half = k[axis] * (k[3 + axis] - 1) / 2;
-          span2 += half * half;
-        }
-        // Each copy is the child's cell content, which lies within |p| ≤ |c| + r of its cell centre.
-        s[i] = infinite || !a.bounded() ? kUnbounded : BoundingSphere{{}, std::sqrt(span2) + length(a.center) + a.radius};
-        break;
-      }
-      case ir::Op::Transform: {
-        if (!a.bounded()) {
-          s[i] = kUnbounded;
-          break;
-        }
-        // q = L p + o, so the child's centre c is at L⁻¹(c - o) here; L⁻¹ stretches by at most 1/σmin(L).
-        Mat3 l;
-        for (int j = 0; j < 9; ++j) l[j] = k[j];
-        ir::Vec3 centre = mat_vec(inverse(l), sub(a.center, {k[9], k[10], k[11]}));
-        s[i] = {centre, a.radius / singular_values(l).smallest};
-        break;
-      }
-      default: s[i] = kUnbounded; break;
-    }
+BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingSphere> computed) {
+  const auto& k = n.params;
+  if (ir::is_primitive(n.op)) {
+    double r = ir::primitive_facts(n.op).bounding_radius(n);
+    return std::isfinite(r) ? BoundingSphere{{}, r} : kUnbounded;
   }
+  const BoundingSphere& a = computed[n.operands[0].index];
+  const BoundingSphere& b = ir::operand_count(n.op) == 2 ? computed[n.operands[1].index] : kUnbounded;
+  switch (n.op) {
+    case ir::Op::Union: return enclose(a, b);
+    // A blend lowers the distance by at most k/4 (the polynomial's peak), so
+    // the surface grows by at most that much.
+    case ir::Op::SmoothUnion: return grow(enclose(a, b), k[0] / 4);
+    case ir::Op::ChamferUnion: return grow(enclose(a, b), k[0] / 2);
+    case ir::Op::StairsUnion: return grow(enclose(a, b), k[0]);
+    // The result lies inside both operands: either sphere encloses it.
+    case ir::Op::Intersect:
+    case ir::Op::SmoothIntersect: return smaller(a, b);
+    case ir::Op::Subtract:
+    case ir::Op::SmoothSubtract: return a;
+    case ir::Op::Round:
+    case ir::Op::Onion: return grow(a, k[0]);
+    case ir::Op::Elongate: return grow(a, length({k[0], k[1], k[2]}));
+    case ir::Op::Displace: return grow(a, std::abs(k[0]));
+    // Rotations about axes through the origin and reflections keep |p|:
+    // the origin-centred sphere through the child's farthest point encloses them.
+    case ir::Op::Twist:
+    case ir::Op::Bend:
+    case ir::Op::Mirror: return a.bounded() ? BoundingSphere{{}, length(a.center) + a.radius} : kUnbounded;
+    case ir::Op::Repeat: {
+      double span2 = 0;
+      bool infinite = false;
+      for (int axis = 0; axis < 3; ++axis) {
+        if (k[axis] == 0) continue;
+        if (k[3 + axis] == 0) infinite = true;
+        double half = k[axis] * (k[3 + axis] - 1) / 2;
+        span2 += half * half;
+      }
+      // Each copy is the child's cell content, within |c| + r of its cell centre.
+      return infinite || !a.bounded() ? kUnbounded : BoundingSphere{{}, std::sqrt(span2) + length(a.center) + a.radius};
+    }
+    case ir::Op::Transform: {
+      if (!a.bounded()) return kUnbounded;
+      // q = L p + o, so the child's centre c is at L⁻¹(c - o) here; L⁻¹ stretches by at most 1/σmin(L).
+      Mat3 l;
+      for (int j = 0; j < 9; ++j) l[j] = k[j];
+      ir::Vec3 centre = mat_vec(inverse(l), sub(a.center, {k[9], k[10], k[11]}));
+      return {centre, a.radius / singular_values(l).smallest};
+    }
+    default: return kUnbounded;
+  }
+}
+
+std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
+  std::vector<BoundingSphere> s;
+  s.reserve(m.nodes().size());
+  // Operands precede users, so one forward sweep sees every operand first.
+  for (const ir::Node& n : m.nodes()) s.push_back(node_bounding_sphere(n, s));
   return s;
 }
 

@@ -1,6 +1,7 @@
 // Conservative extents of every node's shape, in the node's own frame: a
 // sphere that encloses it (radius infinity when unbounded).
 #pragma once
+#include <span>
 #include <vector>
 
 #include "ir/ir.h"
@@ -15,6 +16,10 @@ struct BoundingSphere {
 
 // Indexed by NodeId::index.
 std::vector<BoundingSphere> bounding_spheres(const ir::Module& module);
+
+// One node's sphere from its operands' (`computed` indexed by NodeId::index),
+// for passes that build nodes and need their bounds as they go.
+BoundingSphere node_bounding_sphere(const ir::Node& node, std::span<const BoundingSphere> computed);
 
 // Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);

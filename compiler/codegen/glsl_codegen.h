@@ -10,6 +10,7 @@ namespace sdfc::codegen {
 struct GlslOptions {
   const SourceFile* source = nullptr;  // for "line N" comments; optional
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
+  bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
 };
 
 // Throws std::logic_error when the module fails the verifier: back ends accept

@@ -32,6 +32,10 @@ class Emitter {
 
   std::set<std::string> snippets;
   void instrument() { instrument_ = true; }
+  void early_outs() {
+    early_outs_ = true;
+    spheres_ = analysis::bounding_spheres(m_);
+  }
 
  private:
   // A node under a different point variable is a different evaluation.
@@ -50,9 +54,10 @@ class Emitter {
     comment_ = where.empty() ? "" : fmt::format("  // {}", where);
     if (ir::is_primitive(n.op)) {
       snippets.insert(primitive_snippet(n.op));
-      if (instrument_ && !track_) body_ += "  g_primitive_evaluations += 1u;\n";
+      if (instrument_ && !track_) line("g_primitive_evaluations += 1u;");
       return {define("float", "d", primitive_call(n, p), comment_), track_ ? material_name_(n.material) : ""};
     }
+    if (n.op == ir::Op::Union && early_outs_) return union_with_early_outs(id, p);
     switch (n.op) {
       case ir::Op::Union: return select(n, p, "min({a}, {b})", "{a} <= {b}");
       case ir::Op::Intersect: return select(n, p, "max({a}, {b})", "{a} >= {b}");
@@ -106,6 +111,61 @@ class Emitter {
     throw std::logic_error(fmt::format("internal compiler error: no GLSL for '{}'", ir::op_name(n.op)));
   }
 
+  // A tree of unions as a running minimum (distance, and material) that each
+  // operand only joins when its bounding sphere is nearer than the minimum so
+  // far: the rest of that subtree cannot win, so its code is skipped. With the
+  // union-bvh pass the tree is a sphere hierarchy and most of it is skipped.
+  Value union_with_early_outs(ir::NodeId root, const std::string& p) {
+    std::string comment = comment_;
+    Running acc;
+    join_union(root, p, acc, comment);
+    return {acc.distance, acc.material};
+  }
+
+  struct Running {
+    std::string distance, material;  // mutable locals; empty until the first operand
+  };
+
+  void join_union(ir::NodeId id, const std::string& p, Running& acc, const std::string& comment) {
+    const ir::Node& n = m_.node(id);
+    const analysis::BoundingSphere& sphere = spheres_[id.index];
+    bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_primitive(n.op);
+    if (guard) open_guard(sphere, p, acc.distance);
+    if (n.op == ir::Op::Union) {
+      join_union(n.operands[0], p, acc, comment);
+      join_union(n.operands[1], p, acc, comment);
+    } else {
+      Value v = node(id, p);
+      if (acc.distance.empty()) {
+        acc.distance = define("float", "d", v.distance, comment);
+        if (track_) acc.material = define("Material", "m", v.material);
+      } else if (track_) {
+        // Strictly less: on a tie the earlier operand keeps the surface, as min() does.
+        line(fmt::format("if ({} < {}) {{ {} = {}; {} = {}; }}", v.distance, acc.distance, acc.distance, v.distance, acc.material,
+                         v.material));
+      } else {
+        line(fmt::format("{} = min({}, {});", acc.distance, acc.distance, v.distance));
+      }
+    }
+    if (guard) close_guard();
+  }
+
+  void open_guard(const analysis::BoundingSphere& s, const std::string& p, const std::string& best) {
+    std::string from_centre = s.center == ir::Vec3{} ? p : fmt::format("{} - {}", p, vec3_literal(s.center));
+    line(fmt::format("if (length({}) - {} < {}) {{", from_centre, float_literal(s.radius), best));
+    saved_memo_.push_back(memo_);  // values made inside the block are not visible after it
+    indent_ += "  ";
+  }
+
+  void close_guard() {
+    indent_.resize(indent_.size() - 2);
+    line("}");
+    memo_ = std::move(saved_memo_.back());
+    saved_memo_.pop_back();
+  }
+
+  void line(const std::string& text) { body_ += fmt::format("  {}{}\n", indent_, text); }
+
   // A binary op whose material is one operand's: `choose_a` true picks a's.
   Value select(const ir::Node& n, const std::string& p, std::string_view combine, std::string_view choose_a) {
     std::string comment = comment_;
@@ -156,7 +216,7 @@ class Emitter {
   // sphere (analysis::distortion_guard_radius) so the field stays bounded.
   Value rotate_plane(const ir::Node& n, const std::string& p, const char* plane, const std::string& angle) {
     std::string q = define("vec3", "p", p);
-    body_ += fmt::format("  {q}.{s} = rotate2({p}.{s}, {a});\n", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", p), fmt::arg("a", angle));
+    line(fmt::format("{q}.{s} = rotate2({p}.{s}, {a});", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", p), fmt::arg("a", angle)));
     Value v = node(n.operands[0], q);
     double radius = radii_[n.operands[0].index];
     if (!std::isfinite(radius)) return v;
@@ -206,7 +266,7 @@ class Emitter {
 
   std::string define(const char* type, const char* prefix, const std::string& expr, const std::string& comment = "") {
     std::string name = fmt::format("{}{}", prefix, counter_++);
-    body_ += fmt::format("  {} {} = {};{}\n", type, name, expr, comment);
+    body_ += fmt::format("  {}{} {} = {};{}\n", indent_, type, name, expr, comment);
     return name;
   }
 
@@ -215,7 +275,11 @@ class Emitter {
   const std::function<std::string(ir::NodeId)>& describe_;
   const std::function<std::string(std::uint32_t)>& material_name_;
   bool instrument_ = false;
+  bool early_outs_ = false;
   std::vector<double> radii_;  // per node, for the distortion guards
+  std::vector<analysis::BoundingSphere> spheres_;  // per node, for the union early-outs
+  std::vector<std::map<std::pair<std::uint32_t, std::string>, Value>> saved_memo_;
+  std::string indent_;
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
   std::string body_;
   std::string comment_;  // the current node's origin, taken before operands overwrite it
@@ -225,14 +289,16 @@ class Emitter {
 }  // namespace
 
 SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
-                                const std::function<std::string(std::uint32_t)>& material_name, bool instrument) {
+                                const std::function<std::string(std::uint32_t)>& material_name, const SdfOptions& options) {
   SdfFunctions out;
   Emitter distance(module, false, describe, material_name);
-  if (instrument) distance.instrument();
+  if (options.instrument) distance.instrument();
+  if (options.early_outs) distance.early_outs();
   out.distance = distance.function("float scene_distance(vec3 p)", false);
   out.snippets = distance.snippets;
   if (module.materials.size() > 1) {
     Emitter material(module, true, describe, material_name);
+    if (options.early_outs) material.early_outs();
     out.material = material.function("Material scene_material(vec3 p)", true);
     out.snippets.insert(material.snippets.begin(), material.snippets.end());
   }

@@ -18,9 +18,14 @@ struct SdfFunctions {
   std::set<std::string> snippets;
 };
 
+struct SdfOptions {
+  bool instrument = false;   // count primitive evaluations (benchmarks)
+  bool early_outs = false;   // skip union operands whose bounding sphere cannot win
+};
+
 // `describe` turns a node origin into a short comment ("line 4"), or "".
 // `material_name(i)` is the GLSL constant holding material i.
 SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
-                                const std::function<std::string(std::uint32_t)>& material_name, bool instrument = false);
+                                const std::function<std::string(std::uint32_t)>& material_name, const SdfOptions& options);
 
 }  // namespace sdfc::codegen

@@ -65,7 +65,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   out.ir_text = ir::print(piped.module);
 
   start = Clock::now();
-  out.glsl = codegen::generate_glsl(piped.module, {&file, options.instrument_evaluations});
+  out.glsl = codegen::generate_glsl(piped.module, {&file, options.instrument_evaluations, options.optimize});
   out.timings.codegen_ms = ms_since(start);
   out.module = std::move(piped.module);
   if (options.stop_after_glsl) {

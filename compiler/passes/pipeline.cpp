@@ -8,6 +8,7 @@
 #include "ir/verifier.h"
 #include "passes/fuse_transforms.h"
 #include "passes/step_scale.h"
+#include "passes/union_bvh.h"
 #include "passes/zero_blends.h"
 
 namespace sdfc::passes {
@@ -22,6 +23,7 @@ ir::Module no_context(const ir::Module& m, PassContext&) {
 constexpr Pass kPipeline[] = {
     {"lower-zero-blends", "smooth operators with k = 0 become the exact hard operators", no_context<lower_zero_blends>},
     {"fuse-transforms", "merge chains of transforms into one affine map; drop identities", no_context<fuse_transforms>},
+    {"union-bvh", "regroup chains of unions into a balanced bounding-sphere hierarchy", no_context<build_union_bvh>},
     {"step-scale", "bound the field's Lipschitz constant L and march with steps d / L", set_step_scale, true},
 };
 

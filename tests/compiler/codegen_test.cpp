@@ -11,8 +11,9 @@
 namespace sdfc {
 namespace {
 
-std::string glsl_of(const std::string& source) {
+std::string glsl_of(const std::string& source, bool optimize = true) {
   CompileOptions options;
+  options.optimize = optimize;
   options.stop_after_glsl = true;
   CompileOutput out = compile_source("t.sdf", source, options);
   EXPECT_TRUE(out.ok) << out.diagnostics;
@@ -53,7 +54,7 @@ TEST(Codegen, SingleMaterialSceneHasNoMaterialSelection) {
   EXPECT_TRUE(has(one, "Material scene_material(vec3 p) {\n  return kMaterial0;\n}"));
   EXPECT_FALSE(has(one, "kMaterial1"));
   EXPECT_FALSE(has(one, " ? kMaterial"));
-  std::string two = glsl_of("material a { }\nmaterial b { }\nsphere { material a }\nunion box { material b }");
+  std::string two = glsl_of("material a { }\nmaterial b { }\nsphere { material a }\nunion box { material b }", false);
   EXPECT_TRUE(has(two, "const Material kMaterial1 = "));
   EXPECT_TRUE(has(two, " ? kMaterial0 : kMaterial1;")) << two;
   EXPECT_FALSE(has(two, "mix_material"));

@@ -124,21 +124,31 @@ namespace sdfc {
 namespace {
 
 // The instrumented build counts primitive evaluations: in the distance view
-// (no shading) that is primitives × march steps, and the CPU reference counts
-// the same steps.
+// (no shading) at -O0 that is primitives × march steps, and the CPU reference
+// counts the same steps. At -O the union early-outs skip some of them.
 TEST(InstrumentedRender, CountsPrimitiveEvaluationsPerPixel) {
+  const char* scene =
+      "camera { position 0 1 -6; target 0 0 0 }\nsphere { position -1.5 0 0 }\nunion box { position 0 0 0 }\n"
+      "union torus { position 1.5 0 0; rotate -90 0 0 }\nunion sphere { radius 0.5; position 0 1.5 0 }\n";
   CompileOptions options;
   options.instrument_evaluations = true;
-  CompileOutput out = compile_source("t.sdf",
-                                     "camera { position 0 1 -4; target 0 0 0 }\nsphere { position -0.8 0 0 }\n"
-                                     "union box { position 0.8 0 0 }\n",
-                                     options);
-  ASSERT_TRUE(out.ok) << out.diagnostics;
-  rt::Frame f = test::render(out, iface::kViewDistance, 48, 48);
-  reference::TraceImage cpu = reference::trace(*out.module, 48, 48);
-  std::size_t equal = 0;
-  for (std::size_t i = 0; i < 48 * 48; ++i) equal += f.pixels[4 * i] == 2.0f * cpu.steps[i];
-  EXPECT_GE(equal, 48u * 48u * 99 / 100) << equal << " of " << 48 * 48 << " pixels count 2 x the reference's steps";
+  options.optimize = false;
+  CompileOutput o0 = compile_source("t.sdf", scene, options);
+  options.optimize = true;
+  CompileOutput o1 = compile_source("t.sdf", scene, options);
+  ASSERT_TRUE(o0.ok && o1.ok) << o0.diagnostics;
+  rt::Frame f0 = test::render(o0, iface::kViewDistance, 48, 48);
+  rt::Frame f1 = test::render(o1, iface::kViewDistance, 48, 48);
+  reference::TraceImage cpu = reference::trace(*o0.module, 48, 48);
+  std::size_t equal = 0, fewer = 0, more = 0;
+  for (std::size_t i = 0; i < 48 * 48; ++i) {
+    equal += f0.pixels[4 * i] == 4.0f * cpu.steps[i];
+    fewer += f1.pixels[4 * i] < f0.pixels[4 * i];
+    more += f1.pixels[4 * i] > f0.pixels[4 * i];
+  }
+  EXPECT_GE(equal, 48u * 48u * 99 / 100) << equal << " of " << 48 * 48 << " pixels count 4 x the reference's steps";
+  EXPECT_GT(fewer, 48u * 48u / 2) << "early-outs should skip evaluations on most pixels";
+  EXPECT_LE(more, 48u * 48u / 200) << "early-outs may only cost more where the march itself differs";
 }
 
 }  // namespace
