@@ -11,7 +11,7 @@ add_executable(compiler_tests
   modifiers_test.cpp
   lipschitz_test.cpp
   scene_helpers.cpp)
-target_link_libraries(compiler_tests PRIVATE sdfc_compiler GTest::gtest_main)
+target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE
   SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SDFC_BINARY="$<TARGET_FILE:sdfc>")

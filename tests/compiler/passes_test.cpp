@@ -1,9 +1,13 @@
+#include <cmath>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "passes/fuse_transforms.h"
 #include "passes/pipeline.h"
+#include "driver/compile.h"
 #include "scene_helpers.h"
 
 namespace sdfc {
@@ -85,6 +89,86 @@ TEST(Pipeline, EveryPassKeepsEveryExampleVerified) {
       EXPECT_TRUE(errors.empty()) << name << " after " << pass.name << ": " << (errors.empty() ? "" : errors[0]);
     }
   }
+}
+
+}  // namespace
+}  // namespace sdfc
+
+#include "analysis/bounds.h"
+#include "evaluator.h"
+#include "passes/union_bvh.h"
+
+namespace sdfc {
+namespace {
+
+std::string grid_scene(int n) {
+  std::string s = "plane { position 0 -1 0 }\n";
+  for (int i = 0; i < n; ++i) {
+    const char* kinds[] = {"sphere { radius 0.4", "box { size 0.7", "torus { radius 0.3; tube 0.1"};
+    s += fmt::format("{}; position {} 0 {} }}\n", kinds[i % 3], (i % 8) * 1.5, (i / 8) * 1.5);
+  }
+  return s;
+}
+
+int union_depth(const ir::Module& m, ir::NodeId id) {
+  const ir::Node& n = m.node(id);
+  if (n.op != ir::Op::Union) return 0;
+  return 1 + std::max(union_depth(m, n.operands[0]), union_depth(m, n.operands[1]));
+}
+
+TEST(UnionBvh, BalancesAChainAndKeepsEveryDistance) {
+  ir::Module m = passes::fuse_transforms(module_from(grid_scene(64)));
+  ir::Module bvh = passes::build_union_bvh(m);
+  EXPECT_TRUE(ir::verify(bvh).empty());
+  EXPECT_EQ(union_depth(m, m.root), 64);  // left-deep as written
+  EXPECT_LE(union_depth(bvh, bvh.root), 1 + 7);  // plane first, then log2(64) + 1
+  for (double x = -1; x < 12; x += 0.37)
+    for (double z = -1; z < 12; z += 0.41) {
+      ir::Vec3 p{x, 0.2, z};
+      EXPECT_EQ(reference::distance(m, p), reference::distance(bvh, p)) << x << " " << z;
+    }
+}
+
+TEST(UnionBvh, SmallUnionsAndSmoothUnionsAreLeftAlone) {
+  ir::Module small = module_from("sphere { }\nbox { position 2 0 0 }\ntorus { position 4 0 0 }");
+  ir::Module small_out = passes::build_union_bvh(small);
+  EXPECT_EQ(union_depth(small_out, small_out.root), 2);  // still the left-deep chain
+  EXPECT_EQ(small_out.nodes().size(), small.nodes().size());
+  ir::Module smooth = module_from("sphere { }\nbox { position 2 0 0; blend smooth 0.3 }\ntorus { position 4 0 0; blend smooth 0.3 }\n"
+                                  "sphere { position 6 0 0; blend smooth 0.3 }\nbox { position 8 0 0; blend smooth 0.3 }");
+  ir::Module smooth_out = passes::build_union_bvh(smooth);
+  EXPECT_EQ(smooth_out.node(smooth_out.root).op, ir::Op::SmoothUnion);
+  EXPECT_EQ(smooth_out.nodes().size(), smooth.nodes().size());
+}
+
+TEST(Bounds, SpheresEncloseEveryLeafOfTheHierarchy) {
+  ir::Module bvh = passes::build_union_bvh(passes::fuse_transforms(module_from(grid_scene(16))));
+  auto spheres = analysis::bounding_spheres(bvh);
+  for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
+    if (!spheres[i].bounded()) continue;
+    // Points on the sphere's boundary, pushed outwards, are outside the shape.
+    const analysis::BoundingSphere& s = spheres[i];
+    ir::Module one = ir::copy_without_nodes(bvh);
+    for (const ir::Node& n : bvh.nodes()) one.add(n);
+    one.root = ir::NodeId{static_cast<std::uint32_t>(i)};
+    for (int k = 0; k < 26; ++k) {
+      ir::Vec3 d{static_cast<double>(k % 3) - 1, static_cast<double>(k / 3 % 3) - 1, static_cast<double>(k / 9) - 1};
+      double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      if (l == 0) continue;
+      ir::Vec3 p{s.center.x + d.x / l * (s.radius + 0.01), s.center.y + d.y / l * (s.radius + 0.01), s.center.z + d.z / l * (s.radius + 0.01)};
+      EXPECT_GT(reference::distance(one, p), 0) << "node %" << i;
+    }
+  }
+}
+
+TEST(EarlyOuts, EmittedOnlyAtO) {
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  CompileOutput o1 = compile_source("t.sdf", grid_scene(16), options);
+  options.optimize = false;
+  CompileOutput o0 = compile_source("t.sdf", grid_scene(16), options);
+  EXPECT_NE(o1.glsl.find("if (length(p"), std::string::npos);
+  EXPECT_EQ(o0.glsl.find("if (length(p"), std::string::npos);
 }
 
 }  // namespace
