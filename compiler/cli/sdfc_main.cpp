@@ -10,6 +10,7 @@
 #include "backend/spirv_backend.h"
 #include "driver/compile.h"
 #include "driver/output_file.h"
+#include "passes/pipeline.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"sdfc: compiles a signed-distance-function scene into a specialized raymarching compute shader", "sdfc"};
@@ -24,15 +25,33 @@ int main(int argc, char** argv) {
       ->expected(0, 1)
       ->default_str("1")
       ->check(CLI::Range(0, 1));
+  std::vector<std::string> only_passes;
+  app.add_option("--passes", only_passes, "run only these optimization passes, comma-separated (see --list-passes)")->delimiter(',');
+  bool list_passes = false;
+  app.add_flag("--list-passes", list_passes, "list the pass pipeline and exit");
   app.add_option("--print-ir-after", print_after, "print the IR after PASS (or 'lower') to stderr");
   app.add_flag("--print-ir-after-all", print_after_all, "print the IR after every pass to stderr");
   app.add_flag("--time", show_time, "print compile-time breakdown to stderr");
   app.set_version_flag("--version", "sdfc 0.1.0");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --list-passes needs no input file.
+    bool listing = false;
+    for (int i = 1; i < argc; ++i) listing |= std::string_view(argv[i]) == "--list-passes";
+    if (!listing) return app.exit(e);
+    list_passes = true;
+  }
+  if (list_passes) {
+    for (const sdfc::passes::Pass& pass : sdfc::passes::pass_pipeline())
+      std::cout << fmt::format("{:<24} {}{}\n", pass.name, pass.description, pass.always ? " (always runs)" : "");
+    return 0;
+  }
 
   sdfc::CompileOptions options;
   options.optimize = opt_level != 0;
   options.print_ir_after = print_after;
+  options.passes = only_passes;
   if (print_after_all) options.print_ir_after.push_back("all");
   options.stop_after_glsl = emit == "glsl" || emit == "ir";
 

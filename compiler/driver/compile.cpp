@@ -54,6 +54,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   passes::PipelineOptions pipeline_options;
   pipeline_options.optimize = options.optimize;
   pipeline_options.print_ir_after = options.print_ir_after;
+  pipeline_options.only = options.passes;
   passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
   out.timings.passes_ms = ms_since(start);
   out.ir_dumps = std::move(piped.dumps);

@@ -14,6 +14,7 @@ namespace sdfc {
 struct CompileOptions {
   bool optimize = true;                      // -O (default) / -O0
   std::vector<std::string> print_ir_after;   // pass names; "all" for every pass
+  std::vector<std::string> passes;           // --passes=: only these optimization passes; empty = all
   bool stop_after_glsl = false;              // skip glslang (for --emit glsl|ir)
   // Benchmarks: count primitive evaluations per pixel; the shader then writes
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.

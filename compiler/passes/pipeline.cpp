@@ -7,6 +7,7 @@
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "passes/fuse_transforms.h"
+#include "passes/simplify.h"
 #include "passes/step_scale.h"
 #include "passes/union_bvh.h"
 #include "passes/zero_blends.h"
@@ -23,6 +24,8 @@ ir::Module no_context(const ir::Module& m, PassContext&) {
 constexpr Pass kPipeline[] = {
     {"lower-zero-blends", "smooth operators with k = 0 become the exact hard operators", no_context<lower_zero_blends>},
     {"fuse-transforms", "merge chains of transforms into one affine map; drop identities", no_context<fuse_transforms>},
+    {"fold-constants", "union(x,x) = x, nested rounds add up, uniform scales fold into primitive sizes", no_context<fold_constants>},
+    {"eliminate-dead-subtrees", "drop subtractions whose cutter cannot reach the shape", no_context<eliminate_dead_subtrees>},
     {"union-bvh", "regroup chains of unions into a balanced bounding-sphere hierarchy", no_context<build_union_bvh>},
     {"step-scale", "bound the field's Lipschitz constant L and march with steps d / L", set_step_scale, true},
 };
@@ -43,10 +46,19 @@ PipelineResult run_pipeline(ir::Module module, const PipelineOptions& options) {
                  std::any_of(std::begin(kPipeline), std::end(kPipeline), [&](const Pass& p) { return requested == p.name; });
     if (!known) result.errors.push_back(fmt::format("unknown pass '{}' in --print-ir-after", requested));
   }
+  for (const std::string& requested : options.only) {
+    bool known = std::any_of(std::begin(kPipeline), std::end(kPipeline), [&](const Pass& p) { return requested == p.name; });
+    if (!known) result.errors.push_back(fmt::format("unknown pass '{}' in --passes", requested));
+  }
+  auto selected = [&](const Pass& pass) {
+    if (pass.always) return true;
+    if (!options.optimize) return false;
+    return options.only.empty() || std::find(options.only.begin(), options.only.end(), pass.name) != options.only.end();
+  };
   if (wants_dump(options, "lower")) result.dumps += fmt::format("; IR after lower\n{}", ir::print(module));
   PassContext context;
   for (const Pass& pass : kPipeline) {
-    if (!options.optimize && !pass.always) continue;
+    if (!selected(pass)) continue;
     {
       module = pass.run(module, context);
       if (options.verify_each)

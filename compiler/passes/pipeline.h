@@ -23,6 +23,8 @@ std::span<const Pass> pass_pipeline();
 struct PipelineOptions {
   bool optimize = true;
   std::vector<std::string> print_ir_after;  // pass names, or "all"
+  // --passes=: run only these optimization passes (in pipeline order); empty = all of them.
+  std::vector<std::string> only;
   bool verify_each = true;                  // run the verifier after every pass
 };
 

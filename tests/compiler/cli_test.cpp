@@ -122,3 +122,23 @@ TEST_F(Cli, OptimizationLevels) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+TEST_F(Cli, SelectsAndListsPasses) {
+  CliRun list = sdfc("--list-passes");
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.out.find("union-bvh"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("step-scale"), std::string::npos);
+  write("s.sdf", "group { position 1 0 0\n sphere { position -1 0 0 } }\n");
+  CliRun only_bvh = sdfc(path("s.sdf") + " --emit ir --passes=union-bvh");
+  ASSERT_EQ(only_bvh.exit_code, 0) << only_bvh.err;
+  EXPECT_NE(only_bvh.out.find("= transform"), std::string::npos) << "fuse-transforms did not run, so transforms remain";
+  CliRun all = sdfc(path("s.sdf") + " --emit ir");
+  EXPECT_EQ(all.out.find("= transform"), std::string::npos) << all.out;
+  EXPECT_EQ(sdfc(path("s.sdf") + " --passes=nope").exit_code, 1);
+}
+
+}  // namespace
+}  // namespace sdfc

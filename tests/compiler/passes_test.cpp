@@ -173,3 +173,38 @@ TEST(EarlyOuts, EmittedOnlyAtO) {
 
 }  // namespace
 }  // namespace sdfc
+
+#include "passes/simplify.h"
+
+namespace sdfc {
+namespace {
+
+TEST(FoldConstants, IdempotentUnionsNestedRoundsAndUniformScales) {
+  ir::Module m = module_from("group { round 0.1\n box { round 0.2 } }\nunion sphere { scale 2 }");
+  ir::Module out = passes::fold_constants(passes::fuse_transforms(m));
+  EXPECT_TRUE(ir::verify(out).empty());
+  const ir::Node& r = out.node(out.root);
+  ASSERT_EQ(r.op, ir::Op::Union);
+  const ir::Node& rounded = out.node(r.operands[0]);
+  ASSERT_EQ(rounded.op, ir::Op::Round);
+  EXPECT_NEAR(rounded.params[0], 0.3, 1e-15);
+  EXPECT_EQ(out.node(rounded.operands[0]).op, ir::Op::Box);
+  const ir::Node& sphere = out.node(r.operands[1]);
+  ASSERT_EQ(sphere.op, ir::Op::Sphere);
+  EXPECT_EQ(sphere.params[0], 2.0);
+  for (double x = -3; x < 3; x += 0.31) EXPECT_NEAR(reference::distance(m, {x, 0.2, 0.1}), reference::distance(out, {x, 0.2, 0.1}), 1e-12);
+  ir::Module same = module_from("sphere { position 1 0 0 }\nunion sphere { position 1 0 0 }");
+  EXPECT_EQ(passes::fold_constants(same).node(passes::fold_constants(same).root).op, ir::Op::Transform);
+}
+
+TEST(DeadSubtrees, DisjointSubtractionIsDropped) {
+  ir::Module far = module_from("box { }\nsubtract sphere { radius 0.5; position 5 0 0 }");
+  ir::Module near = module_from("box { }\nsubtract sphere { radius 0.5; position 0.9 0 0 }");
+  EXPECT_EQ(passes::eliminate_dead_subtrees(far).node(passes::eliminate_dead_subtrees(far).root).op, ir::Op::Box);
+  EXPECT_EQ(passes::eliminate_dead_subtrees(near).node(passes::eliminate_dead_subtrees(near).root).op, ir::Op::Subtract);
+  for (double x = -3; x < 6; x += 0.37)
+    EXPECT_EQ(reference::distance(far, {x, 0.1, 0}) <= 0, reference::distance(passes::eliminate_dead_subtrees(far), {x, 0.1, 0}) <= 0);
+}
+
+}  // namespace
+}  // namespace sdfc

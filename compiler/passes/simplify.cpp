@@ -1,0 +1,74 @@
+#include "passes/simplify.h"
+
+#include "analysis/bounds.h"
+#include "ir/affine.h"
+#include "passes/rewrite.h"
+
+namespace sdfc::passes {
+
+namespace {
+
+// s when the transform is q = p / s (no rotation, no translation), else 0.
+double pure_uniform_scale(const ir::Node& t) {
+  const auto& k = t.params;
+  double inv = k[0];
+  bool diagonal = k[1] == 0 && k[2] == 0 && k[3] == 0 && k[5] == 0 && k[6] == 0 && k[7] == 0;
+  bool uniform = k[4] == inv && k[8] == inv;
+  bool centred = k[9] == 0 && k[10] == 0 && k[11] == 0;
+  return diagonal && uniform && centred && inv > 0 && k[12] * inv == 1 ? k[12] : 0;
+}
+
+}  // namespace
+
+ir::Module fold_constants(const ir::Module& module) {
+  return rewrite(module, [](ir::Module& out, const ir::Node& node, Span origin) {
+    ir::Node n = node;
+    switch (n.op) {
+      case ir::Op::Union:
+      case ir::Op::Intersect:
+        if (n.operands[0] == n.operands[1]) return n.operands[0];
+        break;
+      case ir::Op::Round: {
+        const ir::Node& inner = out.node(n.operands[0]);
+        if (inner.op == ir::Op::Round) {
+          n.params[0] += inner.params[0];
+          n.operands[0] = inner.operands[0];
+        }
+        break;
+      }
+      case ir::Op::Transform: {
+        const ir::Node& inner = out.node(n.operands[0]);
+        double s = pure_uniform_scale(n);
+        if (s > 0 && (inner.op == ir::Op::Sphere || inner.op == ir::Op::Box || inner.op == ir::Op::Torus)) {
+          ir::Node scaled = inner;
+          for (double& p : scaled.params) p *= s;  // every size parameter scales linearly
+          return out.add(scaled, origin);
+        }
+        break;
+      }
+      default: break;
+    }
+    return out.add(n, origin);
+  });
+}
+
+ir::Module eliminate_dead_subtrees(const ir::Module& module) {
+  // Bounds of the nodes built so far, extended as the rebuild adds them.
+  std::vector<analysis::BoundingSphere> out_spheres;
+  return rewrite(module, [&](ir::Module& out, const ir::Node& node, Span origin) {
+    ir::NodeId result;
+    if (node.op == ir::Op::Subtract) {
+      while (out_spheres.size() < out.nodes().size()) out_spheres.push_back(analysis::node_bounding_sphere(out.nodes()[out_spheres.size()], out_spheres));
+      const auto& a = out_spheres[node.operands[0].index];
+      const auto& b = out_spheres[node.operands[1].index];
+      if (a.bounded() && b.bounded()) {
+        ir::Vec3 d{a.center.x - b.center.x, a.center.y - b.center.y, a.center.z - b.center.z};
+        if (length(d) > a.radius + b.radius) result = node.operands[0];
+      }
+    }
+    if (!result.valid()) result = out.add(node, origin);
+    return result;
+  });
+}
+
+}  // namespace sdfc::passes
