@@ -18,6 +18,7 @@ add_library(sdfc_compiler STATIC
   passes/fuse_transforms.cpp
   passes/zero_blends.cpp
   passes/step_scale.cpp
+  passes/distortion_guards.cpp
   passes/simplify.cpp
   passes/union_bvh.cpp
   passes/pipeline.cpp

@@ -91,11 +91,12 @@ T& axis_of(Point<T>& p, int axis) {
 // Twist and bend beyond their guard radius answer with the distance to the
 // child's bounding sphere (analysis::distortion_guard_radius), as the GPU does.
 template <class T>
-Value<T> guarded(const ir::Module& m, const ir::Node& n, const Point<T>& p, Value<T> v) {
-  double radius = analysis::bounding_radii(m)[n.operands[0].index];
-  if (!std::isfinite(radius)) return v;
+Value<T> guarded(const ir::Node& n, const Point<T>& p, Value<T> v) {
+  double guard = n.params[n.op == ir::Op::Twist ? 2 : 1];
+  if (guard == 0) return v;
+  double radius = guard / analysis::distortion_guard_radius(1.0);
   T outside = length(p) - T(radius);
-  if (outside > T(analysis::distortion_guard_radius(radius) - radius)) v.distance = outside;
+  if (outside > T(guard - radius)) v.distance = outside;
   return v;
 }
 
@@ -179,12 +180,12 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
       Point<T> q = p;
       int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;  // x: (y, z), y: (x, z), z: (x, y)
       rotate2(axis_of(q, u), axis_of(q, v), T(k[0]) * axis_of(q, axis));
-      return guarded(m, n, p, child(q));
+      return guarded(n, p, child(q));
     }
     case ir::Op::Bend: {  // rotate the XY plane by rate × x
       Point<T> q = p;
       rotate2(q.x, q.y, T(k[0]) * p.x);
-      return guarded(m, n, p, child(q));
+      return guarded(n, p, child(q));
     }
     case ir::Op::Repeat:
       return child({repeat_axis(p.x, k[0], k[3]), repeat_axis(p.y, k[1], k[4]), repeat_axis(p.z, k[2], k[5])});

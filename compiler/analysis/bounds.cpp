@@ -91,6 +91,7 @@ BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingS
 }
 
 std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
+  if (!m.parameters.empty()) return bounding_spheres(ir::bind_parameters(m, ir::extreme_parameter_values(m)));
   std::vector<BoundingSphere> s;
   s.reserve(m.nodes().size());
   // Operands precede users, so one forward sweep sees every operand first.

@@ -24,6 +24,9 @@ BoundingSphere node_bounding_sphere(const ir::Node& node, std::span<const Boundi
 // Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);
 
+// Parameter-driven values are taken at their extremes (ir::extreme_parameter_values),
+// so the bounds hold for every value a parameter can take.
+
 // Twist and bend stretch space more the farther a point is from their axis, so
 // their field is only evaluated within this radius of a child with bounding
 // radius r; beyond it the distance to the bounding sphere (a true lower bound)

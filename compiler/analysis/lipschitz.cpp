@@ -15,6 +15,7 @@ double rotation_rate_stretch(double rate, double radius) {
 }
 
 LipschitzBounds lipschitz_bounds(const ir::Module& m) {
+  if (!m.parameters.empty()) return lipschitz_bounds(ir::bind_parameters(m, ir::extreme_parameter_values(m)));
   std::vector<double> radii = bounding_radii(m);
   LipschitzBounds out;
   out.bound.assign(m.nodes().size(), 1);

@@ -23,7 +23,7 @@ class Emitter {
  public:
   Emitter(const ir::Module& m, bool track_materials, const std::function<std::string(ir::NodeId)>& describe,
           const std::function<std::string(std::uint32_t)>& material_name)
-      : m_(m), track_(track_materials), describe_(describe), material_name_(material_name), radii_(analysis::bounding_radii(m)) {}
+      : m_(m), track_(track_materials), describe_(describe), material_name_(material_name) {}
 
   std::string function(const char* signature, bool return_material) {
     Value v = node(m_.root, "p");
@@ -218,11 +218,11 @@ class Emitter {
     std::string q = define("vec3", "p", p);
     line(fmt::format("{q}.{s} = rotate2({p}.{s}, {a});", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", p), fmt::arg("a", angle)));
     Value v = node(n.operands[0], q);
-    double radius = radii_[n.operands[0].index];
-    if (!std::isfinite(radius)) return v;
+    double guard = n.params[n.op == ir::Op::Twist ? 2 : 1];
+    if (guard == 0) return v;  // unbounded child: no guard (the step-scale pass warned)
+    double radius = guard / analysis::distortion_guard_radius(1.0);
     std::string outside = define("float", "b", fmt::format("length({}) - {}", p, float_literal(radius)));
-    v.distance = define("float", "d", fmt::format("{} > {} ? {} : {}", outside,
-                                                  float_literal(analysis::distortion_guard_radius(radius) - radius), outside, v.distance));
+    v.distance = define("float", "d", fmt::format("{} > {} ? {} : {}", outside, float_literal(guard - radius), outside, v.distance));
     return v;
   }
 
@@ -276,7 +276,6 @@ class Emitter {
   const std::function<std::string(std::uint32_t)>& material_name_;
   bool instrument_ = false;
   bool early_outs_ = false;
-  std::vector<double> radii_;  // per node, for the distortion guards
   std::vector<analysis::BoundingSphere> spheres_;  // per node, for the union early-outs
   std::vector<std::map<std::pair<std::uint32_t, std::string>, Value>> saved_memo_;
   std::string indent_;

@@ -20,6 +20,7 @@ std::size_t Module::NodeHash::operator()(const Node& n) const {
   mix(n.material);
   for (double p : n.params) mix(std::bit_cast<std::uint64_t>(p));
   for (NodeId o : n.operands) mix(o.index);
+  for (std::int8_t p : n.parameter) mix(static_cast<std::uint64_t>(p + 1));
   return static_cast<std::size_t>(h);
 }
 
@@ -41,11 +42,44 @@ NodeId Module::add(const Node& node, Span origin) {
 Module copy_without_nodes(const Module& m) {
   Module out;
   out.materials = m.materials;
+  out.parameters = m.parameters;
   out.lights = m.lights;
   out.camera = m.camera;
   out.settings = m.settings;
   out.ambient = m.ambient;
   return out;
+}
+
+Module bind_parameters(const Module& m, const std::vector<double>& values) {
+  Module out = m;
+  out.rebind_nodes([&](Node& n) {
+    for (int i = 0; i < kMaxParams; ++i)
+      if (n.parameter[i] != kNoParameter) {
+        n.params[i] *= values[static_cast<std::size_t>(n.parameter[i])];
+        n.parameter[i] = kNoParameter;
+      }
+  });
+  return out;
+}
+
+std::vector<double> extreme_parameter_values(const Module& m) {
+  std::vector<double> v;
+  for (const Parameter& p : m.parameters) v.push_back(std::abs(p.max) >= std::abs(p.min) ? p.max : p.min);
+  return v;
+}
+
+std::vector<double> default_parameter_values(const Module& m) {
+  std::vector<double> v;
+  for (const Parameter& p : m.parameters) v.push_back(p.value);
+  return v;
+}
+
+void Module::rebind_nodes(const std::function<void(Node&)>& edit) {
+  interned_.clear();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    edit(nodes_[i]);
+    interned_.emplace(nodes_[i], NodeId{static_cast<std::uint32_t>(i)});  // keeps the first of any duplicates
+  }
 }
 
 }  // namespace sdfc::ir

@@ -3,7 +3,9 @@
 // downstream of the lowering (passes, codegen, the CPU reference) sees only this.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -61,8 +63,11 @@ enum class Op : std::uint8_t {
   Onion,      // |d| - t; params: t
   Elongate,   // child at p - clamp(p, -h, h); params: h.xyz
   Displace,   // d + a·sin(f x)·sin(f y)·sin(f z); params: a, f
-  Twist,      // rotate about `axis` by rate·coordinate; params: rate (radians per unit), axis (0 x, 1 y, 2 z)
-  Bend,       // rotate the XY plane by rate·x; params: rate (radians per unit)
+  // Twist and bend: beyond guard_radius from the origin, the distance to the
+  // child's bounding sphere stands in (0 = no guard); set by the
+  // distortion-guards pass, see analysis/bounds.h.
+  Twist,      // rotate about `axis` by rate·coordinate; params: rate (radians per unit), axis (0 x, 1 y, 2 z), guard_radius
+  Bend,       // rotate the XY plane by rate·x; params: rate (radians per unit), guard_radius
   Repeat,     // params: period.xyz (0 = axis not repeated), count.xyz (0 = infinite)
   Mirror,     // p.axis = |p.axis| where flagged; params: flags.xyz (0 or 1)
   // operands[0] evaluated at q = L p + o, its distance multiplied by s.
@@ -73,13 +78,43 @@ enum class Op : std::uint8_t {
 
 constexpr int kMaxParams = 13;
 
+constexpr std::int8_t kNoParameter = -1;
+
 struct Node {
   Op op = Op::Sphere;
   std::uint32_t material = 0;  // primitives only: index into Module::materials
   std::array<double, kMaxParams> params{};
+  // A live parameter drives params[i] when parameter[i] >= 0: its value is then
+  // (the parameter's value) × params[i], so the lowering's unit conversions
+  // (full size → half size, degrees → radians) stay factors.
+  std::array<std::int8_t, kMaxParams> parameter = filled_no_parameter();
   std::array<NodeId, 2> operands{};
   friend bool operator==(const Node&, const Node&) = default;
+
+  bool has_parameters() const {
+    for (std::int8_t p : parameter)
+      if (p != kNoParameter) return true;
+    return false;
+  }
+
+ private:
+  static constexpr std::array<std::int8_t, kMaxParams> filled_no_parameter() {
+    std::array<std::int8_t, kMaxParams> a{};
+    for (auto& p : a) p = kNoParameter;
+    return a;
+  }
 };
+
+// A `param` declaration: a value that stays a push constant, so it can change
+// without recompiling (the viewer's sliders). Everything else is baked in.
+struct Parameter {
+  std::string name;
+  double value = 0;  // the default; the runtime may push another in [min, max]
+  double min = 0, max = 0;
+  friend bool operator==(const Parameter&, const Parameter&) = default;
+};
+
+constexpr std::size_t kMaxParameters = 16;  // floats in the push-constant block (interface.h)
 
 int operand_count(Op op);
 bool is_primitive(Op op);
@@ -133,10 +168,13 @@ class Module {
   NodeId add(const Node& node, Span origin = {});
   const Node& node(NodeId id) const { return nodes_[id.index]; }
   const std::vector<Node>& nodes() const { return nodes_; }
+  // Edits every node in place, keeping ids (no merging): for binding parameters.
+  void rebind_nodes(const std::function<void(Node&)>& edit);
   Span origin(NodeId id) const { return origins_[id.index]; }
 
   NodeId root;
   std::vector<Material> materials;
+  std::vector<Parameter> parameters;  // slot i is the push constant params[i]
   std::vector<Light> lights;
   Camera camera;
   RenderSettings settings;
@@ -153,5 +191,14 @@ class Module {
 
 // Copies everything but the SDF nodes, which passes rebuild.
 Module copy_without_nodes(const Module& m);
+
+// The module with every parameter-driven value replaced by a constant: the
+// parameter's value from `values` (by slot) times the node's factor. Node ids
+// are kept, so per-node analyses of the result index the original.
+Module bind_parameters(const Module& m, const std::vector<double>& values);
+// Each parameter at whichever end of its range has the larger magnitude: the
+// conservative values for bounds and Lipschitz analyses.
+std::vector<double> extreme_parameter_values(const Module& m);
+std::vector<double> default_parameter_values(const Module& m);
 
 }  // namespace sdfc::ir

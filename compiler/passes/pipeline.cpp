@@ -6,6 +6,7 @@
 
 #include "ir/printer.h"
 #include "ir/verifier.h"
+#include "passes/distortion_guards.h"
 #include "passes/fuse_transforms.h"
 #include "passes/simplify.h"
 #include "passes/step_scale.h"
@@ -27,6 +28,7 @@ constexpr Pass kPipeline[] = {
     {"fold-constants", "union(x,x) = x, nested rounds add up, uniform scales fold into primitive sizes", no_context<fold_constants>},
     {"eliminate-dead-subtrees", "drop subtractions whose cutter cannot reach the shape", no_context<eliminate_dead_subtrees>},
     {"union-bvh", "regroup chains of unions into a balanced bounding-sphere hierarchy", no_context<build_union_bvh>},
+    {"distortion-guards", "give twists and bends the bounding-sphere guard that bounds their stretch", no_context<set_distortion_guards>, true},
     {"step-scale", "bound the field's Lipschitz constant L and march with steps d / L", set_step_scale, true},
 };
 

@@ -6,6 +6,7 @@
 #include "diag/diagnostics.h"
 #include "diag/source.h"
 #include "lower/lower.h"
+#include "passes/pipeline.h"
 #include "syntax/parser.h"
 
 namespace sdfc::reference::testing {
@@ -17,7 +18,11 @@ ir::Module scene(const std::string& text) {
   std::optional<ir::Module> module;
   if (!diags.has_errors()) module = lower(ast, diags);
   if (diags.has_errors() || !module) throw std::runtime_error("scene does not compile:\n" + render_all(diags, file));
-  return std::move(*module);
+  // The passes that run at -O0 too define meaning (step scale, distortion
+  // guards); the optimizations are left out so tests see the scene as written.
+  passes::PipelineOptions options;
+  options.optimize = false;
+  return passes::run_pipeline(std::move(*module), options).module;
 }
 
 ir::Module primitive(ir::Op op, std::initializer_list<double> params) {
