@@ -90,12 +90,33 @@ BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingS
   }
 }
 
+// A live value is taken where it makes the shape largest: sizes at the end of
+// their range with the larger magnitude; a live translation at the middle of
+// its range, with the sphere grown by half the distance it can travel.
+static BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& m, std::span<const BoundingSphere> computed) {
+  ir::Node fixed = n;
+  double travel2 = 0;
+  for (int i = 0; i < ir::kMaxParams; ++i) {
+    std::int8_t slot = n.parameter[i];
+    if (slot == ir::kNoParameter) continue;
+    const ir::Parameter& p = m.parameters[static_cast<std::size_t>(slot)];
+    fixed.parameter[i] = ir::kNoParameter;
+    if (n.op == ir::Op::Transform && i >= 9 && i <= 11) {
+      fixed.params[i] = n.params[i] * (p.min + p.max) / 2;
+      double half = std::abs(n.params[i]) * (p.max - p.min) / 2;
+      travel2 += half * half;
+    } else {
+      fixed.params[i] = n.params[i] * (std::abs(p.max) >= std::abs(p.min) ? p.max : p.min);
+    }
+  }
+  return grow(node_bounding_sphere(fixed, computed), std::sqrt(travel2));
+}
+
 std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
-  if (!m.parameters.empty()) return bounding_spheres(ir::bind_parameters(m, ir::extreme_parameter_values(m)));
   std::vector<BoundingSphere> s;
   s.reserve(m.nodes().size());
   // Operands precede users, so one forward sweep sees every operand first.
-  for (const ir::Node& n : m.nodes()) s.push_back(node_bounding_sphere(n, s));
+  for (const ir::Node& n : m.nodes()) s.push_back(n.has_parameters() ? live_bounding_sphere(n, m, s) : node_bounding_sphere(n, s));
   return s;
 }
 

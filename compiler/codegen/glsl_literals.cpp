@@ -22,6 +22,14 @@ std::string vec3_literal(double x, double y, double z) {
 
 std::string vec3_literal(const ir::Vec3& v) { return vec3_literal(v.x, v.y, v.z); }
 
+std::string param_text(const ir::Node& node, int i) {
+  std::int8_t slot = node.parameter[i];
+  if (slot == ir::kNoParameter) return float_literal(node.params[i]);
+  double factor = node.params[i];
+  if (factor == 1) return fmt::format("pc.params[{}]", slot);
+  return fmt::format("(pc.params[{}] * {})", slot, float_literal(factor));
+}
+
 std::string comment_safe(std::string_view text) {
   std::string out;
   for (char c : text)

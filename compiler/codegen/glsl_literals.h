@@ -12,6 +12,9 @@ namespace sdfc::codegen {
 std::string float_literal(double value);
 std::string vec3_literal(const ir::Vec3& v);
 std::string vec3_literal(double x, double y, double z);
+// node.params[i] as GLSL: a literal, or `pc.params[slot]` times its factor
+// when a live parameter drives it (see ir::Node::parameter).
+std::string param_text(const ir::Node& node, int i);
 // Keeps [A-Za-z0-9_] only, so DSL names can never end a comment or inject code.
 std::string comment_safe(std::string_view text);
 

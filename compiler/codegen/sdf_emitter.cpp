@@ -78,7 +78,7 @@ class Emitter {
       case ir::Op::StairsUnion:
         snippets.insert("ops/stairs.glsl");
         return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])), "{a} <= {b}");
-      case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", float_literal(k[0])));
+      case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", value(n, 0)));
       case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[0])));
       case ir::Op::Displace: {
         std::string f = float_literal(k[1]);
@@ -98,7 +98,7 @@ class Emitter {
       }
       case ir::Op::Bend:
         snippets.insert("ops/rotate2.glsl");
-        return rotate_plane(n, p, "xy", fmt::format("{} * {}.x", float_literal(k[0]), p));
+        return rotate_plane(n, p, "xy", fmt::format("{} * {}.x", value(n, 0), p));
       case ir::Op::Repeat: return repeat(n, p);
       case ir::Op::Mirror: {
         std::string c[3];
@@ -246,7 +246,9 @@ class Emitter {
     std::string comment = comment_;
     std::string q;
     if (linear_is_identity) {
-      q = define("vec3", "p", fmt::format("{} + {}", p, vec3_literal(k[9], k[10], k[11])), comment);
+      std::string offset = n.has_parameters() ? fmt::format("vec3({}, {}, {})", value(n, 9), value(n, 10), value(n, 11))
+                                              : vec3_literal(k[9], k[10], k[11]);
+      q = define("vec3", "p", fmt::format("{} + {}", p, offset), comment);
     } else {
       // GLSL's mat3 constructor takes columns; the IR stores rows.
       q = define("vec3", "p",
@@ -259,6 +261,9 @@ class Emitter {
     if (k[12] == 1) return inner;
     return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(k[12]))), inner.material};
   }
+
+  // params[i] as GLSL: a literal, or the live parameter times its factor.
+  static std::string value(const ir::Node& n, int i) { return param_text(n, i); }
 
   static std::string substitute(std::string_view pattern, const std::string& a, const std::string& b) {
     return fmt::format(fmt::runtime(pattern), fmt::arg("a", a), fmt::arg("b", b));

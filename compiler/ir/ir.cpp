@@ -52,6 +52,7 @@ Module copy_without_nodes(const Module& m) {
 
 Module bind_parameters(const Module& m, const std::vector<double>& values) {
   Module out = m;
+  out.parameters.clear();  // nothing is live any more
   out.rebind_nodes([&](Node& n) {
     for (int i = 0; i < kMaxParams; ++i)
       if (n.parameter[i] != kNoParameter) {

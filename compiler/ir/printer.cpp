@@ -17,7 +17,10 @@ std::string node_params(const Node& n) {
   int at = 0;
   for (const ParamField& field : op_info(n.op).params) {
     out += fmt::format(" {}", field.name);
-    for (int i = 0; i < field.width; ++i) out += fmt::format(" {}", n.params[at++]);
+    for (int i = 0; i < field.width; ++i, ++at) {
+      if (n.parameter[at] == kNoParameter) out += fmt::format(" {}", n.params[at]);
+      else out += fmt::format(" param#{}*{}", n.parameter[at], n.params[at]);
+    }
   }
   return out;
 }
@@ -36,6 +39,10 @@ std::string print(const Module& m) {
     const Material& mat = m.materials[i];
     out += fmt::format("material #{} {} diffuse {} specular {} shininess {}\n", i, mat.name, vec(mat.diffuse), mat.specular,
                        mat.shininess);
+  }
+  for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+    const Parameter& p = m.parameters[i];
+    out += fmt::format("param #{} {} default {} min {} max {}\n", i, p.name, p.value, p.min, p.max);
   }
   for (std::size_t i = 0; i < m.lights.size(); ++i) {
     const Light& l = m.lights[i];

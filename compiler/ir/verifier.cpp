@@ -1,5 +1,6 @@
 #include "ir/verifier.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -62,11 +63,19 @@ class Verifier {
     }
     int at = 0;
     for (const ParamField& field : op_info(n.op).params)
-      for (int c = 0; c < field.width; ++c, ++at)
-        if (field.positive && !(n.params[at] > 0))
-          fail(fmt::format("%{}: {} {} is not positive", i, field.name, n.params[at]));
+      for (int c = 0; c < field.width; ++c, ++at) {
+        std::int8_t slot = n.parameter[at];
+        if (slot != kNoParameter && static_cast<std::size_t>(slot) >= m_.parameters.size()) {
+          fail(fmt::format("%{}: parameter #{} does not exist", i, slot));
+          continue;
+        }
+        // A live value must be valid over the parameter's whole range.
+        double lo = slot == kNoParameter ? n.params[at] : n.params[at] * m_.parameters[slot].min;
+        double hi = slot == kNoParameter ? n.params[at] : n.params[at] * m_.parameters[slot].max;
+        if (field.positive && !(std::min(lo, hi) > 0)) fail(fmt::format("%{}: {} {} is not positive", i, field.name, n.params[at]));
+      }
     for (; at < kMaxParams; ++at)
-      if (n.params[at] != 0) fail(fmt::format("%{}: parameter {} is unused but not 0", i, at));
+      if (n.params[at] != 0 || n.parameter[at] != kNoParameter) fail(fmt::format("%{}: parameter {} is unused but not 0", i, at));
     const auto& p = n.params;
     switch (n.op) {
       case Op::Plane:

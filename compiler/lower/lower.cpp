@@ -15,7 +15,7 @@ namespace sdfc {
 
 namespace {
 
-const std::vector<std::string> kSceneKeywords = {"camera", "render", "material", "directional_light", "point_light"};
+const std::vector<std::string> kSceneKeywords = {"camera", "render", "material", "param", "directional_light", "point_light"};
 
 const std::vector<std::string>& object_keywords() {
   static const std::vector<std::string> keywords = [] {
@@ -37,6 +37,7 @@ class Lowering {
 
   std::optional<ir::Module> run(const ast::File& file) {
     scene_properties(file.properties);
+    collect_parameters(file.blocks);
     collect_materials(file.blocks);
     std::vector<const ast::Block*> objects;
     for (const ast::Block& b : file.blocks) {
@@ -72,7 +73,7 @@ class Lowering {
 
   void scene_block(const ast::Block& b) {
     if (b.combine) diags_.error(b.combine_span, fmt::format("'{}' applies to objects, not to '{}'", ast::combine_keyword(*b.combine), b.keyword));
-    if (b.keyword == "material") return;  // collected up front
+    if (b.keyword == "material" || b.keyword == "param") return;  // collected up front
     if (!b.label.empty()) diags_.error(b.label_span, fmt::format("'{}' takes no name", b.keyword));
     reject_children(b);
     if (b.keyword == "camera") camera(b);
@@ -143,6 +144,39 @@ class Lowering {
     l.shadows = r.on_off("shadows", l.shadows);
     r.finish();
     module_.lights.push_back(l);
+  }
+
+  // `param NAME { default V; min A; max B }`: a live value, pushed at run time.
+  void collect_parameters(const std::vector<ast::Block>& blocks) {
+    for (const ast::Block& b : blocks) {
+      if (b.keyword != "param") continue;
+      reject_children(b);
+      if (b.label.empty()) {
+        diags_.error(b.keyword_span, "a parameter needs a name, e.g. 'param radius { default 1; min 0.5; max 2 }'");
+        continue;
+      }
+      auto same = [&](const ir::Parameter& p) { return p.name == b.label; };
+      if (std::any_of(module_.parameters.begin(), module_.parameters.end(), same)) {
+        diags_.error(b.label_span, fmt::format("parameter '{}' is declared more than once", b.label));
+        continue;
+      }
+      if (module_.parameters.size() == ir::kMaxParameters) {
+        diags_.error(b.label_span, fmt::format("a scene can have at most {} parameters", ir::kMaxParameters));
+        continue;
+      }
+      PropertyReader r(b.properties, fmt::format("parameter '{}'", b.label), diags_);
+      ir::Parameter p;
+      p.name = b.label;
+      p.value = r.number("default", 0);
+      p.min = r.number("min", p.value);
+      p.max = r.number("max", p.value);
+      r.finish();
+      if (!r.has("min") || !r.has("max"))
+        diags_.error(b.keyword_span, fmt::format("parameter '{}' needs a range: 'min' and 'max'", b.label));
+      else if (!(p.min <= p.value && p.value <= p.max))
+        diags_.error(b.keyword_span, fmt::format("parameter '{}': default {} is outside [{}, {}]", b.label, p.value, p.min, p.max));
+      module_.parameters.push_back(p);
+    }
   }
 
   void collect_materials(const std::vector<ast::Block>& blocks) {
@@ -249,7 +283,10 @@ class Lowering {
 
   LoweredObject object(const ast::Block& b, std::uint32_t inherited_material) {
     PropertyReader r(b.properties, fmt::format("'{}'", b.keyword), diags_);
-    ir::Vec3 position = r.vec3("position", {});
+    r.use_parameters(&module_.parameters);
+    std::array<Scalar, 3> moving = live_position(r);
+    bool live = std::any_of(moving.begin(), moving.end(), [](const Scalar& s) { return s.parameter != ir::kNoParameter; });
+    ir::Vec3 position = live ? ir::Vec3{} : r.vec3("position", {});
     ir::Vec3 rotate = r.vec3("rotate", {});
     ir::Vec3 scale = r.vec3("scale", {1, 1, 1}, Constraint::Positive, true);
     Modifiers modifiers = read_modifiers(r, diags_);
@@ -279,7 +316,52 @@ class Lowering {
     if (!shape.valid()) return {shape, modifiers.blend};
     // Modifiers, like the transform, act on the object together with its children.
     shape = apply_modifiers(module_, shape, modifiers);
+    if (live) {
+      if (rotate != ir::Vec3{} || scale != ir::Vec3{1, 1, 1}) {
+        diags_.error(r.find("position")->span, "a position driven by a parameter needs an object without 'rotate' or 'scale' "
+                                                "(put the object in a group that moves)");
+        return {shape, modifiers.blend};
+      }
+      return {translated(shape, moving, b.span), modifiers.blend};
+    }
     return {transformed(shape, position, rotate, scale, b.span), modifiers.blend};
+  }
+
+  // `position x y z` where any of the three may name a parameter; empty
+  // (all constants) otherwise, and then the plain vec3 reader takes over.
+  std::array<Scalar, 3> live_position(PropertyReader& r) {
+    const ast::Property* p = r.find("position");
+    std::array<Scalar, 3> out{};
+    if (!p || p->values.size() != 3) return out;
+    bool any_name = false;
+    for (const ast::Value& v : p->values) any_name |= v.kind == ast::Value::Kind::Name;
+    if (!any_name) return out;
+    r.take_raw("position");
+    for (int i = 0; i < 3; ++i) {
+      const ast::Value& v = p->values[i];
+      if (v.kind == ast::Value::Kind::Number) {
+        out[i] = {v.number};
+        continue;
+      }
+      auto it = std::find_if(module_.parameters.begin(), module_.parameters.end(), [&](const ir::Parameter& q) { return q.name == v.name; });
+      if (it == module_.parameters.end()) {
+        diags_.error(v.span, fmt::format("'position' expects numbers or parameters, found the name '{}'", v.name));
+        return {};
+      }
+      out[i] = {it->value, static_cast<std::int8_t>(it - module_.parameters.begin())};
+    }
+    return out;
+  }
+
+  // A translation whose components may be live: local = p - position.
+  ir::NodeId translated(ir::NodeId child, const std::array<Scalar, 3>& position, Span span) {
+    ir::Node n;
+    n.op = ir::Op::Transform;
+    n.params[0] = n.params[4] = n.params[8] = 1;
+    for (int i = 0; i < 3; ++i) set_param(n, 9 + i, position[i], -1);
+    n.params[12] = 1;
+    n.operands[0] = child;
+    return module_.add(n, span);
   }
 
   ir::NodeId primitive(const ast::Block& b, PropertyReader& r, std::uint32_t& material) {

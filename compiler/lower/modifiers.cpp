@@ -51,13 +51,19 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   return blend;
 }
 
-void push(Modifiers& m, ir::Op op, std::initializer_list<double> params, Span span) {
+// `first` may be a live parameter (scaled by `factor`); the rest are constants.
+void push_live(Modifiers& m, ir::Op op, Scalar first, Span span, double factor = 1, const std::vector<double>& rest = {}) {
   Modifier mod;
   mod.node.op = op;
-  int i = 0;
-  for (double v : params) mod.node.params[i++] = v;
+  set_param(mod.node, 0, first, factor);
+  int i = 1;
+  for (double v : rest) mod.node.params[i++] = v;
   mod.span = span;
   m.wrap.push_back(mod);
+}
+
+void push(Modifiers& m, ir::Op op, const std::vector<double>& params, Span span) {
+  push_live(m, op, Scalar{params[0]}, span, 1, std::vector<double>(params.begin() + 1, params.end()));
 }
 
 }  // namespace
@@ -70,12 +76,12 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
   // it, displace its surface, then repeat and mirror the result.
   if (ir::Vec3 h = r.vec3("elongate", {}, Constraint::NonNegative); h != ir::Vec3{})
     push(m, ir::Op::Elongate, {h.x, h.y, h.z}, property_span(r, "elongate"));
-  if (double radius = r.number("round", 0, Constraint::NonNegative); radius > 0)
-    push(m, ir::Op::Round, {radius}, property_span(r, "round"));
+  if (Scalar radius = r.scalar("round", 0, Constraint::NonNegative); radius.value > 0 || radius.parameter != ir::kNoParameter)
+    push_live(m, ir::Op::Round, radius, property_span(r, "round"));
   // Each thickness hollows the previous result again: 'onion 0.2 0.05' nests.
   for (double t : r.positive_numbers("onion")) push(m, ir::Op::Onion, {t}, property_span(r, "onion"));
-  if (double degrees = r.number("bend", 0); degrees != 0)
-    push(m, ir::Op::Bend, {degrees * kRadiansPerDegree}, property_span(r, "bend"));
+  if (Scalar degrees = r.scalar("bend", 0); degrees.value != 0 || degrees.parameter != ir::kNoParameter)
+    push_live(m, ir::Op::Bend, degrees, property_span(r, "bend"), kRadiansPerDegree);
   if (auto twist = r.number_and_axis("twist", 1); twist && twist->number != 0)
     push(m, ir::Op::Twist, {twist->number * kRadiansPerDegree, static_cast<double>(twist->axis)}, property_span(r, "twist"));
   if (auto values = r.numbers("displace", 2, "an amplitude and a frequency"); values.size() == 2) {

@@ -76,7 +76,46 @@ bool PropertyReader::arity(const ast::Property& p, std::size_t want, std::string
   return false;
 }
 
+void set_param(ir::Node& node, int i, const Scalar& s, double factor) {
+  node.parameter[i] = s.parameter;
+  node.params[i] = s.parameter == ir::kNoParameter ? s.value * factor : factor;
+}
+
+Scalar PropertyReader::scalar(std::string_view name, double fallback, Constraint constraint) {
+  const ast::Property* p = find(name);
+  if (p && parameters_ && p->values.size() == 1 && p->values[0].kind == ast::Value::Kind::Name) {
+    take(name);
+    const ast::Value& v = p->values[0];
+    for (std::size_t slot = 0; slot < parameters_->size(); ++slot) {
+      const ir::Parameter& param = (*parameters_)[slot];
+      if (param.name != v.name) continue;
+      bool ok = true;
+      for (double end : {param.min, param.max}) {
+        if (constraint == Constraint::Positive && !(end > 0)) ok = false;
+        if (constraint == Constraint::NonNegative && !(end >= 0)) ok = false;
+        if (constraint == Constraint::NonZero && end == 0) ok = false;
+      }
+      if (!ok) {
+        diags_.error(v.span, fmt::format("parameter '{}' can take values in [{}, {}], which '{}' does not allow", param.name,
+                                         param.min, param.max, name));
+        return {fallback};
+      }
+      return {param.value, static_cast<std::int8_t>(slot)};
+    }
+    diags_.error(v.span, fmt::format("'{}' expects a number or a parameter, found the name '{}'", name, v.name));
+    return {fallback};
+  }
+  return {number(name, fallback, constraint)};
+}
+
 bool PropertyReader::check_number(const ast::Value& v, std::string_view property, Constraint c) {
+  if (v.kind == ast::Value::Kind::Name && parameters_) {
+    for (const ir::Parameter& param : *parameters_)
+      if (param.name == v.name) {
+        diags_.error(v.span, fmt::format("parameter '{}' cannot drive '{}': this value is baked into the shader", v.name, property));
+        return false;
+      }
+  }
   if (v.kind != ast::Value::Kind::Number) {
     diags_.error(v.span, fmt::format("'{}' expects a number, found {}", property, describe_value(v)));
     return false;

@@ -14,9 +14,26 @@ namespace sdfc {
 
 enum class Constraint { Any, Positive, NonNegative, NonZero };
 
+// A number that is either a constant or a live parameter (by slot).
+struct Scalar {
+  double value = 0;  // the constant, or the parameter's default
+  std::int8_t parameter = ir::kNoParameter;
+};
+
+// Writes s into node.params[i] as value × factor, or as a parameter reference
+// with that factor (the factor carries unit conversions such as full → half size).
+void set_param(ir::Node& node, int i, const Scalar& s, double factor = 1);
+
 class PropertyReader {
  public:
   PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics);
+
+  // Makes `scalar` accept the names of these declared parameters.
+  void use_parameters(const std::vector<ir::Parameter>* parameters) { parameters_ = parameters; }
+
+  // One number, or the name of a live parameter whose whole range satisfies
+  // the constraint. `fallback` when absent or wrong (after reporting).
+  Scalar scalar(std::string_view name, double fallback, Constraint constraint = Constraint::Any);
 
   // Each returns `fallback` when the property is absent or wrong (after reporting).
   double number(std::string_view name, double fallback, Constraint constraint = Constraint::Any);
@@ -58,6 +75,7 @@ class PropertyReader {
   std::string context_;
   Diagnostics& diags_;
   std::vector<std::string> known_;
+  const std::vector<ir::Parameter>* parameters_ = nullptr;
 };
 
 // The closest candidate within a small edit distance, or empty.

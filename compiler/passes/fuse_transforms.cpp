@@ -21,7 +21,8 @@ ir::Module fuse_transforms(const ir::Module& module) {
     if (node.op != ir::Op::Transform) return out.add(node, origin);
     ir::Node fused = node;
     const ir::Node& inner = out.node(node.operands[0]);
-    if (inner.op == ir::Op::Transform) {
+    // A live (parameter-driven) offset stays its own transform.
+    if (inner.op == ir::Op::Transform && !node.has_parameters() && !inner.has_parameters()) {
       // outer maps p → q = La p + oa; inner maps q → Lb q + ob.
       Mat3 la, lb;
       for (int i = 0; i < 9; ++i) la[i] = node.params[i], lb[i] = inner.params[i];
@@ -34,7 +35,7 @@ ir::Module fuse_transforms(const ir::Module& module) {
       fused.params[12] = node.params[12] * inner.params[12];
       fused.operands[0] = inner.operands[0];
     }
-    if (is_identity(fused)) return fused.operands[0];
+    if (!fused.has_parameters() && is_identity(fused)) return fused.operands[0];
     return out.add(fused, origin);
   });
 }

@@ -23,6 +23,7 @@ double pure_uniform_scale(const ir::Node& t) {
 ir::Module fold_constants(const ir::Module& module) {
   return rewrite(module, [](ir::Module& out, const ir::Node& node, Span origin) {
     ir::Node n = node;
+    if (n.has_parameters()) return out.add(n, origin);  // live values are not constants
     switch (n.op) {
       case ir::Op::Union:
       case ir::Op::Intersect:
@@ -30,7 +31,7 @@ ir::Module fold_constants(const ir::Module& module) {
         break;
       case ir::Op::Round: {
         const ir::Node& inner = out.node(n.operands[0]);
-        if (inner.op == ir::Op::Round) {
+        if (inner.op == ir::Op::Round && !inner.has_parameters()) {
           n.params[0] += inner.params[0];
           n.operands[0] = inner.operands[0];
         }
@@ -39,7 +40,7 @@ ir::Module fold_constants(const ir::Module& module) {
       case ir::Op::Transform: {
         const ir::Node& inner = out.node(n.operands[0]);
         double s = pure_uniform_scale(n);
-        if (s > 0 && (inner.op == ir::Op::Sphere || inner.op == ir::Op::Box || inner.op == ir::Op::Torus)) {
+        if (s > 0 && !inner.has_parameters() && (inner.op == ir::Op::Sphere || inner.op == ir::Op::Box || inner.op == ir::Op::Torus)) {
           ir::Node scaled = inner;
           for (double& p : scaled.params) p *= s;  // every size parameter scales linearly
           return out.add(scaled, origin);
