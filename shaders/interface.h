@@ -20,6 +20,7 @@ using uint = std::uint32_t;
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
 // instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 

@@ -20,14 +20,14 @@ std::string vec2_literal(double x, double y) { return fmt::format("vec2({}, {})"
 // laid out in ir/op_info.cpp.
 std::string primitive_call(const ir::Node& n, std::string_view p) {
   const auto& k = n.params;
-  auto f = [&](int i) { return float_literal(k[i]); };
+  auto f = [&](int i) { return param_text(n, i); };  // a literal, or a live parameter
   auto v3 = [&](int i) { return vec3_literal(k[i], k[i + 1], k[i + 2]); };
   switch (n.op) {
     case ir::Op::Sphere: return fmt::format("sd_sphere({}, {})", p, f(0));
     case ir::Op::Box: return fmt::format("sd_box({}, {})", p, v3(0));
     case ir::Op::RoundBox: return fmt::format("sd_round_box({}, {}, {})", p, v3(0), f(3));
     case ir::Op::BoxFrame: return fmt::format("sd_box_frame({}, {}, {})", p, v3(0), f(3));
-    case ir::Op::Torus: return fmt::format("sd_torus({}, {})", p, vec2_literal(k[0], k[1]));
+    case ir::Op::Torus: return fmt::format("sd_torus({}, vec2({}, {}))", p, f(0), f(1));
     case ir::Op::CappedTorus:
       return fmt::format("sd_capped_torus({}, {}, {}, {})", p, vec2_literal(k[2], k[3]), f(0), f(1));
     case ir::Op::Link: return fmt::format("sd_link({}, {}, {}, {})", p, f(0), f(1), f(2));

@@ -39,6 +39,7 @@ constexpr F kPyramid[] = {{"base", 1, true}, {"height_over_base", 1, true}};
 // Operators.
 constexpr F kBlend[] = {{"k"}};  // k = 0 is allowed: the hard operator (checked in the verifier)
 constexpr F kRadius[] = {{"r", 1, true}};
+constexpr F kRounding[] = {{"r"}};  // r = 0 (a live parameter at its minimum) leaves the shape as is
 constexpr F kStairs[] = {{"r", 1, true}, {"steps", 1, true}};
 constexpr F kThickness[] = {{"t", 1, true}};
 constexpr F kElongate[] = {{"h", 3}};
@@ -79,7 +80,7 @@ constexpr OpInfo kOps[] = {
     {Op::SmoothSubtract, "smooth_subtract", 2, kBlend},
     {Op::ChamferUnion, "chamfer_union", 2, kRadius},
     {Op::StairsUnion, "stairs_union", 2, kStairs},
-    {Op::Round, "round", 1, kRadius},
+    {Op::Round, "round", 1, kRounding},
     {Op::Onion, "onion", 1, kThickness},
     {Op::Elongate, "elongate", 1, kElongate},
     {Op::Displace, "displace", 1, kDisplace},

@@ -16,6 +16,11 @@ double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z 
 // Each is the farthest point of the shape from the origin (see op_info.cpp for the layouts).
 double sphere_radius(const Node& n) { return n.params[0]; }
 double box_radius(const Node& n) { return norm3(n.params[0], n.params[1], n.params[2]); }  // a corner
+// The rounding replaces the corner by a ball about the shrunk box's corner.
+double round_box_radius(const Node& n) {
+  const auto& k = n.params;
+  return norm3(k[0] - k[3], k[1] - k[3], k[2] - k[3]) + k[3];
+}
 double torus_radius(const Node& n) { return n.params[0] + n.params[1]; }
 double link_radius(const Node& n) { return n.params[0] + n.params[1] + n.params[2]; }  // top of the upper arc
 double cylinder_radius(const Node& n) { return std::hypot(n.params[0], n.params[1]); }  // a rim point
@@ -46,7 +51,7 @@ double unbounded(const Node&) { return kUnbounded; }
 constexpr PrimitiveFacts kFacts[] = {
     {Op::Sphere, true, 1, sphere_radius},
     {Op::Box, true, 1, box_radius},
-    {Op::RoundBox, true, 1, box_radius},
+    {Op::RoundBox, true, 1, round_box_radius},
     {Op::BoxFrame, true, 1, box_radius},
     {Op::Torus, true, 1, torus_radius},
     {Op::CappedTorus, true, 1, torus_radius},

@@ -18,7 +18,8 @@ struct PrimitiveSyntax {
   Reader read;
 };
 
-void sphere(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("radius", 1, Constraint::Positive); }
+// Sphere and torus sizes may be live parameters: their formulas use them as given.
+void sphere(PropertyReader& r, ir::Node& n) { set_param(n, 0, r.scalar("radius", 1, Constraint::Positive)); }
 
 // `size` is the full extent along each axis; the IR holds half extents. Returns `size`.
 ir::Vec3 half_size(PropertyReader& r, ir::Node& n, ir::Vec3 fallback = {1, 1, 1}) {
@@ -30,8 +31,8 @@ ir::Vec3 half_size(PropertyReader& r, ir::Node& n, ir::Vec3 fallback = {1, 1, 1}
 void box(PropertyReader& r, ir::Node& n) { half_size(r, n); }
 
 void torus(PropertyReader& r, ir::Node& n) {
-  n.params[0] = r.number("radius", 1, Constraint::Positive);
-  n.params[1] = r.number("tube", 0.25, Constraint::Positive);
+  set_param(n, 0, r.scalar("radius", 1, Constraint::Positive));
+  set_param(n, 1, r.scalar("tube", 0.25, Constraint::Positive));
 }
 
 void plane(PropertyReader& r, ir::Node& n) {

@@ -6,6 +6,7 @@ add_executable(compiler_tests
   ir_test.cpp
   passes_test.cpp
   codegen_test.cpp
+  primitives_test.cpp
   golden_test.cpp
   cli_test.cpp
   modifiers_test.cpp

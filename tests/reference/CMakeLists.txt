@@ -2,6 +2,7 @@ add_executable(reference_tests
   scenes.cpp
   dual_test.cpp
   primitive_test.cpp
+  primitive_catalogue_test.cpp
   gradient_test.cpp
   csg_test.cpp
   transform_test.cpp
