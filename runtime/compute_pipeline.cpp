@@ -9,7 +9,9 @@
 
 namespace sdfc::rt {
 
-ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv) {
+ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
+                                 PipelineBindings bindings)
+    : bindings_(bindings) {
   if (spirv.empty()) throw std::invalid_argument("empty SPIR-V module");
   const auto start = std::chrono::steady_clock::now();
   const VkDevice device = context.device();
@@ -21,14 +23,17 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
   VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &raw_module));
   const ShaderModule module(device, raw_module);  // only needed until the pipeline exists
 
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = iface::kOutputBinding;
-  binding.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  binding.descriptorCount = 1;
-  binding.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+  VkDescriptorSetLayoutBinding layout_bindings[2]{};
+  for (VkDescriptorSetLayoutBinding& binding : layout_bindings) {
+    binding.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    binding.descriptorCount = 1;
+    binding.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+  }
+  layout_bindings[0].binding = iface::kOutputBinding;
+  layout_bindings[1].binding = iface::kSceneBinding;
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 1;
-  set_info.pBindings = &binding;
+  set_info.bindingCount = has_scene_binding() ? 2 : 1;
+  set_info.pBindings = layout_bindings;
   VkDescriptorSetLayout raw_set_layout = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &raw_set_layout));
   set_layout_ = DescriptorSetLayout(device, raw_set_layout);

@@ -47,4 +47,41 @@ using Fence = DeviceObject<VkFence, vkDestroyFence>;
 using Buffer = DeviceObject<VkBuffer, vkDestroyBuffer>;
 using DeviceMemory = DeviceObject<VkDeviceMemory, vkFreeMemory>;
 
+// Move-only owner of one primary command buffer from a pool.
+class CommandBuffer {
+ public:
+  CommandBuffer() = default;
+  CommandBuffer(VkDevice device, VkCommandPool pool, VkCommandBuffer handle)
+      : device_(device), pool_(pool), handle_(handle) {}
+  ~CommandBuffer() { reset(); }
+
+  CommandBuffer(CommandBuffer&& other) noexcept
+      : device_(other.device_), pool_(other.pool_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+  CommandBuffer& operator=(CommandBuffer&& other) noexcept {
+    if (this != &other) {
+      reset();
+      device_ = other.device_;
+      pool_ = other.pool_;
+      handle_ = std::exchange(other.handle_, VK_NULL_HANDLE);
+    }
+    return *this;
+  }
+
+  VkCommandBuffer get() const { return handle_; }
+  const VkCommandBuffer* address() const { return &handle_; }
+  explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
+
+  void reset() {
+    if (handle_ != VK_NULL_HANDLE) {
+      const VkCommandBuffer handle = std::exchange(handle_, VK_NULL_HANDLE);
+      vkFreeCommandBuffers(device_, pool_, 1, &handle);
+    }
+  }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkCommandBuffer handle_ = VK_NULL_HANDLE;
+};
+
 }  // namespace sdfc::rt

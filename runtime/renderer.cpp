@@ -1,7 +1,9 @@
 #include "renderer.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -32,11 +34,105 @@ double Frame::median_gpu_ms() const {
   return sorted.size() % 2 == 1 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 }
 
-Renderer::Renderer(const VulkanContext& context, const ComputePipeline& pipeline)
+namespace {
+
+// A buffer of `size` bytes in memory with the `required` flags (see
+// VulkanContext::try_find_memory_type for `preferred` and `avoided`), mapped
+// when host-visible.
+BufferAllocation allocate_buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                                 VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0,
+                                 VkMemoryPropertyFlags avoided = 0) {
+  const VkDevice device = context.device();
+  BufferAllocation allocation;
+  VkBufferCreateInfo buffer_info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  buffer_info.size = size;
+  buffer_info.usage = usage;
+  buffer_info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer raw_buffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBuffer(device, &buffer_info, nullptr, &raw_buffer));
+  allocation.buffer = Buffer(device, raw_buffer);
+
+  VkMemoryRequirements requirements{};
+  vkGetBufferMemoryRequirements(device, raw_buffer, &requirements);
+  const std::optional<std::uint32_t> type =
+      context.try_find_memory_type(requirements.memoryTypeBits, required, preferred, avoided);
+  if (!type)
+    throw VulkanError(fmt::format("no memory type with property flags {:#x} for a {} byte buffer", required, size),
+                      VK_ERROR_OUT_OF_DEVICE_MEMORY);
+  VkMemoryAllocateInfo alloc_info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc_info.allocationSize = requirements.size;
+  alloc_info.memoryTypeIndex = *type;
+  VkDeviceMemory raw_memory = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateMemory(device, &alloc_info, nullptr, &raw_memory));
+  allocation.memory = DeviceMemory(device, raw_memory);
+  VK_CHECK(vkBindBufferMemory(device, raw_buffer, raw_memory, 0));
+
+  const VkMemoryPropertyFlags flags = context.memory_properties().memoryTypes[*type].propertyFlags;
+  if ((flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) != 0)  // unmapped implicitly when the memory is freed
+    VK_CHECK(vkMapMemory(device, raw_memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped));
+  allocation.size = size;
+  return allocation;
+}
+
+constexpr VkMemoryPropertyFlags kHostCoherent =
+    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+// Whether some memory type is device-local, host-visible and coherent.
+bool has_host_visible_device_memory(const VulkanContext& context) {
+  const VkPhysicalDeviceMemoryProperties& memory = context.memory_properties();
+  for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = memory.memoryTypes[i].propertyFlags;
+    if ((flags & (kHostCoherent | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) ==
+        (kHostCoherent | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT))
+      return true;
+  }
+  return false;
+}
+
+void write_descriptor(VkDevice device, VkDescriptorSet set, std::uint32_t binding, VkBuffer buffer,
+                      VkDeviceSize size) {
+  const VkDescriptorBufferInfo descriptor_buffer{buffer, 0, size};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  write.pBufferInfo = &descriptor_buffer;
+  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+VkBufferMemoryBarrier buffer_barrier(VkBuffer buffer, VkAccessFlags src, VkAccessFlags dst) {
+  VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+  barrier.srcAccessMask = src;
+  barrier.dstAccessMask = dst;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.buffer = buffer;
+  barrier.offset = 0;
+  barrier.size = VK_WHOLE_SIZE;
+  return barrier;
+}
+
+}  // namespace
+
+Renderer::Renderer(const VulkanContext& context, const ComputePipeline& pipeline,
+                   std::span<const std::byte> scene_buffer, OutputMemory output)
     : context_(context), pipeline_(pipeline) {
+  if (pipeline.has_scene_binding() && scene_buffer.empty())
+    throw std::invalid_argument("the pipeline has a scene binding but no scene buffer was given");
+  if (!pipeline.has_scene_binding() && !scene_buffer.empty())
+    throw std::invalid_argument("a scene buffer was given but the pipeline has no scene binding");
+  if (scene_buffer.size() > context.limits().maxStorageBufferRange)
+    throw std::invalid_argument(fmt::format("the {} byte scene buffer exceeds {}'s limit of {} bytes",
+                                            scene_buffer.size(), context.device_name(),
+                                            context.limits().maxStorageBufferRange));
+  staged_ = output == OutputMemory::Staged ||
+            (output == OutputMemory::Auto &&
+             !(context.has_unified_memory() && has_host_visible_device_memory(context)));
   const VkDevice device = context.device();
 
-  const VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+  const VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                       pipeline.has_scene_binding() ? 2u : 1u};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 1;
   pool_info.poolSizeCount = 1;
@@ -66,67 +162,82 @@ Renderer::Renderer(const VulkanContext& context, const ComputePipeline& pipeline
   VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &raw_fence));
   fence_ = Fence(device, raw_fence);
 
-  // Last, so that no later step can throw and leave it unfreed.
   VkCommandBufferAllocateInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   command_info.commandPool = context.command_pool();
   command_info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   command_info.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device, &command_info, &command_buffer_));
+  VkCommandBuffer raw_command_buffer = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateCommandBuffers(device, &command_info, &raw_command_buffer));
+  command_buffer_ = CommandBuffer(device, context.command_pool(), raw_command_buffer);
+
+  if (!scene_buffer.empty()) upload_scene(scene_buffer);
 }
 
-Renderer::~Renderer() {
-  // Every submission was waited for in render(), so nothing is still in use.
-  vkFreeCommandBuffers(context_.device(), context_.command_pool(), 1, &command_buffer_);
+void Renderer::submit_and_wait() {
+  const VkFence fence = fence_.get();
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = command_buffer_.address();
+  VK_CHECK(vkResetFences(context_.device(), 1, &fence));
+  VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
+  VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()));
+}
+
+void Renderer::upload_scene(std::span<const std::byte> scene) {
+  const VkDeviceSize size = scene.size();
+  if (!staged_) {
+    // Device memory is host memory: write it in place (coherent, so no flush;
+    // vkQueueSubmit makes host writes before it visible to the device).
+    scene_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, kHostCoherent,
+                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    std::memcpy(scene_.mapped, scene.data(), scene.size());
+  } else {
+    // Device-local, so that the shader's many reads stay on the device; filled
+    // once from a host-visible staging buffer.
+    scene_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    const BufferAllocation staging = allocate_buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                     kHostCoherent, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    std::memcpy(staging.mapped, scene.data(), scene.size());
+
+    const VkCommandBuffer cmd = command_buffer_.get();
+    VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    const VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(cmd, staging.buffer.get(), scene_.buffer.get(), 1, &region);
+    // The copy's writes become visible to every later dispatch's shader reads.
+    const VkBufferMemoryBarrier barrier =
+        buffer_barrier(scene_.buffer.get(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr,
+                         1, &barrier, 0, nullptr);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    submit_and_wait();  // the staging buffer is freed on return
+  }
+  write_descriptor(context_.device(), descriptor_set_, iface::kSceneBinding, scene_.buffer.get(), size);
 }
 
 void Renderer::ensure_output_buffer(VkDeviceSize size) {
-  if (size == buffer_size_) return;
-  const VkDevice device = context_.device();
-  buffer_.reset();
-  memory_.reset();
-  buffer_size_ = 0;
-  mapped_ = nullptr;
-
-  VkBufferCreateInfo buffer_info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  buffer_info.size = size;
-  buffer_info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  buffer_info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VkBuffer raw_buffer = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateBuffer(device, &buffer_info, nullptr, &raw_buffer));
-  buffer_ = Buffer(device, raw_buffer);
-
-  VkMemoryRequirements requirements{};
-  vkGetBufferMemoryRequirements(device, raw_buffer, &requirements);
-  VkMemoryAllocateInfo alloc_info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc_info.allocationSize = requirements.size;
-  // Coherent: no flush/invalidate needed. Cached when available: the CPU reads
-  // every pixel back, and uncached reads of GPU-written memory are slow.
-  alloc_info.memoryTypeIndex = context_.find_memory_type(
-      requirements.memoryTypeBits,
-      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-      VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
-  VkDeviceMemory raw_memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(device, &alloc_info, nullptr, &raw_memory));
-  memory_ = DeviceMemory(device, raw_memory);
-  VK_CHECK(vkBindBufferMemory(device, raw_buffer, raw_memory, 0));
-
-  void* mapped = nullptr;  // unmapped implicitly when the memory is freed
-  VK_CHECK(vkMapMemory(device, raw_memory, 0, VK_WHOLE_SIZE, 0, &mapped));
-  mapped_ = static_cast<const float*>(mapped);
-
-  const VkDescriptorBufferInfo descriptor_buffer{raw_buffer, 0, size};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = descriptor_set_;
-  write.dstBinding = iface::kOutputBinding;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  write.pBufferInfo = &descriptor_buffer;
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-  buffer_size_ = size;
+  if (size == output_.size) return;
+  readback_.reset();
+  output_.reset();
+  if (staged_) {
+    output_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                              VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    // Cached when available: the CPU reads every pixel back, and uncached reads
+    // are slow. Not device-local: a BAR window is host-visible but uncached.
+    readback_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, kHostCoherent,
+                                VK_MEMORY_PROPERTY_HOST_CACHED_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  } else {
+    output_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, kHostCoherent,
+                              VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+  }
+  write_descriptor(context_.device(), descriptor_set_, iface::kOutputBinding, output_.buffer.get(), size);
 }
 
-void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode) {
-  const VkCommandBuffer cmd = command_buffer_;
+void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, bool read_back) {
+  const VkCommandBuffer cmd = command_buffer_.get();
   VK_CHECK(vkResetCommandBuffer(cmd, 0));
   const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
@@ -145,12 +256,26 @@ void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t v
   if (query_pool_)
     vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, query_pool_.get(), kTimestampEnd);
 
-  // Make the shader's writes visible to the host reads after the fence wait.
-  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
-                       &barrier, 0, nullptr, 0, nullptr);
+  // Everything below is after the second timestamp: not part of the GPU time.
+  if (read_back && staged_) {
+    // Shader writes -> copy reads; copy writes -> host reads after the fence wait.
+    const VkBufferMemoryBarrier to_copy =
+        buffer_barrier(output_.buffer.get(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr,
+                         1, &to_copy, 0, nullptr);
+    const VkBufferCopy region{0, 0, output_.size};
+    vkCmdCopyBuffer(cmd, output_.buffer.get(), readback_.buffer.get(), 1, &region);
+    const VkBufferMemoryBarrier to_host =
+        buffer_barrier(readback_.buffer.get(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
+                         &to_host, 0, nullptr);
+  } else if (read_back) {
+    // Make the shader's writes visible to the host reads after the fence wait.
+    const VkBufferMemoryBarrier to_host =
+        buffer_barrier(output_.buffer.get(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
+                         &to_host, 0, nullptr);
+  }
   VK_CHECK(vkEndCommandBuffer(cmd));
 }
 
@@ -166,7 +291,8 @@ double Renderer::read_gpu_ms() const {
   return static_cast<double>(elapsed) * context_.timestamp_period() / 1e6;
 }
 
-Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames) {
+Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames,
+                       bool read_back) {
   if (width == 0 || height == 0)
     throw std::invalid_argument(fmt::format("image size must be positive (got {}x{})", width, height));
   if (frames < 1) throw std::invalid_argument(fmt::format("frame count must be at least 1 (got {})", frames));
@@ -182,22 +308,24 @@ Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t 
         fmt::format("{}x{} exceeds the device's workgroup count limits", width, height));
 
   ensure_output_buffer(bytes);
-  record(width, height, view_mode);
+  // Frames before the last never read back; the last one does when asked.
+  bool recorded_read_back = read_back && frames == 1;
+  record(width, height, view_mode, recorded_read_back);
 
   Frame frame{width, height, {}, {}};
-  const VkFence fence = fence_.get();
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &command_buffer_;
   for (int i = 0; i < frames; ++i) {
-    VK_CHECK(vkResetFences(context_.device(), 1, &fence));
-    VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
-    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE,
-                             std::numeric_limits<std::uint64_t>::max()));
+    if (i == frames - 1 && read_back && !recorded_read_back) {
+      record(width, height, view_mode, true);  // the previous submission has finished
+      recorded_read_back = true;
+    }
+    submit_and_wait();
     if (query_pool_) frame.gpu_ms.push_back(read_gpu_ms());
   }
 
-  frame.pixels.assign(mapped_, mapped_ + std::size_t{width} * height * kFloatsPerPixel);
+  if (read_back) {
+    const auto* pixels = static_cast<const float*>(staged_ ? readback_.mapped : output_.mapped);
+    frame.pixels.assign(pixels, pixels + std::size_t{width} * height * kFloatsPerPixel);
+  }
   return frame;
 }
 

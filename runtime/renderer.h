@@ -1,8 +1,16 @@
 // Dispatches a ComputePipeline over a width x height image and reads the
 // pixels back, timing each frame on the GPU with timestamp queries.
+//
+// Memory: on a discrete GPU the shader writes a device-local output buffer,
+// and a vkCmdCopyBuffer after the timed dispatch (outside the two
+// timestamps) moves it into a host-visible readback buffer. Writing host
+// memory over PCIe from the shader would otherwise dominate the measured time.
+// Where device memory is system memory anyway (integrated GPUs, lavapipe),
+// the shader writes one host-visible buffer directly.
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 #include <vulkan/vulkan.h>
 
@@ -16,46 +24,84 @@ class VulkanContext;
 struct Frame {
   std::uint32_t width = 0;
   std::uint32_t height = 0;
-  std::vector<float> pixels;   // 4 floats per pixel, row-major, top row first (see interface.h)
+  std::vector<float> pixels;   // 4 floats per pixel, row-major, top row first (see interface.h);
+                               // empty when rendered with read_back = false
   std::vector<double> gpu_ms;  // one per submitted frame; empty when timing is unavailable
 
   // NaN when gpu_ms is empty.
   double median_gpu_ms() const;
 };
 
+// Where the shader's output lives (see the top of this file).
+enum class OutputMemory {
+  Auto,    // Direct on unified-memory devices with a device-local host-visible type, else Staged
+  Staged,  // device-local output buffer + a copy into a host-visible readback buffer
+  Direct,  // one host-visible buffer the shader writes and the host reads
+};
+
+// One buffer with its own memory. `memory` is declared first so that the
+// buffer is destroyed before the memory it is bound to; reset() keeps that
+// order too (a move-assignment would free the memory first).
+struct BufferAllocation {
+  DeviceMemory memory;
+  Buffer buffer;
+  void* mapped = nullptr;  // persistently mapped when host-visible, else null
+  VkDeviceSize size = 0;
+
+  void reset() {
+    buffer.reset();
+    memory.reset();  // unmaps it
+    mapped = nullptr;
+    size = 0;
+  }
+};
+
 class Renderer {
  public:
-  // Both must outlive the renderer.
-  Renderer(const VulkanContext& context, const ComputePipeline& pipeline);
-  ~Renderer();
+  // `context` and `pipeline` must outlive the renderer. A non-empty
+  // `scene_buffer` is uploaded once (to device-local memory) and bound at
+  // iface::kSceneBinding; the pipeline must then have been created with
+  // PipelineBindings::OutputAndScene, and only then. Throws
+  // std::invalid_argument on a mismatch or a scene buffer larger than the
+  // device allows, VulkanError when Vulkan fails.
+  Renderer(const VulkanContext& context, const ComputePipeline& pipeline,
+           std::span<const std::byte> scene_buffer = {}, OutputMemory output = OutputMemory::Auto);
+  ~Renderer() = default;
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
   // False when the queue family has no timestamp support (timestampValidBits == 0).
   bool timing_available() const { return static_cast<bool>(query_pool_); }
+  // True when the output is copied from a device-local buffer (OutputMemory::Staged).
+  bool staged_output() const { return staged_; }
 
   // Submits the dispatch `frames` times, waiting for each, and returns the
-  // pixels of the last one. Throws std::invalid_argument for a zero or
-  // too-large size or frames < 1, VulkanError when Vulkan fails.
-  Frame render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames = 1);
+  // pixels of the last one. Only the last frame is read back (the others
+  // record no copy), and with read_back = false none is: the frame's pixels
+  // are then empty, for benchmark frames that need only the timings.
+  // Throws std::invalid_argument for a zero or too-large size or frames < 1,
+  // VulkanError when Vulkan fails.
+  Frame render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames = 1,
+               bool read_back = true);
 
  private:
+  void upload_scene(std::span<const std::byte> scene);
   void ensure_output_buffer(VkDeviceSize size);
-  void record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode);
+  void record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, bool read_back);
+  void submit_and_wait();
   double read_gpu_ms() const;
 
   const VulkanContext& context_;
   const ComputePipeline& pipeline_;
+  bool staged_ = false;
   DescriptorPool descriptor_pool_;
   VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;  // freed with descriptor_pool_
   QueryPool query_pool_;                             // null when timing is unavailable
   Fence fence_;
-  // Persistently mapped; memory_ is declared first so the buffer is destroyed before it.
-  DeviceMemory memory_;
-  Buffer buffer_;
-  VkDeviceSize buffer_size_ = 0;
-  const float* mapped_ = nullptr;
-  VkCommandBuffer command_buffer_ = VK_NULL_HANDLE;  // from the context's pool; freed in ~Renderer
+  CommandBuffer command_buffer_;
+  BufferAllocation scene_;     // empty without a scene buffer
+  BufferAllocation output_;    // what the shader writes; host-visible unless staged_
+  BufferAllocation readback_;  // host-visible copy target; only when staged_
 };
 
 }  // namespace sdfc::rt

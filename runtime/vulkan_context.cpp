@@ -216,6 +216,7 @@ void VulkanContext::pick_physical_device(DevicePreference preference) {
   }
   physical_device_ = chosen->device;
   properties_ = chosen->properties;
+  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
   queue_family_ = chosen->queue.family;
   timestamp_valid_bits_ = chosen->queue.timestamp_valid_bits;
 }
@@ -239,18 +240,40 @@ void VulkanContext::create_device() {
   VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
 }
 
+std::string VulkanContext::device_type_name() const {
+  switch (properties_.deviceType) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+bool VulkanContext::has_unified_memory() const {
+  return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ||
+         properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
+std::optional<std::uint32_t> VulkanContext::try_find_memory_type(std::uint32_t type_bits,
+                                                                  VkMemoryPropertyFlags required,
+                                                                  VkMemoryPropertyFlags preferred,
+                                                                  VkMemoryPropertyFlags avoided) const {
+  // Best first: preferred without avoided, then without avoided, then preferred, then any.
+  std::optional<std::uint32_t> best;
+  int best_score = -1;
+  for (std::uint32_t i = 0; i < memory_properties_.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = memory_properties_.memoryTypes[i].propertyFlags;
+    if ((type_bits & (1u << i)) == 0 || (flags & required) != required) continue;
+    const int score = ((flags & avoided) == 0 ? 2 : 0) + ((flags & preferred) == preferred ? 1 : 0);
+    if (score > best_score) best = i, best_score = score;
+  }
+  return best;
+}
+
 std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags required,
                                               VkMemoryPropertyFlags preferred) const {
-  VkPhysicalDeviceMemoryProperties memory{};
-  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory);
-  std::optional<std::uint32_t> fallback;
-  for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
-    const VkMemoryPropertyFlags flags = memory.memoryTypes[i].propertyFlags;
-    if ((type_bits & (1u << i)) == 0 || (flags & required) != required) continue;
-    if ((flags & preferred) == preferred) return i;
-    if (!fallback) fallback = i;
-  }
-  if (fallback) return *fallback;
+  if (auto type = try_find_memory_type(type_bits, required, preferred)) return *type;
   throw VulkanError(fmt::format("no memory type with property flags {:#x}", required),
                     VK_ERROR_OUT_OF_DEVICE_MEMORY);
 }

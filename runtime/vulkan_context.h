@@ -45,6 +45,12 @@ class VulkanContext {
 
   std::string device_name() const { return properties_.deviceName; }
   bool is_cpu() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
+  VkPhysicalDeviceType device_type() const { return properties_.deviceType; }
+  // "discrete GPU", "integrated GPU", "virtual GPU", "CPU" or "other".
+  std::string device_type_name() const;
+  // Integrated GPUs and CPU implementations: device memory is system memory.
+  bool has_unified_memory() const;
+  const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_properties_; }
   float timestamp_period() const { return properties_.limits.timestampPeriod; }  // ns per tick
   std::uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }   // 0: no timestamps
 
@@ -56,6 +62,11 @@ class VulkanContext {
   // one that also has `preferred`; throws VulkanError when there is none.
   std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags required,
                                  VkMemoryPropertyFlags preferred = 0) const;
+  // The same, but nullopt instead of throwing when no type has `required`;
+  // among those that do, one without any of `avoided` flags wins over one with them.
+  std::optional<std::uint32_t> try_find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags required,
+                                                    VkMemoryPropertyFlags preferred = 0,
+                                                    VkMemoryPropertyFlags avoided = 0) const;
 
  private:
   void create_instance(bool validation);
@@ -71,6 +82,7 @@ class VulkanContext {
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::uint32_t queue_family_ = 0;
   std::uint32_t timestamp_valid_bits_ = 0;
   VkDevice device_ = VK_NULL_HANDLE;

@@ -1,0 +1,215 @@
+#include "scenes.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+
+#include <fmt/format.h>
+
+namespace sdfc::bench {
+namespace {
+
+// A fixed hash (not std::hash: the scenes must be the same everywhere).
+std::uint32_t mix(std::uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352dU;
+  x ^= x >> 15;
+  x *= 0x846ca68bU;
+  x ^= x >> 16;
+  return x;
+}
+
+// Deterministic value in [0, 1) from an index and a stream number.
+double unit(std::uint32_t index, std::uint32_t stream) {
+  return static_cast<double>(mix(index * 0x9e3779b9U + stream * 0x85ebca6bU + 1) >> 8) / double(1u << 24);
+}
+
+const char* const kSeed = R"(# seed: the seed's typical scene. A few primitives, the three CSG operators
+# (as examples/csg_operators.sdf), a smooth union (as examples/blends.sdf),
+# one directional light with hard shadows.
+camera { position 0 6 -15; target 0 -0.3 0; fov 45 }
+render { background 0.55 0.65 0.8 }
+ambient 0.1 0.1 0.12
+
+material box_red { diffuse 0.85 0.2 0.15 }
+material sphere_blue { diffuse 0.2 0.4 0.9 }
+material floor { diffuse 0.5 0.5 0.5; specular 0.05 }
+
+directional_light { direction -0.4 -1 0.5; shadows on }
+
+plane { position 0 -1 0; material floor }
+
+box {
+  size 1.6
+  position -4.5 0 0
+  material box_red
+  union sphere { radius 1; position 0.6 0.6 -0.6; material sphere_blue }
+}
+box {
+  size 1.6
+  position -1.5 0 0
+  material box_red
+  intersect sphere { radius 1; position 0.6 0.6 -0.6; material sphere_blue }
+}
+box {
+  size 1.6
+  position 1.5 0 0
+  material box_red
+  subtract sphere { radius 1; position 0.6 0.6 -0.6; material sphere_blue }
+}
+box {
+  size 1.4
+  position 4.5 0 0
+  material box_red
+  sphere { radius 0.9; position 0.7 0.6 -0.6; material sphere_blue; blend smooth 1 }
+}
+)";
+
+const char* const kRepetition = R"(# repetition: as examples/repetition.sdf (seed figure 9). One torus repeated
+# forever with period 3 along x and z (domain repetition), directional light
+# with shadows.
+camera { position 0 5 -9; target 0 0 6; fov 55 }
+render { max_steps 256; max_distance 80; background 0.6 0.7 0.85 }
+ambient 0.15 0.15 0.18
+
+material gold { diffuse 0.9 0.65 0.2; specular 0.9; shininess 96 }
+
+directional_light { direction -0.5 -1 0.3; shadows on }
+
+torus {
+  radius 0.9
+  tube 0.3
+  repeat 3 0 3
+  material gold
+}
+)";
+
+// The materials the grid cycles through.
+constexpr const char* kGridMaterials[] = {"red", "gold", "jade", "blue", "white", "plum"};
+
+std::string grid_source(int count) {
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  const double spacing = 2.4;
+  const double half = (side - 1) * spacing / 2 + 1.0;  // half the grid's width, objects included
+  // Looking down at about 40 degrees from a distance that fits the grid's near
+  // corners into a 50 degree field of view at a square aspect.
+  const double distance = 2.75 * half + 4;
+  const double cam_y = 0.62 * distance, cam_z = -0.78 * distance;
+  const double far = std::hypot(cam_y, -cam_z + half * 1.5, half * 1.5) * 1.2 + 10;
+
+  std::string s = fmt::format(
+      "# grid{0}: {0} mixed primitives (spheres, boxes, tori, rounded boxes) in a {1}x{1} grid\n"
+      "# on a floor plane, {2} materials, one directional light with shadows.\n"
+      "camera {{ position 0 {3:.3f} {4:.3f}; target 0 0 {5:.3f}; fov 50 }}\n"
+      "render {{ max_steps 192; max_distance {6:.0f}; background 0.55 0.65 0.8 }}\n"
+      "ambient 0.12 0.12 0.15\n\n"
+      "material floor {{ diffuse 0.55 0.55 0.5; specular 0.05; shininess 4 }}\n"
+      "material red {{ diffuse 0.85 0.15 0.1; specular 0.6; shininess 64 }}\n"
+      "material gold {{ diffuse 0.9 0.65 0.2; specular 0.9; shininess 96 }}\n"
+      "material jade {{ diffuse 0.2 0.7 0.45; specular 0.3; shininess 16 }}\n"
+      "material blue {{ diffuse 0.2 0.35 0.9; specular 0.5; shininess 32 }}\n"
+      "material white {{ diffuse 0.9 0.9 0.88; specular 0.2; shininess 8 }}\n"
+      "material plum {{ diffuse 0.55 0.2 0.6; specular 0.4; shininess 48 }}\n\n"
+      "directional_light {{ direction -0.5 -1 0.35; color 1 0.96 0.9; shadows on }}\n\n"
+      "plane {{ material floor }}\n",
+      count, side, std::size(kGridMaterials), cam_y, cam_z, -0.12 * half, far);
+  const int materials = static_cast<int>(std::size(kGridMaterials));
+  for (int i = 0; i < count; ++i) {
+    const int row = i / side, col = i % side;
+    const double x = (col - (side - 1) / 2.0) * spacing;
+    const double z = (row - (side - 1) / 2.0) * spacing;
+    const double size = 0.85 + 0.3 * unit(i, 1);  // 0.85 .. 1.15
+    const int yaw = static_cast<int>(unit(i, 2) * 90);
+    const char* material = kGridMaterials[(i + row) % materials];
+    switch ((i + 2 * row) % 4) {  // shifted per row, so columns are mixed too
+      case 0:
+        s += fmt::format("sphere {{ radius {0:.3f}; position {1:.2f} {0:.3f} {2:.2f}; material {3} }}\n",
+                         0.7 * size, x, z, material);
+        break;
+      case 1:
+        s += fmt::format("box {{ size {0:.3f}; rotate 0 {1} 0; position {2:.2f} {3:.3f} {4:.2f}; material {5} }}\n",
+                         1.2 * size, yaw, x, 0.6 * size, z, material);
+        break;
+      case 2:
+        s += fmt::format(
+            "torus {{ radius {0:.3f}; tube {1:.3f}; rotate 70 {2} 0; position {3:.2f} {4:.3f} {5:.2f}; material {6} }}\n",
+            0.65 * size, 0.22 * size, yaw, x, 0.9 * size, z, material);
+        break;
+      default:
+        s += fmt::format(
+            "box {{ size {0:.3f} {1:.3f} {0:.3f}; round 0.15; rotate 0 {2} 0; position {3:.2f} {4:.3f} {5:.2f}; "
+            "material {6} }}\n",
+            1.0 * size, 0.7 * size, yaw, x, 0.35 * size + 0.15, z, material);
+        break;
+    }
+  }
+  return s;
+}
+
+std::string smooth_blobs_source(int count) {
+  std::string s = fmt::format(
+      "# smooth_blobs: {} spheres melted together by smooth unions (blend smooth 0.5),\n"
+      "# floating above a floor plane, one directional light with shadows.\n"
+      "camera {{ position 0 4.5 -9; target 0 1.6 0; fov 45 }}\n"
+      "render {{ background 0.55 0.65 0.8 }}\n"
+      "ambient 0.12 0.12 0.15\n\n"
+      "material floor {{ diffuse 0.55 0.55 0.5; specular 0.05 }}\n"
+      "material blob {{ diffuse 0.3 0.75 0.55; specular 0.7; shininess 64 }}\n\n"
+      "directional_light {{ direction -0.5 -1 0.4; shadows on }}\n\n"
+      "plane {{ material floor }}\n"
+      "group {{\n"
+      "  material blob\n",
+      count);
+  for (int i = 0; i < count; ++i) {
+    const double x = -2.2 + 4.4 * unit(i, 11), y = 0.9 + 1.8 * unit(i, 12), z = -1.2 + 2.4 * unit(i, 13);
+    const double radius = 0.45 + 0.35 * unit(i, 14);
+    s += fmt::format("  sphere {{ radius {:.3f}; position {:.3f} {:.3f} {:.3f}{} }}\n", radius, x, y, z,
+                     i == 0 ? "" : "; blend smooth 0.5");
+  }
+  s += "}\n";
+  return s;
+}
+
+std::optional<int> grid_count(std::string_view name) {
+  if (!name.starts_with("grid")) return std::nullopt;
+  const std::string_view digits = name.substr(4);
+  int value = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (digits.empty() || error != std::errc() || end != digits.data() + digits.size() || value < 1 ||
+      value > 65536)
+    return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::vector<std::string> default_scene_names() {
+  return {"seed", "grid16", "grid64", "grid256", "grid1024", "repetition", "smooth_blobs"};
+}
+
+std::optional<Scene> make_scene(std::string_view name) {
+  if (name == "seed")
+    return Scene{"seed", "CSG operators and a smooth union, directional light with shadows", kSeed, 9, false};
+  if (name == "repetition")
+    return Scene{"repetition", "one torus repeated forever (period 3 in x and z)", kRepetition, 1, false};
+  if (name == "smooth_blobs")
+    return Scene{"smooth_blobs", "16 spheres smooth-unioned (k 0.5) above a plane", smooth_blobs_source(16), 17,
+                 false};
+  if (const std::optional<int> count = grid_count(name))
+    return Scene{std::string(name), fmt::format("{} mixed primitives in a grid on a plane", *count),
+                 grid_source(*count), *count + 1, true};
+  return std::nullopt;
+}
+
+Scene warm_up_scene() {
+  return Scene{"warm-up", "not measured",
+               "camera { position 0 2 -5 }\n"
+               "directional_light { direction -0.3 -1 0.2; shadows on }\n"
+               "plane { position 0 -1 0 }\n"
+               "box { size 0.9 } \n"
+               "union sphere { radius 0.6; position 0.5 0.4 0; blend smooth 0.2 }\n",
+               3, false};
+}
+
+}  // namespace sdfc::bench
