@@ -84,7 +84,18 @@ SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
     optimizer.SetMessageConsumer([&opt_messages](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
       if (level <= SPV_MSG_ERROR) opt_messages += std::string(m) + "\n";
     });
-    optimizer.RegisterPerformancePasses();
+    // Function-local passes only. spirv-opt's performance recipe inlines
+    // scene_distance() into all of its ~10 call sites and then optimizes the
+    // result: for a 256-object grid that took 3.7 s and made the module 5x
+    // larger (1.56 MB), growing faster than the scene. The GPU driver inlines
+    // anyway; these passes take 0.4 s there and give a 0.18 MB module.
+    optimizer.RegisterPass(spvtools::CreateLocalSingleBlockLoadStoreElimPass())
+        .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+        .RegisterPass(spvtools::CreateSSARewritePass())
+        .RegisterPass(spvtools::CreateCCPPass())
+        .RegisterPass(spvtools::CreateSimplificationPass())
+        .RegisterPass(spvtools::CreateRedundancyEliminationPass())
+        .RegisterPass(spvtools::CreateAggressiveDCEPass());
     std::vector<std::uint32_t> optimized;
     if (!optimizer.Run(result.words.data(), result.words.size(), &optimized)) {
       result.error = "spirv-opt failed:\n" + opt_messages;
