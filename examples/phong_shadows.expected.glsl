@@ -31,15 +31,19 @@ const uint kWorkgroupSizeY = 8;
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
 
+const uint kMaxParameters = 16;
+
 SDFC_PUSH_CONSTANTS {
   uint width;
   uint height;
   uint view_mode;
   uint reserved;
+  // The scene's live `param` values, by slot (the IR's Module::parameters).
+  float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
 
 #ifdef __cplusplus
-static_assert(sizeof(PushConstants) == 16);
+static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
 }  // namespace sdfc::iface
 #endif
 

@@ -249,7 +249,8 @@ void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t v
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout(), 0, 1,
                           &descriptor_set_, 0, nullptr);
-  const iface::PushConstants push{width, height, view_mode, 0};
+  iface::PushConstants push{width, height, view_mode, 0, {}};
+  std::copy(parameters_.begin(), parameters_.end(), push.params);
   vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
   vkCmdDispatch(cmd, group_count(width, iface::kWorkgroupSizeX),
                 group_count(height, iface::kWorkgroupSizeY), 1);
@@ -327,6 +328,12 @@ Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t 
     frame.pixels.assign(pixels, pixels + std::size_t{width} * height * kFloatsPerPixel);
   }
   return frame;
+}
+
+void Renderer::set_parameters(std::span<const float> values) {
+  if (values.size() > iface::kMaxParameters)
+    throw std::invalid_argument("at most " + std::to_string(iface::kMaxParameters) + " parameters");
+  parameters_.assign(values.begin(), values.end());
 }
 
 }  // namespace sdfc::rt

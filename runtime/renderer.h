@@ -81,6 +81,10 @@ class Renderer {
   // are then empty, for benchmark frames that need only the timings.
   // Throws std::invalid_argument for a zero or too-large size or frames < 1,
   // VulkanError when Vulkan fails.
+  // The live parameter values pushed with every frame (slot order; at most
+  // iface::kMaxParameters). Changing them needs no recompile.
+  void set_parameters(std::span<const float> values);
+
   Frame render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames = 1,
                bool read_back = true);
 
@@ -93,6 +97,7 @@ class Renderer {
 
   const VulkanContext& context_;
   const ComputePipeline& pipeline_;
+  std::vector<float> parameters_;
   bool staged_ = false;
   DescriptorPool descriptor_pool_;
   VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;  // freed with descriptor_pool_

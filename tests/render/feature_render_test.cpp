@@ -153,3 +153,44 @@ TEST(InstrumentedRender, CountsPrimitiveEvaluationsPerPixel) {
 
 }  // namespace
 }  // namespace sdfc
+
+#include "compute_pipeline.h"
+
+namespace sdfc {
+namespace {
+
+// A live parameter changes the picture without recompiling: the same
+// pipeline rendered with two values matches the reference bound to each.
+TEST(ParameterRender, PushedValuesDriveTheShapeWithoutRecompiling) {
+  CompileOutput out = compile(
+      "camera { position 0 1 -5; target 0 0 0 }\nparam size { default 0.6; min 0.2; max 1.5 }\n"
+      "param lift { default 0; min -1; max 1 }\nparam soft { default 0; min 0; max 0.2 }\n"
+      "sphere { radius size; position 0 lift 0 }\nbox { size 0.6; position 1.2 0 0; round soft }\n");
+  ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
+  ASSERT_EQ(out.module->parameters.size(), 3u);
+  rt::ComputePipeline pipeline(context(), out.spirv);
+  rt::Renderer renderer(context(), pipeline);
+  std::size_t hits[2] = {0, 0};
+  const std::vector<std::vector<double>> settings = {{0.3, -0.5, 0.0}, {1.2, 0.5, 0.15}};
+  for (std::size_t s = 0; s < settings.size(); ++s) {
+    std::vector<float> values(settings[s].begin(), settings[s].end());
+    renderer.set_parameters(values);
+    rt::Frame f = renderer.render(kSize, kSize, iface::kViewShaded);
+    for (std::size_t i = 0; i < std::size_t{kSize} * kSize; ++i) hits[s] += f.pixels[4 * i + 3] >= 0;
+    expect_matches_reference("param setting " + std::to_string(s), f, ir::bind_parameters(*out.module, settings[s]));
+  }
+  EXPECT_GT(hits[1], hits[0] + 200) << "a larger radius covers more pixels";
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
+TEST(ParameterRender, ParametersAreRejectedWhereTheyWouldBeBakedIn) {
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("t.sdf", "param k { default 1; min 0; max 2 }\nbox { size k }\n", options);
+  EXPECT_FALSE(out.ok);
+  EXPECT_NE(out.diagnostics.find("parameter 'k' cannot drive 'size': this value is baked into the shader"), std::string::npos)
+      << out.diagnostics;
+}
+
+}  // namespace
+}  // namespace sdfc
