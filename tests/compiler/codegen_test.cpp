@@ -11,16 +11,10 @@
 namespace sdfc {
 namespace {
 
-std::string glsl_of(const std::string& source, bool optimize = true) {
-  CompileOptions options;
-  options.optimize = optimize;
-  options.stop_after_glsl = true;
-  CompileOutput out = compile_source("t.sdf", source, options);
-  EXPECT_TRUE(out.ok) << out.diagnostics;
-  return out.glsl;
-}
+using test::glsl_of;
+using test::has;
 
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
 
 TEST(Codegen, OnlyUsedPrimitivesAreEmitted) {
   std::string g = glsl_of("sphere { }");

@@ -10,19 +10,13 @@
 namespace sdfc {
 namespace {
 
+using test::glsl_of;
+using test::has;
+
 using test::errors_of;
 using test::module_from;
 
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
-std::string glsl_of(const std::string& source, bool optimize = true) {
-  CompileOptions options;
-  options.optimize = optimize;
-  options.stop_after_glsl = true;
-  CompileOutput out = compile_source("t.sdf", source, options);
-  EXPECT_TRUE(out.ok) << out.diagnostics;
-  return out.glsl;
-}
 
 TEST(Modifiers, BlendsLowerToTheirOperators) {
   struct Case { const char* source; ir::Op op; double p0; };

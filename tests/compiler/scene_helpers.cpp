@@ -36,6 +36,17 @@ std::string errors_of(const std::string& source, const std::string& path) {
   return compile_source(path, source, options).diagnostics;
 }
 
+std::string glsl_of(const std::string& source, bool optimize) {
+  CompileOptions options;
+  options.optimize = optimize;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("t.sdf", source, options);
+  EXPECT_TRUE(out.ok) << out.diagnostics;
+  return out.glsl;
+}
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;

@@ -22,6 +22,10 @@ ir::Module module_from(const std::string& source);
 // The rendered diagnostics of a full compile to GLSL.
 std::string errors_of(const std::string& source, const std::string& path = "test.sdf");
 
+// The generated GLSL of a scene (asserting it compiles).
+std::string glsl_of(const std::string& source, bool optimize = true);
+bool has(const std::string& text, const std::string& what);
+
 std::string read_file(const std::string& path);
 std::vector<std::string> example_names();  // examples/*.sdf stems, sorted
 
