@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
@@ -42,6 +45,7 @@ struct Options {
   bool validation = false;
   int frames = 1;
   int opt_level = 1;
+  std::string backend = "specialized";
 };
 
 struct ImageSize {
@@ -83,16 +87,46 @@ CLI::Validator accepted_by(Parse parse, std::string expected) {
       "");
 }
 
-// The shader's SPIR-V, or nullopt after printing why there is none.
-std::optional<std::vector<std::uint32_t>> load_shader(const Options& options) {
+struct Shader {
+  std::vector<std::uint32_t> spirv;
+  std::vector<std::byte> scene_buffer;  // --backend interpret: bound at iface::kSceneBinding
+  std::vector<float> parameters;        // the scene's live `param` defaults (a .spv has none recorded)
+};
+
+// The interpreter's scene buffer for a compiled shader: the file `sdfc
+// --backend interpret` wrote beside it. Empty after printing why there is none.
+std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader) {
+  const std::filesystem::path path = shader.string() + ".scene";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    fmt::print(stderr, "error: cannot read the scene buffer '{}' (written by sdfc --backend interpret)\n", path.string());
+    return {};
+  }
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const auto* begin = reinterpret_cast<const std::byte*>(text.data());
+  std::vector<std::byte> bytes(begin, begin + text.size());
+  if (const std::string error = sdfc::interp::check_scene_buffer(bytes); !error.empty()) {
+    fmt::print(stderr, "error: '{}': {}\n", path.string(), error);
+    return {};
+  }
+  return bytes;
+}
+
+// The shader (and for the interpreter its scene buffer), or nullopt after
+// printing why there is none.
+std::optional<Shader> load_shader(const Options& options) {
+  const bool interpret = options.backend == "interpret";
   if (options.input.extension() == ".sdf") {
     sdfc::CompileOptions compile_options;
     compile_options.optimize = options.opt_level > 0;
+    if (interpret) compile_options.backend = sdfc::Backend::Interpret;
     sdfc::CompileOutput compiled = sdfc::compile_file(options.input.string(), compile_options);
     fmt::print(stderr, "{}", compiled.diagnostics);
     if (!compiled.ok) return std::nullopt;
     fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
-    return std::move(compiled.spirv);
+    std::vector<float> defaults;
+    for (const sdfc::ir::Parameter& p : compiled.module->parameters) defaults.push_back(static_cast<float>(p.value));
+    return Shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(defaults)};
   }
   rt::SpirvFile file = rt::load_spirv_file(options.input);
   if (!file.ok()) {
@@ -104,17 +138,24 @@ std::optional<std::vector<std::uint32_t>> load_shader(const Options& options) {
     fmt::print(stderr, "error: '{}' is not a valid SPIR-V module:\n{}", options.input.string(), error);
     return std::nullopt;
   }
-  return std::move(file.words);
+  Shader shader{std::move(file.words), {}};
+  if (interpret) {
+    shader.scene_buffer = load_scene_buffer(options.input);
+    if (shader.scene_buffer.empty()) return std::nullopt;
+  }
+  return shader;
 }
 
 // Pipeline and renderer live only inside this function, so that any validation
 // messages their destruction triggers are recorded before the caller checks.
-int render_to_png(const rt::VulkanContext& context, std::span<const std::uint32_t> spirv,
-                  const Options& options, ImageSize size) {
-  const rt::ComputePipeline pipeline(context, spirv);
+int render_to_png(const rt::VulkanContext& context, const Shader& shader, const Options& options, ImageSize size) {
+  const rt::ComputePipeline pipeline(context, shader.spirv,
+                                     shader.scene_buffer.empty() ? rt::PipelineBindings::Output
+                                                                 : rt::PipelineBindings::OutputAndScene);
   fmt::print("pipeline creation: {:.3f} ms\n", pipeline.creation_ms());
 
-  rt::Renderer renderer(context, pipeline);
+  rt::Renderer renderer(context, pipeline, shader.scene_buffer);
+  renderer.set_parameters(shader.parameters);
   const std::uint32_t view = *parse_view(options.view);  // validated by CLI11
   const rt::Frame frame = renderer.render(size.width, size.height, view, options.frames);
   if (frame.gpu_ms.empty())
@@ -145,15 +186,15 @@ bool report_validation(const rt::VulkanContext& context) {
 
 int run(const Options& options) {
   const ImageSize size = *parse_size(options.size);  // validated by CLI11
-  const std::optional<std::vector<std::uint32_t>> spirv = load_shader(options);
-  if (!spirv) return kUserError;
+  const std::optional<Shader> shader = load_shader(options);
+  if (!shader) return kUserError;
 
   const rt::VulkanContext context(
       {.device = *rt::parse_device_preference(options.device), .validation = options.validation});
   fmt::print("device: {}\n", context.device_name());
   int status = kOk;
   try {
-    status = render_to_png(context, *spirv, options, size);
+    status = render_to_png(context, *shader, options, size);
   } catch (...) {
     report_validation(context);  // often says why the driver call failed
     throw;
@@ -184,6 +225,10 @@ int main(int argc, char** argv) {
   app.add_option("--frames", options.frames, "frames to render; > 1 reports the median GPU time")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  app.add_option("--backend", options.backend,
+                 "specialized | interpret (the generic interpreter shader; for a .spv, reads <input>.scene)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"specialized", "interpret"}));
   app.add_option("-O", options.opt_level, "-O0 skips spirv-opt when compiling a .sdf")
       ->capture_default_str()
       ->check(CLI::Range(0, 1));

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "driver/compile.h"
 #include "driver/output_file.h"
@@ -20,7 +21,14 @@ int main(int argc, char** argv) {
   bool print_after_all = false, show_time = false;
   app.add_option("input", input, "scene file (.sdf)")->required();
   app.add_option("-o", output, "output file ('-' for stdout); default: <input>.spv, or stdout for text");
-  app.add_option("--emit", emit, "what to write")->check(CLI::IsMember({"spirv", "glsl", "ir", "spvasm"}));
+  app.add_option("--emit", emit, "what to write (scene: the interpreter's scene buffer as text)")
+      ->check(CLI::IsMember({"spirv", "glsl", "ir", "spvasm", "scene"}));
+  std::string backend = "specialized";
+  app.add_option("--backend", backend,
+                 "specialized: a shader for this scene; interpret: the generic interpreter shader, "
+                 "and the scene buffer written beside it as <output>.scene")
+      ->check(CLI::IsMember({"specialized", "interpret"}))
+      ->capture_default_str();
   app.add_option("-O", opt_level, "optimization level: -O0 (none) or -O / -O1 (default)")
       ->expected(0, 1)
       ->default_str("1")
@@ -53,7 +61,18 @@ int main(int argc, char** argv) {
   options.print_ir_after = print_after;
   options.passes = only_passes;
   if (print_after_all) options.print_ir_after.push_back("all");
-  options.stop_after_glsl = emit == "glsl" || emit == "ir";
+  options.stop_after_glsl = emit == "glsl" || emit == "ir" || emit == "scene";
+  bool interpret = backend == "interpret";
+  if (interpret) options.backend = sdfc::Backend::Interpret;
+  if (emit == "scene" && !interpret) {
+    std::cerr << "sdfc: error: --emit scene needs --backend interpret\n";
+    return 1;
+  }
+  // The interpreter's SPIR-V comes with its scene buffer, which needs a file of its own.
+  if (interpret && emit == "spirv" && output == "-") {
+    std::cerr << "sdfc: error: --backend interpret writes the scene buffer beside the shader: give -o FILE, not -o -\n";
+    return 1;
+  }
 
   sdfc::CompileOutput result = sdfc::compile_file(input, options);
   std::cerr << result.ir_dumps << result.diagnostics;
@@ -63,6 +82,7 @@ int main(int argc, char** argv) {
   if (emit == "glsl") text = result.glsl;
   else if (emit == "ir") text = result.ir_text;
   else if (emit == "spvasm") text = sdfc::backend::disassemble(result.spirv);
+  else if (emit == "scene") text = sdfc::interp::disassemble_scene(result.scene_buffer);
 
   if (show_time) {
     const sdfc::CompileTimings& t = result.timings;
@@ -83,6 +103,13 @@ int main(int argc, char** argv) {
   if (std::string error = sdfc::write_file_atomically(output, bytes); !error.empty()) {
     std::cerr << "sdfc: error: " << error << "\n";
     return 1;
+  }
+  if (interpret && binary) {
+    std::span<const char> scene(reinterpret_cast<const char*>(result.scene_buffer.data()), result.scene_buffer.size());
+    if (std::string error = sdfc::write_file_atomically(output + ".scene", scene); !error.empty()) {
+      std::cerr << "sdfc: error: " << error << "\n";
+      return 1;
+    }
   }
   return 0;
 }

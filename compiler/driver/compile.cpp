@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "backend/interpreter/interpreter_shader.h"
+#include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "codegen/glsl_codegen.h"
 #include "diag/diagnostics.h"
@@ -32,6 +34,40 @@ std::string save_failed_glsl(std::string_view path, const std::string& glsl) {
   std::ofstream f(where, std::ios::binary);
   f << glsl;
   return f ? where : std::string("(could not be written)");
+}
+
+// The interpreter back end: the scene encoded as data for the generic shader,
+// which is compiled once per process (interp::interpreter_spirv).
+void interpret(std::string_view path, const SourceFile& file, ir::Module module, const CompileOptions& options,
+               CompileOutput& out) {
+  auto start = Clock::now();
+  Diagnostics diags;
+  interp::EncodedScene scene = interp::encode_scene(module, {.early_outs = options.optimize}, diags);
+  out.diagnostics += render_all(diags, file);
+  if (!scene.ok()) return;
+  out.scene_buffer = std::move(scene.bytes);
+  out.glsl = interp::interpreter_glsl(options.instrument_evaluations);
+  out.timings.codegen_ms = ms_since(start);
+  out.module = std::move(module);
+  if (options.stop_after_glsl) {
+    out.ok = true;
+    return;
+  }
+  interp::InterpreterSpirv shader = interp::interpreter_spirv(options.optimize, options.instrument_evaluations);
+  if (!shader.cached) {
+    out.timings.glslang_ms = shader.result.glslang_ms;
+    out.timings.spirv_opt_ms = shader.result.optimize_ms;
+    out.timings.spirv_val_ms = shader.result.validate_ms;
+  }
+  if (!shader.result.ok()) {
+    out.diagnostics += fmt::format(
+        "{}: internal compiler error: the interpreter shader was rejected; this is a bug in sdfc.\n"
+        "its GLSL written to {}\n{}",
+        path, save_failed_glsl("interpreter", out.glsl), shader.result.error);
+    return;
+  }
+  out.spirv = shader.result.words;
+  out.ok = true;
 }
 
 }  // namespace
@@ -64,6 +100,10 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
     return out;
   }
   out.ir_text = ir::print(piped.module);
+  if (options.backend == Backend::Interpret) {
+    interpret(path, file, std::move(piped.module), options, out);
+    return out;
+  }
 
   start = Clock::now();
   out.glsl = codegen::generate_glsl(piped.module, {&file, options.instrument_evaluations, options.optimize});

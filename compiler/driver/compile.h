@@ -1,6 +1,7 @@
 // The library entry point: one call from scene source to every artefact.
 // The sdfc and sdfr command-line tools are thin shells over this.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,7 +12,13 @@
 
 namespace sdfc {
 
+enum class Backend {
+  Specialized,  // one shader specialized to the scene (default)
+  Interpret,    // the generic interpreter shader, and the scene as data (CompileOutput::scene_buffer)
+};
+
 struct CompileOptions {
+  Backend backend = Backend::Specialized;
   bool optimize = true;                      // -O (default) / -O0
   std::vector<std::string> print_ir_after;   // pass names; "all" for every pass
   std::vector<std::string> passes;           // --passes=: only these optimization passes; empty = all
@@ -41,6 +48,10 @@ struct CompileOutput {
   std::string ir_dumps;               // --print-ir-after output
   std::string glsl;                   // generated compute shader
   std::vector<std::uint32_t> spirv;   // validated SPIR-V
+  // Backend::Interpret: the encoded scene, for the storage buffer at
+  // iface::kSceneBinding (layout in shaders/interpreter_layout.h). `glsl` and
+  // `spirv` are then the generic interpreter shader, the same for every scene.
+  std::vector<std::byte> scene_buffer;
   CompileTimings timings;
 };
 

@@ -1,0 +1,41 @@
+#include "backend/interpreter/interpreter_shader.h"
+
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include "codegen/primitive_calls.h"
+#include "embedded_files.h"
+#include "ir/op_info.h"
+
+namespace sdfc::interp {
+
+std::string interpreter_glsl(bool instrumented) {
+  std::string out = "#version 450\n// The sdfc scene interpreter: one shader for every scene, read from the scene buffer.\n\n";
+  out += embedded::file("interface.h");
+  out += "\n";
+  out += embedded::file("interpreter_layout.h");
+  out += "\n";
+  if (instrumented)
+    out += "// Instrumented build: every primitive evaluation is counted.\n#define SDFC_INSTRUMENTED 1\nuint g_primitive_evaluations = 0u;\n\n";
+  for (const char* snippet : {"material.glsl", "material_mix.glsl", "ops/smooth.glsl", "ops/chamfer.glsl", "ops/stairs.glsl",
+                              "ops/repeat.glsl", "ops/rotate2.glsl"})
+    out += std::string(embedded::file(snippet)) + "\n";
+  for (const ir::OpInfo& info : ir::all_ops())
+    if (ir::is_primitive(info.op)) out += std::string(embedded::file(codegen::primitive_snippet(info.op))) + "\n";
+  for (const char* snippet : {"interpreter.glsl", "lighting/phong.glsl", "lighting/hard_shadow.glsl", "march.glsl"})
+    out += std::string(embedded::file(snippet)) + "\n";
+  return out;
+}
+
+InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented) {
+  static std::mutex mutex;
+  static std::map<std::pair<bool, bool>, backend::SpirvResult> cache;  // std::map: references stay valid
+  std::lock_guard lock(mutex);
+  auto key = std::make_pair(optimize, instrumented);
+  if (auto it = cache.find(key); it != cache.end()) return {it->second, true};
+  auto [it, inserted] = cache.emplace(key, backend::glsl_to_spirv(interpreter_glsl(instrumented), {optimize}));
+  return {it->second, false};
+}
+
+}  // namespace sdfc::interp

@@ -1,0 +1,423 @@
+#include "backend/interpreter/scene_encoding.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <initializer_list>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "analysis/bounds.h"
+#include "interpreter_layout.h"
+#include "ir/camera_rays.h"
+#include "ir/op_info.h"
+#include "ir/verifier.h"
+
+namespace sdfc::interp {
+
+namespace {
+
+// The primitives keep ir::Op's numbering, so the encoder and the shader's
+// switch need no table between them.
+constexpr bool primitive_opcodes_match_ir() {
+  constexpr std::pair<ir::Op, uint> kPairs[] = {
+      {ir::Op::Sphere, kOpSphere},       {ir::Op::Box, kOpBox},
+      {ir::Op::RoundBox, kOpRoundBox},   {ir::Op::BoxFrame, kOpBoxFrame},
+      {ir::Op::Torus, kOpTorus},         {ir::Op::CappedTorus, kOpCappedTorus},
+      {ir::Op::Link, kOpLink},           {ir::Op::InfiniteCylinder, kOpInfiniteCylinder},
+      {ir::Op::Cylinder, kOpCylinder},   {ir::Op::RoundedCylinder, kOpRoundedCylinder},
+      {ir::Op::Cone, kOpCone},           {ir::Op::CappedCone, kOpCappedCone},
+      {ir::Op::RoundCone, kOpRoundCone}, {ir::Op::Plane, kOpPlane},
+      {ir::Op::HexPrism, kOpHexPrism},   {ir::Op::TriPrism, kOpTriPrism},
+      {ir::Op::Capsule, kOpCapsule},     {ir::Op::Ellipsoid, kOpEllipsoid},
+      {ir::Op::Octahedron, kOpOctahedron}, {ir::Op::Pyramid, kOpPyramid},
+  };
+  for (auto [op, code] : kPairs)
+    if (static_cast<uint>(op) != code) return false;
+  return std::size(kPairs) == kOpLastPrimitive + 1 && static_cast<uint>(ir::Op::Union) == kOpLastPrimitive + 1;
+}
+static_assert(primitive_opcodes_match_ir(), "interpreter_layout.h's primitive opcodes must follow ir::Op");
+
+// Far more than any written scene; stops a shared subtree that the tree walk
+// would copy exponentially often from exhausting memory.
+constexpr std::size_t kMaxProgramWords = std::size_t{1} << 22;
+
+uint float_bits(double value) { return std::bit_cast<uint>(static_cast<float>(value)); }
+float bits_float(uint bits) { return std::bit_cast<float>(bits); }
+uvec4 word(double x, double y = 0, double z = 0, double w = 0) { return {float_bits(x), float_bits(y), float_bits(z), float_bits(w)}; }
+uvec4 word(const ir::Vec3& v, double w = 0) { return word(v.x, v.y, v.z, w); }
+
+int param_count(ir::Op op) {
+  int n = 0;
+  for (const ir::ParamField& f : ir::op_info(op).params) n += f.width;
+  return n;
+}
+
+bool linear_is_identity(const ir::Node& n) {
+  const auto& k = n.params;
+  return k[0] == 1 && k[1] == 0 && k[2] == 0 && k[3] == 0 && k[4] == 1 && k[5] == 0 && k[6] == 0 && k[7] == 0 && k[8] == 1;
+}
+
+class ProgramEncoder {
+ public:
+  ProgramEncoder(const ir::Module& m, const EncodeOptions& options, uint first_word, Diagnostics& diags)
+      : m_(m), options_(options), first_word_(first_word), diags_(diags) {
+    if (options.early_outs) spheres_ = analysis::bounding_spheres(m);
+  }
+
+  bool encode() {
+    node(m_.root);
+    return !failed_;
+  }
+
+  std::vector<uvec4> words;
+  uint instructions = 0;
+  uint max_values = 0, max_points = 0;
+
+ private:
+  // Appends one instruction; returns the index of its head in `words`.
+  std::size_t emit(uint op, uint aux, uint transform, const std::vector<uvec4>& params) {
+    std::size_t at = words.size();
+    words.push_back({op, static_cast<uint>(params.size()), aux, transform});
+    words.insert(words.end(), params.begin(), params.end());
+    ++instructions;
+    if (words.size() > kMaxProgramWords && !failed_) {
+      fail(m_.root, fmt::format("the scene is too large for the interpreter: its program exceeds {} words", kMaxProgramWords));
+    }
+    return at;
+  }
+
+  void fail(ir::NodeId at, std::string message) {
+    diags_.error(m_.origin(at), std::move(message));
+    failed_ = true;
+  }
+
+  void push_value(ir::NodeId at) {
+    max_values = std::max(max_values, ++values_);
+    if (values_ > kValueStackSize && !value_overflow_reported_) {
+      value_overflow_reported_ = true;
+      fail(at, fmt::format("this object is nested too deeply for the interpreter: evaluating it needs more than the {} "
+                           "values its stack holds (nest fewer objects inside one another, or use the specialized backend)",
+                           kValueStackSize));
+    }
+  }
+  void pop_value() { --values_; }
+
+  void push_point(ir::NodeId at) {
+    max_points = std::max(max_points, ++points_);
+    if (points_ > kPointStackSize && !point_overflow_reported_) {
+      point_overflow_reported_ = true;
+      fail(at, fmt::format("this object is nested too deeply for the interpreter: it needs more than the {} nested "
+                           "coordinate frames its point stack holds (nest fewer transformed or modified objects inside "
+                           "one another, or use the specialized backend)",
+                           kPointStackSize));
+    }
+  }
+  void pop_point() { --points_; }
+
+  // Leaves the node's value on the value stack and the point stack as it was.
+  void node(ir::NodeId id) {
+    if (failed_) return;  // one error is enough; stop before a runaway program grows further
+    const ir::Node& n = m_.node(id);
+    const auto& k = n.params;
+    if (ir::is_primitive(n.op)) return primitive(id, n, kTransformNone, {});
+    switch (n.op) {
+      case ir::Op::Union: return union_chain(id);
+      case ir::Op::Intersect: return binary(n, kOpIntersect, {});
+      case ir::Op::Subtract: return binary(n, kOpSubtract, {});
+      // k = 0 is exactly the hard operator (the blend would divide by k), as in the specialized shader.
+      case ir::Op::SmoothUnion: return k[0] == 0 ? binary(n, kOpUnion, {}) : binary(n, kOpSmoothUnion, {word(k[0])});
+      case ir::Op::SmoothIntersect:
+        return k[0] == 0 ? binary(n, kOpIntersect, {}) : binary(n, kOpSmoothIntersect, {word(k[0])});
+      case ir::Op::SmoothSubtract:
+        return k[0] == 0 ? binary(n, kOpSubtract, {}) : binary(n, kOpSmoothSubtract, {word(k[0])});
+      case ir::Op::ChamferUnion: return binary(n, kOpChamferUnion, {word(k[0])});
+      case ir::Op::StairsUnion: return binary(n, kOpStairsUnion, {word(k[0], k[1])});
+      case ir::Op::Round: return unary(n, kOpRound, word(k[0]));
+      case ir::Op::Onion: return unary(n, kOpOnion, word(k[0]));
+      case ir::Op::Displace: return unary(n, kOpDisplace, word(k[0], k[1]));
+      case ir::Op::Elongate: return domain(n, id, kOpPushElongate, 0, {word(k[0], k[1], k[2])});
+      case ir::Op::Twist: return distortion(n, id, kOpPushTwist, static_cast<uint>(k[1]), k[0], k[2]);
+      case ir::Op::Bend: return distortion(n, id, kOpPushBend, 0, k[0], k[1]);
+      case ir::Op::Repeat: return domain(n, id, kOpPushRepeat, 0, {word(k[0], k[1], k[2]), word(k[3], k[4], k[5])});
+      case ir::Op::Mirror:
+        return domain(n, id, kOpPushMirror, 0, {word(k[0] != 0 ? 1 : 0, k[1] != 0 ? 1 : 0, k[2] != 0 ? 1 : 0)});
+      case ir::Op::Transform: return transform(id, n);
+      default: break;
+    }
+    throw std::logic_error(fmt::format("internal compiler error: the interpreter has no instruction for '{}'", ir::op_name(n.op)));
+  }
+
+  // `prefix`: the words of a fused transform (kTransformTranslate / Affine).
+  void primitive(ir::NodeId id, const ir::Node& n, uint transform, std::initializer_list<uvec4> prefix) {
+    std::vector<uvec4> params(prefix);
+    int count = param_count(n.op);
+    for (int i = 0; i < count; i += 4)
+      params.push_back(word(n.params[i], i + 1 < count ? n.params[i + 1] : 0, i + 2 < count ? n.params[i + 2] : 0,
+                            i + 3 < count ? n.params[i + 3] : 0));
+    emit(static_cast<uint>(n.op), n.material, transform, params);
+    push_value(id);
+  }
+
+  void binary(const ir::Node& n, uint op, const std::vector<uvec4>& params) {
+    node(n.operands[0]);
+    node(n.operands[1]);
+    emit(op, 0, 0, params);
+    pop_value();
+  }
+
+  void unary(const ir::Node& n, uint op, uvec4 params) {
+    node(n.operands[0]);
+    emit(op, 0, 0, {params});
+  }
+
+  // The child evaluated at a moved point.
+  void domain(const ir::Node& n, ir::NodeId id, uint op, uint aux, const std::vector<uvec4>& params) {
+    emit(op, aux, 0, params);
+    push_point(id);
+    node(n.operands[0]);
+    emit(kOpPop, 0, 0, {});
+    pop_point();
+  }
+
+  // Twist and bend, with their bounding-sphere guard (as sdf_emitter.cpp's rotate_plane).
+  void distortion(const ir::Node& n, ir::NodeId id, uint op, uint axis, double rate, double guard) {
+    emit(op, axis, 0, {word(rate)});
+    push_point(id);
+    node(n.operands[0]);
+    if (guard == 0) {  // unbounded child: no guard
+      emit(kOpPop, 0, 0, {});
+    } else {
+      double radius = guard / analysis::distortion_guard_radius(1.0);
+      emit(kOpPopGuard, 0, 0, {word(radius, guard - radius)});
+    }
+    pop_point();
+  }
+
+  void transform(ir::NodeId id, const ir::Node& n) {
+    const auto& k = n.params;
+    bool translate = linear_is_identity(n);
+    const ir::Node& child = m_.node(n.operands[0]);
+    if (ir::is_primitive(child.op)) {  // the common case: one instruction per placed object
+      if (translate) return primitive(id, child, kTransformTranslate, {word(k[9], k[10], k[11], k[12])});
+      return primitive(id, child, kTransformAffine,
+                       {word(k[0], k[1], k[2], k[9]), word(k[3], k[4], k[5], k[10]), word(k[6], k[7], k[8], k[11]), word(k[12])});
+    }
+    if (translate) emit(kOpPushTranslate, 0, 0, {word(k[9], k[10], k[11])});
+    else emit(kOpPushAffine, 0, 0, {word(k[0], k[1], k[2], k[9]), word(k[3], k[4], k[5], k[10]), word(k[6], k[7], k[8], k[11])});
+    push_point(id);
+    node(n.operands[0]);
+    if (k[12] == 1) emit(kOpPop, 0, 0, {});
+    else emit(kOpPopScale, 0, 0, {word(k[12])});
+    pop_point();
+  }
+
+  // A tree of unions as a running minimum on top of the value stack, its
+  // operands in the tree's left-to-right order: min is associative and the
+  // leftmost operand wins ties either way, so distances and materials are
+  // those of the tree. With early-outs, a non-primitive operand (or subtree)
+  // whose bounding sphere cannot beat the minimum so far is skipped, exactly
+  // where sdf_emitter.cpp's union_with_early_outs skips it.
+  void union_chain(ir::NodeId root) {
+    bool have = false;
+    join(root, have);
+  }
+
+  void join(ir::NodeId id, bool& have) {
+    if (failed_) return;
+    const ir::Node& n = m_.node(id);
+    bool guard = options_.early_outs && have && spheres_[id.index].bounded() && !ir::is_primitive(n.op);
+    std::size_t skip = 0;
+    if (guard) skip = emit(kOpSkipUnlessCloser, 0, 0, {word(spheres_[id.index].center, spheres_[id.index].radius)});
+    if (n.op == ir::Op::Union) {
+      join(n.operands[0], have);
+      join(n.operands[1], have);
+    } else {
+      node(id);
+      if (have) {
+        emit(kOpUnion, 0, 0, {});
+        pop_value();
+      }
+      have = true;
+    }
+    if (guard) words[skip].z = first_word_ + static_cast<uint>(words.size());
+  }
+
+  const ir::Module& m_;
+  EncodeOptions options_;
+  uint first_word_;  // where the program starts in words[]
+  Diagnostics& diags_;
+  std::vector<analysis::BoundingSphere> spheres_;
+  uint values_ = 0, points_ = 0;
+  bool failed_ = false, value_overflow_reported_ = false, point_overflow_reported_ = false;
+};
+
+template <typename T>
+void append_bytes(std::vector<std::byte>& out, const T& value) {
+  const auto* p = reinterpret_cast<const std::byte*>(&value);
+  out.insert(out.end(), p, p + sizeof(T));
+}
+
+uvec4 read_word(std::span<const std::byte> bytes, std::size_t index) {
+  uvec4 w;
+  std::memcpy(&w, bytes.data() + sizeof(SceneHeader) + index * sizeof(uvec4), sizeof w);
+  return w;
+}
+
+SceneHeader read_header(std::span<const std::byte> bytes) {
+  SceneHeader h;
+  std::memcpy(&h, bytes.data(), sizeof h);
+  return h;
+}
+
+}  // namespace
+
+EncodedScene encode_scene(const ir::Module& module, const EncodeOptions& options, Diagnostics& diagnostics) {
+  if (auto errors = ir::verify(module); !errors.empty())
+    throw std::logic_error("internal compiler error: interpreter encoder given unverified IR: " + errors.front());
+  // Live parameters are baked in at their defaults: the buffer is the scene's data.
+  const ir::Module bound = module.parameters.empty() ? ir::Module{} : ir::bind_parameters(module, ir::default_parameter_values(module));
+  const ir::Module& m = module.parameters.empty() ? module : bound;
+
+  const uint materials_at = 0;
+  const uint lights_at = materials_at + kMaterialWords * static_cast<uint>(m.materials.size());
+  const uint program_at = lights_at + kLightWords * static_cast<uint>(m.lights.size());
+
+  ProgramEncoder program(m, options, program_at, diagnostics);
+  if (!program.encode()) return {};
+
+  const ir::RenderSettings& s = m.settings;
+  const ir::CameraBasis cam = ir::camera_basis(m.camera);
+  const uint total_words = program_at + static_cast<uint>(program.words.size());
+  SceneHeader header{};
+  header.format = {kSceneMagic, kSceneVersion, total_words, 0};
+  header.counts = {s.max_steps, static_cast<uint>(m.materials.size()), static_cast<uint>(m.lights.size()), program.instructions};
+  header.sections = {materials_at, lights_at, program_at, static_cast<uint>(program.words.size())};
+  auto vec = [](const uvec4& w) { return vec4{bits_float(w.x), bits_float(w.y), bits_float(w.z), bits_float(w.w)}; };
+  header.camera_position = vec(word(cam.position, cam.tan_half_fov));
+  header.camera_forward = vec(word(cam.forward));
+  header.camera_right = vec(word(cam.right));
+  header.camera_up = vec(word(cam.up));
+  // As glsl_codegen.cpp's constants: normals and shadow-ray offsets scale with
+  // epsilon, but not below what a 32-bit float resolves at unit scale.
+  header.march = vec(word(s.epsilon, s.max_distance, std::max(s.epsilon, 1e-4), s.step_scale));
+  header.background = vec(word(s.background));
+  header.ambient = vec(word(m.ambient));
+
+  EncodedScene out;
+  out.bytes.reserve(sizeof(SceneHeader) + std::size_t{total_words} * sizeof(uvec4));
+  append_bytes(out.bytes, header);
+  for (const ir::Material& mat : m.materials) {
+    append_bytes(out.bytes, word(mat.diffuse, mat.specular));
+    append_bytes(out.bytes, word(mat.shininess));
+  }
+  for (const ir::Light& l : m.lights) {
+    bool directional = l.kind == ir::LightKind::Directional;
+    append_bytes(out.bytes, uvec4{directional ? kLightDirectional : kLightPoint, l.shadows ? 1u : 0u, 0, 0});
+    append_bytes(out.bytes, directional ? word(-l.direction.x, -l.direction.y, -l.direction.z) : word(l.position));
+    append_bytes(out.bytes, word(l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity));
+  }
+  for (const uvec4& w : program.words) append_bytes(out.bytes, w);
+  out.instructions = program.instructions;
+  out.program_words = static_cast<uint>(program.words.size());
+  out.value_stack_depth = program.max_values;
+  out.point_stack_depth = program.max_points;
+  return out;
+}
+
+std::string check_scene_buffer(std::span<const std::byte> bytes) {
+  if (bytes.size() < sizeof(SceneHeader)) return fmt::format("{} bytes is too small for a scene buffer", bytes.size());
+  SceneHeader h = read_header(bytes);
+  if (h.format.x != kSceneMagic) return "not an sdfc scene buffer (bad magic number)";
+  if (h.format.y != kSceneVersion) return fmt::format("scene buffer version {}, expected {}", h.format.y, kSceneVersion);
+  if (bytes.size() != sizeof(SceneHeader) + std::size_t{h.format.z} * sizeof(uvec4))
+    return fmt::format("the scene buffer is {} bytes; its header says {}", bytes.size(),
+                       sizeof(SceneHeader) + std::size_t{h.format.z} * sizeof(uvec4));
+  std::size_t total = h.format.z;
+  if (h.sections.x + std::size_t{h.counts.y} * kMaterialWords > total || h.sections.y + std::size_t{h.counts.z} * kLightWords > total ||
+      std::size_t{h.sections.z} + h.sections.w > total || h.counts.y == 0)
+    return "the scene buffer's sections do not fit in it";
+  // Walk the program: every instruction within it, opcodes and materials
+  // known, skips forward to an instruction (or the end).
+  std::size_t pc = h.sections.z, end = std::size_t{h.sections.z} + h.sections.w;
+  std::vector<std::size_t> starts, targets;
+  while (pc < end) {
+    uvec4 head = read_word(bytes, pc);
+    if (head.x >= kOpCount) return fmt::format("unknown opcode {} at word {}", head.x, pc);
+    if (head.x <= kOpLastPrimitive && head.z >= h.counts.y) return fmt::format("material #{} at word {} does not exist", head.z, pc);
+    if (head.x == kOpSkipUnlessCloser) {
+      if (head.z <= pc || head.z > end) return fmt::format("the skip at word {} to word {} leaves the program", pc, head.z);
+      targets.push_back(head.z);
+    }
+    starts.push_back(pc);
+    pc += 1 + std::size_t{head.y};
+  }
+  if (pc != end || starts.size() != h.counts.w) return "the program's instructions do not add up to its size";
+  for (std::size_t t : targets)
+    if (t != end && !std::binary_search(starts.begin(), starts.end(), t))
+      return fmt::format("a skip lands at word {}, inside an instruction", t);
+  return "";
+}
+
+const char* opcode_name(uint op) {
+  static constexpr const char* kOperatorNames[] = {
+      "union",       "intersect",      "subtract",       "smooth_union", "smooth_intersect", "smooth_subtract",
+      "chamfer_union", "stairs_union", "round",          "onion",        "displace",         "push_translate",
+      "push_affine", "push_elongate",  "push_twist",     "push_bend",    "push_repeat",      "push_mirror",
+      "pop",         "pop_scale",      "pop_guard",      "skip_unless_closer",
+  };
+  static_assert(std::size(kOperatorNames) == kOpCount - kOpLastPrimitive - 1);
+  if (op <= kOpLastPrimitive) return ir::op_name(static_cast<ir::Op>(op));
+  return op < kOpCount ? kOperatorNames[op - kOpLastPrimitive - 1] : "?";
+}
+
+namespace {
+
+std::string vec_text(const vec4& v) { return fmt::format("({}, {}, {}, {})", v.x, v.y, v.z, v.w); }
+vec4 as_vec(const uvec4& w) { return {bits_float(w.x), bits_float(w.y), bits_float(w.z), bits_float(w.w)}; }
+
+}  // namespace
+
+std::string disassemble_scene(std::span<const std::byte> bytes) {
+  if (std::string error = check_scene_buffer(bytes); !error.empty()) return "; invalid scene buffer: " + error + "\n";
+  SceneHeader h = read_header(bytes);
+  std::string out = fmt::format("; sdfc scene buffer v{}: {} bytes, {} materials, {} lights, {} instructions in {} words\n",
+                                h.format.y, bytes.size(), h.counts.y, h.counts.z, h.counts.w, h.sections.w);
+  out += fmt::format("camera position {} forward {} right {} up {}\n", vec_text(h.camera_position), vec_text(h.camera_forward),
+                     vec_text(h.camera_right), vec_text(h.camera_up));
+  out += fmt::format("march max_steps {} (epsilon, max_distance, normal_delta, step_scale) {}\n", h.counts.x, vec_text(h.march));
+  out += fmt::format("background {} ambient {}\n", vec_text(h.background), vec_text(h.ambient));
+  for (uint i = 0; i < h.counts.y; ++i) {
+    std::size_t at = h.sections.x + std::size_t{i} * kMaterialWords;
+    out += fmt::format("material #{} (diffuse, specular) {} shininess {}\n", i, vec_text(as_vec(read_word(bytes, at))),
+                       as_vec(read_word(bytes, at + 1)).x);
+  }
+  for (uint i = 0; i < h.counts.z; ++i) {
+    std::size_t at = h.sections.y + std::size_t{i} * kLightWords;
+    uvec4 info = read_word(bytes, at);
+    out += fmt::format("light #{} {} shadows {} {} {} radiance {}\n", i, info.x == kLightDirectional ? "directional" : "point",
+                       info.y ? "on" : "off", info.x == kLightDirectional ? "to_light" : "position",
+                       vec_text(as_vec(read_word(bytes, at + 1))), vec_text(as_vec(read_word(bytes, at + 2))));
+  }
+  std::size_t pc = h.sections.z, end = std::size_t{h.sections.z} + h.sections.w;
+  while (pc < end) {
+    uvec4 head = read_word(bytes, pc);
+    std::string line = fmt::format("{:5}: {}", pc, opcode_name(head.x));
+    if (head.x <= kOpLastPrimitive) {
+      line += fmt::format(" material #{}", head.z);
+      if (head.w == kTransformTranslate) line += " translated";
+      if (head.w == kTransformAffine) line += " affine";
+    } else if (head.x == kOpPushTwist) {
+      line += fmt::format(" axis {}", "xyz"[std::min<uint>(head.z, 2)]);
+    } else if (head.x == kOpSkipUnlessCloser) {
+      line += fmt::format(" to {}", head.z);
+    }
+    for (uint i = 0; i < head.y; ++i) line += " " + vec_text(as_vec(read_word(bytes, pc + 1 + i)));
+    out += line + "\n";
+    pc += 1 + std::size_t{head.y};
+  }
+  return out;
+}
+
+}  // namespace sdfc::interp

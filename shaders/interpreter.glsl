@@ -1,0 +1,346 @@
+// The generic scene interpreter: one shader for every scene. It reads the
+// scene from the storage buffer at kSceneBinding (layout and opcodes in
+// interpreter_layout.h, written by compiler/backend/interpreter/
+// scene_encoding.cpp) and evaluates the SDF with a loop and a switch per
+// instruction. Expects, before it: interface.h, interpreter_layout.h,
+// material.glsl, material_mix.glsl, ops/*.glsl and every sdf/*.glsl; after it:
+// lighting/phong.glsl, lighting/hard_shadow.glsl and march.glsl, which read
+// the scene constants through the macros below and are the very code the
+// specialized shader uses.
+
+layout(std430, binding = kSceneBinding) restrict readonly buffer Scene {
+  SceneHeader header;
+  uvec4 words[];
+} scene;
+
+// The constants the specialized shader bakes in, read from the header instead.
+#define kMaxSteps (scene.header.counts.x)
+#define kEpsilon (scene.header.march.x)
+#define kMaxDistance (scene.header.march.y)
+#define kNormalDelta (scene.header.march.z)
+#define kStepScale (scene.header.march.w)
+#define kBackground (scene.header.background.xyz)
+#define kCameraPosition (scene.header.camera_position.xyz)
+#define kTanHalfFov (scene.header.camera_position.w)
+#define kCameraForward (scene.header.camera_forward.xyz)
+#define kCameraRight (scene.header.camera_right.xyz)
+#define kCameraUp (scene.header.camera_up.xyz)
+
+vec4 scene_vec4(uint word) { return uintBitsToFloat(scene.words[word]); }
+
+Material scene_material_record(uint index) {
+  uint at = scene.header.sections.x + index * kMaterialWords;
+  vec4 a = scene_vec4(at);
+  return Material(a.xyz, a.w, scene_vec4(at + 1u).x);
+}
+
+// A primitive's distance at p. `at` is its first parameter word; a fused
+// transform (head.w) comes first.
+float interp_primitive(uvec4 head, uint at, vec3 p) {
+  float scale = 1.0;
+  if (head.w == kTransformTranslate) {
+    vec4 t = scene_vec4(at);
+    p = p + t.xyz;
+    scale = t.w;
+    at += 1u;
+  } else if (head.w == kTransformAffine) {
+    vec4 r0 = scene_vec4(at), r1 = scene_vec4(at + 1u), r2 = scene_vec4(at + 2u);
+    p = vec3(dot(r0.xyz, p), dot(r1.xyz, p), dot(r2.xyz, p)) + vec3(r0.w, r1.w, r2.w);
+    scale = scene_vec4(at + 3u).x;
+    at += 4u;
+  }
+  vec4 a = scene_vec4(at);
+  float d = 0.0;
+  switch (head.x) {
+    case kOpSphere: d = sd_sphere(p, a.x); break;
+    case kOpBox: d = sd_box(p, a.xyz); break;
+    case kOpRoundBox: d = sd_round_box(p, a.xyz, a.w); break;
+    case kOpBoxFrame: d = sd_box_frame(p, a.xyz, a.w); break;
+    case kOpTorus: d = sd_torus(p, a.xy); break;
+    case kOpCappedTorus: d = sd_capped_torus(p, a.zw, a.x, a.y); break;
+    case kOpLink: d = sd_link(p, a.x, a.y, a.z); break;
+    case kOpInfiniteCylinder: d = sd_infinite_cylinder(p, a.x); break;
+    case kOpCylinder: d = sd_cylinder(p, a.x, a.y); break;
+    case kOpRoundedCylinder: d = sd_rounded_cylinder(p, a.x, a.y, a.z); break;
+    case kOpCone: d = sd_cone(p, a.x, a.y); break;
+    case kOpCappedCone: d = sd_capped_cone(p, a.x, a.y, a.z); break;
+    case kOpRoundCone: d = sd_round_cone(p, a.x, a.y, a.z, a.w, scene_vec4(at + 1u).xy); break;
+    case kOpPlane: d = sd_plane(p, a.xyz); break;
+    case kOpHexPrism: d = sd_hex_prism(p, a.xy); break;
+    case kOpTriPrism: d = sd_tri_prism(p, a.xy); break;
+    case kOpCapsule: d = sd_capsule(p, a.x, a.y); break;
+    case kOpEllipsoid: d = sd_ellipsoid(p, a.xyz); break;
+    case kOpOctahedron: d = sd_octahedron(p, a.x); break;
+    case kOpPyramid: d = sd_pyramid(p, a.x, a.y); break;
+  }
+  return d * scale;
+}
+
+// Binary operators on distances; k is the parameter word (unused by the hard ones).
+float interp_combine(uint op, float a, float b, vec4 k) {
+  switch (op) {
+    case kOpUnion: return min(a, b);
+    case kOpIntersect: return max(a, b);
+    case kOpSubtract: return max(a, -b);
+    case kOpSmoothUnion: return smooth_min(a, b, k.x);
+    case kOpSmoothIntersect: return -smooth_min(-a, -b, k.x);
+    case kOpSmoothSubtract: return -smooth_min(-a, b, k.x);
+    case kOpChamferUnion: return chamfer_union(a, b, k.x);
+    case kOpStairsUnion: return stairs_union(a, b, k.x, k.y);
+  }
+  return a;
+}
+
+// The material of op(a, b): the hard operators pick an operand's, the smooth
+// ones blend with the distances' weight (as sdf_emitter.cpp).
+Material interp_combine_material(uint op, float a, float b, vec4 k, Material ma, Material mb) {
+  switch (op) {
+    case kOpUnion:
+    case kOpChamferUnion:
+    case kOpStairsUnion: return a <= b ? ma : mb;
+    case kOpIntersect: return a >= b ? ma : mb;
+    case kOpSubtract: return a >= -b ? ma : mb;
+    case kOpSmoothUnion: return mix_material(mb, ma, smooth_weight(a, b, k.x));
+    case kOpSmoothIntersect: return mix_material(mb, ma, smooth_weight(-a, -b, k.x));
+    case kOpSmoothSubtract: return mix_material(mb, ma, smooth_weight(-a, b, k.x));
+  }
+  return ma;
+}
+
+// The PUSH_* instructions: p in the child's frame.
+vec3 interp_move_point(uvec4 head, uint at, vec3 p) {
+  vec4 a = scene_vec4(at);
+  vec3 q = p;
+  switch (head.x) {
+    case kOpPushTranslate: q = p + a.xyz; break;
+    case kOpPushAffine: {
+      vec4 r1 = scene_vec4(at + 1u), r2 = scene_vec4(at + 2u);
+      q = vec3(dot(a.xyz, p), dot(r1.xyz, p), dot(r2.xyz, p)) + vec3(a.w, r1.w, r2.w);
+      break;
+    }
+    case kOpPushElongate: q = p - clamp(p, -a.xyz, a.xyz); break;
+    case kOpPushTwist:
+      if (head.z == 0u) q.yz = rotate2(p.yz, a.x * p.x);
+      else if (head.z == 1u) q.xz = rotate2(p.xz, a.x * p.y);
+      else q.xy = rotate2(p.xy, a.x * p.z);
+      break;
+    case kOpPushBend: q.xy = rotate2(p.xy, a.x * p.x); break;
+    case kOpPushRepeat: {
+      vec4 n = scene_vec4(at + 1u);
+      if (a.x != 0.0) q.x = n.x == 0.0 ? repeat_axis(p.x, a.x) : repeat_axis_limited(p.x, a.x, n.x);
+      if (a.y != 0.0) q.y = n.y == 0.0 ? repeat_axis(p.y, a.y) : repeat_axis_limited(p.y, a.y, n.y);
+      if (a.z != 0.0) q.z = n.z == 0.0 ? repeat_axis(p.z, a.z) : repeat_axis_limited(p.z, a.z, n.z);
+      break;
+    }
+    case kOpPushMirror: q = vec3(a.x != 0.0 ? abs(p.x) : p.x, a.y != 0.0 ? abs(p.y) : p.y, a.z != 0.0 ? abs(p.z) : p.z); break;
+  }
+  return q;
+}
+
+// The unary instructions and the POP_* ones' effect on the top value d; p is
+// the current point (after a POP, the restored one).
+float interp_unary(uint op, float d, vec4 k, vec3 p) {
+  switch (op) {
+    case kOpRound: return d - k.x;
+    case kOpOnion: return abs(d) - k.x;
+    case kOpDisplace: return d + k.x * (sin(k.y * p.x) * sin(k.y * p.y) * sin(k.y * p.z));
+    case kOpPopScale: return d * k.x;
+    case kOpPopGuard: {
+      float outside = length(p) - k.x;
+      return outside > k.y ? outside : d;
+    }
+  }
+  return d;
+}
+
+// The distance at p: the program run on a stack machine. The top of the value
+// stack lives in `top`; values[] holds the ones below it.
+float scene_distance(vec3 p) {
+  float values[kValueStackSize];
+  vec3 points[kPointStackSize];
+  uint depth = 0u, saved = 0u;
+  float top = 0.0;
+  uint pc = scene.header.sections.z;
+  uint end = pc + scene.header.sections.w;
+  while (pc < end) {
+    uvec4 head = scene.words[pc];
+    uint at = pc + 1u;
+    pc = at + head.y;
+    uint op = head.x;
+    if (op <= kOpLastPrimitive) {
+      values[depth++] = top;
+      top = interp_primitive(head, at, p);
+#ifdef SDFC_INSTRUMENTED
+      g_primitive_evaluations += 1u;
+#endif
+      continue;
+    }
+    switch (op) {
+      case kOpUnion:
+        top = min(values[--depth], top);
+        break;
+      case kOpIntersect:
+      case kOpSubtract:
+      case kOpSmoothUnion:
+      case kOpSmoothIntersect:
+      case kOpSmoothSubtract:
+      case kOpChamferUnion:
+      case kOpStairsUnion:
+        top = interp_combine(op, values[--depth], top, head.y > 0u ? scene_vec4(at) : vec4(0.0));
+        break;
+      case kOpRound:
+      case kOpOnion:
+      case kOpDisplace:
+        top = interp_unary(op, top, scene_vec4(at), p);
+        break;
+      case kOpPushTranslate:
+      case kOpPushAffine:
+      case kOpPushElongate:
+      case kOpPushTwist:
+      case kOpPushBend:
+      case kOpPushRepeat:
+      case kOpPushMirror:
+        points[saved++] = p;
+        p = interp_move_point(head, at, p);
+        break;
+      case kOpPop:
+        p = points[--saved];
+        break;
+      case kOpPopScale:
+      case kOpPopGuard:
+        p = points[--saved];
+        top = interp_unary(op, top, scene_vec4(at), p);
+        break;
+      case kOpSkipUnlessCloser: {
+        vec4 s = scene_vec4(at);
+        if (!(length(p - s.xyz) - s.w < top)) pc = head.z;
+        break;
+      }
+    }
+  }
+  return top;
+}
+
+// The material at p: the same program, each value carrying its material.
+Material scene_material(vec3 p) {
+  if (scene.header.counts.y == 1u) return scene_material_record(0u);
+  float values[kValueStackSize];
+  Material materials[kValueStackSize];
+  vec3 points[kPointStackSize];
+  uint depth = 0u, saved = 0u;
+  float top = 0.0;
+  Material top_material = Material(vec3(0.0), 0.0, 1.0);
+  uint pc = scene.header.sections.z;
+  uint end = pc + scene.header.sections.w;
+  while (pc < end) {
+    uvec4 head = scene.words[pc];
+    uint at = pc + 1u;
+    pc = at + head.y;
+    uint op = head.x;
+    if (op <= kOpLastPrimitive) {
+      values[depth] = top;
+      materials[depth] = top_material;
+      ++depth;
+      top = interp_primitive(head, at, p);
+      top_material = scene_material_record(head.z);
+      continue;
+    }
+    switch (op) {
+      case kOpUnion:
+      case kOpIntersect:
+      case kOpSubtract:
+      case kOpSmoothUnion:
+      case kOpSmoothIntersect:
+      case kOpSmoothSubtract:
+      case kOpChamferUnion:
+      case kOpStairsUnion: {
+        --depth;
+        float a = values[depth];
+        vec4 k = head.y > 0u ? scene_vec4(at) : vec4(0.0);
+        top_material = interp_combine_material(op, a, top, k, materials[depth], top_material);
+        top = interp_combine(op, a, top, k);
+        break;
+      }
+      case kOpRound:
+      case kOpOnion:
+      case kOpDisplace:
+        top = interp_unary(op, top, scene_vec4(at), p);
+        break;
+      case kOpPushTranslate:
+      case kOpPushAffine:
+      case kOpPushElongate:
+      case kOpPushTwist:
+      case kOpPushBend:
+      case kOpPushRepeat:
+      case kOpPushMirror:
+        points[saved++] = p;
+        p = interp_move_point(head, at, p);
+        break;
+      case kOpPop:
+        p = points[--saved];
+        break;
+      case kOpPopScale:
+      case kOpPopGuard:
+        p = points[--saved];
+        top = interp_unary(op, top, scene_vec4(at), p);
+        break;
+      case kOpSkipUnlessCloser: {
+        vec4 s = scene_vec4(at);
+        if (!(length(p - s.xyz) - s.w < top)) pc = head.z;
+        break;
+      }
+    }
+  }
+  return top_material;
+}
+
+// march.glsl's scene_normal() as a loop, with the same operations in the same
+// order (so the same normal): it evaluates scene_distance() at one place in
+// the code instead of six, which keeps the fully inlined shader about half
+// the size.
+vec3 interp_normal(vec3 p) {
+  vec3 g = vec3(0.0);
+  for (int i = 0; i < 6; ++i) {
+    int axis = i >> 1;
+    float sign_of_step = (i & 1) == 0 ? 1.0 : -1.0;
+    vec3 step_to = vec3(0.0);
+    step_to[axis] = sign_of_step * kNormalDelta;
+    g[axis] += sign_of_step * scene_distance(p + step_to);
+  }
+  float len = length(g);
+  return len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0);
+}
+
+// Phong with ambient and hard shadows, as glsl_codegen.cpp's shade(), over
+// the lights in the buffer.
+vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance);
+float hard_shadow(vec3 ro, vec3 rd, float max_t);
+
+vec3 shade(vec3 p, vec3 rd) {
+  Material mat = scene_material(p);
+  vec3 color = scene.header.ambient.xyz * mat.diffuse;
+  uint light_count = scene.header.counts.z;
+  if (light_count == 0u) return color;
+  vec3 n = interp_normal(p);
+  vec3 v = -rd;
+  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  for (uint i = 0u; i < light_count; ++i) {
+    uint at = scene.header.sections.y + i * kLightWords;
+    uvec4 info = scene.words[at];
+    vec3 vector = scene_vec4(at + 1u).xyz;
+    vec3 radiance = scene_vec4(at + 2u).xyz;
+    vec3 l;
+    float max_t;
+    if (info.x == kLightDirectional) {
+      l = vector;
+      max_t = kMaxDistance;
+    } else {
+      vec3 to_light = vector - p;
+      max_t = length(to_light);
+      l = to_light / max(max_t, 1e-20);
+    }
+    float lit = info.y != 0u ? hard_shadow(shadow_origin, l, max_t) : 1.0;
+    color += lit * phong(n, v, l, mat, radiance);
+  }
+  return color;
+}

@@ -1,0 +1,355 @@
+// The interpreter's scene buffer: its layout (as C++ and as the GPU's std430
+// reads it), the program it holds, determinism, the stack limits, and the CLIs.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "backend/interpreter/scene_encoding.h"
+#include "backend/spirv_backend.h"
+#include "compute_pipeline.h"
+#include "embedded_files.h"
+#include "interface.h"
+#include "interpreter_layout.h"
+#include "interpreter_support.h"
+#include "ir/camera_rays.h"
+#include "render_support.h"
+
+namespace sdfc {
+namespace {
+
+using namespace test;
+using interp::SceneHeader;
+using interp::uvec4;
+using interp::vec4;
+
+SceneHeader header_of(const std::vector<std::byte>& bytes) {
+  SceneHeader h{};
+  EXPECT_GE(bytes.size(), sizeof h);
+  if (bytes.size() >= sizeof h) std::memcpy(&h, bytes.data(), sizeof h);
+  return h;
+}
+
+uvec4 word_at(const std::vector<std::byte>& bytes, std::size_t index) {
+  uvec4 w{};
+  std::memcpy(&w, bytes.data() + sizeof(SceneHeader) + index * sizeof(uvec4), sizeof w);
+  return w;
+}
+
+vec4 float_word_at(const std::vector<std::byte>& bytes, std::size_t index) {
+  vec4 v{};
+  std::memcpy(&v, bytes.data() + sizeof(SceneHeader) + index * sizeof(vec4), sizeof v);
+  return v;
+}
+
+// std430 places each 16-byte member at the next multiple of 16: the C++
+// struct must have no padding of its own.
+static_assert(offsetof(SceneHeader, format) == 0);
+static_assert(offsetof(SceneHeader, counts) == 16);
+static_assert(offsetof(SceneHeader, sections) == 32);
+static_assert(offsetof(SceneHeader, camera_position) == 48);
+static_assert(offsetof(SceneHeader, march) == 112);
+static_assert(offsetof(SceneHeader, ambient) == 144);
+static_assert(sizeof(SceneHeader) == 160 && sizeof(uvec4) == 16 && sizeof(vec4) == 16);
+
+const char* kSmallScene =
+    "camera { position 0 2 -6; target 0 0.5 0; fov 50 }\n"
+    "render { max_steps 77; epsilon 0.002; max_distance 40; background 0.1 0.2 0.3 }\n"
+    "ambient 0.3 0.2 0.1\n"
+    "directional_light { direction 0 -2 0; color 1 0.5 0.25; intensity 2; shadows on }\n"
+    "point_light { position 1 4 -1; shadows off }\n"
+    "material red { diffuse 0.9 0.1 0.1; specular 0.6; shininess 64 }\n"
+    "box { size 2; material red\n"
+    "  subtract sphere { radius 1.3 } }\n"
+    "union torus { radius 1.3; tube 0.25; position 0 1 0 }\n";
+
+TEST(SceneEncoding, HeaderMaterialsAndLightsHoldTheScene) {
+  CompileOutput out = compile_interpreted(kSmallScene, false);
+  ASSERT_TRUE(out.ok && out.module);
+  const std::vector<std::byte>& b = out.scene_buffer;
+  EXPECT_EQ(interp::check_scene_buffer(b), "");
+  SceneHeader h = header_of(b);
+  EXPECT_EQ(h.format.x, interp::kSceneMagic);
+  EXPECT_EQ(h.format.y, interp::kSceneVersion);
+  EXPECT_EQ(b.size(), sizeof(SceneHeader) + std::size_t{h.format.z} * 16);
+  EXPECT_EQ(h.counts.x, 77u);
+  EXPECT_EQ(h.counts.y, 2u);  // default + red
+  EXPECT_EQ(h.counts.z, 2u);
+  EXPECT_EQ(h.sections.x, 0u);
+  EXPECT_EQ(h.sections.y, 2 * interp::kMaterialWords);
+  EXPECT_EQ(h.sections.z, h.sections.y + 2 * interp::kLightWords);
+  EXPECT_EQ(h.sections.z + h.sections.w, h.format.z);
+
+  ir::CameraBasis cam = ir::camera_basis(out.module->camera);
+  EXPECT_EQ(h.camera_position.x, float(cam.position.x));
+  EXPECT_EQ(h.camera_position.y, float(cam.position.y));
+  EXPECT_EQ(h.camera_position.w, float(cam.tan_half_fov));
+  EXPECT_EQ(h.camera_forward.z, float(cam.forward.z));
+  EXPECT_EQ(h.camera_right.x, float(cam.right.x));
+  EXPECT_EQ(h.camera_up.y, float(cam.up.y));
+  EXPECT_EQ(h.march.x, 0.002f);
+  EXPECT_EQ(h.march.y, 40.0f);
+  EXPECT_EQ(h.march.z, 0.002f);  // normal delta: max(epsilon, 1e-4)
+  EXPECT_EQ(h.march.w, float(out.module->settings.step_scale));
+  EXPECT_EQ(h.background.z, 0.3f);
+  EXPECT_EQ(h.ambient.x, 0.3f);
+
+  // Materials in the module's order: #1 is red.
+  std::uint32_t red = 0;
+  for (std::uint32_t i = 0; i < out.module->materials.size(); ++i)
+    if (out.module->materials[i].name == "red") red = i;
+  vec4 red0 = float_word_at(b, h.sections.x + red * interp::kMaterialWords);
+  EXPECT_EQ(red0.x, 0.9f);
+  EXPECT_EQ(red0.w, 0.6f);
+  EXPECT_EQ(float_word_at(b, h.sections.x + red * interp::kMaterialWords + 1).x, 64.0f);
+
+  // Directional: the unit vector towards the light, radiance = colour × intensity.
+  uvec4 sun = word_at(b, h.sections.y);
+  EXPECT_EQ(sun.x, interp::kLightDirectional);
+  EXPECT_EQ(sun.y, 1u);
+  EXPECT_EQ(float_word_at(b, h.sections.y + 1).y, 1.0f);
+  vec4 radiance = float_word_at(b, h.sections.y + 2);
+  EXPECT_EQ(radiance.x, 2.0f);
+  EXPECT_EQ(radiance.z, 0.5f);
+  uvec4 lamp = word_at(b, h.sections.y + interp::kLightWords);
+  EXPECT_EQ(lamp.x, interp::kLightPoint);
+  EXPECT_EQ(lamp.y, 0u);
+  EXPECT_EQ(float_word_at(b, h.sections.y + interp::kLightWords + 1).y, 4.0f);
+}
+
+TEST(SceneEncoding, ProgramIsThePostOrderOfTheSdf) {
+  CompileOutput out = compile_interpreted(kSmallScene, false);
+  // union(subtract(box, sphere), translated torus); the torus' transform fused into its instruction.
+  EXPECT_EQ(program_opcodes(out.scene_buffer),
+            (std::vector<std::string>{"box", "sphere", "subtract", "torus:translated", "union"}));
+  const std::vector<std::byte>& b = out.scene_buffer;
+  SceneHeader h = header_of(b);
+  EXPECT_EQ(h.counts.w, 5u);
+  std::size_t pc = h.sections.z;
+  uvec4 box = word_at(b, pc);
+  EXPECT_EQ(box.x, interp::kOpBox);
+  EXPECT_EQ(box.y, 1u);  // one parameter word: the half size
+  EXPECT_EQ(out.module->materials[box.z].name, "red");
+  EXPECT_EQ(box.w, interp::kTransformNone);
+  EXPECT_EQ(float_word_at(b, pc + 1).x, 1.0f);
+  pc += 2 + 2 + 1;  // box, sphere, subtract
+  uvec4 torus = word_at(b, pc);
+  EXPECT_EQ(torus.x, interp::kOpTorus);
+  EXPECT_EQ(torus.w, interp::kTransformTranslate);
+  EXPECT_EQ(torus.y, 2u);
+  vec4 move = float_word_at(b, pc + 1);  // q = p + offset, distance scale 1
+  EXPECT_EQ(move.y, -1.0f);
+  EXPECT_EQ(move.w, 1.0f);
+  vec4 size = float_word_at(b, pc + 2);
+  EXPECT_EQ(size.x, 1.3f);
+  EXPECT_EQ(size.y, 0.25f);
+  EXPECT_EQ(word_at(b, pc + 3).x, interp::kOpUnion);
+  EXPECT_EQ(word_at(b, pc + 3).y, 0u);
+}
+
+TEST(SceneEncoding, EarlyOutsSkipToAnInstructionAfterTheOperand) {
+  const char* scene =
+      "sphere { position -3 0 0 }\nsphere { position 3 0 0 }\ngroup { position 0 0 4\n box { }\n torus { } }\n"
+      "group { position 0 3 0\n box { }\n sphere { radius 0.5; position 0.5 0 0 } }\n";
+  CompileOutput o0 = compile_interpreted(scene, false);
+  CompileOutput o1 = compile_interpreted(scene, true);
+  auto count = [](const std::vector<std::string>& ops, const char* name) { return std::count(ops.begin(), ops.end(), name); };
+  EXPECT_EQ(count(program_opcodes(o0.scene_buffer), "skip_unless_closer"), 0);
+  EXPECT_GT(count(program_opcodes(o1.scene_buffer), "skip_unless_closer"), 0);
+  EXPECT_EQ(interp::check_scene_buffer(o1.scene_buffer), "");  // every skip lands on an instruction
+}
+
+TEST(SceneEncoding, IsDeterministic) {
+  for (const std::string& name : examples()) {
+    std::string source = read(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf");
+    CompileOutput a = compile_interpreted(source), b = compile_interpreted(source);
+    EXPECT_EQ(a.scene_buffer, b.scene_buffer) << name;
+    EXPECT_EQ(interp::check_scene_buffer(a.scene_buffer), "") << name;
+    Diagnostics d1, d2;
+    interp::EncodedScene e1 = interp::encode_scene(*a.module, {.early_outs = true}, d1);
+    interp::EncodedScene e2 = interp::encode_scene(*a.module, {.early_outs = true}, d2);
+    EXPECT_EQ(e1.bytes, e2.bytes) << name;
+    EXPECT_EQ(e1.bytes, a.scene_buffer) << name;
+    EXPECT_LE(e1.value_stack_depth, interp::kValueStackSize);
+    EXPECT_LE(e1.point_stack_depth, interp::kPointStackSize);
+  }
+}
+
+// `n` objects, each the child of the one before, each intersecting its
+// parent: intersect(s1, intersect(s2, ...)), which holds n values at once.
+std::string nested_intersections(int n) {
+  std::string s = "sphere { radius 1\n";
+  for (int i = 1; i < n; ++i) s += "intersect sphere { radius 1; position 0.05 0 0\n";
+  for (int i = 0; i < n; ++i) s += "}\n";
+  return s;
+}
+
+// `n` nested groups, each moved (at -O0 nothing fuses them): n saved points.
+std::string nested_groups(int n) {
+  std::string s;
+  for (int i = 0; i < n; ++i) s += "group { position 0 0.01 0\n";
+  s += "sphere { }\nsphere { position 0.5 0 0 }\n";
+  for (int i = 0; i < n; ++i) s += "}\n";
+  return s;
+}
+
+TEST(SceneEncoding, ScenesWithinTheStacksEncode) {
+  CompileOutput values = compile_interpreted(nested_intersections(interp::kValueStackSize), false);
+  EXPECT_TRUE(values.ok) << values.diagnostics;
+  Diagnostics d;
+  EXPECT_EQ(interp::encode_scene(*values.module, {}, d).value_stack_depth, interp::kValueStackSize);
+  CompileOutput points = compile_interpreted(nested_groups(interp::kPointStackSize), false);
+  EXPECT_TRUE(points.ok) << points.diagnostics;
+  EXPECT_EQ(interp::encode_scene(*points.module, {}, d).point_stack_depth, interp::kPointStackSize);
+  // The shader's stacks hold them: the renders match the specialized shader's.
+  expect_frames_agree("full value stack", render_interpreted(values, iface::kViewShaded, 32, 32),
+                      render(compile(nested_intersections(interp::kValueStackSize), false), iface::kViewShaded, 32, 32));
+  expect_frames_agree("full point stack", render_interpreted(points, iface::kViewShaded, 32, 32),
+                      render(compile(nested_groups(interp::kPointStackSize), false), iface::kViewShaded, 32, 32));
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
+TEST(SceneEncoding, ScenesDeeperThanTheStacksAreCompileErrors) {
+  CompileOptions options;
+  options.backend = Backend::Interpret;
+  options.optimize = false;
+  CompileOutput values = compile_source("deep.sdf", nested_intersections(interp::kValueStackSize + 1), options);
+  EXPECT_FALSE(values.ok);
+  EXPECT_TRUE(values.scene_buffer.empty() && values.spirv.empty());
+  // At the object that overflows: the 17th sphere, on line 17.
+  EXPECT_NE(values.diagnostics.find("deep.sdf:17:1: error: this object is nested too deeply for the interpreter: evaluating it "
+                                    "needs more than the 16 values its stack holds"),
+            std::string::npos)
+      << values.diagnostics;
+  CompileOutput points = compile_source("deep.sdf", nested_groups(interp::kPointStackSize + 1), options);
+  EXPECT_FALSE(points.ok);
+  EXPECT_NE(points.diagnostics.find("error: this object is nested too deeply for the interpreter: it needs more than the 16 "
+                                    "nested coordinate frames its point stack holds"),
+            std::string::npos)
+      << points.diagnostics;
+  // The specialized backend has no such limit.
+  options.backend = Backend::Specialized;
+  options.stop_after_glsl = true;
+  EXPECT_TRUE(compile_source("deep.sdf", nested_intersections(interp::kValueStackSize + 1), options).ok);
+}
+
+// The GPU reads the buffer as std430 with interpreter_layout.h's structs: a
+// shader that copies every header member and word, as 16-bit halves (exact in
+// floats), reproduces the bytes.
+TEST(SceneEncoding, TheShaderReadsTheLayoutTheEncoderWrites) {
+  const std::string glsl = "#version 450\n" + std::string(embedded::file("interface.h")) +
+                           std::string(embedded::file("interpreter_layout.h")) + R"(
+layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY) in;
+layout(std430, binding = kOutputBinding) writeonly buffer Output { vec4 pixels[]; } result;
+layout(std430, binding = kSceneBinding) readonly buffer Scene { SceneHeader header; uvec4 words[]; } scene;
+
+uvec4 member(uint i) {
+  if (i == 0u) return scene.header.format;
+  if (i == 1u) return scene.header.counts;
+  if (i == 2u) return scene.header.sections;
+  if (i == 3u) return floatBitsToUint(scene.header.camera_position);
+  if (i == 4u) return floatBitsToUint(scene.header.camera_forward);
+  if (i == 5u) return floatBitsToUint(scene.header.camera_right);
+  if (i == 6u) return floatBitsToUint(scene.header.camera_up);
+  if (i == 7u) return floatBitsToUint(scene.header.march);
+  if (i == 8u) return floatBitsToUint(scene.header.background);
+  if (i == 9u) return floatBitsToUint(scene.header.ambient);
+  return scene.words[i - 10u];
+}
+
+void main() {
+  uvec2 p = gl_GlobalInvocationID.xy;
+  if (p.x >= pc.width || p.y >= pc.height) return;
+  uint i = p.y * pc.width + p.x;
+  uvec4 w = member(i / 2u);
+  result.pixels[i] = vec4((i % 2u) == 0u ? (w & 0xFFFFu) : (w >> 16u));
+}
+)";
+  backend::SpirvResult spirv = backend::glsl_to_spirv(glsl, {.optimize = true});
+  ASSERT_TRUE(spirv.ok()) << spirv.error;
+  CompileOutput out = compile_interpreted(read(std::string(SDFC_SOURCE_DIR) + "/examples/showcase.sdf"));
+  const std::size_t members = out.scene_buffer.size() / 16;
+  {
+    rt::ComputePipeline pipeline(context(), spirv.words, rt::PipelineBindings::OutputAndScene);
+    rt::Renderer renderer(context(), pipeline, out.scene_buffer);
+    rt::Frame f = renderer.render(static_cast<std::uint32_t>(2 * members), 1, iface::kViewShaded);
+    std::vector<std::byte> read_back(out.scene_buffer.size());
+    for (std::size_t m = 0; m < members; ++m)
+      for (int c = 0; c < 4; ++c) {
+        auto low = static_cast<std::uint32_t>(f.pixels[4 * (2 * m) + c]);
+        auto high = static_cast<std::uint32_t>(f.pixels[4 * (2 * m + 1) + c]);
+        std::uint32_t value = low | high << 16;
+        std::memcpy(read_back.data() + 16 * m + 4 * c, &value, 4);
+      }
+    EXPECT_EQ(read_back, out.scene_buffer);
+  }
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
+// ---- The command lines.
+
+namespace fs = std::filesystem;
+
+class InterpretCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sdfc_interp_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(path("s.sdf")) << kSmallScene;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  int run(const std::string& binary, const std::string& args) const {
+    std::string cmd = binary + " " + args + " >" + path("stdout") + " 2>" + path("stderr");
+    int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string err() const { return read(path("stderr")); }
+  std::string out() const { return read(path("stdout")); }
+  fs::path dir_;
+};
+
+TEST_F(InterpretCli, SdfcWritesTheGenericShaderAndTheSceneBesideIt) {
+  ASSERT_EQ(run(SDFC_BINARY, "--backend interpret " + path("s.sdf") + " -o " + path("x.spv")), 0) << err();
+  CompileOutput expected = compile_interpreted(kSmallScene);
+  std::string spv = read(path("x.spv")), scene = read(path("x.spv.scene"));
+  ASSERT_EQ(spv.size(), expected.spirv.size() * 4);
+  EXPECT_EQ(std::memcmp(spv.data(), expected.spirv.data(), spv.size()), 0);
+  ASSERT_EQ(scene.size(), expected.scene_buffer.size());
+  EXPECT_EQ(std::memcmp(scene.data(), expected.scene_buffer.data(), scene.size()), 0);
+
+  EXPECT_EQ(run(SDFC_BINARY, "--backend interpret --emit scene " + path("s.sdf")), 0) << err();
+  EXPECT_EQ(out().rfind("; sdfc scene buffer v1:", 0), 0u) << out();
+  EXPECT_NE(out().find(": torus material #"), std::string::npos) << out();
+  EXPECT_NE(out().find(" translated ("), std::string::npos) << out();
+
+  EXPECT_EQ(run(SDFC_BINARY, "--backend interpret " + path("s.sdf") + " -o -"), 1);
+  EXPECT_NE(err().find("give -o FILE"), std::string::npos) << err();
+  EXPECT_EQ(run(SDFC_BINARY, "--emit scene " + path("s.sdf")), 1);
+  EXPECT_NE(err().find("--emit scene needs --backend interpret"), std::string::npos) << err();
+}
+
+TEST_F(InterpretCli, SdfrRendersWithTheInterpreterFromASceneOrACompiledPair) {
+  ASSERT_EQ(run(SDFR_BINARY, "--backend interpret --validation --size 24x16 " + path("s.sdf") + " -o " + path("a.png")), 0)
+      << err() << out();
+  EXPECT_TRUE(fs::exists(path("a.png")));
+  ASSERT_EQ(run(SDFC_BINARY, "--backend interpret " + path("s.sdf") + " -o " + path("x.spv")), 0) << err();
+  ASSERT_EQ(run(SDFR_BINARY, "--backend interpret --validation --size 24x16 " + path("x.spv") + " -o " + path("b.png")), 0)
+      << err() << out();
+  EXPECT_EQ(read(path("a.png")), read(path("b.png")));
+  // Without its scene buffer the generic shader cannot render.
+  fs::remove(path("x.spv.scene"));
+  EXPECT_EQ(run(SDFR_BINARY, "--backend interpret --size 24x16 " + path("x.spv") + " -o " + path("c.png")), 1);
+  EXPECT_NE(err().find("x.spv.scene"), std::string::npos) << err();
+}
+
+}  // namespace
+}  // namespace sdfc
