@@ -336,14 +336,6 @@ std::vector<std::string> write_outputs(const fs::path& out, const bench::RunInfo
   return problems;
 }
 
-// Prints what the validation layer reported; true when there was anything.
-bool report_validation(const rt::VulkanContext& context) {
-  const std::vector<std::string>& messages = context.validation_messages();
-  if (!context.validation_enabled() || messages.empty()) return false;
-  fmt::print(stderr, "{} validation message(s):\n", messages.size());
-  for (const std::string& message : messages) fmt::print(stderr, "  {}\n", message);
-  return true;
-}
 
 int run(const Options& options) {
   const std::vector<ImageSize> sizes = *parse_sizes(options.sizes);  // validated by CLI11
@@ -437,10 +429,10 @@ int run(const Options& options) {
                "{0}/scenes/*.sdf, {0}/scenes/*.png\n",
                options.out.string());
   } catch (...) {
-    report_validation(context);
+    rt::report_validation(context);
     throw;
   }
-  return report_validation(context) ? kValidationFailed : status;
+  return rt::report_validation(context) ? kValidationFailed : status;
 }
 
 }  // namespace

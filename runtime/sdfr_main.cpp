@@ -175,14 +175,6 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
   return kOk;
 }
 
-// Prints what the validation layer reported; true when there was anything.
-bool report_validation(const rt::VulkanContext& context) {
-  const std::vector<std::string>& messages = context.validation_messages();
-  if (!context.validation_enabled() || messages.empty()) return false;
-  fmt::print(stderr, "{} validation message(s):\n", messages.size());
-  for (const std::string& message : messages) fmt::print(stderr, "  {}\n", message);
-  return true;
-}
 
 int run(const Options& options) {
   const ImageSize size = *parse_size(options.size);  // validated by CLI11
@@ -196,10 +188,10 @@ int run(const Options& options) {
   try {
     status = render_to_png(context, *shader, options, size);
   } catch (...) {
-    report_validation(context);  // often says why the driver call failed
+    rt::report_validation(context);  // often says why the driver call failed
     throw;
   }
-  return report_validation(context) ? kValidationFailed : status;
+  return rt::report_validation(context) ? kValidationFailed : status;
 }
 
 }  // namespace

@@ -278,4 +278,12 @@ std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryP
                     VK_ERROR_OUT_OF_DEVICE_MEMORY);
 }
 
+bool report_validation(const VulkanContext& context) {
+  const std::vector<std::string>& messages = context.validation_messages();
+  if (!context.validation_enabled() || messages.empty()) return false;
+  fmt::print(stderr, "{} validation message(s):\n", messages.size());
+  for (const std::string& message : messages) fmt::print(stderr, "  {}\n", message);
+  return true;
+}
+
 }  // namespace sdfc::rt

@@ -91,4 +91,7 @@ class VulkanContext {
   std::vector<std::string> messages_;
 };
 
+// Prints what the validation layer reported to stderr; true when there was anything.
+bool report_validation(const VulkanContext& context);
+
 }  // namespace sdfc::rt
