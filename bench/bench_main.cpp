@@ -55,7 +55,7 @@ struct Options {
   int frames = 20;
   int warmup = 3;
   std::string scenes;  // default: all
-  std::string variants = "O0,O";
+  std::string variants = "O0,O,interpret";
   int compile_repetitions = 3;
   bool quick = false;
   bool validation = false;

@@ -3,16 +3,22 @@
 namespace sdfc::bench {
 namespace {
 
-Variant compiled(std::string name, bool optimize) {
-  return Variant{std::move(name), [optimize](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
+// `backend` Interpret: the generic shader is compiled once per process (and
+// per instrumentation flag), so a scene's compile time is its IR passes and
+// encoding; the first scene also reports the one-time glslang cost.
+Variant compiled(std::string name, bool optimize, Backend backend = Backend::Specialized) {
+  return Variant{std::move(name),
+                 [optimize, backend](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
                    CompileOptions options;
                    options.optimize = optimize;
                    options.instrument_evaluations = instrumented;
+                   options.backend = backend;
                    CompileOutput out = compile_source(scene.name + ".sdf", scene.source, options);
                    PreparedShader shader;
                    shader.ok = out.ok;
                    shader.error = out.ok ? std::string() : out.diagnostics;
                    shader.spirv = std::move(out.spirv);
+                   shader.scene_buffer = std::move(out.scene_buffer);
                    shader.timings = out.timings;
                    return shader;
                  }};
@@ -21,19 +27,18 @@ Variant compiled(std::string name, bool optimize) {
 }  // namespace
 
 std::vector<std::string> known_variant_ids() {
-  // ==== Interpreter hook ====================================================
-  // Add "interpret" here and below: its prepare() returns the generic
-  // interpreter shader's SPIR-V (compiled once and cached in the lambda),
-  // the scene encoded as node records in scene_buffer, and timings = nullopt
-  // (or the encoding time in codegen_ms). Everything else (pipeline with the
-  // scene binding, timing, table, JSON/CSV, plot) already handles it.
-  return {"O0", "O"};
+  // "interpret": the common engine approach, one generic shader walking the
+  // scene as a flat program (IR at -O0, no skips). "interpret-O": the same
+  // shader over the -O IR with its bounding-sphere skips, to separate what
+  // the hierarchy buys from what specialization buys.
+  return {"O0", "O", "interpret", "interpret-O"};
 }
 
 std::optional<Variant> make_variant(const std::string& id) {
   if (id == "O0") return compiled("-O0", false);
   if (id == "O") return compiled("-O", true);
-  // if (id == "interpret") return interpreter_variant();   // see the hook above
+  if (id == "interpret") return compiled("interpret", false, Backend::Interpret);
+  if (id == "interpret-O") return compiled("interpret-O", true, Backend::Interpret);
   return std::nullopt;
 }
 

@@ -29,6 +29,7 @@ add_library(sdfc_compiler STATIC
   codegen/sdf_emitter.cpp
   codegen/glsl_codegen.cpp
   backend/spirv_backend.cpp
+  backend/unique_debug_names.cpp
   backend/interpreter/scene_encoding.cpp
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp

@@ -9,6 +9,8 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include "backend/unique_debug_names.h"
+
 namespace sdfc::backend {
 
 namespace {
@@ -75,6 +77,7 @@ SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
   spv_options.validate = false;
   spv::SpvBuildLogger logger;
   glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), result.words, &logger, &spv_options);
+  make_debug_names_unique(result.words);
   result.glslang_ms = ms_since(start);
 
   if (options.optimize) {
@@ -88,16 +91,21 @@ SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
     // scene_distance() into all of its ~10 call sites and then optimizes the
     // result: for a 256-object grid that took 3.7 s and made the module 5x
     // larger (1.56 MB), growing faster than the scene. The GPU driver inlines
-    // anyway; these passes take 0.4 s there and give a 0.18 MB module.
+    // anyway. What is left turns glslang's locals and argument copies into
+    // SSA values and drops dead code. CCP and redundancy elimination were
+    // here too: they cost a third of spirv-opt's time on grid1024 and saved
+    // 0.03 % of its size (0.6 % of showcase's), which the driver gets anyway.
     optimizer.RegisterPass(spvtools::CreateLocalSingleBlockLoadStoreElimPass())
         .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
         .RegisterPass(spvtools::CreateSSARewritePass())
-        .RegisterPass(spvtools::CreateCCPPass())
         .RegisterPass(spvtools::CreateSimplificationPass())
-        .RegisterPass(spvtools::CreateRedundancyEliminationPass())
         .RegisterPass(spvtools::CreateAggressiveDCEPass());
+    // The optimizer's own check of its input repeats the validation that the
+    // output gets below; glslang's output is checked there, after the passes.
+    spvtools::OptimizerOptions optimizer_options;
+    optimizer_options.set_run_validator(false);
     std::vector<std::uint32_t> optimized;
-    if (!optimizer.Run(result.words.data(), result.words.size(), &optimized)) {
+    if (!optimizer.Run(result.words.data(), result.words.size(), &optimized, optimizer_options)) {
       result.error = "spirv-opt failed:\n" + opt_messages;
       result.words.clear();
       return result;

@@ -9,7 +9,7 @@
 namespace sdfc::backend {
 
 struct SpirvOptions {
-  bool optimize = true;  // run spirv-opt's performance passes
+  bool optimize = true;  // run spirv-opt (function-local passes, spirv_backend.cpp)
 };
 
 struct SpirvResult {

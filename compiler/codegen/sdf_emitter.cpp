@@ -25,9 +25,12 @@ class Emitter {
           const std::function<std::string(std::uint32_t)>& material_name)
       : m_(m), track_(track_materials), describe_(describe), material_name_(material_name) {}
 
-  std::string function(const char* signature, bool return_material) {
+  // The scene's function, after the part functions it calls.
+  std::string function(const char* name, bool return_material) {
+    name_ = name;
     Value v = node(m_.root, "p");
-    return fmt::format("{} {{\n{}  return {};\n}}\n", signature, body_, return_material ? v.material : v.distance);
+    std::string signature = return_material ? fmt::format("Material {}(vec3 p)", name) : fmt::format("float {}(vec3 p)", name);
+    return fmt::format("{}{} {{\n{}  return {};\n}}\n", parts_, signature, body_, return_material ? v.material : v.distance);
   }
 
   std::set<std::string> snippets;
@@ -118,7 +121,10 @@ class Emitter {
   Value union_with_early_outs(ir::NodeId root, const std::string& p) {
     std::string comment = comment_;
     Running acc;
+    const bool outer_split = split_;
+    split_ = split_ || union_leaves(root) > kSplitAbove;
     join_union(root, p, acc, comment);
+    split_ = outer_split;
     return {acc.distance, acc.material};
   }
 
@@ -131,7 +137,9 @@ class Emitter {
     const analysis::BoundingSphere& sphere = spheres_[id.index];
     bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_primitive(n.op);
     if (guard) open_guard(sphere, p, acc.distance);
-    if (n.op == ir::Op::Union) {
+    if (guard && split_ && n.op == ir::Op::Union && !in_part_ && union_leaves(id) <= kLeavesPerPart) {
+      call_part(id, p, acc, comment);
+    } else if (n.op == ir::Op::Union) {
       join_union(n.operands[0], p, acc, comment);
       join_union(n.operands[1], p, acc, comment);
     } else {
@@ -148,6 +156,46 @@ class Emitter {
       }
     }
     if (guard) close_guard();
+  }
+
+  // A guarded union subtree of at most this many operands becomes a function
+  // of its own. glslang, spirv-opt and spirv-val all grow faster than linearly
+  // with the size of one function (grid1024 in one function: 9.3 s); in parts
+  // of this size they stay near-linear. The GPU driver inlines them again.
+  static constexpr int kLeavesPerPart = 16;
+  // Unions of up to this many operands stay in one function: easier to read.
+  static constexpr int kSplitAbove = 64;
+
+  // Operands of the union tree rooted at `id` (1 for any other node).
+  int union_leaves(ir::NodeId id) {
+    if (leaves_.empty()) leaves_.assign(m_.nodes().size(), 0);
+    int& count = leaves_[id.index];
+    if (count == 0) {
+      const ir::Node& n = m_.node(id);
+      count = n.op == ir::Op::Union ? union_leaves(n.operands[0]) + union_leaves(n.operands[1]) : 1;
+    }
+    return count;
+  }
+
+  // Emits the union subtree `id` as `void NAME_partK(vec3 p, inout float d[, inout Material m])`
+  // joining into the running minimum, and calls it with the current point.
+  void call_part(ir::NodeId id, const std::string& p, Running& acc, const std::string& comment) {
+    std::string part = fmt::format("{}_part{}", name_, part_counter_++);
+    std::string outer_body = std::move(body_), outer_indent = std::move(indent_);
+    auto outer_memo = std::move(memo_);
+    auto outer_saved = std::move(saved_memo_);
+    body_.clear(), indent_.clear(), memo_.clear(), saved_memo_.clear();
+    in_part_ = true;
+    Running inner{"d", track_ ? "m" : ""};  // generated names always end in digits: no clash
+    join_union(id, "p", inner, comment);
+    in_part_ = false;
+    std::string signature = track_ ? fmt::format("void {}(vec3 p, inout float d, inout Material m)", part)
+                                   : fmt::format("void {}(vec3 p, inout float d)", part);
+    parts_ += fmt::format("{} {{\n{}}}\n\n", signature, body_);
+    body_ = std::move(outer_body), indent_ = std::move(outer_indent);
+    memo_ = std::move(outer_memo), saved_memo_ = std::move(outer_saved);
+    line(track_ ? fmt::format("{}({}, {}, {});", part, p, acc.distance, acc.material)
+                : fmt::format("{}({}, {});", part, p, acc.distance));
   }
 
   void open_guard(const analysis::BoundingSphere& s, const std::string& p, const std::string& best) {
@@ -288,6 +336,12 @@ class Emitter {
   std::string body_;
   std::string comment_;  // the current node's origin, taken before operands overwrite it
   int counter_ = 0;
+  std::string name_;                 // the scene function's name, the parts' prefix
+  std::string parts_;                // finished part functions, callees before callers
+  bool in_part_ = false;             // parts do not nest: their size is already bounded
+  bool split_ = false;               // inside a union big enough to be split into parts
+  int part_counter_ = 0;
+  std::vector<int> leaves_;          // union_leaves() per node index, 0 = not yet counted
 };
 
 }  // namespace
@@ -298,12 +352,12 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
   Emitter distance(module, false, describe, material_name);
   if (options.instrument) distance.instrument();
   if (options.early_outs) distance.early_outs();
-  out.distance = distance.function("float scene_distance(vec3 p)", false);
+  out.distance = distance.function("scene_distance", false);
   out.snippets = distance.snippets;
   if (module.materials.size() > 1) {
     Emitter material(module, true, describe, material_name);
     if (options.early_outs) material.early_outs();
-    out.material = material.function("Material scene_material(vec3 p)", true);
+    out.material = material.function("scene_material", true);
     out.snippets.insert(material.snippets.begin(), material.snippets.end());
   }
   return out;

@@ -53,7 +53,9 @@ void interpret(std::string_view path, const SourceFile& file, ir::Module module,
     out.ok = true;
     return;
   }
-  interp::InterpreterSpirv shader = interp::interpreter_spirv(options.optimize, options.instrument_evaluations);
+  // The generic shader always goes through spirv-opt, as an engine would ship
+  // it: -O0 / -O choose only what is done to the scene (IR passes, skips).
+  interp::InterpreterSpirv shader = interp::interpreter_spirv(/*optimize=*/true, options.instrument_evaluations);
   if (!shader.cached) {
     out.timings.glslang_ms = shader.result.glslang_ms;
     out.timings.spirv_opt_ms = shader.result.optimize_ms;

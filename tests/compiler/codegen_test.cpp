@@ -1,5 +1,6 @@
 // The generated shader holds only what the scene uses, and names from the DSL
 // never reach GLSL text.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "backend/spirv_backend.h"
@@ -93,6 +94,56 @@ TEST(Codegen, InternalErrorNamesTheSavedShader) {
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(has(r.error, "undefined_call"));
   EXPECT_TRUE(r.words.empty());
+}
+
+}  // namespace
+}  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// `count` primitives in a row, alternating sphere/box and two materials.
+std::string row_of_objects(int count) {
+  std::string scene = "material a { }\nmaterial b { }\n";
+  for (int i = 0; i < count; ++i)
+    scene += fmt::format("{} {{ position {} 0 {}; material {} }}\n", i % 2 ? "box" : "sphere", 2 * (i % 10), 2 * (i / 10),
+                         i % 3 ? "a" : "b");
+  return scene;
+}
+
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// A large union is split into part functions of at most 16 operands each, so
+// that glslang and spirv-opt see many small functions; small scenes stay in one.
+TEST(Codegen, LargeUnionsAreSplitIntoPartFunctions) {
+  std::string large = glsl_of(row_of_objects(100));
+  EXPECT_GE(occurrences(large, "void scene_distance_part"), 100 / 16);
+  EXPECT_GE(occurrences(large, "void scene_material_part"), 100 / 16);
+  // Every primitive is evaluated exactly once in each of the two functions.
+  EXPECT_EQ(occurrences(large, "= sd_sphere(") + occurrences(large, "= sd_box("), 2 * 100);
+  // No part holds more than 16 evaluations.
+  for (std::size_t at = large.find("_part"); at != std::string::npos;) {
+    const std::size_t body = large.find("{\n", at), end = large.find("\n}\n", body);
+    if (large.compare(large.rfind('\n', at) + 1, 5, "void ") == 0) {
+      const std::string part = large.substr(body, end - body);
+      EXPECT_LE(occurrences(part, "= sd_"), 16) << part;
+    }
+    at = large.find("_part", end);
+  }
+  std::string small = glsl_of(row_of_objects(40));
+  EXPECT_FALSE(has(small, "_part")) << "a union of 40 stays in one function";
+  std::string unoptimized = glsl_of(row_of_objects(100), /*optimize=*/false);
+  EXPECT_FALSE(has(unoptimized, "_part")) << "-O0 has no early-outs to split at";
+}
+
+TEST(Codegen, SplitShaderCompilesAndValidates) {
+  CompileOutput out = compile_source("row.sdf", row_of_objects(100), {});
+  ASSERT_TRUE(out.ok) << out.diagnostics;
+  EXPECT_EQ(backend::validate_spirv(out.spirv), "");
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // Every example rendered on the GPU (lavapipe in CI, with the Khronos
 // validation layer) and traced by the double-precision CPU reference; the
 // tolerances are stated in render_support.h.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +55,38 @@ TEST_P(ExampleRender, GpuMatchesCpuReferenceWithoutValidationMessages) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleRender, ::testing::ValuesIn(examples()),
                          [](const auto& info) { return info.param; });
+
+// 100 objects: the -O shader splits the union into part functions (codegen
+// test LargeUnionsAreSplitIntoPartFunctions). The split shader must render
+// like the reference, and like -O0 in colour too (materials chosen in parts).
+TEST(Render, SplitLargeUnionRendersLikeTheReferenceAndLikeO0) {
+  std::string scene =
+      "camera { position 9 14 -12; target 9 0 9; fov 60 }\nrender { max_steps 200 }\n"
+      "directional_light { direction -0.3 -1 0.4; shadows on }\n"
+      "material red { diffuse 0.9 0.2 0.2 }\nmaterial blue { diffuse 0.2 0.3 0.9 }\nplane { }\n";
+  for (int i = 0; i < 100; ++i)
+    scene += std::string(i % 2 ? "box { size 1.2" : "sphere { radius 0.7") + "; position " + std::to_string(2 * (i % 10)) +
+             " 0.7 " + std::to_string(2 * (i / 10)) + "; material " + (i % 3 ? "red" : "blue") + " }\n";
+  CompileOutput optimized = compile(scene), unoptimized = compile(scene, false);
+  ASSERT_TRUE(optimized.ok && unoptimized.ok) << optimized.diagnostics << unoptimized.diagnostics;
+  ASSERT_NE(optimized.glsl.find("void scene_material_part"), std::string::npos) << "the scene should be split";
+  rt::Frame o1 = render(optimized, iface::kViewShaded), o0 = render(unoptimized, iface::kViewShaded);
+  EXPECT_EQ(rt::count_non_finite(o1), 0u);
+  expect_matches_reference("split_large_union", o1, *optimized.module);
+  std::size_t both_hit = 0, colour_differs = 0;
+  for (std::size_t i = 0; i < std::size_t{kSize} * kSize; ++i) {
+    if (o1.pixels[4 * i + 3] < 0 || o0.pixels[4 * i + 3] < 0) continue;
+    ++both_hit;
+    float worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(o1.pixels[4 * i + c] - o0.pixels[4 * i + c]));
+    colour_differs += worst > 1e-3f;
+  }
+  std::printf("split_large_union: -O vs -O0 colour differs by > 1e-3 on %zu of %zu pixels hit by both\n", colour_differs,
+              both_hit);
+  EXPECT_GT(both_hit, std::size_t{kSize} * kSize / 2);
+  EXPECT_LE(colour_differs, both_hit / 200);
+  EXPECT_TRUE(context().validation_messages().empty());
+}
 
 TEST(Render, ParentChildOrderChangesTheShape) {
   CompileOutput a = compile(read(std::string(SDFC_SOURCE_DIR) + "/examples/parent_child_a.sdf"));
