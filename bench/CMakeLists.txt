@@ -4,6 +4,7 @@ add_executable(sdfc-bench
   bench_main.cpp
   plot.cpp
   results.cpp
+  targets.cpp
   scenes.cpp
   stats.cpp
   variants.cpp)

@@ -31,6 +31,7 @@
 #include "results.h"
 #include "scenes.h"
 #include "stats.h"
+#include "targets.h"
 #include "variants.h"
 #include "vulkan_check.h"
 #include "vulkan_context.h"
@@ -419,6 +420,8 @@ int run(const Options& options) {
                "median of up to {} compiles, after warm-up compiles (glslang on the warm-up scene: {:.2f} ms in the\n"
                "process's first compile, {:.2f} ms warm). hit%: pixels whose primary ray hit a surface.\n",
                options.compile_repetitions, info.first_glslang_ms, info.warm_glslang_ms);
+    fmt::print("\n");
+    bench::print_targets(stdout, state.results);
 
     for (const bench::Result& r : state.results)
       if (!r.ok) status = kUserError;

@@ -73,11 +73,11 @@ double stage(const std::optional<CompileTimings>& t, double CompileTimings::*mem
 
 void print_table(std::FILE* out, const std::vector<Result>& results) {
   const std::string header = fmt::format(
-      "{:<13} {:>6} {:>10} {:<9} | {:>9} {:>9} {:>9} | {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}",
+      "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}",
       "scene", "prims", "size", "variant", "gpu med", "gpu min", "gpu p90", "evals/px", "hit%", "codegen",
       "glslang", "spv-opt", "spv-val", "pipeline", "spirv B");
   fmt::print(out, "{}\n", header);
-  fmt::print(out, "{:<13} {:>6} {:>10} {:<9} | {:>9} {:>9} {:>9} | {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
+  fmt::print(out, "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
              "", "", "", "", "ms", "ms", "ms", "(shaded)", "", "ms", "ms", "ms", "ms", "ms", "");
   fmt::print(out, "{}\n", std::string(header.size(), '-'));
   std::string previous_scene;
@@ -85,13 +85,13 @@ void print_table(std::FILE* out, const std::vector<Result>& results) {
     if (!previous_scene.empty() && r.scene != previous_scene) fmt::print(out, "\n");
     previous_scene = r.scene;
     if (!r.ok) {
-      fmt::print(out, "{:<13} {:>6} {:>10} {:<9} | FAILED: {}\n", r.scene, r.primitives, size_text(r), r.variant,
+      fmt::print(out, "{:<13} {:>6} {:>10} {:<11} | FAILED: {}\n", r.scene, r.primitives, size_text(r), r.variant,
                  r.error.substr(0, r.error.find('\n')));
       continue;
     }
     const auto& t = r.compile;
     fmt::print(out,
-               "{:<13} {:>6} {:>10} {:<9} | {:>9} {:>9} {:>9} | {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
+               "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
                r.scene, r.primitives, size_text(r), r.variant, number(r.gpu_ms.median, 3, "n/a"),
                number(r.gpu_ms.min, 3, "n/a"), number(r.gpu_ms.p90, 3, "n/a"), number(r.evals_per_pixel, 1, "n/a"),
                number(100 * r.hit_fraction, 1, "n/a"), number(stage(t, &CompileTimings::codegen_ms), 2, "-"),
