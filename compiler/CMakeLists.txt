@@ -34,6 +34,7 @@ add_library(sdfc_compiler STATIC
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp
   driver/output_file.cpp
+  driver/parameter_values.cpp
 )
 target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_compiler

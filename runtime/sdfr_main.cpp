@@ -46,6 +46,7 @@ struct Options {
   int frames = 1;
   int opt_level = 1;
   std::string backend = "specialized";
+  std::vector<std::string> parameter_values;  // --param NAME=VALUE
 };
 
 struct ImageSize {
@@ -120,6 +121,7 @@ std::optional<Shader> load_shader(const Options& options) {
     sdfc::CompileOptions compile_options;
     compile_options.optimize = options.opt_level > 0;
     if (interpret) compile_options.backend = sdfc::Backend::Interpret;
+    compile_options.parameter_values = options.parameter_values;
     sdfc::CompileOutput compiled = sdfc::compile_file(options.input.string(), compile_options);
     fmt::print(stderr, "{}", compiled.diagnostics);
     if (!compiled.ok) return std::nullopt;
@@ -127,6 +129,10 @@ std::optional<Shader> load_shader(const Options& options) {
     std::vector<float> defaults;
     for (const sdfc::ir::Parameter& p : compiled.module->parameters) defaults.push_back(static_cast<float>(p.value));
     return Shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(defaults)};
+  }
+  if (!options.parameter_values.empty()) {
+    fmt::print(stderr, "error: --param needs the scene (.sdf): a compiled shader does not record its parameters\n");
+    return std::nullopt;
   }
   rt::SpirvFile file = rt::load_spirv_file(options.input);
   if (!file.ok()) {
@@ -221,6 +227,8 @@ int main(int argc, char** argv) {
                  "specialized | interpret (the generic interpreter shader; for a .spv, reads <input>.scene)")
       ->capture_default_str()
       ->check(CLI::IsMember({"specialized", "interpret"}));
+  app.add_option("--param", options.parameter_values,
+                 "NAME=VALUE: a live parameter's value for this render (repeatable; within its declared range)");
   app.add_option("-O", options.opt_level, "-O0 skips spirv-opt when compiling a .sdf")
       ->capture_default_str()
       ->check(CLI::Range(0, 1));

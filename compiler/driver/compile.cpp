@@ -12,6 +12,7 @@
 #include "backend/spirv_backend.h"
 #include "codegen/glsl_codegen.h"
 #include "diag/diagnostics.h"
+#include "driver/parameter_values.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "lower/lower.h"
@@ -87,6 +88,10 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   out.timings.frontend_ms = ms_since(start);
   out.diagnostics = render_all(diags, file);
   if (!lowered) return out;
+  if (const std::string error = assign_parameters(*lowered, options.parameter_values); !error.empty()) {
+    out.diagnostics += fmt::format("sdfc: error: {}\n", error);
+    return out;
+  }
 
   start = Clock::now();
   passes::PipelineOptions pipeline_options;

@@ -26,6 +26,10 @@ struct CompileOptions {
   // Benchmarks: count primitive evaluations per pixel; the shader then writes
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.
   bool instrument_evaluations = false;
+  // "NAME=VALUE": live parameter values instead of their defaults
+  // (driver/parameter_values.h); the runtime pushes them, the interpreter
+  // bakes them into its scene buffer.
+  std::vector<std::string> parameter_values;
 };
 
 struct CompileTimings {

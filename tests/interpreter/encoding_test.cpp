@@ -353,3 +353,41 @@ TEST_F(InterpretCli, SdfrRendersWithTheInterpreterFromASceneOrACompiledPair) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+constexpr const char* kParameterScene =
+    "camera { position 0 0 -4; target 0 0 0 }\nparam r { default 0.4; min 0.2; max 1.2 }\nsphere { radius r }\n";
+
+// sdfr --param: the value reaches the picture on both back ends, and a bad
+// assignment is a clear error before anything is rendered.
+TEST_F(InterpretCli, SdfrParamSetsALiveParameterForTheRender) {
+  std::ofstream(path("p.sdf")) << kParameterScene;
+  for (const char* backend : {"specialized", "interpret"}) {
+    const std::string common = std::string("--validation --size 32x32 --backend ") + backend + " " + path("p.sdf");
+    ASSERT_EQ(run(SDFR_BINARY, common + " -o " + path("default.png")), 0) << err();
+    ASSERT_EQ(run(SDFR_BINARY, common + " --param r=0.4 -o " + path("same.png")), 0) << err();
+    ASSERT_EQ(run(SDFR_BINARY, common + " --param r=1.1 -o " + path("large.png")), 0) << err();
+    EXPECT_EQ(read(path("default.png")), read(path("same.png"))) << backend << ": r=0.4 is the default";
+    EXPECT_NE(read(path("default.png")), read(path("large.png"))) << backend << ": a larger sphere";
+  }
+  struct Bad {
+    const char* assignment;
+    const char* message;
+  };
+  for (const Bad& bad : {Bad{"r=2", "--param r: 2 is outside its declared range [0.2, 1.2]"},
+                         Bad{"radius=1", "--param 'radius': no such parameter"}, Bad{"rr=1", "did you mean 'r'?"},
+                         Bad{"r=big", "--param r: 'big' is not a number"}, Bad{"r", "expected NAME=VALUE"}}) {
+    EXPECT_EQ(run(SDFR_BINARY, "--size 8x8 " + path("p.sdf") + " --param " + bad.assignment + " -o " + path("bad.png")), 1)
+        << bad.assignment;
+    EXPECT_NE(err().find(bad.message), std::string::npos) << err();
+    EXPECT_FALSE(fs::exists(path("bad.png")));
+  }
+  ASSERT_EQ(run(SDFC_BINARY, path("p.sdf") + " -o " + path("p.spv")), 0) << err();
+  EXPECT_EQ(run(SDFR_BINARY, "--size 8x8 " + path("p.spv") + " --param r=1 -o " + path("bad.png")), 1);
+  EXPECT_NE(err().find("--param needs the scene (.sdf)"), std::string::npos) << err();
+}
+
+}  // namespace
+}  // namespace sdfc

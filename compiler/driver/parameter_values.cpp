@@ -1,0 +1,43 @@
+#include "driver/parameter_values.h"
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "lower/property_reader.h"
+
+namespace sdfc {
+
+std::string assign_parameters(ir::Module& module, std::span<const std::string> assignments) {
+  for (const std::string& assignment : assignments) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0)
+      return fmt::format("--param '{}': expected NAME=VALUE", assignment);
+    const std::string name = assignment.substr(0, equals), text = assignment.substr(equals + 1);
+    ir::Parameter* parameter = nullptr;
+    std::vector<std::string> names;
+    for (ir::Parameter& p : module.parameters) {
+      names.push_back(p.name);
+      if (p.name == name) parameter = &p;
+    }
+    if (!parameter) {
+      if (names.empty()) return fmt::format("--param '{}': the scene declares no parameters", name);
+      const std::string suggestion = did_you_mean(name, names);
+      return fmt::format("--param '{}': no such parameter{}", name,
+                         suggestion.empty() ? "" : fmt::format("; did you mean '{}'?", suggestion));
+    }
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+      return fmt::format("--param {}: '{}' is not a number", name, text);
+    if (value < parameter->min || value > parameter->max)
+      return fmt::format("--param {}: {} is outside its declared range [{}, {}]", name, text, parameter->min,
+                         parameter->max);
+    parameter->value = value;
+  }
+  return {};
+}
+
+}  // namespace sdfc
