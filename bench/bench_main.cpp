@@ -5,6 +5,7 @@
 // of GPU time against primitive count, and each scene's .sdf and PNG.
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -174,6 +175,19 @@ void make_renderer(const rt::VulkanContext& context, const bench::PreparedShader
   renderer.emplace(context, *pipeline, shader.scene_buffer);
 }
 
+// At least `frames` untimed frames, and more until kWarmUpMs have passed: a
+// discrete GPU idles at a low clock while the CPU compiles and builds the
+// pipeline (the H100 sat at 360 of 1980 MHz), and three frames of a fast
+// scene are over before it boosts, so those rows measured the clock ramp.
+constexpr double kWarmUpMs = 300;
+
+void warm_up_clocks(rt::Renderer& renderer, ImageSize size, int frames) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(); };
+  for (int done = 0; done < frames || elapsed_ms() < kWarmUpMs; ++done)
+    renderer.render(size.width, size.height, iface::kViewShaded, 1, false);
+}
+
 struct Run {
   const Options& options;
   const std::vector<ImageSize>& sizes;
@@ -244,7 +258,7 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
       bench::Result r = base;
       r.width = size.width, r.height = size.height;
       progress(fmt::format("{} {}: {} warm-up + {} timed frames", tag, size.text(), options.warmup, options.frames));
-      if (options.warmup > 0) renderer->render(size.width, size.height, iface::kViewShaded, options.warmup, false);
+      warm_up_clocks(*renderer, size, options.warmup);
       const rt::Frame timed = renderer->render(size.width, size.height, iface::kViewShaded, options.frames, false);
       r.gpu_ms = bench::summarize(timed.gpu_ms);
 

@@ -31,12 +31,20 @@ float march(vec3 ro, vec3 rd) {
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
-// centre) gives "up" rather than NaN.
+// centre) gives "up" rather than NaN. A loop that is not unrolled, so the
+// driver inlines scene_distance() here once rather than six times: on the
+// NVIDIA driver pipeline creation grows with every inlined copy (grid256:
+// 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
+// written out, to the bit (0 + a = a, a + -b = a - b).
 vec3 scene_normal(vec3 p) {
-  const vec2 h = vec2(kNormalDelta, 0.0);
-  vec3 g = vec3(scene_distance(p + h.xyy) - scene_distance(p - h.xyy),
-                scene_distance(p + h.yxy) - scene_distance(p - h.yxy),
-                scene_distance(p + h.yyx) - scene_distance(p - h.yyx));
+  vec3 g = vec3(0.0);
+  [[dont_unroll]] for (int i = 0; i < 6; ++i) {
+    int axis = i >> 1;
+    float side = (i & 1) == 0 ? 1.0 : -1.0;
+    vec3 offset = vec3(0.0);
+    offset[axis] = side * kNormalDelta;
+    g[axis] += side * scene_distance(p + offset);
+  }
   float len = length(g);
   return len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0);
 }

@@ -11,7 +11,7 @@
 namespace sdfc::interp {
 
 std::string interpreter_glsl(bool instrumented) {
-  std::string out = "#version 450\n// The sdfc scene interpreter: one shader for every scene, read from the scene buffer.\n\n";
+  std::string out = "#version 450\n#extension GL_EXT_control_flow_attributes : require\n// The sdfc scene interpreter: one shader for every scene, read from the scene buffer.\n\n";
   out += embedded::file("interface.h");
   out += "\n";
   out += embedded::file("interpreter_layout.h");
