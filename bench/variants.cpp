@@ -6,11 +6,12 @@ namespace {
 // `backend` Interpret: the generic shader is compiled once per process (and
 // per instrumentation flag), so a scene's compile time is its IR passes and
 // encoding; the first scene also reports the one-time glslang cost.
-Variant compiled(std::string name, bool optimize, Backend backend = Backend::Specialized) {
+Variant compiled(std::string name, bool optimize, Backend backend = Backend::Specialized, bool scene_tables = true) {
   return Variant{std::move(name),
-                 [optimize, backend](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
+                 [optimize, backend, scene_tables](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
                    CompileOptions options;
                    options.optimize = optimize;
+                   options.scene_tables = scene_tables;
                    options.instrument_evaluations = instrumented;
                    options.backend = backend;
                    CompileOutput out = compile_source(scene.name + ".sdf", scene.source, options);
@@ -31,12 +32,15 @@ std::vector<std::string> known_variant_ids() {
   // scene as a flat program (IR at -O0, no skips). "interpret-O": the same
   // shader over the -O IR with its bounding-sphere skips, to separate what
   // the hierarchy buys from what specialization buys.
-  return {"O0", "O", "interpret", "interpret-O"};
+  // "O-code": -O with every union as straight-line code (no scene table), the
+  // measurement behind the table threshold.
+  return {"O0", "O", "O-code", "interpret", "interpret-O"};
 }
 
 std::optional<Variant> make_variant(const std::string& id) {
   if (id == "O0") return compiled("-O0", false);
   if (id == "O") return compiled("-O", true);
+  if (id == "O-code") return compiled("-O code", true, Backend::Specialized, false);
   if (id == "interpret") return compiled("interpret", false, Backend::Interpret);
   if (id == "interpret-O") return compiled("interpret-O", true, Backend::Interpret);
   return std::nullopt;

@@ -27,6 +27,7 @@ add_library(sdfc_compiler STATIC
   codegen/glsl_literals.cpp
   codegen/primitive_calls.cpp
   codegen/sdf_emitter.cpp
+  codegen/scene_table.cpp
   codegen/glsl_codegen.cpp
   backend/spirv_backend.cpp
   backend/unique_debug_names.cpp

@@ -148,6 +148,12 @@ std::optional<Shader> load_shader(const Options& options) {
   if (interpret) {
     shader.scene_buffer = load_scene_buffer(options.input);
     if (shader.scene_buffer.empty()) return std::nullopt;
+  } else if (std::filesystem::exists(options.input.string() + ".scene")) {
+    // A specialized shader with a scene table (large unions as data).
+    std::ifstream in(options.input.string() + ".scene", std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const auto* begin = reinterpret_cast<const std::byte*>(text.data());
+    shader.scene_buffer.assign(begin, begin + text.size());
   }
   return shader;
 }

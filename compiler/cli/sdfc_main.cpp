@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
     std::cerr << "sdfc: error: " << error << "\n";
     return 1;
   }
-  if (interpret && binary) {
+  // The interpreter's scene, or a specialized shader's scene table: read by sdfr beside the .spv.
+  if (binary && !result.scene_buffer.empty()) {
     std::span<const char> scene(reinterpret_cast<const char*>(result.scene_buffer.data()), result.scene_buffer.size());
     if (std::string error = sdfc::write_file_atomically(output + ".scene", scene); !error.empty()) {
       std::cerr << "sdfc: error: " << error << "\n";

@@ -1,6 +1,7 @@
 // Verified IR → one GLSL 450 compute shader specialized to the scene.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "diag/source.h"
 #include "ir/ir.h"
@@ -11,10 +12,20 @@ struct GlslOptions {
   const SourceFile* source = nullptr;  // for "line N" comments; optional
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
   bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
+  bool scene_tables = true;            // with early_outs: large unions as a scene table
+};
+
+struct GlslShader {
+  std::string text;
+  // Non-empty when large unions became a scene table (scene_table.h): the
+  // contents of the storage buffer the shader reads at kSceneBinding.
+  std::vector<float> scene_table;
 };
 
 // Throws std::logic_error when the module fails the verifier: back ends accept
 // only verified IR.
+GlslShader generate_shader(const ir::Module& module, const GlslOptions& options);
+// generate_shader(...).text
 std::string generate_glsl(const ir::Module& module, const GlslOptions& options);
 
 }  // namespace sdfc::codegen

@@ -1,12 +1,28 @@
 #include "codegen/glsl_literals.h"
 
 #include <charconv>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace sdfc::codegen {
 
+namespace {
+thread_local TableCapture* g_capture = nullptr;
+}  // namespace
+
+TableCapture::TableCapture() {
+  if (g_capture) throw std::logic_error("internal compiler error: nested TableCapture");
+  g_capture = this;
+}
+
+TableCapture::~TableCapture() { g_capture = nullptr; }
+
 std::string float_literal(double value) {
+  if (g_capture) {
+    g_capture->values.push_back(static_cast<float>(value));
+    return fmt::format("scene_table[base + {}u]", g_capture->values.size() - 1);
+  }
   char buf[64];
   float f = static_cast<float>(value);
   if (f == 0.0f) f = 0.0f;  // no "-0.0" in generated code

@@ -3,13 +3,29 @@
 #pragma once
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ir/ir.h"
 
 namespace sdfc::codegen {
 
-// Shortest text that reads back as the same 32-bit float, always with a '.' or exponent.
+// Shortest text that reads back as the same 32-bit float, always with a '.' or
+// exponent; while a TableCapture is alive on this thread, a read of the scene
+// table instead (see below).
 std::string float_literal(double value);
+
+// While alive, float_literal(v) appends float(v) to `values` and returns
+// `scene_table[base + n]` for its n-th value: the code of a scene-table leaf
+// (sdf_emitter.cpp) is then the same text for every leaf of the same shape,
+// whatever its numbers. Not nestable.
+class TableCapture {
+ public:
+  TableCapture();
+  ~TableCapture();
+  TableCapture(const TableCapture&) = delete;
+  TableCapture& operator=(const TableCapture&) = delete;
+  std::vector<float> values;
+};
 std::string vec3_literal(const ir::Vec3& v);
 std::string vec3_literal(double x, double y, double z);
 // node.params[i] as GLSL: a literal, or `pc.params[slot]` times its factor

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <optional>
 #include <utility>
 
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 #include "analysis/bounds.h"
 #include "codegen/glsl_literals.h"
 #include "codegen/primitive_calls.h"
+#include "codegen/scene_table.h"
 
 namespace sdfc::codegen {
 
@@ -35,9 +38,25 @@ class Emitter {
 
   std::set<std::string> snippets;
   void instrument() { instrument_ = true; }
-  void early_outs() {
+  void early_outs(std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres) {
     early_outs_ = true;
-    spheres_ = analysis::bounding_spheres(m_);
+    spheres_ = std::move(spheres);
+  }
+  // Large unions go to `table` (scene_table.h) instead of straight-line code.
+  void use_table(SceneTable* table) { table_ = table; }
+
+  // A table leaf's code: the node at point "p", every number read from the
+  // record (TableCapture), no comments, so equal shapes give equal text.
+  LeafCode table_leaf(ir::NodeId id) {
+    Emitter leaf(m_, false, no_description(), material_name_);
+    leaf.instrument_ = instrument_;
+    leaf.early_outs_ = early_outs_;
+    leaf.spheres_ = spheres_;
+    leaf.in_table_ = true;
+    TableCapture capture;
+    Value v = leaf.node(id, "p");
+    snippets.insert(leaf.snippets.begin(), leaf.snippets.end());
+    return {std::move(leaf.body_), v.distance, std::move(capture.values)};
   }
 
  private:
@@ -119,6 +138,22 @@ class Emitter {
   // far: the rest of that subtree cannot win, so its code is skipped. With the
   // union-bvh pass the tree is a sphere hierarchy and most of it is skipped.
   Value union_with_early_outs(ir::NodeId root, const std::string& p) {
+    if (table_ && !in_table_ && union_leaves(root) > kSplitAbove) {
+      const SceneTable::Range& range = table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); });
+      if (!track_) {
+        std::string d = define("float", "d", "1e30", comment_);
+        line(fmt::format("table_union({}, {}, {}u, {}u);", p, d, range.first, range.end));
+        return {d, ""};
+      }
+      if (range.single_materials) {
+        material_walk_ = true;
+        std::string d = define("float", "d", "1e30", comment_);
+        std::string m = define("uint", "m", "0u");
+        line(fmt::format("table_union_material({}, {}, {}, {}u, {}u);", p, d, m, range.first, range.end));
+        return {d, define("Material", "m", fmt::format("table_material({})", m))};
+      }
+      // A leaf of several materials: this union's material stays code (in parts).
+    }
     std::string comment = comment_;
     Running acc;
     const bool outer_split = split_;
@@ -134,10 +169,10 @@ class Emitter {
 
   void join_union(ir::NodeId id, const std::string& p, Running& acc, const std::string& comment) {
     const ir::Node& n = m_.node(id);
-    const analysis::BoundingSphere& sphere = spheres_[id.index];
+    const analysis::BoundingSphere& sphere = (*spheres_)[id.index];
     bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_primitive(n.op);
     if (guard) open_guard(sphere, p, acc.distance);
-    if (guard && split_ && n.op == ir::Op::Union && !in_part_ && union_leaves(id) <= kLeavesPerPart) {
+    if (guard && split_ && n.op == ir::Op::Union && !in_part_ && !in_table_ && union_leaves(id) <= kLeavesPerPart) {
       call_part(id, p, acc, comment);
     } else if (n.op == ir::Op::Union) {
       join_union(n.operands[0], p, acc, comment);
@@ -323,13 +358,23 @@ class Emitter {
     return name;
   }
 
+  static const std::function<std::string(ir::NodeId)>& no_description() {
+    static const std::function<std::string(ir::NodeId)> none = [](ir::NodeId) { return std::string(); };
+    return none;
+  }
+
   const ir::Module& m_;
   bool track_;
   const std::function<std::string(ir::NodeId)>& describe_;
   const std::function<std::string(std::uint32_t)>& material_name_;
   bool instrument_ = false;
   bool early_outs_ = false;
-  std::vector<analysis::BoundingSphere> spheres_;  // per node, for the union early-outs
+  std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres_;  // per node, for the union early-outs
+  SceneTable* table_ = nullptr;
+  bool in_table_ = false;            // emitting a table leaf: no tables inside
+ public:
+  bool material_walk_ = false;       // a union's material came from table_union_material()
+ private:
   std::vector<std::map<std::pair<std::uint32_t, std::string>, Value>> saved_memo_;
   std::string indent_;
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
@@ -349,16 +394,30 @@ class Emitter {
 SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<std::string(ir::NodeId)>& describe,
                                 const std::function<std::string(std::uint32_t)>& material_name, const SdfOptions& options) {
   SdfFunctions out;
+  std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres;
+  if (options.early_outs)
+    spheres = std::make_shared<const std::vector<analysis::BoundingSphere>>(analysis::bounding_spheres(module));
+  std::optional<SceneTable> table;
+  if (options.early_outs && options.tables) table.emplace(module, *spheres);
+
   Emitter distance(module, false, describe, material_name);
   if (options.instrument) distance.instrument();
-  if (options.early_outs) distance.early_outs();
+  if (options.early_outs) distance.early_outs(spheres);
+  if (table) distance.use_table(&*table);
   out.distance = distance.function("scene_distance", false);
   out.snippets = distance.snippets;
+  bool material_walk = false;
   if (module.materials.size() > 1) {
     Emitter material(module, true, describe, material_name);
-    if (options.early_outs) material.early_outs();
+    if (options.early_outs) material.early_outs(spheres);
+    if (table) material.use_table(&*table);
     out.material = material.function("scene_material", true);
     out.snippets.insert(material.snippets.begin(), material.snippets.end());
+    material_walk = material.material_walk_;
+  }
+  if (table && !table->empty()) {
+    out.table = table->glsl(material_walk, module.materials.size(), material_name);
+    out.table_data = table->data();
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "ir/ir.h"
 
@@ -16,11 +17,17 @@ struct SdfFunctions {
   std::string material;
   // shaders/ files the functions call, ordered so splicing is deterministic.
   std::set<std::string> snippets;
+  // Large unions as data (scene_table.h): the GLSL that walks them, placed
+  // after the snippets and before the functions, and the table's contents
+  // for the buffer at kSceneBinding. Both empty without large unions.
+  std::string table;
+  std::vector<float> table_data;
 };
 
 struct SdfOptions {
   bool instrument = false;   // count primitive evaluations (benchmarks)
   bool early_outs = false;   // skip union operands whose bounding sphere cannot win
+  bool tables = true;        // with early_outs: large unions as a scene table
 };
 
 // `describe` turns a node origin into a short comment ("line 4"), or "".

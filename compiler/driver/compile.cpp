@@ -113,7 +113,12 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   }
 
   start = Clock::now();
-  out.glsl = codegen::generate_glsl(piped.module, {&file, options.instrument_evaluations, options.optimize});
+  codegen::GlslShader shader = codegen::generate_shader(
+      piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables});
+  out.glsl = std::move(shader.text);
+  // A scene table (large unions as data) travels like the interpreter's scene buffer.
+  const auto* table_bytes = reinterpret_cast<const std::byte*>(shader.scene_table.data());
+  out.scene_buffer.assign(table_bytes, table_bytes + shader.scene_table.size() * sizeof(float));
   out.timings.codegen_ms = ms_since(start);
   out.module = std::move(piped.module);
   if (options.stop_after_glsl) {

@@ -26,6 +26,9 @@ struct CompileOptions {
   // Benchmarks: count primitive evaluations per pixel; the shader then writes
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.
   bool instrument_evaluations = false;
+  // -O: unions of more than 64 operands as a scene table (codegen/scene_table.h);
+  // off keeps them straight-line code (the bench's O-code variant compares).
+  bool scene_tables = true;
   // "NAME=VALUE": live parameter values instead of their defaults
   // (driver/parameter_values.h); the runtime pushes them, the interpreter
   // bakes them into its scene buffer.
@@ -52,9 +55,11 @@ struct CompileOutput {
   std::string ir_dumps;               // --print-ir-after output
   std::string glsl;                   // generated compute shader
   std::vector<std::uint32_t> spirv;   // validated SPIR-V
-  // Backend::Interpret: the encoded scene, for the storage buffer at
-  // iface::kSceneBinding (layout in shaders/interpreter_layout.h). `glsl` and
-  // `spirv` are then the generic interpreter shader, the same for every scene.
+  // For the storage buffer at iface::kSceneBinding; empty when the shader
+  // reads none. Backend::Interpret: the encoded scene (layout in
+  // shaders/interpreter_layout.h; `glsl` and `spirv` are then the generic
+  // interpreter shader, the same for every scene). Specialized: the scene
+  // table of a scene with large unions (codegen/scene_table.h), 32-bit floats.
   std::vector<std::byte> scene_buffer;
   CompileTimings timings;
 };

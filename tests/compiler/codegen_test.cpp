@@ -1,5 +1,7 @@
 // The generated shader holds only what the scene uses, and names from the DSL
 // never reach GLSL text.
+#include <cstring>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -117,27 +119,47 @@ int occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
-// A large union is split into part functions of at most 16 operands each, so
-// that glslang and spirv-opt see many small functions; small scenes stay in one.
-TEST(Codegen, LargeUnionsAreSplitIntoPartFunctions) {
-  std::string large = glsl_of(row_of_objects(100));
-  EXPECT_GE(occurrences(large, "void scene_distance_part"), 100 / 16);
-  EXPECT_GE(occurrences(large, "void scene_material_part"), 100 / 16);
-  // Every primitive is evaluated exactly once in each of the two functions.
-  EXPECT_EQ(occurrences(large, "= sd_sphere(") + occurrences(large, "= sd_box("), 2 * 100);
-  // No part holds more than 16 evaluations.
-  for (std::size_t at = large.find("_part"); at != std::string::npos;) {
-    const std::size_t body = large.find("{\n", at), end = large.find("\n}\n", body);
-    if (large.compare(large.rfind('\n', at) + 1, 5, "void ") == 0) {
-      const std::string part = large.substr(body, end - body);
-      EXPECT_LE(occurrences(part, "= sd_"), 16) << part;
-    }
-    at = large.find("_part", end);
-  }
-  std::string small = glsl_of(row_of_objects(40));
-  EXPECT_FALSE(has(small, "_part")) << "a union of 40 stays in one function";
-  std::string unoptimized = glsl_of(row_of_objects(100), /*optimize=*/false);
-  EXPECT_FALSE(has(unoptimized, "_part")) << "-O0 has no early-outs to split at";
+// A large union becomes a scene table (codegen/scene_table.h): one walk, one
+// template per leaf shape, every number in the table; small scenes and -O0
+// stay straight-line code with literal constants.
+codegen::GlslShader shader_of(const std::string& scene, bool optimize = true) {
+  CompileOptions options;
+  options.optimize = optimize;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("row.sdf", scene, options);
+  EXPECT_TRUE(out.ok) << out.diagnostics;
+  std::vector<float> table(out.scene_buffer.size() / sizeof(float));
+  std::memcpy(table.data(), out.scene_buffer.data(), out.scene_buffer.size());
+  return {out.glsl, table};
+}
+
+TEST(Codegen, LargeUnionsBecomeASceneTableWithOneTemplatePerShape) {
+  codegen::GlslShader large = shader_of(row_of_objects(100));
+  EXPECT_TRUE(has(large.text, "table_union(p, d0, 0u, "));
+  EXPECT_TRUE(has(large.text, "table_union_material(p, "));
+  // Spheres at the origin need no transform: 3 shapes (sphere at the origin,
+  // translated sphere, translated box), whatever the number of objects.
+  EXPECT_EQ(occurrences(large.text, "float table_leaf_"), 3) << large.text;
+  EXPECT_EQ(occurrences(large.text, "= sd_sphere(") + occurrences(large.text, "= sd_box("), 3);
+  EXPECT_FALSE(has(large.text, "18.0")) << "positions are data, not literals";
+  // Records: 100 leaves and 99 inner nodes of 8 header floats, plus each leaf's numbers.
+  EXPECT_GT(large.scene_table.size(), 199u * 8);
+  // The ir root of the scene's objects is the union; each inner node skips to past its subtree.
+  const std::vector<float>& t = large.scene_table;
+  EXPECT_EQ(t[4], static_cast<float>(t.size())) << "the root's subtree is the whole table";
+
+  EXPECT_TRUE(shader_of(row_of_objects(40)).scene_table.empty()) << "a union of 40 stays code";
+  EXPECT_TRUE(shader_of(row_of_objects(100), false).scene_table.empty()) << "-O0 has no early-outs and no table";
+}
+
+// A leaf of two materials (a smooth blend) cannot be a single table material:
+// the distance is still a table walk, the material stays code, in parts.
+TEST(Codegen, MixedMaterialLeavesKeepTheMaterialAsCode) {
+  std::string scene = row_of_objects(99) + "sphere { position 50 0 0; material a\n sphere { position 50 1 0; material b; blend smooth 0.5 } }\n";
+  std::string g = glsl_of(scene);
+  EXPECT_TRUE(has(g, "table_union(p, d0, 0u, "));
+  EXPECT_FALSE(has(g, "table_union_material"));
+  EXPECT_TRUE(has(g, "void scene_material_part"));
 }
 
 TEST(Codegen, SplitShaderCompilesAndValidates) {

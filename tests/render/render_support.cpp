@@ -43,8 +43,10 @@ CompileOutput compile(const std::string& source, bool optimize) {
 }
 
 rt::Frame render(const CompileOutput& compiled, std::uint32_t view, std::uint32_t w, std::uint32_t h) {
-  rt::ComputePipeline pipeline(context(), compiled.spirv);
-  rt::Renderer renderer(context(), pipeline);
+  const bool table = !compiled.scene_buffer.empty();  // large unions as data (codegen/scene_table.h)
+  rt::ComputePipeline pipeline(context(), compiled.spirv,
+                               table ? rt::PipelineBindings::OutputAndScene : rt::PipelineBindings::Output);
+  rt::Renderer renderer(context(), pipeline, compiled.scene_buffer);
   return renderer.render(w, h, view);
 }
 

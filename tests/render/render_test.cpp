@@ -56,10 +56,10 @@ TEST_P(ExampleRender, GpuMatchesCpuReferenceWithoutValidationMessages) {
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleRender, ::testing::ValuesIn(examples()),
                          [](const auto& info) { return info.param; });
 
-// 100 objects: the -O shader splits the union into part functions (codegen
-// test LargeUnionsAreSplitIntoPartFunctions). The split shader must render
-// like the reference, and like -O0 in colour too (materials chosen in parts).
-TEST(Render, SplitLargeUnionRendersLikeTheReferenceAndLikeO0) {
+// 100 objects: at -O the union becomes a scene table (codegen test
+// LargeUnionsBecomeASceneTableWithOneTemplatePerShape). It must render like
+// the reference, and like -O0's straight-line code in colour too.
+TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
   std::string scene =
       "camera { position 9 14 -12; target 9 0 9; fov 60 }\nrender { max_steps 200 }\n"
       "directional_light { direction -0.3 -1 0.4; shadows on }\n"
@@ -69,10 +69,11 @@ TEST(Render, SplitLargeUnionRendersLikeTheReferenceAndLikeO0) {
              " 0.7 " + std::to_string(2 * (i / 10)) + "; material " + (i % 3 ? "red" : "blue") + " }\n";
   CompileOutput optimized = compile(scene), unoptimized = compile(scene, false);
   ASSERT_TRUE(optimized.ok && unoptimized.ok) << optimized.diagnostics << unoptimized.diagnostics;
-  ASSERT_NE(optimized.glsl.find("void scene_material_part"), std::string::npos) << "the scene should be split";
+  ASSERT_FALSE(optimized.scene_buffer.empty()) << "the scene should have a table";
+  ASSERT_NE(optimized.glsl.find("table_union_material("), std::string::npos);
   rt::Frame o1 = render(optimized, iface::kViewShaded), o0 = render(unoptimized, iface::kViewShaded);
   EXPECT_EQ(rt::count_non_finite(o1), 0u);
-  expect_matches_reference("split_large_union", o1, *optimized.module);
+  expect_matches_reference("scene_table", o1, *optimized.module);
   std::size_t both_hit = 0, colour_differs = 0;
   for (std::size_t i = 0; i < std::size_t{kSize} * kSize; ++i) {
     if (o1.pixels[4 * i + 3] < 0 || o0.pixels[4 * i + 3] < 0) continue;
@@ -81,7 +82,7 @@ TEST(Render, SplitLargeUnionRendersLikeTheReferenceAndLikeO0) {
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(o1.pixels[4 * i + c] - o0.pixels[4 * i + c]));
     colour_differs += worst > 1e-3f;
   }
-  std::printf("split_large_union: -O vs -O0 colour differs by > 1e-3 on %zu of %zu pixels hit by both\n", colour_differs,
+  std::printf("scene_table: -O vs -O0 colour differs by > 1e-3 on %zu of %zu pixels hit by both\n", colour_differs,
               both_hit);
   EXPECT_GT(both_hit, std::size_t{kSize} * kSize / 2);
   EXPECT_LE(colour_differs, both_hit / 200);

@@ -1,0 +1,112 @@
+#include "codegen/scene_table.h"
+
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace sdfc::codegen {
+
+namespace {
+
+constexpr std::size_t kMaxTableFloats = std::size_t{1} << 24;  // indices stay exact as floats
+
+}  // namespace
+
+const SceneTable::Range& SceneTable::add_union(ir::NodeId root, const std::function<LeafCode(ir::NodeId)>& leaf_code) {
+  if (auto it = ranges_.find(root.index); it != ranges_.end()) return it->second;
+  Range range;
+  range.first = static_cast<std::uint32_t>(data_.size());
+  add(root, leaf_code, range);
+  if (data_.size() > kMaxTableFloats) throw std::length_error("internal compiler error: scene table too large");
+  range.end = static_cast<std::uint32_t>(data_.size());
+  return ranges_.emplace(root.index, range).first->second;
+}
+
+void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range) {
+  const ir::Node& n = m_.node(id);
+  const analysis::BoundingSphere& s = spheres_[id.index];
+  const std::size_t at = data_.size();
+  data_.resize(at + kTableRecordHeader, 0.0f);
+  data_[at + 0] = static_cast<float>(s.center.x);
+  data_[at + 1] = static_cast<float>(s.center.y);
+  data_[at + 2] = static_cast<float>(s.center.z);
+  data_[at + 3] = s.bounded() ? static_cast<float>(s.radius) : kUnboundedRadius;
+  if (n.op == ir::Op::Union) {
+    data_[at + 5] = -1;
+    data_[at + 6] = -1;
+    add(n.operands[0], leaf_code, range);
+    add(n.operands[1], leaf_code, range);
+  } else {
+    LeafCode code = leaf_code(id);
+    std::string text = fmt::format("{}  return {};\n", code.body, code.distance);
+    auto [it, inserted] = template_ids_.emplace(text, static_cast<int>(templates_.size()));
+    if (inserted) templates_.push_back(text);
+    const int material = leaf_material(id);
+    range.single_materials = range.single_materials && material >= 0;
+    data_[at + 5] = static_cast<float>(it->second);
+    data_[at + 6] = static_cast<float>(material);
+    data_.insert(data_.end(), code.values.begin(), code.values.end());
+  }
+  data_[at + 4] = static_cast<float>(data_.size());
+}
+
+int SceneTable::leaf_material(ir::NodeId id) const {
+  std::set<std::uint32_t> seen, materials;
+  std::vector<ir::NodeId> todo{id};
+  while (!todo.empty()) {
+    ir::NodeId at = todo.back();
+    todo.pop_back();
+    if (!seen.insert(at.index).second) continue;
+    const ir::Node& n = m_.node(at);
+    if (ir::is_primitive(n.op)) materials.insert(n.material);
+    for (int i = 0; i < ir::operand_count(n.op); ++i) todo.push_back(n.operands[i]);
+  }
+  return materials.size() == 1 ? static_cast<int>(*materials.begin()) : -1;
+}
+
+std::string SceneTable::glsl(bool material_walk, std::size_t materials,
+                             const std::function<std::string(std::uint32_t)>& material_name) const {
+  std::string out =
+      "// The scene table (codegen/scene_table.h): large unions as records, each leaf's\n"
+      "// numbers read by the template of its shape.\n"
+      "layout(std430, binding = kSceneBinding) restrict readonly buffer SceneTable {\n"
+      "  float scene_table[];\n"
+      "};\n\n";
+  for (std::size_t i = 0; i < templates_.size(); ++i)
+    out += fmt::format("float table_leaf_{}(vec3 p, uint base) {{\n{}}}\n\n", i, templates_[i]);
+  out += "float table_leaf(uint kind, vec3 p, uint base) {\n  switch (kind) {\n";
+  for (std::size_t i = 0; i < templates_.size(); ++i)
+    out += fmt::format("    case {0}u: return table_leaf_{0}(p, base);\n", i);
+  out += "  }\n  return 1e30;\n}\n\n";
+  // The walk: a record whose sphere is no nearer than d is skipped with its
+  // subtree, as the straight-line code's early-outs do.
+  auto walk = [&](bool with_material) {
+    std::string f = with_material ? "void table_union_material(vec3 p, inout float d, inout uint m, uint i, uint end) {\n"
+                                  : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
+    f += "  while (i < end) {\n"
+         "    vec3 c = vec3(scene_table[i], scene_table[i + 1u], scene_table[i + 2u]);\n"
+         "    uint skip = uint(scene_table[i + 4u]);\n"
+         "    if (length(p - c) - scene_table[i + 3u] >= d) {\n      i = skip;\n      continue;\n    }\n"
+         "    float kind = scene_table[i + 5u];\n"
+         "    if (kind < 0.0) {\n      i += " + std::to_string(kTableRecordHeader) + "u;\n      continue;\n    }\n";
+    if (with_material)
+      f += "    float leaf = table_leaf(uint(kind), p, i + " + std::to_string(kTableRecordHeader) + "u);\n"
+           "    if (leaf < d) {\n      d = leaf;\n      m = uint(scene_table[i + 6u]);\n    }\n";
+    else
+      f += "    d = min(d, table_leaf(uint(kind), p, i + " + std::to_string(kTableRecordHeader) + "u));\n";
+    f += "    i = skip;\n  }\n}\n\n";
+    return f;
+  };
+  out += walk(false);
+  if (material_walk) {
+    out += walk(true);
+    out += "Material table_material(uint m) {\n  switch (m) {\n";
+    for (std::size_t i = 1; i < materials; ++i)
+      out += fmt::format("    case {}u: return {};\n", i, material_name(static_cast<std::uint32_t>(i)));
+    out += fmt::format("  }}\n  return {};\n}}\n\n", material_name(0));
+  }
+  return out;
+}
+
+}  // namespace sdfc::codegen

@@ -1,0 +1,76 @@
+// Large unions as data. A union of more than a few dozen operands becomes
+// records in a storage buffer (the bounding-sphere hierarchy of the union-bvh
+// pass, flattened in pre-order with skip indices) walked by one loop; each
+// operand's code is a template shared by every operand of the same shape,
+// reading its numbers from its record.
+//
+// Why: as straight-line code a 1000-object union is a 1.5 MB shader. On the
+// H100 it then ran 210x slower than a 16-object grid while evaluating about
+// as many primitives per pixel (the code no longer fits the instruction
+// caches), the driver took 42 s to build its pipeline and glslang seconds to
+// compile it. As a table the shader's size depends on the shapes, not on
+// their number. Small unions stay straight-line code with literal constants.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/bounds.h"
+#include "ir/ir.h"
+
+namespace sdfc::codegen {
+
+// A record: 8 floats of header, then the leaf's values (none for an inner node).
+//   [0..3] bounding sphere centre and radius (kUnboundedRadius: always entered)
+//   [4]    index of the record after this subtree (skip)
+//   [5]    template of a leaf, -1 for an inner union node
+//   [6]    the leaf's material, -1 when it has several
+// Indices are stored as floats: exact below 2^24 floats (a 64 MiB table).
+constexpr std::uint32_t kTableRecordHeader = 8;
+constexpr float kUnboundedRadius = 1e30f;
+
+// One leaf's distance code, emitted with a TableCapture: `body` and
+// `distance` read `scene_table[base + n]` for values[n].
+struct LeafCode {
+  std::string body;      // statements, two-space indented
+  std::string distance;  // expression of the leaf's distance
+  std::vector<float> values;
+};
+
+class SceneTable {
+ public:
+  SceneTable(const ir::Module& module, const std::vector<analysis::BoundingSphere>& spheres)
+      : m_(module), spheres_(spheres) {}
+
+  struct Range {
+    std::uint32_t first = 0, end = 0;  // the union's records, [first, end)
+    bool single_materials = true;      // every leaf has one material: a material walk is possible
+  };
+
+  // The records of the union tree at `root` (appended once; later calls return the same range).
+  const Range& add_union(ir::NodeId root, const std::function<LeafCode(ir::NodeId)>& leaf_code);
+
+  bool empty() const { return data_.empty(); }
+  const std::vector<float>& data() const { return data_; }
+
+  // The buffer declaration, the templates, table_leaf() and table_union();
+  // with `material_walk` also table_union_material() and table_material(),
+  // which returns material_name(i) for the scene's `materials` materials.
+  std::string glsl(bool material_walk, std::size_t materials,
+                   const std::function<std::string(std::uint32_t)>& material_name) const;
+
+ private:
+  void add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range);
+  int leaf_material(ir::NodeId id) const;  // -1: several
+
+  const ir::Module& m_;
+  const std::vector<analysis::BoundingSphere>& spheres_;
+  std::vector<float> data_;
+  std::map<std::uint32_t, Range> ranges_;      // by root node index
+  std::map<std::string, int> template_ids_;    // template text → id, ids in first-seen order
+  std::vector<std::string> templates_;         // by id
+};
+
+}  // namespace sdfc::codegen
