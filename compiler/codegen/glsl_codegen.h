@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "diag/source.h"
+#include "codegen/scene_table.h"
 #include "ir/ir.h"
 
 namespace sdfc::codegen {
@@ -12,7 +13,7 @@ struct GlslOptions {
   const SourceFile* source = nullptr;  // for "line N" comments; optional
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
   bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
-  bool scene_tables = true;            // with early_outs: large unions as a scene table
+  TableWalk scene_tables = TableWalk::NearestFirst;  // with early_outs: large unions as a scene table
 };
 
 struct GlslShader {

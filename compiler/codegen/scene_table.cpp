@@ -1,5 +1,6 @@
 #include "codegen/scene_table.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -10,6 +11,9 @@ namespace sdfc::codegen {
 namespace {
 
 constexpr std::size_t kMaxTableFloats = std::size_t{1} << 24;  // indices stay exact as floats
+// The nearest-first walk pushes at most one record per level; deeper
+// hierarchies (union-bvh keeps them near log2 of the operands) walk in preorder.
+constexpr int kWalkStack = 32;
 
 }  // namespace
 
@@ -17,13 +21,13 @@ const SceneTable::Range& SceneTable::add_union(ir::NodeId root, const std::funct
   if (auto it = ranges_.find(root.index); it != ranges_.end()) return it->second;
   Range range;
   range.first = static_cast<std::uint32_t>(data_.size());
-  add(root, leaf_code, range);
+  add(root, leaf_code, range, 0);
   if (data_.size() > kMaxTableFloats) throw std::length_error("internal compiler error: scene table too large");
   range.end = static_cast<std::uint32_t>(data_.size());
   return ranges_.emplace(root.index, range).first->second;
 }
 
-void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range) {
+void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range, int depth) {
   const ir::Node& n = m_.node(id);
   const analysis::BoundingSphere& s = spheres_[id.index];
   const std::size_t at = data_.size();
@@ -35,8 +39,10 @@ void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& l
   if (n.op == ir::Op::Union) {
     data_[at + 5] = -1;
     data_[at + 6] = -1;
-    add(n.operands[0], leaf_code, range);
-    add(n.operands[1], leaf_code, range);
+    max_depth_ = std::max(max_depth_, depth + 1);
+    add(n.operands[0], leaf_code, range, depth + 1);
+    data_[at + 7] = static_cast<float>(data_.size());
+    add(n.operands[1], leaf_code, range, depth + 1);
   } else {
     LeafCode code = leaf_code(id);
     std::string text = fmt::format("{}  return {};\n", code.body, code.distance);
@@ -47,6 +53,7 @@ void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& l
     data_[at + 5] = static_cast<float>(it->second);
     data_[at + 6] = static_cast<float>(material);
     data_.insert(data_.end(), code.values.begin(), code.values.end());
+    data_.resize((data_.size() + 3) / 4 * 4, 0.0f);  // records start on a vec4
   }
   data_[at + 4] = static_cast<float>(data_.size());
 }
@@ -65,13 +72,18 @@ int SceneTable::leaf_material(ir::NodeId id) const {
   return materials.size() == 1 ? static_cast<int>(*materials.begin()) : -1;
 }
 
-std::string SceneTable::glsl(bool material_walk, std::size_t materials,
+std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t materials,
                              const std::function<std::string(std::uint32_t)>& material_name) const {
+  if (order == TableWalk::NearestFirst && max_depth_ > kWalkStack) order = TableWalk::Preorder;
   std::string out =
       "// The scene table (codegen/scene_table.h): large unions as records, each leaf's\n"
       "// numbers read by the template of its shape.\n"
-      "layout(std430, binding = kSceneBinding) restrict readonly buffer SceneTable {\n"
+      "// Two views of one buffer: records' headers as vec4 (one load each), leaves' numbers as floats.\n"
+      "layout(std430, binding = kSceneBinding) readonly buffer SceneTable {\n"
       "  float scene_table[];\n"
+      "};\n"
+      "layout(std430, binding = kSceneBinding) readonly buffer SceneRecords {\n"
+      "  vec4 scene_records[];\n"
       "};\n\n";
   for (std::size_t i = 0; i < templates_.size(); ++i)
     out += fmt::format("float table_leaf_{}(vec3 p, uint base) {{\n{}}}\n\n", i, templates_[i]);
@@ -81,23 +93,54 @@ std::string SceneTable::glsl(bool material_walk, std::size_t materials,
   out += "  }\n  return 1e30;\n}\n\n";
   // The walk: a record whose sphere is no nearer than d is skipped with its
   // subtree, as the straight-line code's early-outs do.
-  auto walk = [&](bool with_material) {
+  auto preorder = [&](bool with_material) {
     std::string f = with_material ? "void table_union_material(vec3 p, inout float d, inout uint m, uint i, uint end) {\n"
                                   : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
     f += "  while (i < end) {\n"
-         "    vec3 c = vec3(scene_table[i], scene_table[i + 1u], scene_table[i + 2u]);\n"
-         "    uint skip = uint(scene_table[i + 4u]);\n"
-         "    if (length(p - c) - scene_table[i + 3u] >= d) {\n      i = skip;\n      continue;\n    }\n"
-         "    float kind = scene_table[i + 5u];\n"
-         "    if (kind < 0.0) {\n      i += " + std::to_string(kTableRecordHeader) + "u;\n      continue;\n    }\n";
+         "    vec4 sphere = scene_records[i >> 2];\n"
+         "    vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material\n"
+         "    if (length(p - sphere.xyz) - sphere.w >= d) {\n      i = uint(header.x);\n      continue;\n    }\n"
+         "    if (header.y < 0.0) {\n      i += " + std::to_string(kTableRecordHeader) + "u;\n      continue;\n    }\n";
     if (with_material)
-      f += "    float leaf = table_leaf(uint(kind), p, i + " + std::to_string(kTableRecordHeader) + "u);\n"
-           "    if (leaf < d) {\n      d = leaf;\n      m = uint(scene_table[i + 6u]);\n    }\n";
+      f += "    float leaf = table_leaf(uint(header.y), p, i + " + std::to_string(kTableRecordHeader) + "u);\n"
+           "    if (leaf < d) {\n      d = leaf;\n      m = uint(header.z);\n    }\n";
     else
-      f += "    d = min(d, table_leaf(uint(kind), p, i + " + std::to_string(kTableRecordHeader) + "u));\n";
-    f += "    i = skip;\n  }\n}\n\n";
+      f += "    d = min(d, table_leaf(uint(header.y), p, i + " + std::to_string(kTableRecordHeader) + "u));\n";
+    f += "    i = uint(header.x);\n  }\n}\n\n";
     return f;
   };
+  const std::string header = std::to_string(kTableRecordHeader);
+  auto nearest_first = [&](bool with_material) {
+    std::string f = with_material ? "void table_union_material(vec3 p, inout float d, inout uint m, uint i, uint end) {\n"
+                                  : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
+    f += "  uint stack[" + std::to_string(kWalkStack) + "];\n  float stack_d[" + std::to_string(kWalkStack) +
+         "];\n  int top = 0;\n"
+         "  vec4 sphere = scene_records[i >> 2];\n"
+         "  float ds = length(p - sphere.xyz) - sphere.w;\n"
+         "  while (true) {\n"
+         "    if (ds < d) {\n"
+         "      vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material, second child\n"
+         "      if (header.y >= 0.0) {\n";
+    if (with_material)
+      f += "        float leaf = table_leaf(uint(header.y), p, i + " + header + "u);\n"
+           "        if (leaf < d) {\n          d = leaf;\n          m = uint(header.z);\n        }\n";
+    else
+      f += "        d = min(d, table_leaf(uint(header.y), p, i + " + header + "u));\n";
+    f += "      } else {\n"
+         "        uint a = i + " + header + "u, b = uint(header.w);\n"
+         "        vec4 sa = scene_records[a >> 2], sb = scene_records[b >> 2];\n"
+         "        float da = length(p - sa.xyz) - sa.w, db = length(p - sb.xyz) - sb.w;\n"
+         "        if (db < da) {\n          uint t = a; a = b; b = t;\n          float td = da; da = db; db = td;\n        }\n"
+         "        if (db < d) {\n          stack[top] = b;\n          stack_d[top] = db;\n          ++top;\n        }\n"
+         "        i = a;\n        ds = da;\n        continue;\n"
+         "      }\n"
+         "    }\n"
+         "    if (top == 0) break;\n"
+         "    --top;\n    i = stack[top];\n    ds = stack_d[top];\n"
+         "  }\n}\n\n";
+    return f;
+  };
+  auto walk = [&](bool with_material) { return order == TableWalk::NearestFirst ? nearest_first(with_material) : preorder(with_material); };
   out += walk(false);
   if (material_walk) {
     out += walk(true);

@@ -22,11 +22,20 @@
 
 namespace sdfc::codegen {
 
-// A record: 8 floats of header, then the leaf's values (none for an inner node).
+// How the table's hierarchy is walked.
+enum class TableWalk {
+  Off,           // no tables: every union is straight-line code
+  Preorder,      // records in order, skipping subtrees whose sphere cannot win (stackless)
+  NearestFirst,  // the nearer child first, the other on a small stack: d shrinks sooner, more is skipped
+};
+
+// A record: 8 floats of header, then the leaf's values (none for an inner node),
+// padded to a multiple of 4 so that every header is two aligned vec4 loads.
 //   [0..3] bounding sphere centre and radius (kUnboundedRadius: always entered)
 //   [4]    index of the record after this subtree (skip)
 //   [5]    template of a leaf, -1 for an inner union node
 //   [6]    the leaf's material, -1 when it has several
+//   [7]    an inner node's second child (its first is the next record)
 // Indices are stored as floats: exact below 2^24 floats (a 64 MiB table).
 constexpr std::uint32_t kTableRecordHeader = 8;
 constexpr float kUnboundedRadius = 1e30f;
@@ -58,11 +67,11 @@ class SceneTable {
   // The buffer declaration, the templates, table_leaf() and table_union();
   // with `material_walk` also table_union_material() and table_material(),
   // which returns material_name(i) for the scene's `materials` materials.
-  std::string glsl(bool material_walk, std::size_t materials,
+  std::string glsl(TableWalk walk, bool material_walk, std::size_t materials,
                    const std::function<std::string(std::uint32_t)>& material_name) const;
 
  private:
-  void add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range);
+  void add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range, int depth);
   int leaf_material(ir::NodeId id) const;  // -1: several
 
   const ir::Module& m_;
@@ -71,6 +80,7 @@ class SceneTable {
   std::map<std::uint32_t, Range> ranges_;      // by root node index
   std::map<std::string, int> template_ids_;    // template text → id, ids in first-seen order
   std::vector<std::string> templates_;         // by id
+  int max_depth_ = 0;                          // of inner nodes, for the nearest-first walk's stack
 };
 
 }  // namespace sdfc::codegen

@@ -138,7 +138,7 @@ class Emitter {
   // far: the rest of that subtree cannot win, so its code is skipped. With the
   // union-bvh pass the tree is a sphere hierarchy and most of it is skipped.
   Value union_with_early_outs(ir::NodeId root, const std::string& p) {
-    if (table_ && !in_table_ && union_leaves(root) > kSplitAbove) {
+    if (table_ && !in_table_ && union_leaves(root) > kTableAbove) {
       const SceneTable::Range& range = table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); });
       if (!track_) {
         std::string d = define("float", "d", "1e30", comment_);
@@ -200,6 +200,11 @@ class Emitter {
   static constexpr int kLeavesPerPart = 16;
   // Unions of up to this many operands stay in one function: easier to read.
   static constexpr int kSplitAbove = 64;
+  // Unions of more operands become a scene table (scene_table.h). Measured on
+  // the H100 at 1920x1080 (bench/results/nvidia-h100): grid64's 65 operands
+  // ran 1.58 ms as code, 2.45 ms as a table; grid256's 257, 11.3 ms as code,
+  // 4.3 ms as a table.
+  static constexpr int kTableAbove = 128;
 
   // Operands of the union tree rooted at `id` (1 for any other node).
   int union_leaves(ir::NodeId id) {
@@ -398,7 +403,7 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
   if (options.early_outs)
     spheres = std::make_shared<const std::vector<analysis::BoundingSphere>>(analysis::bounding_spheres(module));
   std::optional<SceneTable> table;
-  if (options.early_outs && options.tables) table.emplace(module, *spheres);
+  if (options.early_outs && options.tables != TableWalk::Off) table.emplace(module, *spheres);
 
   Emitter distance(module, false, describe, material_name);
   if (options.instrument) distance.instrument();
@@ -416,7 +421,7 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
     material_walk = material.material_walk_;
   }
   if (table && !table->empty()) {
-    out.table = table->glsl(material_walk, module.materials.size(), material_name);
+    out.table = table->glsl(options.tables, material_walk, module.materials.size(), material_name);
     out.table_data = table->data();
   }
   return out;

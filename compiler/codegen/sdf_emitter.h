@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/scene_table.h"
 #include "ir/ir.h"
 
 namespace sdfc::codegen {
@@ -27,7 +28,7 @@ struct SdfFunctions {
 struct SdfOptions {
   bool instrument = false;   // count primitive evaluations (benchmarks)
   bool early_outs = false;   // skip union operands whose bounding sphere cannot win
-  bool tables = true;        // with early_outs: large unions as a scene table
+  TableWalk tables = TableWalk::NearestFirst;  // with early_outs: large unions as a scene table
 };
 
 // `describe` turns a node origin into a short comment ("line 4"), or "".

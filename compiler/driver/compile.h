@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "codegen/scene_table.h"
 #include "ir/ir.h"
 
 namespace sdfc {
@@ -26,9 +27,10 @@ struct CompileOptions {
   // Benchmarks: count primitive evaluations per pixel; the shader then writes
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.
   bool instrument_evaluations = false;
-  // -O: unions of more than 64 operands as a scene table (codegen/scene_table.h);
-  // off keeps them straight-line code (the bench's O-code variant compares).
-  bool scene_tables = true;
+  // -O: unions of more than 128 operands as a scene table walked this way
+  // (codegen/scene_table.h); Off keeps them straight-line code. The bench's
+  // O-code and O-preorder variants compare.
+  codegen::TableWalk scene_tables = codegen::TableWalk::NearestFirst;
   // "NAME=VALUE": live parameter values instead of their defaults
   // (driver/parameter_values.h); the runtime pushes them, the interpreter
   // bakes them into its scene buffer.

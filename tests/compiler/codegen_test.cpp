@@ -134,7 +134,7 @@ codegen::GlslShader shader_of(const std::string& scene, bool optimize = true) {
 }
 
 TEST(Codegen, LargeUnionsBecomeASceneTableWithOneTemplatePerShape) {
-  codegen::GlslShader large = shader_of(row_of_objects(100));
+  codegen::GlslShader large = shader_of(row_of_objects(200));
   EXPECT_TRUE(has(large.text, "table_union(p, d0, 0u, "));
   EXPECT_TRUE(has(large.text, "table_union_material(p, "));
   // Spheres at the origin need no transform: 3 shapes (sphere at the origin,
@@ -142,30 +142,42 @@ TEST(Codegen, LargeUnionsBecomeASceneTableWithOneTemplatePerShape) {
   EXPECT_EQ(occurrences(large.text, "float table_leaf_"), 3) << large.text;
   EXPECT_EQ(occurrences(large.text, "= sd_sphere(") + occurrences(large.text, "= sd_box("), 3);
   EXPECT_FALSE(has(large.text, "18.0")) << "positions are data, not literals";
-  // Records: 100 leaves and 99 inner nodes of 8 header floats, plus each leaf's numbers.
-  EXPECT_GT(large.scene_table.size(), 199u * 8);
+  // Records: 200 leaves and 199 inner nodes of 8 header floats, plus each leaf's numbers.
+  EXPECT_GT(large.scene_table.size(), 399u * 8);
+  EXPECT_EQ(large.scene_table.size() % 4, 0u) << "records are vec4-aligned";
   // The ir root of the scene's objects is the union; each inner node skips to past its subtree.
   const std::vector<float>& t = large.scene_table;
   EXPECT_EQ(t[4], static_cast<float>(t.size())) << "the root's subtree is the whole table";
 
-  EXPECT_TRUE(shader_of(row_of_objects(40)).scene_table.empty()) << "a union of 40 stays code";
-  EXPECT_TRUE(shader_of(row_of_objects(100), false).scene_table.empty()) << "-O0 has no early-outs and no table";
+  EXPECT_TRUE(shader_of(row_of_objects(100)).scene_table.empty()) << "a union of 100 stays code";
+  EXPECT_TRUE(shader_of(row_of_objects(200), false).scene_table.empty()) << "-O0 has no early-outs and no table";
 }
 
 // A leaf of two materials (a smooth blend) cannot be a single table material:
 // the distance is still a table walk, the material stays code, in parts.
 TEST(Codegen, MixedMaterialLeavesKeepTheMaterialAsCode) {
-  std::string scene = row_of_objects(99) + "sphere { position 50 0 0; material a\n sphere { position 50 1 0; material b; blend smooth 0.5 } }\n";
+  std::string scene = row_of_objects(199) + "sphere { position 50 0 0; material a\n sphere { position 50 1 0; material b; blend smooth 0.5 } }\n";
   std::string g = glsl_of(scene);
   EXPECT_TRUE(has(g, "table_union(p, d0, 0u, "));
   EXPECT_FALSE(has(g, "table_union_material"));
   EXPECT_TRUE(has(g, "void scene_material_part"));
 }
 
-TEST(Codegen, SplitShaderCompilesAndValidates) {
-  CompileOutput out = compile_source("row.sdf", row_of_objects(100), {});
-  ASSERT_TRUE(out.ok) << out.diagnostics;
-  EXPECT_EQ(backend::validate_spirv(out.spirv), "");
+// Between 65 and 128 operands a union stays code, split into part functions
+// of at most 16 operands (glslang and spirv-opt grow faster than linearly
+// with one function's size); both forms compile and validate.
+TEST(Codegen, MidSizedUnionsAreSplitIntoPartFunctions) {
+  std::string g = glsl_of(row_of_objects(100));
+  EXPECT_GE(occurrences(g, "void scene_distance_part"), 100 / 16);
+  EXPECT_GE(occurrences(g, "void scene_material_part"), 100 / 16);
+  EXPECT_EQ(occurrences(g, "= sd_sphere(") + occurrences(g, "= sd_box("), 2 * 100) << "each object once per function";
+  EXPECT_FALSE(has(glsl_of(row_of_objects(60)), "_part")) << "60 operands stay one function";
+  for (int objects : {100, 200}) {
+    CompileOutput out = compile_source("row.sdf", row_of_objects(objects), {});
+    ASSERT_TRUE(out.ok) << out.diagnostics;
+    EXPECT_EQ(backend::validate_spirv(out.spirv), "") << objects;
+    EXPECT_EQ(out.scene_buffer.empty(), objects <= 128) << objects;
+  }
 }
 
 }  // namespace

@@ -399,12 +399,12 @@ namespace {
 // too: sdfc writes the table beside the .spv and sdfr reads it from there.
 TEST_F(InterpretCli, SpecializedSceneTableTravelsBesideTheShader) {
   std::string scene = "camera { position 9 14 -12; target 9 0 9 }\nplane { }\n";
-  for (int i = 0; i < 100; ++i)
+  for (int i = 0; i < 150; ++i)
     scene += "sphere { radius 0.7; position " + std::to_string(2 * (i % 10)) + " 0.7 " + std::to_string(2 * (i / 10)) + " }\n";
   std::ofstream(path("big.sdf")) << scene;
   ASSERT_EQ(run(SDFC_BINARY, path("big.sdf") + " -o " + path("big.spv")), 0) << err();
   ASSERT_TRUE(fs::exists(path("big.spv.scene")));
-  EXPECT_GT(fs::file_size(path("big.spv.scene")), 100u * 8 * sizeof(float));
+  EXPECT_GT(fs::file_size(path("big.spv.scene")), 150u * 8 * sizeof(float));
   ASSERT_EQ(run(SDFR_BINARY, "--validation --size 32x24 " + path("big.sdf") + " -o " + path("a.png")), 0) << err();
   ASSERT_EQ(run(SDFR_BINARY, "--validation --size 32x24 " + path("big.spv") + " -o " + path("b.png")), 0) << err();
   EXPECT_EQ(read(path("a.png")), read(path("b.png")));

@@ -56,15 +56,15 @@ TEST_P(ExampleRender, GpuMatchesCpuReferenceWithoutValidationMessages) {
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleRender, ::testing::ValuesIn(examples()),
                          [](const auto& info) { return info.param; });
 
-// 100 objects: at -O the union becomes a scene table (codegen test
+// 150 objects: at -O the union becomes a scene table (codegen test
 // LargeUnionsBecomeASceneTableWithOneTemplatePerShape). It must render like
 // the reference, and like -O0's straight-line code in colour too.
 TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
   std::string scene =
-      "camera { position 9 14 -12; target 9 0 9; fov 60 }\nrender { max_steps 200 }\n"
+      "camera { position 9 16 -10; target 9 0 14; fov 60 }\nrender { max_steps 200 }\n"
       "directional_light { direction -0.3 -1 0.4; shadows on }\n"
       "material red { diffuse 0.9 0.2 0.2 }\nmaterial blue { diffuse 0.2 0.3 0.9 }\nplane { }\n";
-  for (int i = 0; i < 100; ++i)
+  for (int i = 0; i < 150; ++i)
     scene += std::string(i % 2 ? "box { size 1.2" : "sphere { radius 0.7") + "; position " + std::to_string(2 * (i % 10)) +
              " 0.7 " + std::to_string(2 * (i / 10)) + "; material " + (i % 3 ? "red" : "blue") + " }\n";
   CompileOutput optimized = compile(scene), unoptimized = compile(scene, false);
@@ -86,6 +86,15 @@ TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
               both_hit);
   EXPECT_GT(both_hit, std::size_t{kSize} * kSize / 2);
   EXPECT_LE(colour_differs, both_hit / 200);
+
+  // The stackless preorder walk finds the same surfaces.
+  CompileOptions preorder;
+  preorder.scene_tables = codegen::TableWalk::Preorder;
+  CompileOutput walked = compile_source("table.sdf", scene, preorder);
+  ASSERT_TRUE(walked.ok) << walked.diagnostics;
+  ASSERT_NE(walked.glsl, optimized.glsl);
+  rt::Frame o2 = render(walked, iface::kViewShaded);
+  expect_matches_reference("scene_table_preorder", o2, *walked.module);
   EXPECT_TRUE(context().validation_messages().empty());
 }
 
