@@ -319,8 +319,8 @@ void warm_up(const rt::VulkanContext& context, const std::vector<bench::Variant>
 bench::PlotSpec plot_spec(const bench::RunInfo& info, const std::vector<bench::Result>& results) {
   bench::PlotSpec spec;
   spec.title = "GPU time vs primitives (grid scenes)";
-  spec.subtitle = fmt::format("median of {} frames after {} warm-up, shaded view - {} ({}) - {}", info.frames,
-                              info.warmup, info.device, info.device_type, info.started_at);
+  spec.subtitle = fmt::format("median of {} frames after {}+ warm-up frames (300 ms or more), shaded view - {} ({}) - {}",
+                              info.frames, info.warmup, info.device, info.device_type, info.started_at);
   spec.x_label = "primitives in the scene (log)";
   spec.y_label = "GPU time, ms (log)";
   for (const std::string& size : info.sizes) {

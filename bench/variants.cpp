@@ -7,7 +7,7 @@ namespace {
 // per instrumentation flag), so a scene's compile time is its IR passes and
 // encoding; the first scene also reports the one-time glslang cost.
 Variant compiled(std::string name, bool optimize, Backend backend = Backend::Specialized,
-                 codegen::TableWalk scene_tables = codegen::TableWalk::NearestFirst) {
+                 codegen::TableWalk scene_tables = codegen::TableWalk::Preorder) {
   return Variant{std::move(name),
                  [optimize, backend, scene_tables](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
                    CompileOptions options;
@@ -35,15 +35,16 @@ std::vector<std::string> known_variant_ids() {
   // the hierarchy buys from what specialization buys.
   // "O-code": -O with every union as straight-line code (no scene table), the
   // measurement behind the table threshold.
-  // "O-preorder": tables walked in record order (stackless) instead of nearest first.
-  return {"O0", "O", "O-code", "O-preorder", "interpret", "interpret-O"};
+  // "O-nearest": tables walked nearer child first (a small stack) instead of
+  // in record order.
+  return {"O0", "O", "O-code", "O-nearest", "interpret", "interpret-O"};
 }
 
 std::optional<Variant> make_variant(const std::string& id) {
   if (id == "O0") return compiled("-O0", false);
   if (id == "O") return compiled("-O", true);
   if (id == "O-code") return compiled("-O code", true, Backend::Specialized, codegen::TableWalk::Off);
-  if (id == "O-preorder") return compiled("-O preorder", true, Backend::Specialized, codegen::TableWalk::Preorder);
+  if (id == "O-nearest") return compiled("-O nearest", true, Backend::Specialized, codegen::TableWalk::NearestFirst);
   if (id == "interpret") return compiled("interpret", false, Backend::Interpret);
   if (id == "interpret-O") return compiled("interpret-O", true, Backend::Interpret);
   return std::nullopt;
