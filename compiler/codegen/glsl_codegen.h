@@ -13,7 +13,7 @@ struct GlslOptions {
   const SourceFile* source = nullptr;  // for "line N" comments; optional
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
   bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
-  TableWalk scene_tables = TableWalk::NearestFirst;  // with early_outs: large unions as a scene table
+  TableWalk scene_tables = TableWalk::Preorder;  // with early_outs: large unions as a scene table
 };
 
 struct GlslShader {

@@ -4,12 +4,14 @@
 // operand's code is a template shared by every operand of the same shape,
 // reading its numbers from its record.
 //
-// Why: as straight-line code a 1000-object union is a 1.5 MB shader. On the
-// H100 it then ran 210x slower than a 16-object grid while evaluating about
-// as many primitives per pixel (the code no longer fits the instruction
-// caches), the driver took 42 s to build its pipeline and glslang seconds to
-// compile it. As a table the shader's size depends on the shapes, not on
-// their number. Small unions stay straight-line code with literal constants.
+// Why (H100, 1920x1080, bench/results/nvidia-h100): as straight-line code the
+// 1025-object grid is a 1.5 MB shader that ran 60 ms a frame, 210x the
+// 17-object grid while evaluating about as many primitives per pixel (the
+// code outgrows the instruction caches); its pipeline took 42 s to build and
+// it took 2.9 s to compile. As a table: 8.6 ms, 0.13 s, 30 ms, and 24 KB of
+// SPIR-V: the shader's size depends on the shapes, not on their number. Below
+// the threshold (sdf_emitter.cpp) straight-line code with literal constants is
+// faster (65 objects: 1.58 ms as code, 2.45 ms as a table) and stays.
 #pragma once
 #include <cstdint>
 #include <functional>

@@ -28,7 +28,7 @@ struct SdfFunctions {
 struct SdfOptions {
   bool instrument = false;   // count primitive evaluations (benchmarks)
   bool early_outs = false;   // skip union operands whose bounding sphere cannot win
-  TableWalk tables = TableWalk::NearestFirst;  // with early_outs: large unions as a scene table
+  TableWalk tables = TableWalk::Preorder;  // with early_outs: large unions as a scene table
 };
 
 // `describe` turns a node origin into a short comment ("line 4"), or "".

@@ -28,9 +28,10 @@ struct CompileOptions {
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.
   bool instrument_evaluations = false;
   // -O: unions of more than 128 operands as a scene table walked this way
-  // (codegen/scene_table.h); Off keeps them straight-line code. The bench's
-  // O-code and O-preorder variants compare.
-  codegen::TableWalk scene_tables = codegen::TableWalk::NearestFirst;
+  // (codegen/scene_table.h); Off keeps them straight-line code. Preorder is
+  // the walk measured on the H100; the bench's O-code and O-nearest variants
+  // compare the others.
+  codegen::TableWalk scene_tables = codegen::TableWalk::Preorder;
   // "NAME=VALUE": live parameter values instead of their defaults
   // (driver/parameter_values.h); the runtime pushes them, the interpreter
   // bakes them into its scene buffer.
