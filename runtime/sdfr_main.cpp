@@ -148,9 +148,15 @@ std::optional<Shader> load_shader(const Options& options) {
   if (interpret) {
     shader.scene_buffer = load_scene_buffer(options.input);
     if (shader.scene_buffer.empty()) return std::nullopt;
-  } else if (std::filesystem::exists(options.input.string() + ".scene")) {
-    // A specialized shader with a scene table (large unions as data).
-    std::ifstream in(options.input.string() + ".scene", std::ios::binary);
+  } else if (rt::declares_binding(shader.spirv, sdfc::iface::kSceneBinding)) {
+    // A specialized shader with a scene table (large unions as data): sdfc wrote it beside.
+    const std::string table = options.input.string() + ".scene";
+    if (!std::filesystem::exists(table)) {
+      fmt::print(stderr, "error: '{}' reads a scene table; '{}' (written by sdfc beside it) is missing\n",
+                 options.input.string(), table);
+      return std::nullopt;
+    }
+    std::ifstream in(table, std::ios::binary);
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     const auto* begin = reinterpret_cast<const std::byte*>(text.data());
     shader.scene_buffer.assign(begin, begin + text.size());

@@ -408,6 +408,11 @@ TEST_F(InterpretCli, SpecializedSceneTableTravelsBesideTheShader) {
   ASSERT_EQ(run(SDFR_BINARY, "--validation --size 32x24 " + path("big.sdf") + " -o " + path("a.png")), 0) << err();
   ASSERT_EQ(run(SDFR_BINARY, "--validation --size 32x24 " + path("big.spv") + " -o " + path("b.png")), 0) << err();
   EXPECT_EQ(read(path("a.png")), read(path("b.png")));
+  // Without its table the shader cannot render: a clear error, no picture.
+  fs::remove(path("big.spv.scene"));
+  EXPECT_EQ(run(SDFR_BINARY, "--size 8x8 " + path("big.spv") + " -o " + path("c.png")), 1);
+  EXPECT_NE(err().find("reads a scene table"), std::string::npos) << err();
+  EXPECT_FALSE(fs::exists(path("c.png")));
   // A small scene has no table.
   ASSERT_EQ(run(SDFC_BINARY, path("s.sdf") + " -o " + path("small.spv")), 0) << err();
   EXPECT_FALSE(fs::exists(path("small.spv.scene")));

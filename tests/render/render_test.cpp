@@ -87,14 +87,14 @@ TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
   EXPECT_GT(both_hit, std::size_t{kSize} * kSize / 2);
   EXPECT_LE(colour_differs, both_hit / 200);
 
-  // The stackless preorder walk finds the same surfaces.
-  CompileOptions preorder;
-  preorder.scene_tables = codegen::TableWalk::Preorder;
-  CompileOutput walked = compile_source("table.sdf", scene, preorder);
+  // The nearest-first walk finds the same surfaces.
+  CompileOptions nearest;
+  nearest.scene_tables = codegen::TableWalk::NearestFirst;
+  CompileOutput walked = compile_source("table.sdf", scene, nearest);
   ASSERT_TRUE(walked.ok) << walked.diagnostics;
   ASSERT_NE(walked.glsl, optimized.glsl);
   rt::Frame o2 = render(walked, iface::kViewShaded);
-  expect_matches_reference("scene_table_preorder", o2, *walked.module);
+  expect_matches_reference("scene_table_nearest_first", o2, *walked.module);
   EXPECT_TRUE(context().validation_messages().empty());
 }
 
