@@ -53,6 +53,7 @@ class Emitter {
     leaf.early_outs_ = early_outs_;
     leaf.spheres_ = spheres_;
     leaf.in_table_ = true;
+    leaf.in_part_ = true;  // a template is one function: no part functions inside it
     TableCapture capture;
     Value v = leaf.node(id, "p");
     snippets.insert(leaf.snippets.begin(), leaf.snippets.end());

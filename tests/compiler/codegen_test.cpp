@@ -153,6 +153,20 @@ TEST(Codegen, LargeUnionsBecomeASceneTableWithOneTemplatePerShape) {
   EXPECT_TRUE(shader_of(row_of_objects(200), false).scene_table.empty()) << "-O0 has no early-outs and no table";
 }
 
+// A table leaf that is itself a large union (a rotated group of 70) is one
+// template function with the group's early-outs inside: no tables or part
+// functions nest in it.
+TEST(Codegen, LargeUnionInsideATableLeafStaysOneTemplate) {
+  std::string scene = row_of_objects(150) + "group { rotate 0 30 0; position 0 5 0\n";
+  for (int i = 0; i < 70; ++i) scene += fmt::format(" sphere {{ radius 0.3; position {} 0 0; material a }}\n", i);
+  scene += "}\n";
+  CompileOutput out = compile_source("nested.sdf", scene, {});
+  ASSERT_TRUE(out.ok) << out.diagnostics;
+  EXPECT_FALSE(has(out.glsl, "_part")) << "a part inside a template would be lost";
+  EXPECT_EQ(occurrences(out.glsl, "table_union(p, "), 1);
+  EXPECT_EQ(backend::validate_spirv(out.spirv), "");
+}
+
 // A leaf of two materials (a smooth blend) cannot be a single table material:
 // the distance is still a table walk, the material stays code, in parts.
 TEST(Codegen, MixedMaterialLeavesKeepTheMaterialAsCode) {
