@@ -1,5 +1,6 @@
 #include "codegen/glsl_literals.h"
 
+#include <array>
 #include <charconv>
 #include <stdexcept>
 
@@ -33,7 +34,9 @@ std::string float_literal(double value) {
 }
 
 std::string vec3_literal(double x, double y, double z) {
-  return fmt::format("vec3({}, {}, {})", float_literal(x), float_literal(y), float_literal(z));
+  // A braced list is evaluated left to right (a TableCapture records x, y, z in order).
+  const std::array<std::string, 3> c{float_literal(x), float_literal(y), float_literal(z)};
+  return fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]);
 }
 
 std::string vec3_literal(const ir::Vec3& v) { return vec3_literal(v.x, v.y, v.z); }

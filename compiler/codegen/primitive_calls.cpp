@@ -10,18 +10,17 @@
 
 namespace sdfc::codegen {
 
-namespace {
-
-std::string vec2_literal(double x, double y) { return fmt::format("vec2({}, {})", float_literal(x), float_literal(y)); }
-
-}  // namespace
-
 // Argument order follows each sd_ function in shaders/sdf/; the params are
 // laid out in ir/op_info.cpp.
 std::string primitive_call(const ir::Node& n, std::string_view p) {
-  const auto& k = n.params;
-  auto f = [&](int i) { return param_text(n, i); };  // a literal, or a live parameter
-  auto v3 = [&](int i) { return vec3_literal(k[i], k[i + 1], k[i + 2]); };
+  // Every param's text first, in index order: a TableCapture then records the
+  // values in that order whatever order fmt::format evaluates its arguments in.
+  std::vector<std::string> t;
+  for (const ir::ParamField& field : ir::op_info(n.op).params)
+    for (int c = 0; c < field.width; ++c) t.push_back(param_text(n, static_cast<int>(t.size())));
+  auto f = [&](int i) { return t.at(static_cast<std::size_t>(i)); };  // a literal, or a live parameter
+  auto v2 = [&](int i, int j) { return fmt::format("vec2({}, {})", f(i), f(j)); };
+  auto v3 = [&](int i) { return fmt::format("vec3({}, {}, {})", f(i), f(i + 1), f(i + 2)); };
   switch (n.op) {
     case ir::Op::Sphere: return fmt::format("sd_sphere({}, {})", p, f(0));
     case ir::Op::Box: return fmt::format("sd_box({}, {})", p, v3(0));
@@ -29,7 +28,7 @@ std::string primitive_call(const ir::Node& n, std::string_view p) {
     case ir::Op::BoxFrame: return fmt::format("sd_box_frame({}, {}, {})", p, v3(0), f(3));
     case ir::Op::Torus: return fmt::format("sd_torus({}, vec2({}, {}))", p, f(0), f(1));
     case ir::Op::CappedTorus:
-      return fmt::format("sd_capped_torus({}, {}, {}, {})", p, vec2_literal(k[2], k[3]), f(0), f(1));
+      return fmt::format("sd_capped_torus({}, {}, {}, {})", p, v2(2, 3), f(0), f(1));
     case ir::Op::Link: return fmt::format("sd_link({}, {}, {}, {})", p, f(0), f(1), f(2));
     case ir::Op::InfiniteCylinder: return fmt::format("sd_infinite_cylinder({}, {})", p, f(0));
     case ir::Op::Cylinder: return fmt::format("sd_cylinder({}, {}, {})", p, f(0), f(1));
@@ -37,10 +36,10 @@ std::string primitive_call(const ir::Node& n, std::string_view p) {
     case ir::Op::Cone: return fmt::format("sd_cone({}, {}, {})", p, f(0), f(1));
     case ir::Op::CappedCone: return fmt::format("sd_capped_cone({}, {}, {}, {})", p, f(0), f(1), f(2));
     case ir::Op::RoundCone:
-      return fmt::format("sd_round_cone({}, {}, {}, {}, {}, {})", p, f(0), f(1), f(2), f(3), vec2_literal(k[4], k[5]));
+      return fmt::format("sd_round_cone({}, {}, {}, {}, {}, {})", p, f(0), f(1), f(2), f(3), v2(4, 5));
     case ir::Op::Plane: return fmt::format("sd_plane({}, {})", p, v3(0));
-    case ir::Op::HexPrism: return fmt::format("sd_hex_prism({}, {})", p, vec2_literal(k[0], k[1]));
-    case ir::Op::TriPrism: return fmt::format("sd_tri_prism({}, {})", p, vec2_literal(k[0], k[1]));
+    case ir::Op::HexPrism: return fmt::format("sd_hex_prism({}, {})", p, v2(0, 1));
+    case ir::Op::TriPrism: return fmt::format("sd_tri_prism({}, {})", p, v2(0, 1));
     case ir::Op::Capsule: return fmt::format("sd_capsule({}, {}, {})", p, f(0), f(1));
     case ir::Op::Ellipsoid: return fmt::format("sd_ellipsoid({}, {})", p, v3(0));
     case ir::Op::Octahedron: return fmt::format("sd_octahedron({}, {})", p, f(0));

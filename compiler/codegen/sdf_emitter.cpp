@@ -1,5 +1,6 @@
 #include "codegen/sdf_emitter.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -100,7 +101,10 @@ class Emitter {
         return select(n, p, fmt::format("chamfer_union({{a}}, {{b}}, {})", float_literal(k[0])), "{a} <= {b}");
       case ir::Op::StairsUnion:
         snippets.insert("ops/stairs.glsl");
-        return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])), "{a} <= {b}");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
+        return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
+      }
       case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", value(n, 0)));
       case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[0])));
       case ir::Op::Displace: {
@@ -323,7 +327,10 @@ class Emitter {
       std::string x = fmt::format("{}.{}", p, "xyz"[i]);
       if (k[i] == 0) c[i] = x;
       else if (k[3 + i] == 0) c[i] = fmt::format("repeat_axis({}, {})", x, float_literal(k[i]));
-      else c[i] = fmt::format("repeat_axis_limited({}, {}, {})", x, float_literal(k[i]), float_literal(k[3 + i]));
+      else {
+        const std::array<std::string, 2> l{float_literal(k[i]), float_literal(k[3 + i])};  // in order (TableCapture)
+        c[i] = fmt::format("repeat_axis_limited({}, {}, {})", x, l[0], l[1]);
+      }
     }
     return domain_op(n, fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]));
   }
@@ -335,15 +342,19 @@ class Emitter {
     std::string comment = comment_;
     std::string q;
     if (linear_is_identity) {
-      std::string offset = n.has_parameters() ? fmt::format("vec3({}, {}, {})", value(n, 9), value(n, 10), value(n, 11))
-                                              : vec3_literal(k[9], k[10], k[11]);
+      const std::array<std::string, 3> o{value(n, 9), value(n, 10), value(n, 11)};  // in order (TableCapture)
+      std::string offset = fmt::format("vec3({}, {}, {})", o[0], o[1], o[2]);
       q = define("vec3", "p", fmt::format("{} + {}", p, offset), comment);
     } else {
       // GLSL's mat3 constructor takes columns; the IR stores rows.
+      // A braced list keeps the capture order (TableCapture).
+      const std::array<std::string, 10> c{float_literal(k[0]), float_literal(k[3]), float_literal(k[6]),
+                                          float_literal(k[1]), float_literal(k[4]), float_literal(k[7]),
+                                          float_literal(k[2]), float_literal(k[5]), float_literal(k[8]),
+                                          vec3_literal(k[9], k[10], k[11])};
       q = define("vec3", "p",
-                 fmt::format("mat3({}, {}, {}, {}, {}, {}, {}, {}, {}) * {} + {}", float_literal(k[0]), float_literal(k[3]),
-                             float_literal(k[6]), float_literal(k[1]), float_literal(k[4]), float_literal(k[7]),
-                             float_literal(k[2]), float_literal(k[5]), float_literal(k[8]), p, vec3_literal(k[9], k[10], k[11])),
+                 fmt::format("mat3({}, {}, {}, {}, {}, {}, {}, {}, {}) * {} + {}", c[0], c[1], c[2], c[3], c[4], c[5], c[6],
+                             c[7], c[8], p, c[9]),
                  comment);
     }
     Value inner = node(n.operands[0], q);

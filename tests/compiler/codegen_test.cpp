@@ -142,6 +142,8 @@ TEST(Codegen, LargeUnionsBecomeASceneTableWithOneTemplatePerShape) {
   EXPECT_EQ(occurrences(large.text, "float table_leaf_"), 3) << large.text;
   EXPECT_EQ(occurrences(large.text, "= sd_sphere(") + occurrences(large.text, "= sd_box("), 3);
   EXPECT_FALSE(has(large.text, "18.0")) << "positions are data, not literals";
+  EXPECT_TRUE(has(large.text, "vec3(scene_table[base + 0u], scene_table[base + 1u], scene_table[base + 2u])"))
+      << "a template reads its numbers in order, whatever the C++ compiler's argument order";
   // Records: 200 leaves and 199 inner nodes of 8 header floats, plus each leaf's numbers.
   EXPECT_GT(large.scene_table.size(), 399u * 8);
   EXPECT_EQ(large.scene_table.size() % 4, 0u) << "records are vec4-aligned";
