@@ -154,16 +154,23 @@ sdfc::CompileTimings median_timings(const std::vector<sdfc::CompileTimings>& run
   return t;
 }
 
-// Mean of channel 0 (primitive evaluations in an instrumented build) and the fraction of hits.
-std::pair<double, double> evaluation_stats(const rt::Frame& frame) {
+// From a frame of an instrumented build: the means of channel 0 (primitive
+// evaluations) and channel 1 (bounding-sphere tests), and the fraction of hits.
+struct EvaluationStats {
+  double evaluations = 0, bound_tests = 0, hit_fraction = 0;
+};
+
+EvaluationStats evaluation_stats(const rt::Frame& frame) {
   const std::size_t pixels = std::size_t{frame.width} * frame.height;
-  double evaluations = 0;
+  double evaluations = 0, tests = 0;
   std::size_t hits = 0;
   for (std::size_t i = 0; i < pixels; ++i) {
     evaluations += frame.pixels[4 * i];
+    tests += frame.pixels[4 * i + 1];
     hits += frame.pixels[4 * i + 3] >= 0 ? 1 : 0;
   }
-  return {evaluations / static_cast<double>(pixels), static_cast<double>(hits) / static_cast<double>(pixels)};
+  const auto n = static_cast<double>(pixels);
+  return {evaluations / n, tests / n, static_cast<double>(hits) / n};
 }
 
 // A prepared shader as a pipeline and renderer (both live in the optionals).
@@ -275,12 +282,16 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
 
       if (counting_renderer) {
         const rt::Frame shaded = counting_renderer->render(size.width, size.height, iface::kViewShaded, 1, true);
-        std::tie(r.evals_per_pixel, r.hit_fraction) = evaluation_stats(shaded);
+        const EvaluationStats stats = evaluation_stats(shaded);
+        r.evals_per_pixel = stats.evaluations;
+        r.bound_tests_per_pixel = stats.bound_tests;
+        r.hit_fraction = stats.hit_fraction;
         const rt::Frame march = counting_renderer->render(size.width, size.height, iface::kViewDistance, 1, true);
-        r.march_evals_per_pixel = evaluation_stats(march).first;
+        r.march_evals_per_pixel = evaluation_stats(march).evaluations;
         if (r.hit_fraction == 0) progress(fmt::format("{}: warning: no primary ray hit anything", tag));
       } else {
-        r.evals_per_pixel = r.march_evals_per_pixel = r.hit_fraction = std::numeric_limits<double>::quiet_NaN();
+        r.evals_per_pixel = r.march_evals_per_pixel = r.bound_tests_per_pixel = r.hit_fraction =
+            std::numeric_limits<double>::quiet_NaN();
       }
       r.ok = true;
       progress(fmt::format("{} {}: gpu {} ms (median), {:.1f} evaluations/pixel", tag, size.text(),

@@ -26,6 +26,7 @@ struct Result {
   Summary gpu_ms;                       // over the measured frames; count 0 without timestamps
   double evals_per_pixel = 0;           // shaded view of the instrumented build; NaN: n/a
   double march_evals_per_pixel = 0;     // distance view (primary rays only); NaN: n/a
+  double bound_tests_per_pixel = 0;     // bounding-sphere tests, shaded view (early-outs, table records); NaN: n/a
   double hit_fraction = 0;              // pixels whose primary ray hit; NaN: n/a
   std::size_t non_finite = 0;           // NaN/Inf floats in the read-back frame
 

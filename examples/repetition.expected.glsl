@@ -22,9 +22,10 @@ using uint = std::uint32_t;
 // Storage buffer of vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
 // the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, 0, 0, t) instead.
+// instrument_evaluations writes (primitive evaluations, bounding-sphere
+// tests, 0, t) instead.
 const uint kOutputBinding = 0;
-const uint kSceneBinding = 1;  // optional read-only storage buffer: the scene as data (interpreter)
+const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
 
@@ -199,7 +200,7 @@ void main() {
   vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
   if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
 #ifdef SDFC_INSTRUMENTED
-  color = vec3(float(g_primitive_evaluations), 0.0, 0.0);
+  color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
   out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
 }

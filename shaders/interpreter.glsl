@@ -213,6 +213,9 @@ float scene_distance(vec3 p) {
         break;
       case kOpSkipUnlessCloser: {
         vec4 s = scene_vec4(at);
+#ifdef SDFC_INSTRUMENTED
+        g_bound_tests += 1u;
+#endif
         if (!(length(p - s.xyz) - s.w < top)) pc = head.z;
         break;
       }

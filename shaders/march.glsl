@@ -57,7 +57,7 @@ void main() {
   vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
   if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
 #ifdef SDFC_INSTRUMENTED
-  color = vec3(float(g_primitive_evaluations), 0.0, 0.0);
+  color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
   out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
 }

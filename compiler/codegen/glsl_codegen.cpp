@@ -99,7 +99,8 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   out += embedded::file("interface.h");
   out += "\n" + scene_constants(m) + "\n";
   if (options.instrument_evaluations)
-    out += "// Instrumented build: every primitive evaluation is counted.\n#define SDFC_INSTRUMENTED 1\nuint g_primitive_evaluations = 0u;\n\n";
+    out += "// Instrumented build: every primitive evaluation and bounding-sphere test is counted.\n"
+           "#define SDFC_INSTRUMENTED 1\nuint g_primitive_evaluations = 0u;\nuint g_bound_tests = 0u;\n\n";
   out += std::string(embedded::file("material.glsl")) + "\n";
   out += material_constants(m) + "\n";
   for (const std::string& snippet : sdf.snippets) out += std::string(embedded::file(snippet)) + "\n";

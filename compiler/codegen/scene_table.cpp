@@ -98,7 +98,8 @@ std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t ma
                                   : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
     f += "  while (i < end) {\n"
          "    vec4 sphere = scene_records[i >> 2];\n"
-         "    vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material\n"
+         "    vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material\n" +
+         std::string(with_material ? "" : "#ifdef SDFC_INSTRUMENTED\n    g_bound_tests += 1u;\n#endif\n") +
          "    if (length(p - sphere.xyz) - sphere.w >= d) {\n      i = uint(header.x);\n      continue;\n    }\n"
          "    if (header.y < 0.0) {\n      i += " + std::to_string(kTableRecordHeader) + "u;\n      continue;\n    }\n";
     if (with_material)
@@ -116,7 +117,8 @@ std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t ma
     f += "  uint stack[" + std::to_string(kWalkStack) + "];\n  float stack_d[" + std::to_string(kWalkStack) +
          "];\n  int top = 0;\n"
          "  vec4 sphere = scene_records[i >> 2];\n"
-         "  float ds = length(p - sphere.xyz) - sphere.w;\n"
+         "  float ds = length(p - sphere.xyz) - sphere.w;\n" +
+         std::string(with_material ? "" : "#ifdef SDFC_INSTRUMENTED\n  g_bound_tests += 1u;\n#endif\n") +
          "  while (true) {\n"
          "    if (ds < d) {\n"
          "      vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material, second child\n"
@@ -128,7 +130,8 @@ std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t ma
       f += "        d = min(d, table_leaf(uint(header.y), p, i + " + header + "u));\n";
     f += "      } else {\n"
          "        uint a = i + " + header + "u, b = uint(header.w);\n"
-         "        vec4 sa = scene_records[a >> 2], sb = scene_records[b >> 2];\n"
+         "        vec4 sa = scene_records[a >> 2], sb = scene_records[b >> 2];\n" +
+         std::string(with_material ? "" : "#ifdef SDFC_INSTRUMENTED\n        g_bound_tests += 2u;\n#endif\n") +
          "        float da = length(p - sa.xyz) - sa.w, db = length(p - sb.xyz) - sb.w;\n"
          "        if (db < da) {\n          uint t = a; a = b; b = t;\n          float td = da; da = db; db = td;\n        }\n"
          "        if (db < d) {\n          stack[top] = b;\n          stack_d[top] = db;\n          ++top;\n        }\n"

@@ -245,6 +245,7 @@ class Emitter {
 
   void open_guard(const analysis::BoundingSphere& s, const std::string& p, const std::string& best) {
     std::string from_centre = s.center == ir::Vec3{} ? p : fmt::format("{} - {}", p, vec3_literal(s.center));
+    if (instrument_ && !track_) line("g_bound_tests += 1u;");
     line(fmt::format("if (length({}) - {} < {}) {{", from_centre, float_literal(s.radius), best));
     saved_memo_.push_back(memo_);  // values made inside the block are not visible after it
     indent_ += "  ";

@@ -149,6 +149,13 @@ TEST(InstrumentedRender, CountsPrimitiveEvaluationsPerPixel) {
   EXPECT_GE(equal, 48u * 48u * 99 / 100) << equal << " of " << 48 * 48 << " pixels count 4 x the reference's steps";
   EXPECT_GT(fewer, 48u * 48u / 2) << "early-outs should skip evaluations on most pixels";
   EXPECT_LE(more, 48u * 48u / 200) << "early-outs may only cost more where the march itself differs";
+  // Channel 1 counts bounding-sphere tests: none without early-outs, some with.
+  std::size_t tested = 0;
+  for (std::size_t i = 0; i < 48 * 48; ++i) {
+    EXPECT_EQ(f0.pixels[4 * i + 1], 0.0f);
+    tested += f1.pixels[4 * i + 1] > 0;
+  }
+  EXPECT_GT(tested, 48u * 48u * 9 / 10);
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ std::string interpreter_glsl(bool instrumented) {
   out += embedded::file("interpreter_layout.h");
   out += "\n";
   if (instrumented)
-    out += "// Instrumented build: every primitive evaluation is counted.\n#define SDFC_INSTRUMENTED 1\nuint g_primitive_evaluations = 0u;\n\n";
+    out += "// Instrumented build: every primitive evaluation and bounding-sphere test is counted.\n"
+           "#define SDFC_INSTRUMENTED 1\nuint g_primitive_evaluations = 0u;\nuint g_bound_tests = 0u;\n\n";
   for (const char* snippet : {"material.glsl", "material_mix.glsl", "ops/smooth.glsl", "ops/chamfer.glsl", "ops/stairs.glsl",
                               "ops/repeat.glsl", "ops/rotate2.glsl"})
     out += std::string(embedded::file(snippet)) + "\n";
