@@ -45,6 +45,8 @@ class Emitter {
   }
   // Large unions go to `table` (scene_table.h) instead of straight-line code.
   void use_table(SceneTable* table) { table_ = table; }
+  // Whether some union's material came from the table's material walk.
+  bool used_material_walk() const { return material_walk_; }
 
   // A table leaf's code: the node at point "p", every number read from the
   // record (TableCapture), no comments, so equal shapes give equal text.
@@ -232,7 +234,10 @@ class Emitter {
     body_.clear(), indent_.clear(), memo_.clear(), saved_memo_.clear();
     in_part_ = true;
     Running inner{"d", track_ ? "m" : ""};  // generated names always end in digits: no clash
-    join_union(id, "p", inner, comment);
+    // The caller has tested this subtree's sphere: the part starts at its operands.
+    const ir::Node& n = m_.node(id);
+    join_union(n.operands[0], "p", inner, comment);
+    join_union(n.operands[1], "p", inner, comment);
     in_part_ = false;
     std::string signature = track_ ? fmt::format("void {}(vec3 p, inout float d, inout Material m)", part)
                                    : fmt::format("void {}(vec3 p, inout float d)", part);
@@ -390,9 +395,7 @@ class Emitter {
   std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres_;  // per node, for the union early-outs
   SceneTable* table_ = nullptr;
   bool in_table_ = false;            // emitting a table leaf: no tables inside
- public:
   bool material_walk_ = false;       // a union's material came from table_union_material()
- private:
   std::vector<std::map<std::pair<std::uint32_t, std::string>, Value>> saved_memo_;
   std::string indent_;
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
@@ -431,7 +434,7 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
     if (table) material.use_table(&*table);
     out.material = material.function("scene_material", true);
     out.snippets.insert(material.snippets.begin(), material.snippets.end());
-    material_walk = material.material_walk_;
+    material_walk = material.used_material_walk();
   }
   if (table && !table->empty()) {
     out.table = table->glsl(options.tables, material_walk, module.materials.size(), material_name);

@@ -59,14 +59,32 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleRender, ::testing::ValuesIn(examples()
 // 150 objects: at -O the union becomes a scene table (codegen test
 // LargeUnionsBecomeASceneTableWithOneTemplatePerShape). It must render like
 // the reference, and like -O0's straight-line code in colour too.
-TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
+std::string grid_of_objects(int count) {
   std::string scene =
       "camera { position 9 16 -10; target 9 0 14; fov 60 }\nrender { max_steps 200 }\n"
       "directional_light { direction -0.3 -1 0.4; shadows on }\n"
       "material red { diffuse 0.9 0.2 0.2 }\nmaterial blue { diffuse 0.2 0.3 0.9 }\nplane { }\n";
-  for (int i = 0; i < 150; ++i)
+  for (int i = 0; i < count; ++i)
     scene += std::string(i % 2 ? "box { size 1.2" : "sphere { radius 0.7") + "; position " + std::to_string(2 * (i % 10)) +
              " 0.7 " + std::to_string(2 * (i / 10)) + "; material " + (i % 3 ? "red" : "blue") + " }\n";
+  return scene;
+}
+
+// 100 objects: at -O straight-line code in part functions of at most 16
+// operands (codegen test MidSizedUnionsAreSplitIntoPartFunctions).
+TEST(Render, PartFunctionsRenderLikeTheReference) {
+  CompileOutput optimized = compile(grid_of_objects(100));
+  ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
+  ASSERT_NE(optimized.glsl.find("void scene_material_part"), std::string::npos);
+  ASSERT_TRUE(optimized.scene_buffer.empty());
+  rt::Frame frame = render(optimized, iface::kViewShaded);
+  EXPECT_EQ(rt::count_non_finite(frame), 0u);
+  expect_matches_reference("part_functions", frame, *optimized.module);
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
+TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
+  std::string scene = grid_of_objects(150);
   CompileOutput optimized = compile(scene), unoptimized = compile(scene, false);
   ASSERT_TRUE(optimized.ok && unoptimized.ok) << optimized.diagnostics << unoptimized.diagnostics;
   ASSERT_FALSE(optimized.scene_buffer.empty()) << "the scene should have a table";
