@@ -124,7 +124,7 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 13
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
   float d2 = d1;  // line 43
-  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1860323 < d2) {
+  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1820154 < d2) {
     if (length(p - vec3(-3.2498708, 0.26993674, -0.26993674)) - 2.5600922 < d2) {
       if (length(p - vec3(-3.9494114, 0.2147903, -0.2147903)) - 1.8562177 < d2) {
         vec3 p3 = p + vec3(4.2, 0.0, 0.0);  // line 16
@@ -180,7 +180,7 @@ Material scene_material(vec3 p) {
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
   float d2 = d1;  // line 43
   Material m3 = kMaterial0;
-  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1860323 < d2) {
+  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1820154 < d2) {
     if (length(p - vec3(-3.2498708, 0.26993674, -0.26993674)) - 2.5600922 < d2) {
       if (length(p - vec3(-3.9494114, 0.2147903, -0.2147903)) - 1.8562177 < d2) {
         vec3 p4 = p + vec3(4.2, 0.0, 0.0);  // line 16

@@ -33,6 +33,35 @@ BoundingSphere grow(BoundingSphere s, double by) {
 
 BoundingSphere smaller(const BoundingSphere& a, const BoundingSphere& b) { return a.radius <= b.radius ? a : b; }
 
+// Pairwise enclosing spheres grow at every level of a union tree (each
+// encloses its children's spheres, not their contents). Keeping each union
+// node's centre, its radius is refitted to the farthest operand sphere of the
+// whole union tree below it: still enclosing, never larger, and for a
+// hierarchy of many small objects much smaller, so more of it is skipped.
+void tighten_union_spheres(const ir::Module& m, std::vector<BoundingSphere>& s) {
+  // The non-union operands of each union tree, by node (operands precede users).
+  std::vector<std::vector<std::uint32_t>> operands(m.nodes().size());
+  constexpr std::size_t kMaxOperands = 4096;  // a long unbalanced chain (-O0) keeps its pairwise spheres
+  for (std::uint32_t i = 0; i < m.nodes().size(); ++i) {
+    const ir::Node& n = m.nodes()[i];
+    if (n.op != ir::Op::Union || !s[i].bounded()) continue;
+    for (ir::NodeId child : n.operands) {
+      if (m.node(child).op == ir::Op::Union && s[child.index].bounded())
+        operands[i].insert(operands[i].end(), operands[child.index].begin(), operands[child.index].end());
+      else
+        operands[i].push_back(child.index);
+    }
+    if (operands[i].size() > kMaxOperands) {
+      operands[i].clear();
+      operands[i].push_back(i);  // users treat this subtree as one operand
+      continue;
+    }
+    double radius = 0;
+    for (std::uint32_t leaf : operands[i]) radius = std::max(radius, length(sub(s[leaf].center, s[i].center)) + s[leaf].radius);
+    s[i].radius = std::min(s[i].radius, radius);
+  }
+}
+
 }  // namespace
 
 bool BoundingSphere::bounded() const { return std::isfinite(radius); }
@@ -117,6 +146,7 @@ std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
   s.reserve(m.nodes().size());
   // Operands precede users, so one forward sweep sees every operand first.
   for (const ir::Node& n : m.nodes()) s.push_back(n.has_parameters() ? live_bounding_sphere(n, m, s) : node_bounding_sphere(n, s));
+  tighten_union_spheres(m, s);
   return s;
 }
 

@@ -1,6 +1,8 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include "ir/printer.h"
@@ -159,6 +161,46 @@ TEST(Bounds, SpheresEncloseEveryLeafOfTheHierarchy) {
       EXPECT_GT(reference::distance(one, p), 0) << "node %" << i;
     }
   }
+}
+
+// A union node's sphere is fitted to the farthest operand sphere of its whole
+// union tree, not to its two children's spheres (which compound at every level).
+TEST(Bounds, UnionSpheresAreFittedToTheirOperandsNotToTheirChildren) {
+  ir::Module bvh = passes::build_union_bvh(passes::fuse_transforms(module_from(grid_scene(64))));
+  auto spheres = analysis::bounding_spheres(bvh);
+  std::function<void(ir::NodeId, std::vector<std::uint32_t>&)> collect = [&](ir::NodeId id, std::vector<std::uint32_t>& out) {
+    if (bvh.node(id).op == ir::Op::Union) {
+      for (ir::NodeId c : bvh.node(id).operands) collect(c, out);
+    } else {
+      out.push_back(id.index);
+    }
+  };
+  int tighter_than_children = 0, unions = 0;
+  for (std::uint32_t i = 0; i < bvh.nodes().size(); ++i) {
+    const ir::Node& n = bvh.nodes()[i];
+    if (n.op != ir::Op::Union || !spheres[i].bounded()) continue;
+    ++unions;
+    std::vector<std::uint32_t> leaves;
+    collect(ir::NodeId{i}, leaves);
+    double farthest = 0;
+    for (std::uint32_t leaf : leaves) {
+      const ir::Vec3 d{spheres[leaf].center.x - spheres[i].center.x, spheres[leaf].center.y - spheres[i].center.y,
+                       spheres[leaf].center.z - spheres[i].center.z};
+      farthest = std::max(farthest, std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) + spheres[leaf].radius);
+    }
+    EXPECT_NEAR(spheres[i].radius, farthest, 1e-9) << "node %" << i;
+    // Some child sphere reaches outside the parent: the pairwise fit would have been larger.
+    for (ir::NodeId c : n.operands) {
+      const ir::Vec3 d{spheres[c.index].center.x - spheres[i].center.x, spheres[c.index].center.y - spheres[i].center.y,
+                       spheres[c.index].center.z - spheres[i].center.z};
+      if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) + spheres[c.index].radius > spheres[i].radius + 1e-9) {
+        ++tighter_than_children;
+        break;
+      }
+    }
+  }
+  EXPECT_GT(unions, 60);
+  EXPECT_GT(tighter_than_children, unions / 4);
 }
 
 TEST(EarlyOuts, EmittedOnlyAtO) {
