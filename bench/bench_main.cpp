@@ -176,9 +176,7 @@ EvaluationStats evaluation_stats(const rt::Frame& frame) {
 // A prepared shader as a pipeline and renderer (both live in the optionals).
 void make_renderer(const rt::VulkanContext& context, const bench::PreparedShader& shader,
                    std::optional<rt::ComputePipeline>& pipeline, std::optional<rt::Renderer>& renderer) {
-  const rt::PipelineBindings bindings =
-      shader.scene_buffer.empty() ? rt::PipelineBindings::Output : rt::PipelineBindings::OutputAndScene;
-  pipeline.emplace(context, shader.spirv, bindings);
+  pipeline.emplace(context, shader.spirv, rt::bindings_for(shader.scene_buffer));
   renderer.emplace(context, *pipeline, shader.scene_buffer);
 }
 

@@ -31,6 +31,7 @@ add_library(sdfc_compiler STATIC
   codegen/glsl_codegen.cpp
   backend/spirv_backend.cpp
   backend/unique_debug_names.cpp
+  backend/spirv_instructions.cpp
   backend/interpreter/scene_encoding.cpp
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp

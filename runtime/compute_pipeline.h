@@ -19,6 +19,12 @@ enum class PipelineBindings {
   OutputAndScene,  // also kSceneBinding: a shader that reads the scene from a buffer
 };
 
+// The bindings for a shader compiled with this scene buffer (CompileOutput::scene_buffer):
+// one is bound exactly when there is one.
+inline PipelineBindings bindings_for(std::span<const std::byte> scene_buffer) {
+  return scene_buffer.empty() ? PipelineBindings::Output : PipelineBindings::OutputAndScene;
+}
+
 class ComputePipeline {
  public:
   // `spirv` must be a valid compute module with entry point "main".

@@ -17,6 +17,7 @@
 
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
+#include "backend/spirv_instructions.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
 #include "image_output.h"
@@ -90,23 +91,28 @@ CLI::Validator accepted_by(Parse parse, std::string expected) {
 
 struct Shader {
   std::vector<std::uint32_t> spirv;
-  std::vector<std::byte> scene_buffer;  // --backend interpret: bound at iface::kSceneBinding
+  std::vector<std::byte> scene_buffer;  // the interpreter's scene or a scene table: bound at iface::kSceneBinding
   std::vector<float> parameters;        // the scene's live `param` defaults (a .spv has none recorded)
 };
 
-// The interpreter's scene buffer for a compiled shader: the file `sdfc
-// --backend interpret` wrote beside it. Empty after printing why there is none.
-std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader) {
+// The scene buffer sdfc wrote beside a compiled shader (<shader>.scene): the
+// interpreter's scene, checked against its layout, or a specialized shader's
+// scene table. Empty after printing why there is none.
+std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader, bool interpreter) {
   const std::filesystem::path path = shader.string() + ".scene";
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    fmt::print(stderr, "error: cannot read the scene buffer '{}' (written by sdfc --backend interpret)\n", path.string());
+    fmt::print(stderr, "error: '{}' reads a {}; '{}' (written by sdfc beside it) cannot be read\n", shader.string(),
+               interpreter ? "scene buffer" : "scene table", path.string());
     return {};
   }
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   const auto* begin = reinterpret_cast<const std::byte*>(text.data());
   std::vector<std::byte> bytes(begin, begin + text.size());
-  if (const std::string error = sdfc::interp::check_scene_buffer(bytes); !error.empty()) {
+  const std::string error = bytes.empty()                 ? std::string("it is empty")
+                            : interpreter ? sdfc::interp::check_scene_buffer(bytes)
+                                          : std::string();
+  if (!error.empty()) {
     fmt::print(stderr, "error: '{}': {}\n", path.string(), error);
     return {};
   }
@@ -145,21 +151,10 @@ std::optional<Shader> load_shader(const Options& options) {
     return std::nullopt;
   }
   Shader shader{std::move(file.words), {}};
-  if (interpret) {
-    shader.scene_buffer = load_scene_buffer(options.input);
+  // The interpreter's shader, or a specialized one with a scene table (large unions as data).
+  if (interpret || sdfc::backend::declares_binding(shader.spirv, sdfc::iface::kSceneBinding)) {
+    shader.scene_buffer = load_scene_buffer(options.input, interpret);
     if (shader.scene_buffer.empty()) return std::nullopt;
-  } else if (rt::declares_binding(shader.spirv, sdfc::iface::kSceneBinding)) {
-    // A specialized shader with a scene table (large unions as data): sdfc wrote it beside.
-    const std::string table = options.input.string() + ".scene";
-    if (!std::filesystem::exists(table)) {
-      fmt::print(stderr, "error: '{}' reads a scene table; '{}' (written by sdfc beside it) is missing\n",
-                 options.input.string(), table);
-      return std::nullopt;
-    }
-    std::ifstream in(table, std::ios::binary);
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    const auto* begin = reinterpret_cast<const std::byte*>(text.data());
-    shader.scene_buffer.assign(begin, begin + text.size());
   }
   return shader;
 }
@@ -167,9 +162,7 @@ std::optional<Shader> load_shader(const Options& options) {
 // Pipeline and renderer live only inside this function, so that any validation
 // messages their destruction triggers are recorded before the caller checks.
 int render_to_png(const rt::VulkanContext& context, const Shader& shader, const Options& options, ImageSize size) {
-  const rt::ComputePipeline pipeline(context, shader.spirv,
-                                     shader.scene_buffer.empty() ? rt::PipelineBindings::Output
-                                                                 : rt::PipelineBindings::OutputAndScene);
+  const rt::ComputePipeline pipeline(context, shader.spirv, rt::bindings_for(shader.scene_buffer));
   fmt::print("pipeline creation: {:.3f} ms\n", pipeline.creation_ms());
 
   rt::Renderer renderer(context, pipeline, shader.scene_buffer);

@@ -32,16 +32,4 @@ SpirvFile load_spirv_file(const std::filesystem::path& path) {
   return file;
 }
 
-bool declares_binding(const std::vector<std::uint32_t>& words, std::uint32_t binding) {
-  constexpr std::uint32_t kOpDecorate = 71, kDecorationBinding = 33;
-  for (std::size_t i = 5; i < words.size();) {
-    const std::uint32_t count = words[i] >> 16;
-    if (count == 0 || i + count > words.size()) return false;
-    if ((words[i] & 0xffff) == kOpDecorate && count == 4 && words[i + 2] == kDecorationBinding && words[i + 3] == binding)
-      return true;
-    i += count;
-  }
-  return false;
-}
-
 }  // namespace sdfc::rt

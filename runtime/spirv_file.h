@@ -17,8 +17,4 @@ struct SpirvFile {
 // magic number 0x07230203); the driver judges the module itself.
 SpirvFile load_spirv_file(const std::filesystem::path& path);
 
-// Whether the module decorates some variable with Binding `binding` (sdfc's
-// shaders: kSceneBinding means it reads a scene buffer, which must be bound).
-bool declares_binding(const std::vector<std::uint32_t>& words, std::uint32_t binding);
-
 }  // namespace sdfc::rt

@@ -93,55 +93,57 @@ std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t ma
   out += "  }\n  return 1e30;\n}\n\n";
   // The walk: a record whose sphere is no nearer than d is skipped with its
   // subtree, as the straight-line code's early-outs do.
-  auto preorder = [&](bool with_material) {
-    std::string f = with_material ? "void table_union_material(vec3 p, inout float d, inout uint m, uint i, uint end) {\n"
-                                  : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
-    f += "  while (i < end) {\n"
-         "    vec4 sphere = scene_records[i >> 2];\n"
-         "    vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material\n" +
-         std::string(with_material ? "" : "#ifdef SDFC_INSTRUMENTED\n    g_bound_tests += 1u;\n#endif\n") +
-         "    if (length(p - sphere.xyz) - sphere.w >= d) {\n      i = uint(header.x);\n      continue;\n    }\n"
-         "    if (header.y < 0.0) {\n      i += " + std::to_string(kTableRecordHeader) + "u;\n      continue;\n    }\n";
-    if (with_material)
-      f += "    float leaf = table_leaf(uint(header.y), p, i + " + std::to_string(kTableRecordHeader) + "u);\n"
-           "    if (leaf < d) {\n      d = leaf;\n      m = uint(header.z);\n    }\n";
-    else
-      f += "    d = min(d, table_leaf(uint(header.y), p, i + " + std::to_string(kTableRecordHeader) + "u));\n";
-    f += "    i = uint(header.x);\n  }\n}\n\n";
-    return f;
-  };
+  // Pieces the two walks share. The material walk (once per shaded pixel)
+  // counts no sphere tests in instrumented builds; the distance walk does.
   const std::string header = std::to_string(kTableRecordHeader);
+  auto signature = [](bool with_material) -> std::string {
+    return with_material ? "void table_union_material(vec3 p, inout float d, inout uint m, uint i, uint end) {\n"
+                         : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
+  };
+  auto count_tests = [](bool with_material, int tests, const std::string& indent) {
+    if (with_material) return std::string();
+    return fmt::format("#ifdef SDFC_INSTRUMENTED\n{}g_bound_tests += {}u;\n#endif\n", indent, tests);
+  };
+  auto join_leaf = [&](bool with_material, const std::string& indent) {
+    const std::string leaf = "table_leaf(uint(header.y), p, i + " + header + "u)";
+    if (!with_material) return indent + "d = min(d, " + leaf + ");\n";
+    return indent + "float leaf = " + leaf + ";\n" + indent + "if (leaf < d) {\n" + indent + "  d = leaf;\n" + indent +
+           "  m = uint(header.z);\n" + indent + "}\n";
+  };
+  auto preorder = [&](bool with_material) {
+    return signature(with_material) +
+           "  while (i < end) {\n"
+           "    vec4 sphere = scene_records[i >> 2];\n"
+           "    vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material\n" +
+           count_tests(with_material, 1, "    ") +
+           "    if (length(p - sphere.xyz) - sphere.w >= d) {\n      i = uint(header.x);\n      continue;\n    }\n"
+           "    if (header.y < 0.0) {\n      i += " + header + "u;\n      continue;\n    }\n" +
+           join_leaf(with_material, "    ") + "    i = uint(header.x);\n  }\n}\n\n";
+  };
   auto nearest_first = [&](bool with_material) {
-    std::string f = with_material ? "void table_union_material(vec3 p, inout float d, inout uint m, uint i, uint end) {\n"
-                                  : "void table_union(vec3 p, inout float d, uint i, uint end) {\n";
-    f += "  uint stack[" + std::to_string(kWalkStack) + "];\n  float stack_d[" + std::to_string(kWalkStack) +
-         "];\n  int top = 0;\n"
-         "  vec4 sphere = scene_records[i >> 2];\n"
-         "  float ds = length(p - sphere.xyz) - sphere.w;\n" +
-         std::string(with_material ? "" : "#ifdef SDFC_INSTRUMENTED\n  g_bound_tests += 1u;\n#endif\n") +
-         "  while (true) {\n"
-         "    if (ds < d) {\n"
-         "      vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material, second child\n"
-         "      if (header.y >= 0.0) {\n";
-    if (with_material)
-      f += "        float leaf = table_leaf(uint(header.y), p, i + " + header + "u);\n"
-           "        if (leaf < d) {\n          d = leaf;\n          m = uint(header.z);\n        }\n";
-    else
-      f += "        d = min(d, table_leaf(uint(header.y), p, i + " + header + "u));\n";
-    f += "      } else {\n"
-         "        uint a = i + " + header + "u, b = uint(header.w);\n"
-         "        vec4 sa = scene_records[a >> 2], sb = scene_records[b >> 2];\n" +
-         std::string(with_material ? "" : "#ifdef SDFC_INSTRUMENTED\n        g_bound_tests += 2u;\n#endif\n") +
-         "        float da = length(p - sa.xyz) - sa.w, db = length(p - sb.xyz) - sb.w;\n"
-         "        if (db < da) {\n          uint t = a; a = b; b = t;\n          float td = da; da = db; db = td;\n        }\n"
-         "        if (db < d) {\n          stack[top] = b;\n          stack_d[top] = db;\n          ++top;\n        }\n"
-         "        i = a;\n        ds = da;\n        continue;\n"
-         "      }\n"
-         "    }\n"
-         "    if (top == 0) break;\n"
-         "    --top;\n    i = stack[top];\n    ds = stack_d[top];\n"
-         "  }\n}\n\n";
-    return f;
+    const std::string stack = std::to_string(kWalkStack);
+    return signature(with_material) + "  uint stack[" + stack + "];\n  float stack_d[" + stack + "];\n  int top = 0;\n" +
+           "  vec4 sphere = scene_records[i >> 2];\n"
+           "  float ds = length(p - sphere.xyz) - sphere.w;\n" +
+           count_tests(with_material, 1, "  ") +
+           "  while (true) {\n"
+           "    if (ds < d) {\n"
+           "      vec4 header = scene_records[(i >> 2) + 1u];  // skip, template, material, second child\n"
+           "      if (header.y >= 0.0) {\n" +
+           join_leaf(with_material, "        ") +
+           "      } else {\n"
+           "        uint a = i + " + header + "u, b = uint(header.w);\n"
+           "        vec4 sa = scene_records[a >> 2], sb = scene_records[b >> 2];\n" +
+           count_tests(with_material, 2, "        ") +
+           "        float da = length(p - sa.xyz) - sa.w, db = length(p - sb.xyz) - sb.w;\n"
+           "        if (db < da) {\n          uint t = a; a = b; b = t;\n          float td = da; da = db; db = td;\n        }\n"
+           "        if (db < d) {\n          stack[top] = b;\n          stack_d[top] = db;\n          ++top;\n        }\n"
+           "        i = a;\n        ds = da;\n        continue;\n"
+           "      }\n"
+           "    }\n"
+           "    if (top == 0) break;\n"
+           "    --top;\n    i = stack[top];\n    ds = stack_d[top];\n"
+           "  }\n}\n\n";
   };
   auto walk = [&](bool with_material) { return order == TableWalk::NearestFirst ? nearest_first(with_material) : preorder(with_material); };
   out += walk(false);

@@ -55,6 +55,8 @@ class Emitter {
     leaf.instrument_ = instrument_;
     leaf.early_outs_ = early_outs_;
     leaf.spheres_ = spheres_;
+    union_leaves(id);  // allocates the counts, which the leaf's emitter then shares
+    leaf.leaves_ = leaves_;
     leaf.in_table_ = true;
     leaf.in_part_ = true;  // a template is one function: no part functions inside it
     TableCapture capture;
@@ -215,8 +217,8 @@ class Emitter {
 
   // Operands of the union tree rooted at `id` (1 for any other node).
   int union_leaves(ir::NodeId id) {
-    if (leaves_.empty()) leaves_.assign(m_.nodes().size(), 0);
-    int& count = leaves_[id.index];
+    if (!leaves_) leaves_ = std::make_shared<std::vector<int>>(m_.nodes().size(), 0);
+    int& count = (*leaves_)[id.index];
     if (count == 0) {
       const ir::Node& n = m_.node(id);
       count = n.op == ir::Op::Union ? union_leaves(n.operands[0]) + union_leaves(n.operands[1]) : 1;
@@ -407,7 +409,9 @@ class Emitter {
   bool in_part_ = false;             // parts do not nest: their size is already bounded
   bool split_ = false;               // inside a union big enough to be split into parts
   int part_counter_ = 0;
-  std::vector<int> leaves_;          // union_leaves() per node index, 0 = not yet counted
+  // union_leaves() per node index, 0 = not yet counted; shared with the table
+  // leaves' emitters (one per leaf), so counting stays linear in the module.
+  std::shared_ptr<std::vector<int>> leaves_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "backend/spirv_backend.h"
+#include "backend/spirv_instructions.h"
 #include "backend/unique_debug_names.h"
 
 namespace sdfc {
@@ -41,9 +42,19 @@ TEST(SpirvBackend, EveryDebugNameIsDistinctAndTheModuleStaysValid) {
     // The renamed copies keep their name as a prefix ("param_<id>").
     int params = 0;
     for (const auto& [name, count] : uses) params += name.rfind("param", 0) == 0;
-    if (!optimize) EXPECT_GE(params, 8) << "glslang made fewer argument copies than expected";
+    if (!optimize) {
+      EXPECT_GE(params, 8) << "glslang made fewer argument copies than expected";
+    }
     EXPECT_EQ(backend::validate_spirv(result.words), "");
   }
+}
+
+TEST(SpirvBackend, FindsTheBindingsAModuleDeclares) {
+  backend::SpirvResult result = backend::glsl_to_spirv(kRepeatedCalls, {true});
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_TRUE(backend::declares_binding(result.words, 0));
+  EXPECT_FALSE(backend::declares_binding(result.words, 1));
+  EXPECT_FALSE(backend::declares_binding(std::vector<std::uint32_t>{1, 2, 3}, 0));
 }
 
 TEST(SpirvBackend, RenamingChangesOnlyRepeatedNames) {

@@ -43,9 +43,8 @@ CompileOutput compile(const std::string& source, bool optimize) {
 }
 
 rt::Frame render(const CompileOutput& compiled, std::uint32_t view, std::uint32_t w, std::uint32_t h) {
-  const bool table = !compiled.scene_buffer.empty();  // large unions as data (codegen/scene_table.h)
-  rt::ComputePipeline pipeline(context(), compiled.spirv,
-                               table ? rt::PipelineBindings::OutputAndScene : rt::PipelineBindings::Output);
+  // A scene table (large unions as data, codegen/scene_table.h) is bound when there is one.
+  rt::ComputePipeline pipeline(context(), compiled.spirv, rt::bindings_for(compiled.scene_buffer));
   rt::Renderer renderer(context(), pipeline, compiled.scene_buffer);
   return renderer.render(w, h, view);
 }
