@@ -17,6 +17,8 @@ add_library(sdfc_compiler STATIC
   passes/rewrite.cpp
   passes/fuse_transforms.cpp
   passes/zero_blends.cpp
+  passes/camera_relative.cpp
+  passes/local_step_scale.cpp
   passes/step_scale.cpp
   passes/distortion_guards.cpp
   passes/simplify.cpp

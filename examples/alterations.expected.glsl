@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -44,6 +50,13 @@ SDFC_PUSH_CONSTANTS {
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
 
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
+
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
 }  // namespace sdfc::iface
@@ -52,13 +65,13 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 128u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
-const vec3 kCameraPosition = vec3(0.0, 3.5, -8.0);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(0.0, -0.37139067, 0.9284767);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.9284767, 0.37139067);
@@ -94,30 +107,31 @@ float sd_torus(vec3 p, vec2 t) {
 }
 
 float scene_distance(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 0.8, 0.0);  // line 15
+  vec3 p0 = p + vec3(0.0, 4.3, -8.0);  // line 15
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 15
   float d2 = d1;  // line 32
-  if (length(p - vec3(0.08621778, 0.0, 0.0)) - 3.7862177 < d2) {
-    if (length(p - vec3(-2.6, 0.0, 0.0)) - 1.1 < d2) {
-      vec3 p3 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 0.0, 0.0);  // line 17
+  if (length(p - vec3(0.08621778, -3.5, 8.0)) - 3.7862177 < d2) {
+    if (length(p - vec3(-2.6, -3.5, 8.0)) - 1.1 < d2) {
+      vec3 p3 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 8.714611, 0.55276304);  // line 17
       vec3 p4 = p3 - clamp(p3, -vec3(0.4, 0.0, 0.0), vec3(0.4, 0.0, 0.0));
       float d5 = sd_torus(p4, vec2(0.5, 0.2));  // line 17
       d2 = min(d2, d5);
     }
-    if (length(p - vec3(1.3599038, 0.0, 0.0)) - 2.5125318 < d2) {
-      if (length(p) - 1.152628 < d2) {
-        float d6 = sd_box(p, vec3(0.55, 0.55, 0.55));  // line 26
-        float d7 = d6 - 0.2;  // line 28
-        d2 = min(d2, d7);
+    if (length(p - vec3(1.3599038, -3.5, 8.0)) - 2.5125318 < d2) {
+      if (length(p - vec3(0.0, -3.5, 8.0)) - 1.152628 < d2) {
+        vec3 p6 = p + vec3(0.0, 3.5, -8.0);  // line 26
+        float d7 = sd_box(p6, vec3(0.55, 0.55, 0.55));  // line 26
+        float d8 = d7 - 0.2;  // line 28
+        d2 = min(d2, d8);
       }
-      if (length(p - vec3(2.6, 0.0, 0.0)) - 1.2724355 < d2) {
-        vec3 p8 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-2.4432008, 0.0, 0.88925236);  // line 32
-        float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 32
-        vec3 p10 = p8 + vec3(0.7, -0.7, 0.7);  // line 38
-        float d11 = sd_box(p10, vec3(0.5, 0.5, 0.5));  // line 38
-        float d12 = max(d9, -d11);  // line 38
-        float d13 = abs(d12) - 0.06;  // line 34
-        d2 = min(d2, d13);
+      if (length(p - vec3(2.6, -3.5, 8.0)) - 1.2724355 < d2) {
+        vec3 p9 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-5.179362, 3.5, -6.6282887);  // line 32
+        float d10 = sd_box(p9, vec3(0.7, 0.7, 0.7));  // line 32
+        vec3 p11 = p9 + vec3(0.7, -0.7, 0.7);  // line 38
+        float d12 = sd_box(p11, vec3(0.5, 0.5, 0.5));  // line 38
+        float d13 = max(d10, -d12);  // line 38
+        float d14 = abs(d13) - 0.06;  // line 34
+        d2 = min(d2, d14);
       }
     }
   }
@@ -126,35 +140,61 @@ float scene_distance(vec3 p) {
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 0.8, 0.0);  // line 15
+  vec3 p0 = p + vec3(0.0, 4.3, -8.0);  // line 15
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 15
   float d2 = d1;  // line 32
   Material m3 = kMaterial0;
-  if (length(p - vec3(0.08621778, 0.0, 0.0)) - 3.7862177 < d2) {
-    if (length(p - vec3(-2.6, 0.0, 0.0)) - 1.1 < d2) {
-      vec3 p4 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 0.0, 0.0);  // line 17
+  if (length(p - vec3(0.08621778, -3.5, 8.0)) - 3.7862177 < d2) {
+    if (length(p - vec3(-2.6, -3.5, 8.0)) - 1.1 < d2) {
+      vec3 p4 = mat3(1.0, 0.0, 0.0, 0.0, 0.34202015, 0.9396926, 0.0, -0.9396926, 0.34202015) * p + vec3(2.6, 8.714611, 0.55276304);  // line 17
       vec3 p5 = p4 - clamp(p4, -vec3(0.4, 0.0, 0.0), vec3(0.4, 0.0, 0.0));
       float d6 = sd_torus(p5, vec2(0.5, 0.2));  // line 17
       if (d6 < d2) { d2 = d6; m3 = kMaterial1; }
     }
-    if (length(p - vec3(1.3599038, 0.0, 0.0)) - 2.5125318 < d2) {
-      if (length(p) - 1.152628 < d2) {
-        float d7 = sd_box(p, vec3(0.55, 0.55, 0.55));  // line 26
-        float d8 = d7 - 0.2;  // line 28
-        if (d8 < d2) { d2 = d8; m3 = kMaterial2; }
+    if (length(p - vec3(1.3599038, -3.5, 8.0)) - 2.5125318 < d2) {
+      if (length(p - vec3(0.0, -3.5, 8.0)) - 1.152628 < d2) {
+        vec3 p7 = p + vec3(0.0, 3.5, -8.0);  // line 26
+        float d8 = sd_box(p7, vec3(0.55, 0.55, 0.55));  // line 26
+        float d9 = d8 - 0.2;  // line 28
+        if (d9 < d2) { d2 = d9; m3 = kMaterial2; }
       }
-      if (length(p - vec3(2.6, 0.0, 0.0)) - 1.2724355 < d2) {
-        vec3 p9 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-2.4432008, 0.0, 0.88925236);  // line 32
-        float d10 = sd_box(p9, vec3(0.7, 0.7, 0.7));  // line 32
-        vec3 p11 = p9 + vec3(0.7, -0.7, 0.7);  // line 38
-        float d12 = sd_box(p11, vec3(0.5, 0.5, 0.5));  // line 38
-        float d13 = max(d10, -d12);  // line 38
-        float d14 = abs(d13) - 0.06;  // line 34
-        if (d14 < d2) { d2 = d14; m3 = kMaterial3; }
+      if (length(p - vec3(2.6, -3.5, 8.0)) - 1.2724355 < d2) {
+        vec3 p10 = mat3(0.9396926, 0.0, -0.34202015, 0.0, 1.0, 0.0, 0.34202015, 0.0, 0.9396926) * p + vec3(-5.179362, 3.5, -6.6282887);  // line 32
+        float d11 = sd_box(p10, vec3(0.7, 0.7, 0.7));  // line 32
+        vec3 p12 = p10 + vec3(0.7, -0.7, 0.7);  // line 38
+        float d13 = sd_box(p12, vec3(0.5, 0.5, 0.5));  // line 38
+        float d14 = max(d11, -d13);  // line 38
+        float d15 = abs(d14) - 0.06;  // line 34
+        if (d15 < d2) { d2 = d15; m3 = kMaterial3; }
       }
     }
   }
   return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -171,29 +211,32 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.1, 0.1, 0.12) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.39405522, 0.78811044, -0.47286624);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
     color += lit * phong(n, v, l, mat, vec3(1.0, 1.0, 1.0));
   }
   {  // light 1: point
-    vec3 to_light = vec3(0.0, 3.0, -4.0) - p;
+    vec3 to_light = vec3(0.0, -0.5, 4.0) - p;
     float dist = length(to_light);
     vec3 l = to_light / max(dist, 1e-20);
     color += phong(n, v, l, mat, vec3(0.2, 0.2, 0.25));
@@ -202,14 +245,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -220,17 +259,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -239,13 +315,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -256,11 +332,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -44,6 +50,13 @@ SDFC_PUSH_CONSTANTS {
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
 
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
+
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
 }  // namespace sdfc::iface
@@ -52,13 +65,13 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 128u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
-const float kStepScale = 0.70710677;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
-const vec3 kCameraPosition = vec3(0.0, 6.0, -14.0);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(0.0, -0.38274032, 0.92385596);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.92385596, 0.38274032);
@@ -121,21 +134,21 @@ float sd_sphere(vec3 p, float r) {
 }
 
 float scene_distance(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 13
+  vec3 p0 = p + vec3(0.0, 7.0, -14.0);  // line 13
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
   float d2 = d1;  // line 43
-  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1820154 < d2) {
-    if (length(p - vec3(-3.2498708, 0.26993674, -0.26993674)) - 2.5600922 < d2) {
-      if (length(p - vec3(-3.9494114, 0.2147903, -0.2147903)) - 1.8562177 < d2) {
-        vec3 p3 = p + vec3(4.2, 0.0, 0.0);  // line 16
+  if (length(p - vec3(0.37482643, -5.7971854, 13.797185)) - 6.1820154 < d2) {
+    if (length(p - vec3(-3.2498708, -5.7300634, 13.730063)) - 2.5600922 < d2) {
+      if (length(p - vec3(-3.9494114, -5.7852097, 13.78521)) - 1.8562177 < d2) {
+        vec3 p3 = p + vec3(4.2, 6.0, -14.0);  // line 16
         float d4 = sd_box(p3, vec3(0.7, 0.7, 0.7));  // line 16
         vec3 p5 = p3 + vec3(-0.7, -0.6, 0.6);  // line 20
         float d6 = sd_sphere(p5, 0.9);  // line 20
         float d7 = smooth_min(d4, d6, 1.0);  // line 20
         d2 = min(d2, d7);
       }
-      if (length(p - vec3(-1.6, 0.4, -0.4)) - 0.9 < d2) {
-        vec3 p8 = p + vec3(2.1, 0.0, 0.0);  // line 23
+      if (length(p - vec3(-1.6, -5.6, 13.6)) - 0.9 < d2) {
+        vec3 p8 = p + vec3(2.1, 6.0, -14.0);  // line 23
         float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 16
         vec3 p10 = p8 + vec3(-0.5, -0.4, 0.4);  // line 27
         float d11 = sd_sphere(p10, 0.9);  // line 20
@@ -143,30 +156,33 @@ float scene_distance(vec3 p) {
         d2 = min(d2, d12);
       }
     }
-    if (length(p - vec3(2.6690114, 0.16033101, -0.16033101)) - 3.8910608 < d2) {
-      if (length(p) - 1.2124356 < d2) {
-        float d13 = sd_box(p, vec3(0.7, 0.7, 0.7));  // line 16
-        vec3 p14 = p + vec3(-0.6, -0.6, 0.6);  // line 33
-        float d15 = sd_sphere(p14, 0.9);  // line 20
-        float d16 = -smooth_min(-d13, d15, 0.3);  // line 33
-        d2 = min(d2, d16);
+    if (length(p - vec3(2.6690114, -5.839669, 13.839669)) - 3.8910608 < d2) {
+      if (length(p - vec3(0.0, -6.0, 14.0)) - 1.2124356 < d2) {
+        vec3 p13 = p + vec3(0.0, 6.0, -14.0);  // line 16
+        float d14 = sd_box(p13, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p15 = p + vec3(-0.6, 5.4, -13.4);  // line 33
+        float d16 = sd_sphere(p15, 0.9);  // line 20
+        float d17 = -smooth_min(-d14, d16, 0.3);  // line 33
+        d2 = min(d2, d17);
       }
-      if (length(p - vec3(3.5755887, 0.2147903, -0.2147903)) - 2.9812179 < d2) {
-        if (length(p - vec3(2.3505888, 0.2147903, -0.2147903)) - 1.7562178 < d2) {
-          vec3 p17 = p + vec3(-2.1, 0.0, 0.0);  // line 36
-          float d18 = sd_box(p17, vec3(0.7, 0.7, 0.7));  // line 16
-          vec3 p19 = p17 + vec3(-0.7, -0.6, 0.6);  // line 20
-          float d20 = sd_sphere(p19, 0.9);  // line 20
-          float d21 = chamfer_union(d18, d20, 0.3);  // line 40
-          d2 = min(d2, d21);
+      if (length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179 < d2) {
+        if (length(p - vec3(2.3505888, -5.7852097, 13.78521)) - 1.7562178 < d2) {
+          vec3 p18 = p + vec3(0.0, 0.0, 0.0);  // line 36
+          vec3 p19 = p18 + vec3(-2.1, 6.0, -14.0);  // line 36
+          float d20 = sd_box(p19, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p21 = p19 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d22 = sd_sphere(p21, 0.9);  // line 20
+          float d23 = chamfer_union(d20, d22, 0.3);  // line 40
+          float d24 = d23 * 0.70710677;
+          d2 = min(d2, d24);
         }
-        if (length(p - vec3(4.4505887, 0.2147903, -0.2147903)) - 2.1062179 < d2) {
-          vec3 p22 = p + vec3(-4.2, 0.0, 0.0);  // line 43
-          float d23 = sd_box(p22, vec3(0.7, 0.7, 0.7));  // line 16
-          vec3 p24 = p22 + vec3(-0.7, -0.6, 0.6);  // line 20
-          float d25 = sd_sphere(p24, 0.9);  // line 20
-          float d26 = stairs_union(d23, d25, 0.5, 4.0);  // line 47
-          d2 = min(d2, d26);
+        if (length(p - vec3(4.4505887, -5.7852097, 13.78521)) - 2.1062179 < d2) {
+          vec3 p25 = p + vec3(-4.2, 6.0, -14.0);  // line 43
+          float d26 = sd_box(p25, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p27 = p25 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d28 = sd_sphere(p27, 0.9);  // line 20
+          float d29 = stairs_union(d26, d28, 0.5, 4.0);  // line 47
+          d2 = min(d2, d29);
         }
       }
     }
@@ -176,14 +192,14 @@ float scene_distance(vec3 p) {
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 13
+  vec3 p0 = p + vec3(0.0, 7.0, -14.0);  // line 13
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
   float d2 = d1;  // line 43
   Material m3 = kMaterial0;
-  if (length(p - vec3(0.37482643, 0.20281468, -0.20281468)) - 6.1820154 < d2) {
-    if (length(p - vec3(-3.2498708, 0.26993674, -0.26993674)) - 2.5600922 < d2) {
-      if (length(p - vec3(-3.9494114, 0.2147903, -0.2147903)) - 1.8562177 < d2) {
-        vec3 p4 = p + vec3(4.2, 0.0, 0.0);  // line 16
+  if (length(p - vec3(0.37482643, -5.7971854, 13.797185)) - 6.1820154 < d2) {
+    if (length(p - vec3(-3.2498708, -5.7300634, 13.730063)) - 2.5600922 < d2) {
+      if (length(p - vec3(-3.9494114, -5.7852097, 13.78521)) - 1.8562177 < d2) {
+        vec3 p4 = p + vec3(4.2, 6.0, -14.0);  // line 16
         float d5 = sd_box(p4, vec3(0.7, 0.7, 0.7));  // line 16
         vec3 p6 = p4 + vec3(-0.7, -0.6, 0.6);  // line 20
         float d7 = sd_sphere(p6, 0.9);  // line 20
@@ -191,8 +207,8 @@ Material scene_material(vec3 p) {
         Material m9 = mix_material(kMaterial2, kMaterial1, smooth_weight(d5, d7, 1.0));
         if (d8 < d2) { d2 = d8; m3 = m9; }
       }
-      if (length(p - vec3(-1.6, 0.4, -0.4)) - 0.9 < d2) {
-        vec3 p10 = p + vec3(2.1, 0.0, 0.0);  // line 23
+      if (length(p - vec3(-1.6, -5.6, 13.6)) - 0.9 < d2) {
+        vec3 p10 = p + vec3(2.1, 6.0, -14.0);  // line 23
         float d11 = sd_box(p10, vec3(0.7, 0.7, 0.7));  // line 16
         vec3 p12 = p10 + vec3(-0.5, -0.4, 0.4);  // line 27
         float d13 = sd_sphere(p12, 0.9);  // line 20
@@ -201,38 +217,66 @@ Material scene_material(vec3 p) {
         if (d14 < d2) { d2 = d14; m3 = m15; }
       }
     }
-    if (length(p - vec3(2.6690114, 0.16033101, -0.16033101)) - 3.8910608 < d2) {
-      if (length(p) - 1.2124356 < d2) {
-        float d16 = sd_box(p, vec3(0.7, 0.7, 0.7));  // line 16
-        vec3 p17 = p + vec3(-0.6, -0.6, 0.6);  // line 33
-        float d18 = sd_sphere(p17, 0.9);  // line 20
-        float d19 = -smooth_min(-d16, d18, 0.3);  // line 33
-        Material m20 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d16, d18, 0.3));
-        if (d19 < d2) { d2 = d19; m3 = m20; }
+    if (length(p - vec3(2.6690114, -5.839669, 13.839669)) - 3.8910608 < d2) {
+      if (length(p - vec3(0.0, -6.0, 14.0)) - 1.2124356 < d2) {
+        vec3 p16 = p + vec3(0.0, 6.0, -14.0);  // line 16
+        float d17 = sd_box(p16, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p18 = p + vec3(-0.6, 5.4, -13.4);  // line 33
+        float d19 = sd_sphere(p18, 0.9);  // line 20
+        float d20 = -smooth_min(-d17, d19, 0.3);  // line 33
+        Material m21 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d17, d19, 0.3));
+        if (d20 < d2) { d2 = d20; m3 = m21; }
       }
-      if (length(p - vec3(3.5755887, 0.2147903, -0.2147903)) - 2.9812179 < d2) {
-        if (length(p - vec3(2.3505888, 0.2147903, -0.2147903)) - 1.7562178 < d2) {
-          vec3 p21 = p + vec3(-2.1, 0.0, 0.0);  // line 36
-          float d22 = sd_box(p21, vec3(0.7, 0.7, 0.7));  // line 16
-          vec3 p23 = p21 + vec3(-0.7, -0.6, 0.6);  // line 20
-          float d24 = sd_sphere(p23, 0.9);  // line 20
-          float d25 = chamfer_union(d22, d24, 0.3);  // line 40
-          Material m26 = d22 <= d24 ? kMaterial1 : kMaterial2;
-          if (d25 < d2) { d2 = d25; m3 = m26; }
+      if (length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179 < d2) {
+        if (length(p - vec3(2.3505888, -5.7852097, 13.78521)) - 1.7562178 < d2) {
+          vec3 p22 = p + vec3(0.0, 0.0, 0.0);  // line 36
+          vec3 p23 = p22 + vec3(-2.1, 6.0, -14.0);  // line 36
+          float d24 = sd_box(p23, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p25 = p23 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d26 = sd_sphere(p25, 0.9);  // line 20
+          float d27 = chamfer_union(d24, d26, 0.3);  // line 40
+          Material m28 = d24 <= d26 ? kMaterial1 : kMaterial2;
+          float d29 = d27 * 0.70710677;
+          if (d29 < d2) { d2 = d29; m3 = m28; }
         }
-        if (length(p - vec3(4.4505887, 0.2147903, -0.2147903)) - 2.1062179 < d2) {
-          vec3 p27 = p + vec3(-4.2, 0.0, 0.0);  // line 43
-          float d28 = sd_box(p27, vec3(0.7, 0.7, 0.7));  // line 16
-          vec3 p29 = p27 + vec3(-0.7, -0.6, 0.6);  // line 20
-          float d30 = sd_sphere(p29, 0.9);  // line 20
-          float d31 = stairs_union(d28, d30, 0.5, 4.0);  // line 47
-          Material m32 = d28 <= d30 ? kMaterial1 : kMaterial2;
-          if (d31 < d2) { d2 = d31; m3 = m32; }
+        if (length(p - vec3(4.4505887, -5.7852097, 13.78521)) - 2.1062179 < d2) {
+          vec3 p30 = p + vec3(-4.2, 6.0, -14.0);  // line 43
+          float d31 = sd_box(p30, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p32 = p30 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d33 = sd_sphere(p32, 0.9);  // line 20
+          float d34 = stairs_union(d31, d33, 0.5, 4.0);  // line 47
+          Material m35 = d31 <= d33 ? kMaterial1 : kMaterial2;
+          if (d34 < d2) { d2 = d34; m3 = m35; }
         }
       }
     }
   }
   return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -249,22 +293,25 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.1, 0.1, 0.12) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.33686078, 0.84215194, -0.42107597);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
@@ -274,14 +321,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -292,17 +335,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -311,13 +391,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -328,11 +408,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -44,6 +50,13 @@ SDFC_PUSH_CONSTANTS {
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
 
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
+
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
 }  // namespace sdfc::iface
@@ -52,13 +65,13 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 128u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
-const vec3 kCameraPosition = vec3(0.0, 3.2, -8.0);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(0.0, -0.33035043, 0.9438584);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.9438584, 0.33035043);
@@ -92,12 +105,12 @@ float sd_sphere(vec3 p, float r) {
 }
 
 float scene_distance(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 21
+  vec3 p0 = p + vec3(0.0, 4.2, -8.0);  // line 21
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
   float d2 = d1;  // line 39
-  if (length(p - vec3(-0.038248695, 0.22678834, -0.22678834)) - 4.4860353 < d2) {
-    if (length(p - vec3(-2.8113248, 0.18867514, -0.18867514)) - 1.7124356 < d2) {
-      vec3 p3 = p + vec3(3.0, 0.0, 0.0);  // line 24
+  if (length(p - vec3(-0.038248695, -2.9732118, 7.7732115)) - 4.4860353 < d2) {
+    if (length(p - vec3(-2.8113248, -3.011325, 7.811325)) - 1.7124356 < d2) {
+      vec3 p3 = p + vec3(3.0, 3.2, -8.0);  // line 24
       float d4 = sd_box(p3, vec3(0.8, 0.8, 0.8));  // line 24
       float d5 = d4;  // line 28
       if (length(p3 - vec3(0.6, 0.6, -0.6)) - 1.0 < d5) {
@@ -107,21 +120,22 @@ float scene_distance(vec3 p) {
       }
       d2 = min(d2, d5);
     }
-    if (length(p - vec3(1.9817927, 0.25455183, -0.25455183)) - 2.4656124 < d2) {
-      if (length(p - vec3(0.6, 0.6, -0.6)) - 1.0 < d2) {
-        float d8 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
-        vec3 p9 = p + vec3(-0.6, -0.6, 0.6);  // line 28
-        float d10 = sd_sphere(p9, 1.0);  // line 28
-        float d11 = max(d8, d10);  // line 35
-        d2 = min(d2, d11);
+    if (length(p - vec3(1.9817927, -2.9454482, 7.745448)) - 2.4656124 < d2) {
+      if (length(p - vec3(0.6, -2.6, 7.4)) - 1.0 < d2) {
+        vec3 p8 = p + vec3(0.0, 3.2, -8.0);  // line 24
+        float d9 = sd_box(p8, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p10 = p + vec3(-0.6, 2.6, -7.4);  // line 28
+        float d11 = sd_sphere(p10, 1.0);  // line 28
+        float d12 = max(d9, d11);  // line 35
+        d2 = min(d2, d12);
       }
-      if (length(p - vec3(3.0, 0.0, 0.0)) - 1.3856406 < d2) {
-        vec3 p12 = p + vec3(-3.0, 0.0, 0.0);  // line 39
-        float d13 = sd_box(p12, vec3(0.8, 0.8, 0.8));  // line 24
-        vec3 p14 = p12 + vec3(-0.6, -0.6, 0.6);  // line 28
-        float d15 = sd_sphere(p14, 1.0);  // line 28
-        float d16 = max(d13, -d15);  // line 43
-        d2 = min(d2, d16);
+      if (length(p - vec3(3.0, -3.2, 8.0)) - 1.3856406 < d2) {
+        vec3 p13 = p + vec3(-3.0, 3.2, -8.0);  // line 39
+        float d14 = sd_box(p13, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p15 = p13 + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d16 = sd_sphere(p15, 1.0);  // line 28
+        float d17 = max(d14, -d16);  // line 43
+        d2 = min(d2, d17);
       }
     }
   }
@@ -130,13 +144,13 @@ float scene_distance(vec3 p) {
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 1.0, 0.0);  // line 21
+  vec3 p0 = p + vec3(0.0, 4.2, -8.0);  // line 21
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
   float d2 = d1;  // line 39
   Material m3 = kMaterial0;
-  if (length(p - vec3(-0.038248695, 0.22678834, -0.22678834)) - 4.4860353 < d2) {
-    if (length(p - vec3(-2.8113248, 0.18867514, -0.18867514)) - 1.7124356 < d2) {
-      vec3 p4 = p + vec3(3.0, 0.0, 0.0);  // line 24
+  if (length(p - vec3(-0.038248695, -2.9732118, 7.7732115)) - 4.4860353 < d2) {
+    if (length(p - vec3(-2.8113248, -3.011325, 7.811325)) - 1.7124356 < d2) {
+      vec3 p4 = p + vec3(3.0, 3.2, -8.0);  // line 24
       float d5 = sd_box(p4, vec3(0.8, 0.8, 0.8));  // line 24
       float d6 = d5;  // line 28
       Material m7 = kMaterial1;
@@ -147,27 +161,53 @@ Material scene_material(vec3 p) {
       }
       if (d6 < d2) { d2 = d6; m3 = m7; }
     }
-    if (length(p - vec3(1.9817927, 0.25455183, -0.25455183)) - 2.4656124 < d2) {
-      if (length(p - vec3(0.6, 0.6, -0.6)) - 1.0 < d2) {
-        float d10 = sd_box(p, vec3(0.8, 0.8, 0.8));  // line 24
-        vec3 p11 = p + vec3(-0.6, -0.6, 0.6);  // line 28
-        float d12 = sd_sphere(p11, 1.0);  // line 28
-        float d13 = max(d10, d12);  // line 35
-        Material m14 = d10 >= d12 ? kMaterial1 : kMaterial2;
-        if (d13 < d2) { d2 = d13; m3 = m14; }
+    if (length(p - vec3(1.9817927, -2.9454482, 7.745448)) - 2.4656124 < d2) {
+      if (length(p - vec3(0.6, -2.6, 7.4)) - 1.0 < d2) {
+        vec3 p10 = p + vec3(0.0, 3.2, -8.0);  // line 24
+        float d11 = sd_box(p10, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p12 = p + vec3(-0.6, 2.6, -7.4);  // line 28
+        float d13 = sd_sphere(p12, 1.0);  // line 28
+        float d14 = max(d11, d13);  // line 35
+        Material m15 = d11 >= d13 ? kMaterial1 : kMaterial2;
+        if (d14 < d2) { d2 = d14; m3 = m15; }
       }
-      if (length(p - vec3(3.0, 0.0, 0.0)) - 1.3856406 < d2) {
-        vec3 p15 = p + vec3(-3.0, 0.0, 0.0);  // line 39
-        float d16 = sd_box(p15, vec3(0.8, 0.8, 0.8));  // line 24
-        vec3 p17 = p15 + vec3(-0.6, -0.6, 0.6);  // line 28
-        float d18 = sd_sphere(p17, 1.0);  // line 28
-        float d19 = max(d16, -d18);  // line 43
-        Material m20 = d16 >= -d18 ? kMaterial1 : kMaterial2;
-        if (d19 < d2) { d2 = d19; m3 = m20; }
+      if (length(p - vec3(3.0, -3.2, 8.0)) - 1.3856406 < d2) {
+        vec3 p16 = p + vec3(-3.0, 3.2, -8.0);  // line 39
+        float d17 = sd_box(p16, vec3(0.8, 0.8, 0.8));  // line 24
+        vec3 p18 = p16 + vec3(-0.6, -0.6, 0.6);  // line 28
+        float d19 = sd_sphere(p18, 1.0);  // line 28
+        float d20 = max(d17, -d19);  // line 43
+        Material m21 = d17 >= -d19 ? kMaterial1 : kMaterial2;
+        if (d20 < d2) { d2 = d20; m3 = m21; }
       }
     }
   }
   return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -184,22 +224,25 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.1, 0.1, 0.12) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.33686078, 0.84215194, -0.42107597);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
@@ -209,14 +252,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -227,17 +266,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -246,13 +322,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -263,11 +339,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

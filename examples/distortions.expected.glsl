@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -44,6 +50,13 @@ SDFC_PUSH_CONSTANTS {
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
 
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
+
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
 }  // namespace sdfc::iface
@@ -52,13 +65,13 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 128u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
-const float kStepScale = 0.30090573;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
-const vec3 kCameraPosition = vec3(0.0, 2.5, -7.0);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(0.0, -0.26195064, 0.9650813);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.9650813, 0.26195064);
@@ -98,49 +111,82 @@ float sd_sphere(vec3 p, float r) {
 }
 
 float scene_distance(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 0.9, 0.0);  // line 14
+  vec3 p0 = p + vec3(0.0, 3.4, -7.0);  // line 14
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 14
   float d2 = d1;  // line 23
-  if (length(p - vec3(-1.5, 0.2, 0.0)) - 1.2369317 < d2) {
-    vec3 p3 = p + vec3(1.5, -0.2, 0.0);  // line 16
-    vec3 p4 = p3;
-    p4.xz = rotate2(p3.xz, 1.2217305 * p3.y);
-    float d5 = sd_box(p4, vec3(0.4, 1.1, 0.4));  // line 16
-    float b6 = length(p3) - 1.2369317;
-    float d7 = b6 > 1.2369317 ? b6 : d5;
-    d2 = min(d2, d7);
+  if (length(p - vec3(-1.5, -2.3, 7.0)) - 1.2369317 < d2) {
+    vec3 p3 = p + vec3(0.0, 0.0, 0.0);  // line 16
+    vec3 p4 = p3 + vec3(1.5, 2.3, -7.0);  // line 16
+    vec3 p5 = p4;
+    p5.xz = rotate2(p4.xz, 1.2217305 * p4.y);
+    float d6 = sd_box(p5, vec3(0.4, 1.1, 0.4));  // line 16
+    float b7 = length(p4) - 1.2369317;
+    float d8 = b7 > 1.2369317 ? b7 : d6;
+    float d9 = d8 * 0.30090573;
+    d2 = min(d2, d9);
   }
-  if (length(p - vec3(1.5, 0.2, 0.0)) - 1.08 < d2) {
-    vec3 p8 = p + vec3(-1.5, -0.2, 0.0);  // line 23
-    float d9 = sd_sphere(p8, 1.0);  // line 23
-    float d10 = d9 + 0.08 * (sin(9.0 * p8.x) * sin(9.0 * p8.y) * sin(9.0 * p8.z));  // line 25
-    d2 = min(d2, d10);
+  if (length(p - vec3(1.5, -2.3, 7.0)) - 1.08 < d2) {
+    vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 23
+    vec3 p11 = p10 + vec3(-1.5, 2.3, -7.0);  // line 23
+    float d12 = sd_sphere(p11, 1.0);  // line 23
+    float d13 = d12 + 0.08 * (sin(9.0 * p11.x) * sin(9.0 * p11.y) * sin(9.0 * p11.z));  // line 25
+    float d14 = d13 * 0.5813953;
+    d2 = min(d2, d14);
   }
   return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 0.9, 0.0);  // line 14
+  vec3 p0 = p + vec3(0.0, 3.4, -7.0);  // line 14
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 14
   float d2 = d1;  // line 23
   Material m3 = kMaterial0;
-  if (length(p - vec3(-1.5, 0.2, 0.0)) - 1.2369317 < d2) {
-    vec3 p4 = p + vec3(1.5, -0.2, 0.0);  // line 16
-    vec3 p5 = p4;
-    p5.xz = rotate2(p4.xz, 1.2217305 * p4.y);
-    float d6 = sd_box(p5, vec3(0.4, 1.1, 0.4));  // line 16
-    float b7 = length(p4) - 1.2369317;
-    float d8 = b7 > 1.2369317 ? b7 : d6;
-    if (d8 < d2) { d2 = d8; m3 = kMaterial1; }
+  if (length(p - vec3(-1.5, -2.3, 7.0)) - 1.2369317 < d2) {
+    vec3 p4 = p + vec3(0.0, 0.0, 0.0);  // line 16
+    vec3 p5 = p4 + vec3(1.5, 2.3, -7.0);  // line 16
+    vec3 p6 = p5;
+    p6.xz = rotate2(p5.xz, 1.2217305 * p5.y);
+    float d7 = sd_box(p6, vec3(0.4, 1.1, 0.4));  // line 16
+    float b8 = length(p5) - 1.2369317;
+    float d9 = b8 > 1.2369317 ? b8 : d7;
+    float d10 = d9 * 0.30090573;
+    if (d10 < d2) { d2 = d10; m3 = kMaterial1; }
   }
-  if (length(p - vec3(1.5, 0.2, 0.0)) - 1.08 < d2) {
-    vec3 p9 = p + vec3(-1.5, -0.2, 0.0);  // line 23
-    float d10 = sd_sphere(p9, 1.0);  // line 23
-    float d11 = d10 + 0.08 * (sin(9.0 * p9.x) * sin(9.0 * p9.y) * sin(9.0 * p9.z));  // line 25
-    if (d11 < d2) { d2 = d11; m3 = kMaterial2; }
+  if (length(p - vec3(1.5, -2.3, 7.0)) - 1.08 < d2) {
+    vec3 p11 = p + vec3(0.0, 0.0, 0.0);  // line 23
+    vec3 p12 = p11 + vec3(-1.5, 2.3, -7.0);  // line 23
+    float d13 = sd_sphere(p12, 1.0);  // line 23
+    float d14 = d13 + 0.08 * (sin(9.0 * p12.x) * sin(9.0 * p12.y) * sin(9.0 * p12.z));  // line 25
+    float d15 = d14 * 0.5813953;
+    if (d15 < d2) { d2 = d15; m3 = kMaterial2; }
   }
   return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -157,22 +203,25 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.1, 0.1, 0.12) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.32444283, 0.8111071, -0.48666427);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
@@ -182,14 +231,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -200,17 +245,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -219,13 +301,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -236,11 +318,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -43,6 +49,13 @@ SDFC_PUSH_CONSTANTS {
   // The scene's live `param` values, by slot (the IR's Module::parameters).
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
+
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
 
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
@@ -58,7 +71,7 @@ const float kMaxDistance = 60.0;
 const float kNormalDelta = 5e-04;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.55, 0.65, 0.8);
-const vec3 kCameraPosition = vec3(0.0, 3.0, -7.5);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(0.0, -0.3047757, 0.95242417);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.95242417, 0.3047757);
@@ -99,55 +112,82 @@ float sd_torus(vec3 p, vec2 t) {
 }
 
 float scene_distance(vec3 p) {
-  float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 37
-  float d1 = d0;  // line 52
-  if (length(p - vec3(0.16018759, 0.6257066, -4.1010983e-17)) - 3.276073 < d1) {
-    if (length(p - vec3(-2.2, 0.9, 0.0)) - 0.9 < d1) {
-      vec3 p2 = p + vec3(2.2, -0.9, 0.0);  // line 39
-      float d3 = sd_sphere(p2, 0.9);  // line 39
-      d1 = min(d1, d3);
+  vec3 p0 = p + vec3(0.0, 3.0, 0.0);  // line 37
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 37
+  float d2 = d1;  // line 52
+  if (length(p - vec3(0.16018759, -2.3742933, 7.5)) - 3.276073 < d2) {
+    if (length(p - vec3(-2.2, -2.1, 7.5)) - 0.9 < d2) {
+      vec3 p3 = p + vec3(2.2, 2.1, -7.5);  // line 39
+      float d4 = sd_sphere(p3, 0.9);  // line 39
+      d2 = min(d2, d4);
     }
-    if (length(p - vec3(1.155311, 0.51005656, -5.83024e-17)) - 2.2742517 < d1) {
-      if (length(p - vec3(0.0, 0.3, 0.0)) - 1.1 < d1) {
-        vec3 p4 = p + vec3(0.0, -0.3, 0.0);  // line 45
-        float d5 = sd_torus(p4, vec2(0.8, 0.3));  // line 45
-        d1 = min(d1, d5);
+    if (length(p - vec3(1.155311, -2.4899435, 7.5)) - 2.2742517 < d2) {
+      if (length(p - vec3(0.0, -2.7, 7.5)) - 1.1 < d2) {
+        vec3 p5 = p + vec3(0.0, 2.7, -7.5);  // line 45
+        float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 45
+        d2 = min(d2, d6);
       }
-      if (length(p - vec3(2.2, 0.7, -1.110223e-16)) - 1.2124356 < d1) {
-        vec3 p6 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(-1.9938772, -0.7, -0.92976016);  // line 52
-        float d7 = sd_box(p6, vec3(0.7, 0.7, 0.7));  // line 52
-        d1 = min(d1, d7);
+      if (length(p - vec3(2.2, -2.3, 7.5)) - 1.2124356 < d2) {
+        vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 52
+        float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 52
+        d2 = min(d2, d8);
       }
     }
   }
-  return d1;
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 37
-  float d1 = d0;  // line 52
-  Material m2 = kMaterial0;
-  if (length(p - vec3(0.16018759, 0.6257066, -4.1010983e-17)) - 3.276073 < d1) {
-    if (length(p - vec3(-2.2, 0.9, 0.0)) - 0.9 < d1) {
-      vec3 p3 = p + vec3(2.2, -0.9, 0.0);  // line 39
-      float d4 = sd_sphere(p3, 0.9);  // line 39
-      if (d4 < d1) { d1 = d4; m2 = kMaterial1; }
+  vec3 p0 = p + vec3(0.0, 3.0, 0.0);  // line 37
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 37
+  float d2 = d1;  // line 52
+  Material m3 = kMaterial0;
+  if (length(p - vec3(0.16018759, -2.3742933, 7.5)) - 3.276073 < d2) {
+    if (length(p - vec3(-2.2, -2.1, 7.5)) - 0.9 < d2) {
+      vec3 p4 = p + vec3(2.2, 2.1, -7.5);  // line 39
+      float d5 = sd_sphere(p4, 0.9);  // line 39
+      if (d5 < d2) { d2 = d5; m3 = kMaterial1; }
     }
-    if (length(p - vec3(1.155311, 0.51005656, -5.83024e-17)) - 2.2742517 < d1) {
-      if (length(p - vec3(0.0, 0.3, 0.0)) - 1.1 < d1) {
-        vec3 p5 = p + vec3(0.0, -0.3, 0.0);  // line 45
-        float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 45
-        if (d6 < d1) { d1 = d6; m2 = kMaterial2; }
+    if (length(p - vec3(1.155311, -2.4899435, 7.5)) - 2.2742517 < d2) {
+      if (length(p - vec3(0.0, -2.7, 7.5)) - 1.1 < d2) {
+        vec3 p6 = p + vec3(0.0, 2.7, -7.5);  // line 45
+        float d7 = sd_torus(p6, vec2(0.8, 0.3));  // line 45
+        if (d7 < d2) { d2 = d7; m3 = kMaterial2; }
       }
-      if (length(p - vec3(2.2, 0.7, -1.110223e-16)) - 1.2124356 < d1) {
-        vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(-1.9938772, -0.7, -0.92976016);  // line 52
-        float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 52
-        if (d8 < d1) { d1 = d8; m2 = kMaterial3; }
+      if (length(p - vec3(2.2, -2.3, 7.5)) - 1.2124356 < d2) {
+        vec3 p8 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 52
+        float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 52
+        if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
       }
     }
   }
-  return m2;
+  return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -164,29 +204,32 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.12, 0.12, 0.15) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.39405522, 0.78811044, -0.47286624);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
     color += lit * phong(n, v, l, mat, vec3(0.9, 0.864, 0.81));
   }
   {  // light 1: point
-    vec3 to_light = vec3(3.0, 4.0, -3.0) - p;
+    vec3 to_light = vec3(3.0, 1.0, 4.5) - p;
     float dist = length(to_light);
     vec3 l = to_light / max(dist, 1e-20);
     float lit = hard_shadow(shadow_origin, l, dist);
@@ -196,14 +239,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -214,17 +253,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -233,13 +309,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -250,11 +326,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -44,6 +50,13 @@ SDFC_PUSH_CONSTANTS {
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
 
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
+
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
 }  // namespace sdfc::iface
@@ -52,13 +65,13 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 128u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 0.001;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
-const vec3 kCameraPosition = vec3(0.0, 9.0, -9.8);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(0.0, -0.6839411, 0.7295372);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.7295372, 0.6839411);
@@ -256,271 +269,298 @@ float sd_tri_prism(vec3 p, vec2 h) {
 }
 
 float scene_distance(vec3 p) {
-  float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 16
-  float d1 = d0;  // line 43
-  vec3 p2 = mat3(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0) * p + vec3(-0.25, 0.0, -3.9);  // line 43
-  float d3 = sd_infinite_cylinder(p2, 0.25);  // line 43
-  d1 = min(d1, d3);
-  if (length(p - vec3(-0.09962981, 0.39436248, -0.31737784)) - 4.5918827 < d1) {
-    if (length(p - vec3(-1.9071525, 0.47719747, -0.26953137)) - 3.6692939 < d1) {
-      if (length(p - vec3(-1.7716142, 0.4660644, -1.827614)) - 2.6403716 < d1) {
-        if (length(p - vec3(-3.2, 0.45450062, -1.7900125)) - 1.4111243 < d1) {
-          if (length(p - vec3(-3.2, 0.5, -2.7)) - 0.5 < d1) {
-            vec3 p4 = p + vec3(3.2, -0.5, 2.7);  // line 19
-            float d5 = sd_sphere(p4, 0.5);  // line 19
-            d1 = min(d1, d5);
+  vec3 p0 = p + vec3(0.0, 9.0, 0.0);  // line 16
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 16
+  float d2 = d1;  // line 43
+  vec3 p3 = mat3(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0) * p + vec3(8.75, 0.0, -13.7);  // line 43
+  float d4 = sd_infinite_cylinder(p3, 0.25);  // line 43
+  d2 = min(d2, d4);
+  if (length(p - vec3(-0.16104874, -8.607269, 9.488182)) - 4.645077 < d2) {
+    if (length(p - vec3(-1.9071525, -8.522802, 9.530469)) - 3.6692939 < d2) {
+      if (length(p - vec3(-1.7716142, -8.533936, 7.972386)) - 2.6403716 < d2) {
+        if (length(p - vec3(-3.2, -8.5455, 8.009988)) - 1.4111243 < d2) {
+          if (length(p - vec3(-3.2, -8.5, 7.1)) - 0.5 < d2) {
+            vec3 p5 = p + vec3(3.2, 8.5, -7.1);  // line 19
+            float d6 = sd_sphere(p5, 0.5);  // line 19
+            d2 = min(d2, d6);
           }
-          if (length(p - vec3(-3.2, 0.41, -0.9)) - 0.52 < d1) {
-            vec3 p6 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(3.2, -0.9, -0.41);  // line 26
-            float d7 = sd_capped_torus(p6, vec2(0.70710677, -0.70710677), 0.4, 0.12);  // line 26
-            d1 = min(d1, d7);
+          if (length(p - vec3(-3.2, -8.59, 8.9)) - 0.52 < d2) {
+            vec3 p7 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(3.2, 8.9, 8.59);  // line 26
+            float d8 = sd_capped_torus(p7, vec2(0.70710677, -0.70710677), 0.4, 0.12);  // line 26
+            d2 = min(d2, d8);
           }
         }
-        if (length(p - vec3(-0.8462, 0.47355625, -1.851975)) - 1.9142866 < d1) {
-          if (length(p - vec3(-1.6, 0.45, -2.7)) - 0.7794229 < d1) {
-            vec3 p8 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(0.035640646, -0.45, 3.1382687);  // line 20
-            float d9 = sd_box(p8, vec3(0.45, 0.45, 0.45));  // line 20
-            d1 = min(d1, d9);
+        if (length(p - vec3(-0.8462, -8.5264435, 7.9480247)) - 1.9142866 < d2) {
+          if (length(p - vec3(-1.6, -8.55, 7.1)) - 0.7794229 < d2) {
+            vec3 p9 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(4.935641, 8.55, -5.34878);  // line 20
+            float d10 = sd_box(p9, vec3(0.45, 0.45, 0.45));  // line 20
+            d2 = min(d2, d10);
           }
-          if (length(p - vec3(0.0, 0.5, -0.9)) - 0.64031243 < d1) {
-            vec3 p10 = p + vec3(0.0, -0.5, 0.9);  // line 28
-            float d11 = sd_cylinder(p10, 0.4, 0.5);  // line 28
-            d1 = min(d1, d11);
+          if (length(p - vec3(0.0, -8.5, 8.9)) - 0.64031243 < d2) {
+            vec3 p11 = p + vec3(0.0, 8.5, -8.9);  // line 28
+            float d12 = sd_cylinder(p11, 0.4, 0.5);  // line 28
+            d2 = min(d2, d12);
           }
         }
       }
-      if (length(p - vec3(-2.0289047, 0.48719817, 1.1300732)) - 2.6569614 < d1) {
-        if (length(p - vec3(-2.4307702, 0.5384615, 0.034616303)) - 1.8311642 < d1) {
-          if (length(p - vec3(-1.6, 0.58, -0.9)) - 0.58 < d1) {
-            vec3 p12 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(1.19569, -0.58, 1.3929555);  // line 27
-            float d13 = sd_link(p12, 0.25, 0.25, 0.08);  // line 27
-            d1 = min(d1, d13);
+      if (length(p - vec3(-2.0289047, -8.512802, 10.930073)) - 2.6569614 < d2) {
+        if (length(p - vec3(-2.4307702, -8.461538, 9.834617)) - 1.8311642 < d2) {
+          if (length(p - vec3(-1.6, -8.42, 8.9)) - 0.58 < d2) {
+            vec3 p13 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(4.5474873, 8.42, -7.816032);  // line 27
+            float d14 = sd_link(p13, 0.25, 0.25, 0.08);  // line 27
+            d2 = min(d2, d14);
           }
-          if (length(p - vec3(-3.2, 0.5, 0.9)) - 0.6726812 < d1) {
-            vec3 p14 = p + vec3(3.2, -0.5, -0.9);  // line 33
-            float d15 = sd_capped_cone(p14, 0.5, 0.45, 0.2);  // line 33
-            d1 = min(d1, d15);
+          if (length(p - vec3(-3.2, -8.5, 10.7)) - 0.6726812 < d2) {
+            vec3 p15 = p + vec3(3.2, 8.5, -10.7);  // line 33
+            float d16 = sd_capped_cone(p15, 0.5, 0.45, 0.2);  // line 33
+            d2 = min(d2, d16);
           }
         }
-        if (length(p - vec3(-1.6358722, 0.4370616, 2.2014523)) - 1.8568358 < d1) {
-          if (length(p - vec3(-1.6, 0.55, 0.9)) - 0.55 < d1) {
-            vec3 p16 = p + vec3(1.6, -0.55, -0.9);  // line 34
-            float d17 = sd_round_cone(p16, 0.35, 0.15, -0.2, 0.6, vec2(0.94280905, 0.33333334));  // line 34
-            d1 = min(d1, d17);
+        if (length(p - vec3(-1.6358722, -8.562939, 12.001452)) - 1.8568358 < d2) {
+          if (length(p - vec3(-1.6, -8.45, 10.7)) - 0.55 < d2) {
+            vec3 p17 = p + vec3(1.6, 8.45, -10.7);  // line 34
+            float d18 = sd_round_cone(p17, 0.35, 0.15, -0.2, 0.6, vec2(0.94280905, 0.33333334));  // line 34
+            d2 = min(d2, d18);
           }
-          if (length(p - vec3(-1.6496139, 0.39379826, 2.7)) - 1.3562257 < d1) {
-            if (length(p - vec3(-2.4, 0.3, 2.7)) - 0.6 < d1) {
-              vec3 p18 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(3.428461, -0.3, -1.1382686);  // line 40
-              float d19 = sd_ellipsoid(p18, vec3(0.6, 0.3, 0.4));  // line 40
-              d1 = min(d1, d19);
+          if (length(p - vec3(-1.6496139, -8.606202, 12.5)) - 1.3562257 < d2) {
+            if (length(p - vec3(-2.4, -8.7, 12.5)) - 0.6 < d2) {
+              vec3 p19 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(8.328461, 8.7, -9.625318);  // line 40
+              float d20 = sd_ellipsoid(p19, vec3(0.6, 0.3, 0.4));  // line 40
+              d2 = min(d2, d20);
             }
-            if (length(p - vec3(-0.8, 0.5, 2.7)) - 0.5 < d1) {
-              vec3 p20 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(1.6752084, -0.5, -2.2635539);  // line 41
-              float d21 = sd_octahedron(p20, 0.5);  // line 41
-              d1 = min(d1, d21);
+            if (length(p - vec3(-0.8, -8.5, 12.5)) - 0.5 < d2) {
+              vec3 p21 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(5.0270057, 8.5, -11.472542);  // line 41
+              float d22 = sd_octahedron(p21, 0.5);  // line 41
+              d2 = min(d2, d22);
             }
           }
         }
       }
     }
-    if (length(p - vec3(1.760747, 0.3091053, -0.36662337)) - 4.12843 < d1) {
-      if (length(p - vec3(1.7160689, 0.48379785, -2.1752577)) - 2.4644382 < d1) {
-        if (length(p - vec3(0.8549038, 0.45, -2.7)) - 1.5245191 < d1) {
-          if (length(p - vec3(2.220446e-16, 0.45, -2.7)) - 0.66961527 < d1) {
-            vec3 p22 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(-1.35, -0.45, 2.3382685);  // line 21
-            float d23 = sd_round_box(p22, vec3(0.45, 0.45, 0.45), 0.15);  // line 21
-            d1 = min(d1, d23);
+    if (length(p - vec3(1.6384615, -8.694319, 9.444602)) - 4.0830665 < d2) {
+      if (length(p - vec3(1.356063, -8.5238085, 7.632291)) - 2.4397283 < d2) {
+        if (length(p - vec3(0.7742288, -8.525805, 7.9710073)) - 1.835235 < d2) {
+          if (length(p - vec3(4.440892e-16, -8.55, 7.1)) - 0.66961527 < d2) {
+            vec3 p23 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(3.55, 8.55, -6.1487803);  // line 21
+            float d24 = sd_round_box(p23, vec3(0.45, 0.45, 0.45), 0.15);  // line 21
+            d2 = min(d2, d24);
           }
-          if (length(p - vec3(1.6, 0.45, -2.7)) - 0.7794229 < d1) {
-            vec3 p24 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(-2.7356408, -0.45, 1.5382686);  // line 22
-            float d25 = sd_box_frame(p24, vec3(0.45, 0.45, 0.45), 0.05);  // line 22
-            d1 = min(d1, d25);
+          if (length(p - vec3(1.6, -8.5, 8.9)) - 0.59201694 < d2) {
+            vec3 p25 = p + vec3(-1.6, 8.5, -8.9);  // line 29
+            float d26 = sd_rounded_cylinder(p25, 0.28, 0.38, 0.12);  // line 29
+            d2 = min(d2, d26);
           }
         }
-        if (length(p - vec3(2.3760781, 0.50970095, -1.7730879)) - 1.7602094 < d1) {
-          if (length(p - vec3(3.2, 0.52, -2.7)) - 0.52 < d1) {
-            vec3 p26 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(-3.2, -2.7, -0.52);  // line 23
-            float d27 = sd_torus(p26, vec2(0.4, 0.12));  // line 23
-            d1 = min(d1, d27);
+        if (length(p - vec3(2.2704124, -8.520669, 7.1)) - 1.4504766 < d2) {
+          if (length(p - vec3(1.6, -8.55, 7.1)) - 0.7794229 < d2) {
+            vec3 p27 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(2.1643593, 8.55, -6.9487805);  // line 22
+            float d28 = sd_box_frame(p27, vec3(0.45, 0.45, 0.45), 0.05);  // line 22
+            d2 = min(d2, d28);
           }
-          if (length(p - vec3(1.6, 0.5, -0.9)) - 0.59201694 < d1) {
-            vec3 p28 = p + vec3(-1.6, -0.5, 0.9);  // line 29
-            float d29 = sd_rounded_cylinder(p28, 0.28, 0.38, 0.12);  // line 29
-            d1 = min(d1, d29);
+          if (length(p - vec3(3.2, -8.48, 7.1)) - 0.52 < d2) {
+            vec3 p29 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(-3.2, 7.1, 8.48);  // line 23
+            float d30 = sd_torus(p29, vec2(0.4, 0.12));  // line 23
+            d2 = min(d2, d30);
           }
         }
       }
-      if (length(p - vec3(1.7841148, 0.21773621, 0.5793431)) - 3.2479942 < d1) {
-        if (length(p - vec3(1.8157111, 0.1730361, -0.121337526)) - 2.6976583 < d1) {
-          if (length(p - vec3(0.0, 0.4, 0.9)) - 0.60207975 < d1) {
-            vec3 p30 = p + vec3(0.0, -0.4, -0.9);  // line 35
-            float d31 = sd_hex_prism(p30, vec2(0.38971144, 0.4));  // line 35
-            d1 = min(d1, d31);
+      if (length(p - vec3(1.7841148, -8.782264, 10.379343)) - 3.2479942 < d2) {
+        if (length(p - vec3(1.8157111, -8.826963, 9.678662)) - 2.6976583 < d2) {
+          if (length(p - vec3(0.0, -8.6, 10.7)) - 0.60207975 < d2) {
+            vec3 p31 = p + vec3(0.0, 8.6, -10.7);  // line 35
+            float d32 = sd_hex_prism(p31, vec2(0.38971144, 0.4));  // line 35
+            d2 = min(d2, d32);
           }
-          if (length(p - vec3(3.2, 0.0, -0.9)) - 1.1 < d1) {
-            vec3 p32 = p + vec3(-3.2, 0.0, 0.9);  // line 30
-            float d33 = sd_cone(p32, 0.45, 1.1);  // line 30
-            d1 = min(d1, d33);
+          if (length(p - vec3(3.2, -9.0, 8.9)) - 1.1 < d2) {
+            vec3 p33 = p + vec3(-3.2, 9.0, -8.9);  // line 30
+            float d34 = sd_cone(p33, 0.45, 1.1);  // line 30
+            d2 = min(d2, d34);
           }
         }
-        if (length(p - vec3(1.737417, 0.28380084, 1.6149156)) - 2.361746 < d1) {
-          if (length(p - vec3(0.8, 0.0, 2.7)) - 0.9 < d1) {
-            vec3 p34 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(0.17170028, 0.0, -2.8107862);  // line 42
-            float d35 = sd_pyramid(p34, 0.9, 1.0);  // line 42
-            d1 = min(d1, d35);
+        if (length(p - vec3(1.737417, -8.716199, 11.414916)) - 2.361746 < d2) {
+          if (length(p - vec3(0.8, -9.0, 12.5)) - 0.9 < d2) {
+            vec3 p35 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(3.5234976, 9.0, -12.0197735);  // line 42
+            float d36 = sd_pyramid(p35, 0.9, 1.0);  // line 42
+            d2 = min(d2, d36);
           }
-          if (length(p - vec3(2.355041, 0.47078508, 0.9)) - 1.3986641 < d1) {
-            if (length(p - vec3(1.6, 0.4, 0.9)) - 0.64031243 < d1) {
-              vec3 p36 = p + vec3(-1.6, -0.4, -0.9);  // line 36
-              float d37 = sd_tri_prism(p36, vec2(0.25, 0.4));  // line 36
-              d1 = min(d1, d37);
+          if (length(p - vec3(2.355041, -8.529215, 10.7)) - 1.3986641 < d2) {
+            if (length(p - vec3(1.6, -8.6, 10.7)) - 0.64031243 < d2) {
+              vec3 p37 = p + vec3(-1.6, 8.6, -10.7);  // line 36
+              float d38 = sd_tri_prism(p37, vec2(0.25, 0.4));  // line 36
+              d2 = min(d2, d38);
             }
-            if (length(p - vec3(3.2, 0.55, 0.9)) - 0.55 < d1) {
-              vec3 p38 = p + vec3(-3.2, -0.55, -0.9);  // line 37
-              float d39 = sd_capsule(p38, 0.3, 0.25);  // line 37
-              d1 = min(d1, d39);
+            if (length(p - vec3(3.2, -8.45, 10.7)) - 0.55 < d2) {
+              vec3 p39 = p + vec3(-3.2, 8.45, -10.7);  // line 37
+              float d40 = sd_capsule(p39, 0.3, 0.25);  // line 37
+              d2 = min(d2, d40);
             }
           }
         }
       }
     }
   }
-  return d1;
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 16
-  float d1 = d0;  // line 43
-  Material m2 = kMaterial0;
-  vec3 p3 = mat3(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0) * p + vec3(-0.25, 0.0, -3.9);  // line 43
-  float d4 = sd_infinite_cylinder(p3, 0.25);  // line 43
-  if (d4 < d1) { d1 = d4; m2 = kMaterial3; }
-  if (length(p - vec3(-0.09962981, 0.39436248, -0.31737784)) - 4.5918827 < d1) {
-    if (length(p - vec3(-1.9071525, 0.47719747, -0.26953137)) - 3.6692939 < d1) {
-      if (length(p - vec3(-1.7716142, 0.4660644, -1.827614)) - 2.6403716 < d1) {
-        if (length(p - vec3(-3.2, 0.45450062, -1.7900125)) - 1.4111243 < d1) {
-          if (length(p - vec3(-3.2, 0.5, -2.7)) - 0.5 < d1) {
-            vec3 p5 = p + vec3(3.2, -0.5, 2.7);  // line 19
-            float d6 = sd_sphere(p5, 0.5);  // line 19
-            if (d6 < d1) { d1 = d6; m2 = kMaterial1; }
+  vec3 p0 = p + vec3(0.0, 9.0, 0.0);  // line 16
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 16
+  float d2 = d1;  // line 43
+  Material m3 = kMaterial0;
+  vec3 p4 = mat3(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0) * p + vec3(8.75, 0.0, -13.7);  // line 43
+  float d5 = sd_infinite_cylinder(p4, 0.25);  // line 43
+  if (d5 < d2) { d2 = d5; m3 = kMaterial3; }
+  if (length(p - vec3(-0.16104874, -8.607269, 9.488182)) - 4.645077 < d2) {
+    if (length(p - vec3(-1.9071525, -8.522802, 9.530469)) - 3.6692939 < d2) {
+      if (length(p - vec3(-1.7716142, -8.533936, 7.972386)) - 2.6403716 < d2) {
+        if (length(p - vec3(-3.2, -8.5455, 8.009988)) - 1.4111243 < d2) {
+          if (length(p - vec3(-3.2, -8.5, 7.1)) - 0.5 < d2) {
+            vec3 p6 = p + vec3(3.2, 8.5, -7.1);  // line 19
+            float d7 = sd_sphere(p6, 0.5);  // line 19
+            if (d7 < d2) { d2 = d7; m3 = kMaterial1; }
           }
-          if (length(p - vec3(-3.2, 0.41, -0.9)) - 0.52 < d1) {
-            vec3 p7 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(3.2, -0.9, -0.41);  // line 26
-            float d8 = sd_capped_torus(p7, vec2(0.70710677, -0.70710677), 0.4, 0.12);  // line 26
-            if (d8 < d1) { d1 = d8; m2 = kMaterial2; }
+          if (length(p - vec3(-3.2, -8.59, 8.9)) - 0.52 < d2) {
+            vec3 p8 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(3.2, 8.9, 8.59);  // line 26
+            float d9 = sd_capped_torus(p8, vec2(0.70710677, -0.70710677), 0.4, 0.12);  // line 26
+            if (d9 < d2) { d2 = d9; m3 = kMaterial2; }
           }
         }
-        if (length(p - vec3(-0.8462, 0.47355625, -1.851975)) - 1.9142866 < d1) {
-          if (length(p - vec3(-1.6, 0.45, -2.7)) - 0.7794229 < d1) {
-            vec3 p9 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(0.035640646, -0.45, 3.1382687);  // line 20
-            float d10 = sd_box(p9, vec3(0.45, 0.45, 0.45));  // line 20
-            if (d10 < d1) { d1 = d10; m2 = kMaterial2; }
+        if (length(p - vec3(-0.8462, -8.5264435, 7.9480247)) - 1.9142866 < d2) {
+          if (length(p - vec3(-1.6, -8.55, 7.1)) - 0.7794229 < d2) {
+            vec3 p10 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(4.935641, 8.55, -5.34878);  // line 20
+            float d11 = sd_box(p10, vec3(0.45, 0.45, 0.45));  // line 20
+            if (d11 < d2) { d2 = d11; m3 = kMaterial2; }
           }
-          if (length(p - vec3(0.0, 0.5, -0.9)) - 0.64031243 < d1) {
-            vec3 p11 = p + vec3(0.0, -0.5, 0.9);  // line 28
-            float d12 = sd_cylinder(p11, 0.4, 0.5);  // line 28
-            if (d12 < d1) { d1 = d12; m2 = kMaterial4; }
+          if (length(p - vec3(0.0, -8.5, 8.9)) - 0.64031243 < d2) {
+            vec3 p12 = p + vec3(0.0, 8.5, -8.9);  // line 28
+            float d13 = sd_cylinder(p12, 0.4, 0.5);  // line 28
+            if (d13 < d2) { d2 = d13; m3 = kMaterial4; }
           }
         }
       }
-      if (length(p - vec3(-2.0289047, 0.48719817, 1.1300732)) - 2.6569614 < d1) {
-        if (length(p - vec3(-2.4307702, 0.5384615, 0.034616303)) - 1.8311642 < d1) {
-          if (length(p - vec3(-1.6, 0.58, -0.9)) - 0.58 < d1) {
-            vec3 p13 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(1.19569, -0.58, 1.3929555);  // line 27
-            float d14 = sd_link(p13, 0.25, 0.25, 0.08);  // line 27
-            if (d14 < d1) { d1 = d14; m2 = kMaterial3; }
+      if (length(p - vec3(-2.0289047, -8.512802, 10.930073)) - 2.6569614 < d2) {
+        if (length(p - vec3(-2.4307702, -8.461538, 9.834617)) - 1.8311642 < d2) {
+          if (length(p - vec3(-1.6, -8.42, 8.9)) - 0.58 < d2) {
+            vec3 p14 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(4.5474873, 8.42, -7.816032);  // line 27
+            float d15 = sd_link(p14, 0.25, 0.25, 0.08);  // line 27
+            if (d15 < d2) { d2 = d15; m3 = kMaterial3; }
           }
-          if (length(p - vec3(-3.2, 0.5, 0.9)) - 0.6726812 < d1) {
-            vec3 p15 = p + vec3(3.2, -0.5, -0.9);  // line 33
-            float d16 = sd_capped_cone(p15, 0.5, 0.45, 0.2);  // line 33
-            if (d16 < d1) { d1 = d16; m2 = kMaterial3; }
+          if (length(p - vec3(-3.2, -8.5, 10.7)) - 0.6726812 < d2) {
+            vec3 p16 = p + vec3(3.2, 8.5, -10.7);  // line 33
+            float d17 = sd_capped_cone(p16, 0.5, 0.45, 0.2);  // line 33
+            if (d17 < d2) { d2 = d17; m3 = kMaterial3; }
           }
         }
-        if (length(p - vec3(-1.6358722, 0.4370616, 2.2014523)) - 1.8568358 < d1) {
-          if (length(p - vec3(-1.6, 0.55, 0.9)) - 0.55 < d1) {
-            vec3 p17 = p + vec3(1.6, -0.55, -0.9);  // line 34
-            float d18 = sd_round_cone(p17, 0.35, 0.15, -0.2, 0.6, vec2(0.94280905, 0.33333334));  // line 34
-            if (d18 < d1) { d1 = d18; m2 = kMaterial4; }
+        if (length(p - vec3(-1.6358722, -8.562939, 12.001452)) - 1.8568358 < d2) {
+          if (length(p - vec3(-1.6, -8.45, 10.7)) - 0.55 < d2) {
+            vec3 p18 = p + vec3(1.6, 8.45, -10.7);  // line 34
+            float d19 = sd_round_cone(p18, 0.35, 0.15, -0.2, 0.6, vec2(0.94280905, 0.33333334));  // line 34
+            if (d19 < d2) { d2 = d19; m3 = kMaterial4; }
           }
-          if (length(p - vec3(-1.6496139, 0.39379826, 2.7)) - 1.3562257 < d1) {
-            if (length(p - vec3(-2.4, 0.3, 2.7)) - 0.6 < d1) {
-              vec3 p19 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(3.428461, -0.3, -1.1382686);  // line 40
-              float d20 = sd_ellipsoid(p19, vec3(0.6, 0.3, 0.4));  // line 40
-              if (d20 < d1) { d1 = d20; m2 = kMaterial4; }
+          if (length(p - vec3(-1.6496139, -8.606202, 12.5)) - 1.3562257 < d2) {
+            if (length(p - vec3(-2.4, -8.7, 12.5)) - 0.6 < d2) {
+              vec3 p20 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(8.328461, 8.7, -9.625318);  // line 40
+              float d21 = sd_ellipsoid(p20, vec3(0.6, 0.3, 0.4));  // line 40
+              if (d21 < d2) { d2 = d21; m3 = kMaterial4; }
             }
-            if (length(p - vec3(-0.8, 0.5, 2.7)) - 0.5 < d1) {
-              vec3 p21 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(1.6752084, -0.5, -2.2635539);  // line 41
-              float d22 = sd_octahedron(p21, 0.5);  // line 41
-              if (d22 < d1) { d1 = d22; m2 = kMaterial1; }
+            if (length(p - vec3(-0.8, -8.5, 12.5)) - 0.5 < d2) {
+              vec3 p22 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(5.0270057, 8.5, -11.472542);  // line 41
+              float d23 = sd_octahedron(p22, 0.5);  // line 41
+              if (d23 < d2) { d2 = d23; m3 = kMaterial1; }
             }
           }
         }
       }
     }
-    if (length(p - vec3(1.760747, 0.3091053, -0.36662337)) - 4.12843 < d1) {
-      if (length(p - vec3(1.7160689, 0.48379785, -2.1752577)) - 2.4644382 < d1) {
-        if (length(p - vec3(0.8549038, 0.45, -2.7)) - 1.5245191 < d1) {
-          if (length(p - vec3(2.220446e-16, 0.45, -2.7)) - 0.66961527 < d1) {
-            vec3 p23 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(-1.35, -0.45, 2.3382685);  // line 21
-            float d24 = sd_round_box(p23, vec3(0.45, 0.45, 0.45), 0.15);  // line 21
-            if (d24 < d1) { d1 = d24; m2 = kMaterial3; }
+    if (length(p - vec3(1.6384615, -8.694319, 9.444602)) - 4.0830665 < d2) {
+      if (length(p - vec3(1.356063, -8.5238085, 7.632291)) - 2.4397283 < d2) {
+        if (length(p - vec3(0.7742288, -8.525805, 7.9710073)) - 1.835235 < d2) {
+          if (length(p - vec3(4.440892e-16, -8.55, 7.1)) - 0.66961527 < d2) {
+            vec3 p24 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(3.55, 8.55, -6.1487803);  // line 21
+            float d25 = sd_round_box(p24, vec3(0.45, 0.45, 0.45), 0.15);  // line 21
+            if (d25 < d2) { d2 = d25; m3 = kMaterial3; }
           }
-          if (length(p - vec3(1.6, 0.45, -2.7)) - 0.7794229 < d1) {
-            vec3 p25 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(-2.7356408, -0.45, 1.5382686);  // line 22
-            float d26 = sd_box_frame(p25, vec3(0.45, 0.45, 0.45), 0.05);  // line 22
-            if (d26 < d1) { d1 = d26; m2 = kMaterial4; }
+          if (length(p - vec3(1.6, -8.5, 8.9)) - 0.59201694 < d2) {
+            vec3 p26 = p + vec3(-1.6, 8.5, -8.9);  // line 29
+            float d27 = sd_rounded_cylinder(p26, 0.28, 0.38, 0.12);  // line 29
+            if (d27 < d2) { d2 = d27; m3 = kMaterial1; }
           }
         }
-        if (length(p - vec3(2.3760781, 0.50970095, -1.7730879)) - 1.7602094 < d1) {
-          if (length(p - vec3(3.2, 0.52, -2.7)) - 0.52 < d1) {
-            vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(-3.2, -2.7, -0.52);  // line 23
-            float d28 = sd_torus(p27, vec2(0.4, 0.12));  // line 23
-            if (d28 < d1) { d1 = d28; m2 = kMaterial1; }
+        if (length(p - vec3(2.2704124, -8.520669, 7.1)) - 1.4504766 < d2) {
+          if (length(p - vec3(1.6, -8.55, 7.1)) - 0.7794229 < d2) {
+            vec3 p28 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(2.1643593, 8.55, -6.9487805);  // line 22
+            float d29 = sd_box_frame(p28, vec3(0.45, 0.45, 0.45), 0.05);  // line 22
+            if (d29 < d2) { d2 = d29; m3 = kMaterial4; }
           }
-          if (length(p - vec3(1.6, 0.5, -0.9)) - 0.59201694 < d1) {
-            vec3 p29 = p + vec3(-1.6, -0.5, 0.9);  // line 29
-            float d30 = sd_rounded_cylinder(p29, 0.28, 0.38, 0.12);  // line 29
-            if (d30 < d1) { d1 = d30; m2 = kMaterial1; }
+          if (length(p - vec3(3.2, -8.48, 7.1)) - 0.52 < d2) {
+            vec3 p30 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(-3.2, 7.1, 8.48);  // line 23
+            float d31 = sd_torus(p30, vec2(0.4, 0.12));  // line 23
+            if (d31 < d2) { d2 = d31; m3 = kMaterial1; }
           }
         }
       }
-      if (length(p - vec3(1.7841148, 0.21773621, 0.5793431)) - 3.2479942 < d1) {
-        if (length(p - vec3(1.8157111, 0.1730361, -0.121337526)) - 2.6976583 < d1) {
-          if (length(p - vec3(0.0, 0.4, 0.9)) - 0.60207975 < d1) {
-            vec3 p31 = p + vec3(0.0, -0.4, -0.9);  // line 35
-            float d32 = sd_hex_prism(p31, vec2(0.38971144, 0.4));  // line 35
-            if (d32 < d1) { d1 = d32; m2 = kMaterial1; }
+      if (length(p - vec3(1.7841148, -8.782264, 10.379343)) - 3.2479942 < d2) {
+        if (length(p - vec3(1.8157111, -8.826963, 9.678662)) - 2.6976583 < d2) {
+          if (length(p - vec3(0.0, -8.6, 10.7)) - 0.60207975 < d2) {
+            vec3 p32 = p + vec3(0.0, 8.6, -10.7);  // line 35
+            float d33 = sd_hex_prism(p32, vec2(0.38971144, 0.4));  // line 35
+            if (d33 < d2) { d2 = d33; m3 = kMaterial1; }
           }
-          if (length(p - vec3(3.2, 0.0, -0.9)) - 1.1 < d1) {
-            vec3 p33 = p + vec3(-3.2, 0.0, 0.9);  // line 30
-            float d34 = sd_cone(p33, 0.45, 1.1);  // line 30
-            if (d34 < d1) { d1 = d34; m2 = kMaterial2; }
+          if (length(p - vec3(3.2, -9.0, 8.9)) - 1.1 < d2) {
+            vec3 p34 = p + vec3(-3.2, 9.0, -8.9);  // line 30
+            float d35 = sd_cone(p34, 0.45, 1.1);  // line 30
+            if (d35 < d2) { d2 = d35; m3 = kMaterial2; }
           }
         }
-        if (length(p - vec3(1.737417, 0.28380084, 1.6149156)) - 2.361746 < d1) {
-          if (length(p - vec3(0.8, 0.0, 2.7)) - 0.9 < d1) {
-            vec3 p35 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(0.17170028, 0.0, -2.8107862);  // line 42
-            float d36 = sd_pyramid(p35, 0.9, 1.0);  // line 42
-            if (d36 < d1) { d1 = d36; m2 = kMaterial2; }
+        if (length(p - vec3(1.737417, -8.716199, 11.414916)) - 2.361746 < d2) {
+          if (length(p - vec3(0.8, -9.0, 12.5)) - 0.9 < d2) {
+            vec3 p36 = mat3(0.9396926, 0.0, 0.34202015, 0.0, 1.0, 0.0, -0.34202015, 0.0, 0.9396926) * p + vec3(3.5234976, 9.0, -12.0197735);  // line 42
+            float d37 = sd_pyramid(p36, 0.9, 1.0);  // line 42
+            if (d37 < d2) { d2 = d37; m3 = kMaterial2; }
           }
-          if (length(p - vec3(2.355041, 0.47078508, 0.9)) - 1.3986641 < d1) {
-            if (length(p - vec3(1.6, 0.4, 0.9)) - 0.64031243 < d1) {
-              vec3 p37 = p + vec3(-1.6, -0.4, -0.9);  // line 36
-              float d38 = sd_tri_prism(p37, vec2(0.25, 0.4));  // line 36
-              if (d38 < d1) { d1 = d38; m2 = kMaterial2; }
+          if (length(p - vec3(2.355041, -8.529215, 10.7)) - 1.3986641 < d2) {
+            if (length(p - vec3(1.6, -8.6, 10.7)) - 0.64031243 < d2) {
+              vec3 p38 = p + vec3(-1.6, 8.6, -10.7);  // line 36
+              float d39 = sd_tri_prism(p38, vec2(0.25, 0.4));  // line 36
+              if (d39 < d2) { d2 = d39; m3 = kMaterial2; }
             }
-            if (length(p - vec3(3.2, 0.55, 0.9)) - 0.55 < d1) {
-              vec3 p39 = p + vec3(-3.2, -0.55, -0.9);  // line 37
-              float d40 = sd_capsule(p39, 0.3, 0.25);  // line 37
-              if (d40 < d1) { d1 = d40; m2 = kMaterial3; }
+            if (length(p - vec3(3.2, -8.45, 10.7)) - 0.55 < d2) {
+              vec3 p40 = p + vec3(-3.2, 8.45, -10.7);  // line 37
+              float d41 = sd_capsule(p40, 0.3, 0.25);  // line 37
+              if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
             }
           }
         }
       }
     }
   }
-  return m2;
+  return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -537,22 +577,25 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.12, 0.12, 0.14) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.39405522, 0.78811044, -0.47286624);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
@@ -562,14 +605,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -580,17 +619,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -599,13 +675,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -616,11 +692,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

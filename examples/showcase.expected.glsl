@@ -19,12 +19,17 @@ using uint = std::uint32_t;
 #define SDFC_PUSH_INSTANCE pc
 #endif
 
-// Storage buffer of vec4 per pixel, row-major, top row first:
+// Storage buffer: a header of kOutputHeaderWords counters (zeroed by the
+// runtime before each frame), then a vec4 per pixel, row-major, top row first:
 // rgb = shaded colour (linear, 0 in distance view), w = hit distance t along
-// the ray, or -1 for a ray that hit nothing. A shader compiled with
-// instrument_evaluations writes (primitive evaluations, bounding-sphere
-// tests, 0, t) instead.
+// the ray, or -1 for a ray that hit nothing. A ray that runs out of march
+// steps is counted and shaded at its closest approach (w = that t), never
+// drawn as background. A shader compiled with instrument_evaluations writes
+// (primitive evaluations, bounding-sphere tests, 0, t) instead.
 const uint kOutputBinding = 0;
+const uint kOutputHeaderWords = 4;
+const uint kStatPrimaryExhausted = 0;  // primary rays that ran out of steps
+const uint kStatShadowExhausted = 1;   // shadow rays that ran out of steps (counted as lit)
 const uint kSceneBinding = 1;  // optional read-only storage buffer: the interpreter's scene, or a scene table
 const uint kWorkgroupSizeX = 8;
 const uint kWorkgroupSizeY = 8;
@@ -32,6 +37,7 @@ const uint kWorkgroupSizeY = 8;
 // What the shader writes to rgb.
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
+const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 
 const uint kMaxParameters = 16;
 
@@ -43,6 +49,13 @@ SDFC_PUSH_CONSTANTS {
   // The scene's live `param` values, by slot (the IR's Module::parameters).
   float params[kMaxParameters];
 } SDFC_PUSH_INSTANCE;
+
+#ifndef __cplusplus
+layout(std430, binding = kOutputBinding) restrict buffer Output {
+  uint stats[kOutputHeaderWords];
+  vec4 pixels[];
+} out_image;
+#endif
 
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
@@ -56,9 +69,9 @@ const uint kMaxSteps = 200u;
 const float kEpsilon = 5e-04;
 const float kMaxDistance = 60.0;
 const float kNormalDelta = 5e-04;
-const float kStepScale = 0.45279816;
+const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.5, 0.62, 0.8);
-const vec3 kCameraPosition = vec3(5.0, 4.5, -10.0);
+const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
 const vec3 kCameraForward = vec3(-0.43095443, -0.26719174, 0.86190885);
 const vec3 kCameraRight = vec3(0.8944272, 0.0, 0.4472136);
 const vec3 kCameraUp = vec3(-0.11949178, 0.9636434, 0.23898356);
@@ -130,127 +143,164 @@ float sd_sphere(vec3 p, float r) {
 }
 
 float scene_distance(vec3 p) {
-  float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 18
-  float d1 = d0;  // line 43
-  if (length(p) - 7.930536 < d1) {
-    if (length(p - vec3(0.0, 1.2949649, -1.0745142)) - 3.3290157 < d1) {
-      if (length(p - vec3(0.0, 0.4, -2.6)) - 1.5603807 < d1) {
-        vec3 p2 = p + vec3(0.0, -0.4, 2.6);  // line 40
-        vec3 p3 = p2;
-        p3.xy = rotate2(p2.xy, 0.34906584 * p2.x);
-        float d4 = sd_box(p3, vec3(1.5, 0.125, 0.125));  // line 40
-        float d5 = d4 - 0.05;  // line 40
-        float b6 = length(p2) - 1.5603807;
-        float d7 = b6 > 1.5603807 ? b6 : d5;
-        d1 = min(d1, d7);
+  vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 18
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 18
+  float d2 = d1;  // line 43
+  if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+    if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+      if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+        vec3 p3 = p + vec3(5.0, 0.0, 0.0);  // line 35
+        vec3 p4 = vec3(abs(p3.x), p3.y, p3.z);
+        vec3 p5 = p4 + vec3(-3.0, 3.0, -10.0);  // line 36
+        vec3 p6 = vec3(p5.x, p5.y, repeat_axis_limited(p5.z, 2.0, 4.0));
+        float d7 = sd_box(p6, vec3(0.2, 1.5, 0.2));  // line 36
+        float d8 = d7 - 0.05;  // line 36
+        d2 = min(d2, d8);
       }
-      if (length(p - vec3(0.0, 1.8843141, -0.06995648)) - 2.1643405 < d1) {
-        vec3 p8 = p + vec3(0.0, -0.9, 0.0);  // line 23
-        float d9 = sd_sphere(p8, 1.0);  // line 23
-        vec3 p10 = p + vec3(0.0, -2.2, 0.0);  // line 24
-        float d11 = sd_sphere(p10, 0.7);  // line 24
-        float d12 = smooth_min(d9, d11, 0.4);  // line 24
-        vec3 p13 = p + vec3(0.0, -3.2, 0.0);  // line 25
-        float d14 = sd_sphere(p13, 0.5);  // line 25
-        float d15 = d14;  // line 29
-        if (length(p13 - vec3(0.0, 0.0, -0.6)) - 0.42 < d15) {
-          vec3 p16 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p13 + vec3(0.0, 0.0, 0.17142858);  // line 29
-          float d17 = sd_sphere(p16, 0.12);  // line 29
-          d15 = min(d15, d17);
-        }
-        float d18 = smooth_min(d12, d15, 0.3);  // line 25
-        d1 = min(d1, d18);
+      if (length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807 < d2) {
+        vec3 p9 = p + vec3(0.0, 0.0, 0.0);  // line 40
+        vec3 p10 = p9 + vec3(5.0, 4.1, -7.4);  // line 40
+        vec3 p11 = p10;
+        p11.xy = rotate2(p10.xy, 0.34906584 * p10.x);
+        float d12 = sd_box(p11, vec3(1.5, 0.125, 0.125));  // line 40
+        float d13 = d12 - 0.05;  // line 40
+        float b14 = length(p10) - 1.5603807;
+        float d15 = b14 > 1.5603807 ? b14 : d13;
+        float d16 = d15 * 0.59403926;
+        d2 = min(d2, d16);
       }
     }
-    if (length(p) - 7.930536 < d1) {
-      if (length(p) - 7.930536 < d1) {
-        vec3 p19 = vec3(abs(p.x), p.y, p.z);
-        vec3 p20 = p19 + vec3(-3.0, -1.5, 0.0);  // line 36
-        vec3 p21 = vec3(p20.x, p20.y, repeat_axis_limited(p20.z, 2.0, 4.0));
-        float d22 = sd_box(p21, vec3(0.2, 1.5, 0.2));  // line 36
-        float d23 = d22 - 0.05;  // line 36
-        d1 = min(d1, d23);
+    if (length(p - vec3(-5.0, -2.9835584, 10.97158)) - 3.2689345 < d2) {
+      if (length(p - vec3(-5.0, -2.615686, 9.930043)) - 2.1643405 < d2) {
+        vec3 p17 = p + vec3(5.0, 3.6, -10.0);  // line 23
+        float d18 = sd_sphere(p17, 1.0);  // line 23
+        vec3 p19 = p + vec3(5.0, 2.3, -10.0);  // line 24
+        float d20 = sd_sphere(p19, 0.7);  // line 24
+        float d21 = smooth_min(d18, d20, 0.4);  // line 24
+        vec3 p22 = p + vec3(5.0, 1.3, -10.0);  // line 25
+        float d23 = sd_sphere(p22, 0.5);  // line 25
+        float d24 = d23;  // line 29
+        if (length(p22 - vec3(0.0, 0.0, -0.6)) - 0.42 < d24) {
+          vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 29
+          float d26 = sd_sphere(p25, 0.12);  // line 29
+          d24 = min(d24, d26);
+        }
+        float d27 = smooth_min(d21, d24, 0.3);  // line 25
+        d2 = min(d2, d27);
       }
-      if (length(p - vec3(0.0, 0.8, 3.0)) - 1.1177078 < d1) {
-        vec3 p24 = p + vec3(0.0, -0.8, -3.0);  // line 43
-        vec3 p25 = p24;
-        p25.xz = rotate2(p24.xz, 0.7853982 * p24.y);
-        float d26 = sd_box(p25, vec3(0.5, 0.8, 0.5));  // line 43
-        vec3 p27 = p25 + vec3(0.0, -0.8, 0.0);  // line 49
-        float d28 = sd_box(p27, vec3(1.0, 0.25, 1.0));  // line 49
-        float d29 = max(d26, -d28);  // line 49
-        float d30 = abs(d29) - 0.05;  // line 46
-        float b31 = length(p24) - 1.1177078;
-        float d32 = b31 > 1.1177078 ? b31 : d30;
-        d1 = min(d1, d32);
+      if (length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078 < d2) {
+        vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 43
+        vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 43
+        vec3 p30 = p29;
+        p30.xz = rotate2(p29.xz, 0.7853982 * p29.y);
+        float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 43
+        vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 49
+        float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 49
+        float d34 = max(d31, -d33);  // line 49
+        float d35 = abs(d34) - 0.05;  // line 46
+        float b36 = length(p29) - 1.1177078;
+        float d37 = b36 > 1.1177078 ? b36 : d35;
+        float d38 = d37 * 0.45279816;
+        d2 = min(d2, d38);
       }
     }
   }
-  return d1;
+  return d2;
 }
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  float d0 = sd_plane(p, vec3(0.0, 1.0, 0.0));  // line 18
-  float d1 = d0;  // line 43
-  Material m2 = kMaterial0;
-  if (length(p) - 7.930536 < d1) {
-    if (length(p - vec3(0.0, 1.2949649, -1.0745142)) - 3.3290157 < d1) {
-      if (length(p - vec3(0.0, 0.4, -2.6)) - 1.5603807 < d1) {
-        vec3 p3 = p + vec3(0.0, -0.4, 2.6);  // line 40
-        vec3 p4 = p3;
-        p4.xy = rotate2(p3.xy, 0.34906584 * p3.x);
-        float d5 = sd_box(p4, vec3(1.5, 0.125, 0.125));  // line 40
-        float d6 = d5 - 0.05;  // line 40
-        float b7 = length(p3) - 1.5603807;
-        float d8 = b7 > 1.5603807 ? b7 : d6;
-        if (d8 < d1) { d1 = d8; m2 = kMaterial4; }
+  vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 18
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 18
+  float d2 = d1;  // line 43
+  Material m3 = kMaterial0;
+  if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+    if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+      if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+        vec3 p4 = p + vec3(5.0, 0.0, 0.0);  // line 35
+        vec3 p5 = vec3(abs(p4.x), p4.y, p4.z);
+        vec3 p6 = p5 + vec3(-3.0, 3.0, -10.0);  // line 36
+        vec3 p7 = vec3(p6.x, p6.y, repeat_axis_limited(p6.z, 2.0, 4.0));
+        float d8 = sd_box(p7, vec3(0.2, 1.5, 0.2));  // line 36
+        float d9 = d8 - 0.05;  // line 36
+        if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
       }
-      if (length(p - vec3(0.0, 1.8843141, -0.06995648)) - 2.1643405 < d1) {
-        vec3 p9 = p + vec3(0.0, -0.9, 0.0);  // line 23
-        float d10 = sd_sphere(p9, 1.0);  // line 23
-        vec3 p11 = p + vec3(0.0, -2.2, 0.0);  // line 24
-        float d12 = sd_sphere(p11, 0.7);  // line 24
-        float d13 = smooth_min(d10, d12, 0.4);  // line 24
-        vec3 p14 = p + vec3(0.0, -3.2, 0.0);  // line 25
-        float d15 = sd_sphere(p14, 0.5);  // line 25
-        float d16 = d15;  // line 29
-        Material m17 = kMaterial1;
-        if (length(p14 - vec3(0.0, 0.0, -0.6)) - 0.42 < d16) {
-          vec3 p18 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p14 + vec3(0.0, 0.0, 0.17142858);  // line 29
-          float d19 = sd_sphere(p18, 0.12);  // line 29
-          if (d19 < d16) { d16 = d19; m17 = kMaterial2; }
-        }
-        float d20 = smooth_min(d13, d16, 0.3);  // line 25
-        Material m21 = mix_material(m17, kMaterial1, smooth_weight(d13, d16, 0.3));
-        if (d20 < d1) { d1 = d20; m2 = m21; }
+      if (length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807 < d2) {
+        vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 40
+        vec3 p11 = p10 + vec3(5.0, 4.1, -7.4);  // line 40
+        vec3 p12 = p11;
+        p12.xy = rotate2(p11.xy, 0.34906584 * p11.x);
+        float d13 = sd_box(p12, vec3(1.5, 0.125, 0.125));  // line 40
+        float d14 = d13 - 0.05;  // line 40
+        float b15 = length(p11) - 1.5603807;
+        float d16 = b15 > 1.5603807 ? b15 : d14;
+        float d17 = d16 * 0.59403926;
+        if (d17 < d2) { d2 = d17; m3 = kMaterial4; }
       }
     }
-    if (length(p) - 7.930536 < d1) {
-      if (length(p) - 7.930536 < d1) {
-        vec3 p22 = vec3(abs(p.x), p.y, p.z);
-        vec3 p23 = p22 + vec3(-3.0, -1.5, 0.0);  // line 36
-        vec3 p24 = vec3(p23.x, p23.y, repeat_axis_limited(p23.z, 2.0, 4.0));
-        float d25 = sd_box(p24, vec3(0.2, 1.5, 0.2));  // line 36
-        float d26 = d25 - 0.05;  // line 36
-        if (d26 < d1) { d1 = d26; m2 = kMaterial3; }
+    if (length(p - vec3(-5.0, -2.9835584, 10.97158)) - 3.2689345 < d2) {
+      if (length(p - vec3(-5.0, -2.615686, 9.930043)) - 2.1643405 < d2) {
+        vec3 p18 = p + vec3(5.0, 3.6, -10.0);  // line 23
+        float d19 = sd_sphere(p18, 1.0);  // line 23
+        vec3 p20 = p + vec3(5.0, 2.3, -10.0);  // line 24
+        float d21 = sd_sphere(p20, 0.7);  // line 24
+        float d22 = smooth_min(d19, d21, 0.4);  // line 24
+        vec3 p23 = p + vec3(5.0, 1.3, -10.0);  // line 25
+        float d24 = sd_sphere(p23, 0.5);  // line 25
+        float d25 = d24;  // line 29
+        Material m26 = kMaterial1;
+        if (length(p23 - vec3(0.0, 0.0, -0.6)) - 0.42 < d25) {
+          vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 29
+          float d28 = sd_sphere(p27, 0.12);  // line 29
+          if (d28 < d25) { d25 = d28; m26 = kMaterial2; }
+        }
+        float d29 = smooth_min(d22, d25, 0.3);  // line 25
+        Material m30 = mix_material(m26, kMaterial1, smooth_weight(d22, d25, 0.3));
+        if (d29 < d2) { d2 = d29; m3 = m30; }
       }
-      if (length(p - vec3(0.0, 0.8, 3.0)) - 1.1177078 < d1) {
-        vec3 p27 = p + vec3(0.0, -0.8, -3.0);  // line 43
-        vec3 p28 = p27;
-        p28.xz = rotate2(p27.xz, 0.7853982 * p27.y);
-        float d29 = sd_box(p28, vec3(0.5, 0.8, 0.5));  // line 43
-        vec3 p30 = p28 + vec3(0.0, -0.8, 0.0);  // line 49
-        float d31 = sd_box(p30, vec3(1.0, 0.25, 1.0));  // line 49
-        float d32 = max(d29, -d31);  // line 49
-        float d33 = abs(d32) - 0.05;  // line 46
-        float b34 = length(p27) - 1.1177078;
-        float d35 = b34 > 1.1177078 ? b34 : d33;
-        if (d35 < d1) { d1 = d35; m2 = kMaterial3; }
+      if (length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078 < d2) {
+        vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 43
+        vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 43
+        vec3 p33 = p32;
+        p33.xz = rotate2(p32.xz, 0.7853982 * p32.y);
+        float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 43
+        vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 49
+        float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 49
+        float d37 = max(d34, -d36);  // line 49
+        float d38 = abs(d37) - 0.05;  // line 46
+        float b39 = length(p32) - 1.1177078;
+        float d40 = b39 > 1.1177078 ? b39 : d38;
+        float d41 = d40 * 0.45279816;
+        if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
       }
     }
   }
-  return m2;
+  return m3;
+}
+
+// How close counts as a hit, and the step for normals and shadow-ray
+// offsets: from the render settings, the pixel footprint, and what a 32-bit
+// float resolves at p. Shader coordinates are camera-relative (the compiler
+// shifts the scene by the camera position), so |p| is about the distance from
+// the camera and these floors stay small where the picture needs detail.
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
+
+// The float spacing of p's largest coordinate (within a factor of two).
+float spacing_at(vec3 p) {
+  vec3 a = abs(p);
+  return max(max(a.x, a.y), a.z) * kFloatSpacing;
+}
+
+// A hit: d below epsilon, or below what the distance's rounding at p can
+// resolve, so that rays far from the camera converge rather than creep.
+float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// The normal's difference step and the shadow ray's offset at a hit at p, t
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
+// float spacings at p (so the differences resolve), whichever is largest.
+float surface_delta(vec3 p, float t) {
+  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -267,29 +317,32 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return 0.0;
+    vec3 p = ro + rd * t;
+    float d = scene_distance(p);
+    if (d < hit_tolerance(p)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
-  return 1.0;  // out of steps without reaching a surface: lit
+  // Out of steps without reaching a surface: lit, and counted.
+  atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  return 1.0;
 }
 
-vec3 scene_normal(vec3 p);
+vec3 scene_normal(vec3 p, float h);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.12, 0.12, 0.15) * mat.diffuse;
-  vec3 n = scene_normal(p);
+  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.42107597, 0.84215194, -0.33686078);
     float lit = hard_shadow(shadow_origin, l, kMaxDistance);
     color += lit * phong(n, v, l, mat, vec3(1.0, 0.95, 0.85));
   }
   {  // light 1: point
-    vec3 to_light = vec3(-3.0, 4.0, -3.0) - p;
+    vec3 to_light = vec3(-8.0, -0.5, 7.0) - p;
     float dist = length(to_light);
     vec3 l = to_light / max(dist, 1e-20);
     float lit = hard_shadow(shadow_origin, l, dist);
@@ -299,14 +352,10 @@ vec3 shade(vec3 p, vec3 rd) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground) and
-// scene_distance(), shade() before it.
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
-
-layout(std430, binding = kOutputBinding) writeonly buffer Output {
-  vec4 pixels[];
-} out_image;
 
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
 vec3 camera_ray(uvec2 pixel) {
@@ -317,17 +366,54 @@ vec3 camera_ray(uvec2 pixel) {
                    (ndc.y * kTanHalfFov) * kCameraUp);
 }
 
-// Distance t along the ray to the first point closer than kEpsilon to a
-// surface, or -1 when the ray leaves kMaxDistance or runs out of steps.
-float march(vec3 ro, vec3 rd) {
+struct MarchResult {
+  float t;         // hit distance; -1 when the ray left kMaxDistance
+  float side;      // 1 for a ray that started outside every solid, -1 inside
+  bool exhausted;  // out of steps: t is then the closest approach
+};
+
+// Sphere tracing from ro along unit rd. The field's sign where the ray starts
+// picks its side: a ray that starts inside a solid marches -d to the surface
+// from within, so a camera inside an object sees the inside, not one colour.
+// A camera on a surface decides a few normal steps along the ray. A ray that
+// runs out of steps returns the point where it came closest (the smallest
+// distance seen): it is shaded there and counted, never drawn as background.
+MarchResult march(vec3 ro, vec3 rd) {
+  MarchResult r = MarchResult(0.0, 1.0, false);
   float t = 0.0;
+  float closest = 3.0e38;
+  bool sided = false;
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    float d = scene_distance(ro + rd * t);
-    if (d < kEpsilon) return t;
+    vec3 p = ro + rd * t;
+    float d = r.side * scene_distance(p);
+    float tolerance = hit_tolerance(p);
+    if (!sided) {
+      if (t == 0.0 && abs(d) < tolerance) {
+        t = 4.0 * max(tolerance, kNormalDelta);
+        continue;
+      }
+      if (d < 0.0) {
+        r.side = -1.0;
+        d = -d;
+      }
+      sided = true;
+    }
+    if (d < tolerance) {
+      r.t = t;
+      return r;
+    }
+    if (d < closest) {
+      closest = d;
+      r.t = t;
+    }
     t += d * kStepScale;
-    if (t > kMaxDistance) break;
+    if (t > kMaxDistance) {
+      r.t = -1.0;
+      return r;
+    }
   }
-  return -1.0;
+  r.exhausted = true;
+  return r;
 }
 
 // Central differences (the seed's equation 2). A zero gradient (a crease or a
@@ -336,13 +422,13 @@ float march(vec3 ro, vec3 rd) {
 // NVIDIA driver pipeline creation grows with every inlined copy (grid256:
 // 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
 // written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p) {
+vec3 scene_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   [[dont_unroll]] for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float side = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 offset = vec3(0.0);
-    offset[axis] = side * kNormalDelta;
+    offset[axis] = side * h;
     g[axis] += side * scene_distance(p + offset);
   }
   float len = length(g);
@@ -353,11 +439,16 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   vec3 rd = camera_ray(pixel);
-  float t = march(kCameraPosition, rd);
-  vec3 color = pc.view_mode == kViewShaded ? kBackground : vec3(0.0);
-  if (t >= 0.0 && pc.view_mode == kViewShaded) color = shade(kCameraPosition + rd * t, rd);
+  MarchResult hit = march(kCameraPosition, rd);
+  if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
+  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
+    vec3 p = kCameraPosition + rd * hit.t;
+    color = shade(p, rd, surface_delta(p, hit.t), hit.side);
+    if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
+  }
 #ifdef SDFC_INSTRUMENTED
   color = vec3(float(g_primitive_evaluations), float(g_bound_tests), 0.0);
 #endif
-  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, t);
+  out_image.pixels[pixel.y * pc.width + pixel.x] = vec4(color, hit.t);
 }

@@ -19,6 +19,8 @@ namespace {
 constexpr std::uint32_t kTimestampBegin = 0;
 constexpr std::uint32_t kTimestampEnd = 1;
 constexpr std::size_t kFloatsPerPixel = 4;  // one vec4 per pixel
+// The counters before the pixels (interface.h), zeroed before every dispatch.
+constexpr VkDeviceSize kHeaderBytes = iface::kOutputHeaderWords * sizeof(std::uint32_t);
 
 std::uint32_t group_count(std::uint32_t pixels, std::uint32_t group_size) {
   return (pixels + group_size - 1) / group_size;
@@ -223,15 +225,17 @@ void Renderer::ensure_output_buffer(VkDeviceSize size) {
   readback_.reset();
   output_.reset();
   if (staged_) {
-    output_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+    output_ = allocate_buffer(context_, size,
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
     // Cached when available: the CPU reads every pixel back, and uncached reads
     // are slow. Not device-local: a BAR window is host-visible but uncached.
     readback_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, kHostCoherent,
                                 VK_MEMORY_PROPERTY_HOST_CACHED_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   } else {
-    output_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, kHostCoherent,
-                              VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+    output_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              kHostCoherent, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
   }
   write_descriptor(context_.device(), descriptor_set_, iface::kOutputBinding, output_.buffer.get(), size);
 }
@@ -242,6 +246,17 @@ void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t v
   const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
 
+  // Zero the counters (after an earlier frame's shader is done with them);
+  // the fill's writes land before this frame's atomics.
+  const VkBufferMemoryBarrier reuse = buffer_barrier(output_.buffer.get(), VK_ACCESS_SHADER_WRITE_BIT,
+                                                     VK_ACCESS_TRANSFER_WRITE_BIT);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
+                       &reuse, 0, nullptr);
+  vkCmdFillBuffer(cmd, output_.buffer.get(), 0, kHeaderBytes, 0);
+  const VkBufferMemoryBarrier zeroed = buffer_barrier(output_.buffer.get(), VK_ACCESS_TRANSFER_WRITE_BIT,
+                                                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1,
+                       &zeroed, 0, nullptr);
   if (query_pool_) {
     vkCmdResetQueryPool(cmd, query_pool_.get(), 0, 2);
     vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, query_pool_.get(), kTimestampBegin);
@@ -298,7 +313,7 @@ Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t 
     throw std::invalid_argument(fmt::format("image size must be positive (got {}x{})", width, height));
   if (frames < 1) throw std::invalid_argument(fmt::format("frame count must be at least 1 (got {})", frames));
   const VkPhysicalDeviceLimits& limits = context_.limits();
-  const std::uint64_t bytes = std::uint64_t{width} * height * kFloatsPerPixel * sizeof(float);
+  const std::uint64_t bytes = kHeaderBytes + std::uint64_t{width} * height * kFloatsPerPixel * sizeof(float);
   if (bytes > limits.maxStorageBufferRange)
     throw std::invalid_argument(fmt::format("{}x{} needs a {} byte output buffer; {} allows at most {}",
                                             width, height, bytes, context_.device_name(),
@@ -324,8 +339,14 @@ Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t 
   }
 
   if (read_back) {
-    const auto* pixels = static_cast<const float*>(staged_ ? readback_.mapped : output_.mapped);
-    frame.pixels.assign(pixels, pixels + std::size_t{width} * height * kFloatsPerPixel);
+    const auto* base = static_cast<const std::byte*>(staged_ ? readback_.mapped : output_.mapped);
+    std::uint32_t stats[iface::kOutputHeaderWords];
+    std::memcpy(stats, base, kHeaderBytes);
+    frame.exhausted_primary = stats[iface::kStatPrimaryExhausted];
+    frame.exhausted_shadow = stats[iface::kStatShadowExhausted];
+    const std::size_t floats = std::size_t{width} * height * kFloatsPerPixel;
+    frame.pixels.resize(floats);
+    std::memcpy(frame.pixels.data(), base + kHeaderBytes, floats * sizeof(float));
   }
   return frame;
 }

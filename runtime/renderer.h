@@ -27,9 +27,21 @@ struct Frame {
   std::vector<float> pixels;   // 4 floats per pixel, row-major, top row first (see interface.h);
                                // empty when rendered with read_back = false
   std::vector<double> gpu_ms;  // one per submitted frame; empty when timing is unavailable
+  // Rays of the last frame that ran out of march steps (the shader's output
+  // header, interface.h); 0 when not read back.
+  std::uint32_t exhausted_primary = 0;
+  std::uint32_t exhausted_shadow = 0;
 
   // NaN when gpu_ms is empty.
   double median_gpu_ms() const;
+  // The share of primary rays that ran out of steps.
+  double exhausted_primary_fraction() const {
+    return width && height ? double(exhausted_primary) / (double(width) * height) : 0.0;
+  }
+  // More than this share of exhausted primary rays is worth a warning: the
+  // picture is then visibly wrong (raise max_steps, or look at --view exhausted).
+  static constexpr double kExhaustedWarningFraction = 0.001;
+  bool too_many_exhausted() const { return exhausted_primary_fraction() > kExhaustedWarningFraction; }
 };
 
 // Where the shader's output lives (see the top of this file).

@@ -76,6 +76,7 @@ std::optional<ImageSize> parse_size(std::string_view text) {
 std::optional<std::uint32_t> parse_view(std::string_view text) {
   if (text == "shaded") return sdfc::iface::kViewShaded;
   if (text == "distance") return sdfc::iface::kViewDistance;
+  if (text == "exhausted") return sdfc::iface::kViewExhausted;
   return std::nullopt;
 }
 
@@ -176,6 +177,13 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
   else
     fmt::print("gpu time: {:.3f} ms\n", frame.median_gpu_ms());
 
+  fmt::print("exhausted rays: {} primary ({:.3f} %), {} shadow\n", frame.exhausted_primary,
+             100 * frame.exhausted_primary_fraction(), frame.exhausted_shadow);
+  if (frame.too_many_exhausted())
+    fmt::print(stderr,
+               "warning: {:.2f} % of primary rays ran out of march steps (shaded at their closest approach); "
+               "raise 'render {{ max_steps ... }}' or see them with --view exhausted\n",
+               100 * frame.exhausted_primary_fraction());
   if (const std::size_t bad = rt::count_non_finite(frame); bad > 0)
     fmt::print(stderr, "warning: the shader wrote {} non-finite values\n", bad);
 
@@ -217,9 +225,9 @@ int main(int argc, char** argv) {
   app.add_option("--size", options.size, "image size WxH")
       ->capture_default_str()
       ->check(accepted_by(parse_size, "WxH with positive integers, e.g. 512x512"));
-  app.add_option("--view", options.view, "shaded | distance")
+  app.add_option("--view", options.view, "shaded | distance | exhausted (shaded, rays out of steps in magenta)")
       ->capture_default_str()
-      ->check(accepted_by(parse_view, "shaded or distance"));
+      ->check(accepted_by(parse_view, "shaded, distance or exhausted"));
   app.add_option("--device", options.device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
       ->capture_default_str()
       ->check(accepted_by(rt::parse_device_preference, "auto, gpu or cpu"));

@@ -4,7 +4,7 @@
 // scene_encoding.cpp) and evaluates the SDF with a loop and a switch per
 // instruction. Expects, before it: interface.h, interpreter_layout.h,
 // material.glsl, material_mix.glsl, ops/*.glsl and every sdf/*.glsl; after it:
-// lighting/phong.glsl, lighting/hard_shadow.glsl and march.glsl, which read
+// tolerances.glsl, lighting/phong.glsl, lighting/hard_shadow.glsl and march.glsl, which read
 // the scene constants through the macros below and are the very code the
 // specialized shader uses.
 
@@ -301,13 +301,13 @@ Material scene_material(vec3 p) {
 // order (so the same normal): it evaluates scene_distance() at one place in
 // the code instead of six, which keeps the fully inlined shader about half
 // the size.
-vec3 interp_normal(vec3 p) {
+vec3 interp_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
   for (int i = 0; i < 6; ++i) {
     int axis = i >> 1;
     float sign_of_step = (i & 1) == 0 ? 1.0 : -1.0;
     vec3 step_to = vec3(0.0);
-    step_to[axis] = sign_of_step * kNormalDelta;
+    step_to[axis] = sign_of_step * h;
     g[axis] += sign_of_step * scene_distance(p + step_to);
   }
   float len = length(g);
@@ -319,14 +319,14 @@ vec3 interp_normal(vec3 p) {
 vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance);
 float hard_shadow(vec3 ro, vec3 rd, float max_t);
 
-vec3 shade(vec3 p, vec3 rd) {
+vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = scene.header.ambient.xyz * mat.diffuse;
   uint light_count = scene.header.counts.z;
   if (light_count == 0u) return color;
-  vec3 n = interp_normal(p);
+  vec3 n = side * interp_normal(p, h);
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);
+  vec3 shadow_origin = p + n * (2.0 * h);
   for (uint i = 0u; i < light_count; ++i) {
     uint at = scene.header.sections.y + i * kLightWords;
     uvec4 info = scene.words[at];

@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--print-ir-after", print_after, "print the IR after PASS (or 'lower') to stderr");
   app.add_flag("--print-ir-after-all", print_after_all, "print the IR after every pass to stderr");
   app.add_flag("--time", show_time, "print compile-time breakdown to stderr");
+  bool absolute = false;
+  app.add_flag("--absolute-coordinates", absolute,
+               "keep world coordinates in the shader (no camera-relative shift; to compare precision)");
   app.set_version_flag("--version", "sdfc 0.1.0");
   try {
     app.parse(argc, argv);
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
   options.optimize = opt_level != 0;
   options.print_ir_after = print_after;
   options.passes = only_passes;
+  options.camera_relative = !absolute;
   if (print_after_all) options.print_ir_after.push_back("all");
   options.stop_after_glsl = emit == "glsl" || emit == "ir" || emit == "scene";
   bool interpret = backend == "interpret";

@@ -23,9 +23,9 @@ std::string scene_constants(const ir::Module& m) {
   out += fmt::format("const uint kMaxSteps = {}u;\n", s.max_steps);
   out += fmt::format("const float kEpsilon = {};\n", float_literal(s.epsilon));
   out += fmt::format("const float kMaxDistance = {};\n", float_literal(s.max_distance));
-  // Normals and shadow-ray offsets scale with epsilon, but not below what a
-  // 32-bit float can resolve at unit scale.
-  out += fmt::format("const float kNormalDelta = {};\n", float_literal(std::max(s.epsilon, 1e-4)));
+  // The smallest normal step and shadow-ray offset; tolerances.glsl raises it
+  // with the pixel footprint and the float spacing at the hit.
+  out += fmt::format("const float kNormalDelta = {};\n", float_literal(s.epsilon));
   // 1 / (the field's Lipschitz bound): each march step is d * kStepScale.
   out += fmt::format("const float kStepScale = {};\n", float_literal(s.step_scale));
   out += fmt::format("const vec3 kBackground = {};\n", vec3_literal(s.background));
@@ -53,14 +53,16 @@ std::string material_constants(const ir::Module& m) {
 }
 
 std::string shade_function(const ir::Module& m) {
-  std::string out = "vec3 shade(vec3 p, vec3 rd) {\n";
+  // h: the normal step and shadow offset at p (tolerances.glsl); side: -1 for
+  // a ray that started inside a solid, whose normal then faces the viewer.
+  std::string out = "vec3 shade(vec3 p, vec3 rd, float h, float side) {\n";
   out += "  Material mat = scene_material(p);\n";
   out += fmt::format("  vec3 color = {} * mat.diffuse;\n", vec3_literal(m.ambient));
   if (!m.lights.empty()) {
-    out += "  vec3 n = scene_normal(p);\n  vec3 v = -rd;\n";
+    out += "  vec3 n = side * scene_normal(p, h);\n  vec3 v = -rd;\n";
   }
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
-  if (any_shadows) out += "  vec3 shadow_origin = p + n * (2.0 * kNormalDelta);\n";
+  if (any_shadows) out += "  vec3 shadow_origin = p + n * (2.0 * h);\n";
   for (std::size_t i = 0; i < m.lights.size(); ++i) {
     const ir::Light& l = m.lights[i];
     ir::Vec3 radiance{l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity};
@@ -110,11 +112,12 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
     out += fmt::format("// The scene's one material.\nMaterial scene_material(vec3 p) {{\n  return {};\n}}\n\n", material_name(0));
   else
     out += "// The material at p, evaluated once per shaded point.\n" + sdf.material + "\n";
+  out += std::string(embedded::file("tolerances.glsl")) + "\n";
   if (!m.lights.empty()) out += std::string(embedded::file("lighting/phong.glsl")) + "\n";
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
   if (any_shadows) out += std::string(embedded::file("lighting/hard_shadow.glsl")) + "\n";
   // shade() calls scene_normal(), defined in march.glsl: declare it first.
-  out += "vec3 scene_normal(vec3 p);\n\n";
+  out += "vec3 scene_normal(vec3 p, float h);\n\n";
   out += shade_function(m) + "\n";
   out += embedded::file("march.glsl");
   return {std::move(out), std::move(sdf.table_data)};

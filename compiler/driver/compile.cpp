@@ -98,6 +98,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   pipeline_options.optimize = options.optimize;
   pipeline_options.print_ir_after = options.print_ir_after;
   pipeline_options.only = options.passes;
+  pipeline_options.camera_relative = options.camera_relative;
   passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
   out.timings.passes_ms = ms_since(start);
   out.ir_dumps = std::move(piped.dumps);

@@ -24,6 +24,8 @@ struct CompileOptions {
   std::vector<std::string> print_ir_after;   // pass names; "all" for every pass
   std::vector<std::string> passes;           // --passes=: only these optimization passes; empty = all
   bool stop_after_glsl = false;              // skip glslang (for --emit glsl|ir)
+  // The camera-relative pass (passes/camera_relative.h); off only to measure it.
+  bool camera_relative = true;
   // Benchmarks: count primitive evaluations per pixel; the shader then writes
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.
   bool instrument_evaluations = false;

@@ -47,6 +47,7 @@ Module copy_without_nodes(const Module& m) {
   out.camera = m.camera;
   out.settings = m.settings;
   out.ambient = m.ambient;
+  out.world_origin = m.world_origin;
   return out;
 }
 

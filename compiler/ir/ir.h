@@ -147,7 +147,7 @@ struct Camera {
 };
 
 struct RenderSettings {
-  std::uint32_t max_steps = 128;
+  std::uint32_t max_steps = 512;
   double epsilon = 0.001;
   double max_distance = 100;
   // Each march step is distance × step_scale: 1 / (the Lipschitz bound of the
@@ -179,6 +179,10 @@ class Module {
   Camera camera;
   RenderSettings settings;
   Vec3 ambient{0.1, 0.1, 0.1};
+  // World coordinates = these coordinates + world_origin. The camera-relative
+  // pass moves the origin to the camera, so the shader's floats are small
+  // where the picture needs them; zero straight from the front end.
+  Vec3 world_origin;
 
  private:
   struct NodeHash {

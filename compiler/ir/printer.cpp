@@ -31,6 +31,7 @@ std::string print(const Module& m) {
   std::string out;
   const Camera& c = m.camera;
   out += fmt::format("camera position {} target {} up {} fov {}\n", vec(c.position), vec(c.target), vec(c.up), c.fov_degrees);
+  if (m.world_origin != Vec3{}) out += fmt::format("world_origin {}\n", vec(m.world_origin));
   const RenderSettings& s = m.settings;
   out += fmt::format("render max_steps {} epsilon {} max_distance {} step_scale {}{} background {}\n", s.max_steps, s.epsilon,
                      s.max_distance, s.step_scale, s.step_scale_from_user ? " (user)" : "", vec(s.background));

@@ -6,8 +6,10 @@
 
 #include "ir/printer.h"
 #include "ir/verifier.h"
+#include "passes/camera_relative.h"
 #include "passes/distortion_guards.h"
 #include "passes/fuse_transforms.h"
+#include "passes/local_step_scale.h"
 #include "passes/simplify.h"
 #include "passes/step_scale.h"
 #include "passes/union_bvh.h"
@@ -22,13 +24,17 @@ ir::Module no_context(const ir::Module& m, PassContext&) {
   return F(m);
 }
 
+constexpr const char* kCameraRelative = "camera-relative";
+
 constexpr Pass kPipeline[] = {
+    {kCameraRelative, "move the origin to the camera (in double precision) so the shader's coordinates are small", make_camera_relative, true},
     {"lower-zero-blends", "smooth operators with k = 0 become the exact hard operators", no_context<lower_zero_blends>},
     {"fuse-transforms", "merge chains of transforms into one affine map; drop identities", no_context<fuse_transforms>},
     {"fold-constants", "union(x,x) = x, nested rounds add up, uniform scales fold into primitive sizes", no_context<fold_constants>},
     {"eliminate-dead-subtrees", "drop subtractions whose cutter cannot reach the shape", no_context<eliminate_dead_subtrees>},
     {"union-bvh", "regroup chains of unions into a balanced bounding-sphere hierarchy", no_context<build_union_bvh>},
     {"distortion-guards", "give twists and bends the bounding-sphere guard that bounds their stretch", no_context<set_distortion_guards>, true},
+    {"local-step-scale", "divide a distorted subtree's distance by its Lipschitz bound where it joins a hard operator", no_context<reduce_steps_locally>, true},
     {"step-scale", "bound the field's Lipschitz constant L and march with steps d / L", set_step_scale, true},
 };
 
@@ -53,6 +59,7 @@ PipelineResult run_pipeline(ir::Module module, const PipelineOptions& options) {
     if (!known) result.errors.push_back(fmt::format("unknown pass '{}' in --passes", requested));
   }
   auto selected = [&](const Pass& pass) {
+    if (std::string_view(pass.name) == kCameraRelative) return options.camera_relative;
     if (pass.always) return true;
     if (!options.optimize) return false;
     return options.only.empty() || std::find(options.only.begin(), options.only.end(), pass.name) != options.only.end();

@@ -26,6 +26,9 @@ struct PipelineOptions {
   // --passes=: run only these optimization passes (in pipeline order); empty = all of them.
   std::vector<std::string> only;
   bool verify_each = true;                  // run the verifier after every pass
+  // Off: the shader works in world coordinates (to measure what the
+  // camera-relative pass buys; sdfc --absolute-coordinates).
+  bool camera_relative = true;
 };
 
 struct PipelineResult {

@@ -23,7 +23,7 @@ ir::Module set_step_scale(const ir::Module& module, PassContext& context) {
                           ir::op_name(n.op), kUnboundedStepScale));
     } else if (l.bound[i] > kSlowLipschitz && before <= kSlowLipschitz) {
       context.diagnostics.warning(at, fmt::format("this {} raises the distance field's Lipschitz bound to {:.3g}: "
-                                                  "the march takes steps {:.3g}x shorter and slows down accordingly",
+                                                  "rays near it take steps {:.3g}x shorter and slow down accordingly",
                                                   ir::op_name(n.op), l.bound[i], l.bound[i]));
     }
   }

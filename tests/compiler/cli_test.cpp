@@ -131,7 +131,8 @@ TEST_F(Cli, SelectsAndListsPasses) {
   EXPECT_EQ(list.exit_code, 0);
   EXPECT_NE(list.out.find("union-bvh"), std::string::npos) << list.out;
   EXPECT_NE(list.out.find("step-scale"), std::string::npos);
-  write("s.sdf", "group { position 1 0 0\n sphere { position -1 0 0 } }\n");
+  // The camera at the origin: the camera-relative shift adds no transform.
+  write("s.sdf", "camera { position 0 0 0; target 0 0 1 }\ngroup { position 1 0 0\n sphere { position -1 0 0 } }\n");
   CliRun only_bvh = sdfc(path("s.sdf") + " --emit ir --passes=union-bvh");
   ASSERT_EQ(only_bvh.exit_code, 0) << only_bvh.err;
   EXPECT_NE(only_bvh.out.find("= transform"), std::string::npos) << "fuse-transforms did not run, so transforms remain";

@@ -58,7 +58,9 @@ TEST(Codegen, SingleMaterialSceneHasNoMaterialSelection) {
 }
 
 TEST(Codegen, SceneConstantsAreBakedAsLiterals) {
-  std::string g = glsl_of("render { max_steps 77; epsilon 0.0025; max_distance 42 }\nsphere { radius 0.75 }");
+  // The camera at the origin: no camera-relative shift moves the sphere.
+  std::string g = glsl_of("camera { position 0 0 0; target 0 0 1 }\nrender { max_steps 77; epsilon 0.0025; max_distance 42 }\n"
+                          "sphere { radius 0.75 }");
   EXPECT_TRUE(has(g, "const uint kMaxSteps = 77u;"));
   EXPECT_TRUE(has(g, "const float kEpsilon = 0.0025;"));
   EXPECT_TRUE(has(g, "const float kMaxDistance = 42.0;"));
@@ -137,10 +139,10 @@ TEST(Codegen, LargeUnionsBecomeASceneTableWithOneTemplatePerShape) {
   codegen::GlslShader large = shader_of(row_of_objects(200));
   EXPECT_TRUE(has(large.text, "table_union(p, d0, 0u, "));
   EXPECT_TRUE(has(large.text, "table_union_material(p, "));
-  // Spheres at the origin need no transform: 3 shapes (sphere at the origin,
-  // translated sphere, translated box), whatever the number of objects.
-  EXPECT_EQ(occurrences(large.text, "float table_leaf_"), 3) << large.text;
-  EXPECT_EQ(occurrences(large.text, "= sd_sphere(") + occurrences(large.text, "= sd_box("), 3);
+  // Camera-relative, every object is translated: 2 shapes (translated sphere,
+  // translated box), whatever the number of objects.
+  EXPECT_EQ(occurrences(large.text, "float table_leaf_"), 2) << large.text;
+  EXPECT_EQ(occurrences(large.text, "= sd_sphere(") + occurrences(large.text, "= sd_box("), 2);
   EXPECT_FALSE(has(large.text, "18.0")) << "positions are data, not literals";
   EXPECT_TRUE(has(large.text, "vec3(scene_table[base + 0u], scene_table[base + 1u], scene_table[base + 2u])"))
       << "a template reads its numbers in order, whatever the C++ compiler's argument order";

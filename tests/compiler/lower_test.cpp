@@ -16,7 +16,7 @@ TEST(Lower, DefaultsAreDocumentedValues) {
   EXPECT_TRUE(ir::verify(m).empty());
   EXPECT_EQ(root(m).op, ir::Op::Sphere);
   EXPECT_EQ(root(m).params[0], 1.0);
-  EXPECT_EQ(m.settings.max_steps, 128u);
+  EXPECT_EQ(m.settings.max_steps, 512u);
   EXPECT_EQ(m.settings.epsilon, 0.001);
   EXPECT_EQ(m.settings.max_distance, 100.0);
   EXPECT_EQ(m.camera.fov_degrees, 60.0);

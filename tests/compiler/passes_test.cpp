@@ -78,6 +78,7 @@ TEST(Pipeline, O0RunsNoPass) {
   ir::Module m = module_from("group { position 1 0 0\n sphere { position -1 0 0 } }");
   passes::PipelineOptions options;
   options.optimize = false;
+  options.camera_relative = false;  // it always runs; tested on its own
   EXPECT_EQ(ir::print(passes::run_pipeline(m, options).module), ir::print(m));
 }
 

@@ -70,7 +70,7 @@ const char* kSmallScene =
     "union torus { radius 1.3; tube 0.25; position 0 1 0 }\n";
 
 TEST(SceneEncoding, HeaderMaterialsAndLightsHoldTheScene) {
-  CompileOutput out = compile_interpreted(kSmallScene, false);
+  CompileOutput out = compile_interpreted(kSmallScene, false, false, /*camera_relative=*/false);
   ASSERT_TRUE(out.ok && out.module);
   const std::vector<std::byte>& b = out.scene_buffer;
   EXPECT_EQ(interp::check_scene_buffer(b), "");
@@ -95,7 +95,7 @@ TEST(SceneEncoding, HeaderMaterialsAndLightsHoldTheScene) {
   EXPECT_EQ(h.camera_up.y, float(cam.up.y));
   EXPECT_EQ(h.march.x, 0.002f);
   EXPECT_EQ(h.march.y, 40.0f);
-  EXPECT_EQ(h.march.z, 0.002f);  // normal delta: max(epsilon, 1e-4)
+  EXPECT_EQ(h.march.z, 0.002f);  // the smallest normal delta: epsilon (tolerances.glsl raises it)
   EXPECT_EQ(h.march.w, float(out.module->settings.step_scale));
   EXPECT_EQ(h.background.z, 0.3f);
   EXPECT_EQ(h.ambient.x, 0.3f);
@@ -124,7 +124,7 @@ TEST(SceneEncoding, HeaderMaterialsAndLightsHoldTheScene) {
 }
 
 TEST(SceneEncoding, ProgramIsThePostOrderOfTheSdf) {
-  CompileOutput out = compile_interpreted(kSmallScene, false);
+  CompileOutput out = compile_interpreted(kSmallScene, false, false, /*camera_relative=*/false);
   // union(subtract(box, sphere), translated torus); the torus' transform fused into its instruction.
   EXPECT_EQ(program_opcodes(out.scene_buffer),
             (std::vector<std::string>{"box", "sphere", "subtract", "torus:translated", "union"}));
@@ -246,7 +246,6 @@ TEST(SceneEncoding, TheShaderReadsTheLayoutTheEncoderWrites) {
   const std::string glsl = "#version 450\n" + std::string(embedded::file("interface.h")) +
                            std::string(embedded::file("interpreter_layout.h")) + R"(
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY) in;
-layout(std430, binding = kOutputBinding) writeonly buffer Output { vec4 pixels[]; } result;
 layout(std430, binding = kSceneBinding) readonly buffer Scene { SceneHeader header; uvec4 words[]; } scene;
 
 uvec4 member(uint i) {
@@ -268,7 +267,7 @@ void main() {
   if (p.x >= pc.width || p.y >= pc.height) return;
   uint i = p.y * pc.width + p.x;
   uvec4 w = member(i / 2u);
-  result.pixels[i] = vec4((i % 2u) == 0u ? (w & 0xFFFFu) : (w >> 16u));
+  out_image.pixels[i] = vec4((i % 2u) == 0u ? (w & 0xFFFFu) : (w >> 16u));
 }
 )";
   backend::SpirvResult spirv = backend::glsl_to_spirv(glsl, {.optimize = true});

@@ -17,8 +17,9 @@
 
 namespace sdfc::test {
 
-CompileOutput compile_interpreted(const std::string& source, bool optimize, bool instrumented) {
+CompileOutput compile_interpreted(const std::string& source, bool optimize, bool instrumented, bool camera_relative) {
   CompileOptions options;
+  options.camera_relative = camera_relative;
   options.backend = Backend::Interpret;
   options.optimize = optimize;
   options.instrument_evaluations = instrumented;

@@ -21,7 +21,9 @@ namespace sdfc::test {
 constexpr double kColourTolerance = 0.02;
 constexpr double kColourAgreement = 0.99;
 
-CompileOutput compile_interpreted(const std::string& source, bool optimize = true, bool instrumented = false);
+// camera_relative = false keeps world coordinates (for tests of the layout as written).
+CompileOutput compile_interpreted(const std::string& source, bool optimize = true, bool instrumented = false,
+                                  bool camera_relative = true);
 
 // Renders with the interpreter's pipeline, created once per test binary (the
 // shader is the same for every scene) and bound to `compiled.scene_buffer`.

@@ -20,8 +20,10 @@ ir::Module scene(const std::string& text) {
   if (diags.has_errors() || !module) throw std::runtime_error("scene does not compile:\n" + render_all(diags, file));
   // The passes that run at -O0 too define meaning (step scale, distortion
   // guards); the optimizations are left out so tests see the scene as written.
+  // World coordinates, as the tests write them (no camera-relative shift).
   passes::PipelineOptions options;
   options.optimize = false;
+  options.camera_relative = false;
   return passes::run_pipeline(std::move(*module), options).module;
 }
 

@@ -168,7 +168,8 @@ TEST(Render, HardShadowsDarkenExactlyTheShadowedFloor) {
       float t = shadowed.pixels[4 * i + 3];
       if (t < 0) continue;
       ir::Vec3 d = ir::camera_ray(cam, x, y, 96, 96);
-      ir::Vec3 p{cam.position.x + t * d.x, cam.position.y + t * d.y, cam.position.z + t * d.z};
+      const ir::Vec3& o = shadow_out.module->world_origin;  // the shader's coordinates are camera-relative
+      ir::Vec3 p{o.x + cam.position.x + t * d.x, o.y + cam.position.y + t * d.y, o.z + cam.position.z + t * d.z};
       if (std::abs(p.y) > 0.01) continue;  // the sphere, not the floor
       double r = std::sqrt(p.x * p.x + p.z * p.z);
       bool dark = shadowed.pixels[4 * i + 1] < 0.01f;

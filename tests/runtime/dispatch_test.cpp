@@ -21,17 +21,20 @@ namespace {
 
 // rgb = (x/w, y/h, 0.5 shaded | 1.0 distance), w = x + y: every pixel knows
 // where it is, so a wrong index, a missing bounds check or a lost push
-// constant shows up as a mismatch.
+// constant shows up as a mismatch. The header's counters count the pixels
+// with (x + y) % 3 == 0 and those with x == 0, so a counter that is not
+// zeroed between frames, or not read back, shows up too.
 std::vector<std::uint32_t> pattern_shader() {
   const std::string glsl = "#version 450\n" + std::string(embedded::file("interface.h")) + R"(
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY) in;
-layout(std430, binding = kOutputBinding) writeonly buffer Output { vec4 pixels[]; } result;
 
 void main() {
   uvec2 p = gl_GlobalInvocationID.xy;
   if (p.x >= pc.width || p.y >= pc.height) return;  // the grid is rounded up to whole workgroups
   float b = pc.view_mode == kViewDistance ? 1.0 : 0.5;
-  result.pixels[p.y * pc.width + p.x] =
+  if ((p.x + p.y) % 3u == 0u) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
+  if (p.x == 0u) atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
+  out_image.pixels[p.y * pc.width + p.x] =
       vec4(float(p.x) / float(pc.width), float(p.y) / float(pc.height), b, float(p.x + p.y));
 }
 )";
@@ -58,6 +61,11 @@ void expect_pattern(const Frame& frame, std::uint32_t width, std::uint32_t heigh
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(count_non_finite(frame), 0u);
+  std::uint32_t thirds = 0;
+  for (std::uint32_t y = 0; y < height; ++y)
+    for (std::uint32_t x = 0; x < width; ++x) thirds += (x + y) % 3 == 0;
+  EXPECT_EQ(frame.exhausted_primary, thirds);
+  EXPECT_EQ(frame.exhausted_shadow, height);
 }
 
 using DispatchTest = test::ValidatedTest;
@@ -164,14 +172,13 @@ TEST_F(DispatchTest, AutoWritesHostMemoryDirectlyOnlyWithUnifiedMemory) {
 std::vector<std::uint32_t> scene_copy_shader() {
   const std::string glsl = "#version 450\n" + std::string(embedded::file("interface.h")) + R"(
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY) in;
-layout(std430, binding = kOutputBinding) writeonly buffer Output { vec4 pixels[]; } result;
 layout(std430, binding = kSceneBinding) readonly buffer Scene { vec4 values[]; } scene;
 
 void main() {
   uvec2 p = gl_GlobalInvocationID.xy;
   if (p.x >= pc.width || p.y >= pc.height) return;
   uint i = p.y * pc.width + p.x;
-  result.pixels[i] = scene.values[i % uint(scene.values.length())] + vec4(0.0, 0.0, 0.0, float(i));
+  out_image.pixels[i] = scene.values[i % uint(scene.values.length())] + vec4(0.0, 0.0, 0.0, float(i));
 }
 )";
   backend::SpirvResult spirv = backend::glsl_to_spirv(glsl, {.optimize = true});

@@ -24,7 +24,7 @@ std::string interpreter_glsl(bool instrumented) {
     out += std::string(embedded::file(snippet)) + "\n";
   for (const ir::OpInfo& info : ir::all_ops())
     if (ir::is_primitive(info.op)) out += std::string(embedded::file(codegen::primitive_snippet(info.op))) + "\n";
-  for (const char* snippet : {"interpreter.glsl", "lighting/phong.glsl", "lighting/hard_shadow.glsl", "march.glsl"})
+  for (const char* snippet : {"interpreter.glsl", "tolerances.glsl", "lighting/phong.glsl", "lighting/hard_shadow.glsl", "march.glsl"})
     out += std::string(embedded::file(snippet)) + "\n";
   return out;
 }

@@ -301,7 +301,7 @@ EncodedScene encode_scene(const ir::Module& module, const EncodeOptions& options
   header.camera_up = vec(word(cam.up));
   // As glsl_codegen.cpp's constants: normals and shadow-ray offsets scale with
   // epsilon, but not below what a 32-bit float resolves at unit scale.
-  header.march = vec(word(s.epsilon, s.max_distance, std::max(s.epsilon, 1e-4), s.step_scale));
+  header.march = vec(word(s.epsilon, s.max_distance, s.epsilon, s.step_scale));
   header.background = vec(word(s.background));
   header.ambient = vec(word(m.ambient));
 

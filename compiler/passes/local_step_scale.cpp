@@ -1,0 +1,82 @@
+#include "passes/local_step_scale.h"
+
+#include <cmath>
+#include <vector>
+
+#include "analysis/bounds.h"
+#include "analysis/lipschitz.h"
+#include "passes/rewrite.h"
+
+namespace sdfc::passes {
+
+namespace {
+
+bool is_hard_csg(ir::Op op) { return op == ir::Op::Union || op == ir::Op::Intersect || op == ir::Op::Subtract; }
+
+// Worth dividing by: finite and more than rounding above 1.
+bool needs_reduction(double bound) { return std::isfinite(bound) && bound > 1 + 1e-9; }
+
+ir::Node distance_scale(ir::NodeId operand, double factor) {
+  ir::Node t;
+  t.op = ir::Op::Transform;
+  t.params[0] = t.params[4] = t.params[8] = 1;
+  t.params[12] = factor;
+  t.operands[0] = operand;
+  return t;
+}
+
+}  // namespace
+
+ir::Module reduce_steps_locally(const ir::Module& module) {
+  if (module.settings.step_scale_from_user || !module.root.valid()) return module;
+  // The bound each node has once the hard operators below it are reduced:
+  // those are 1, everything else follows the analysis' rule from its
+  // (reduced) operands. Parameters at their extremes, as the analysis does.
+  const ir::Module bound = module.parameters.empty() ? module : ir::bind_parameters(module, ir::extreme_parameter_values(module));
+  const std::vector<double> radii = analysis::bounding_radii(bound);
+  std::vector<double> reduced(module.nodes().size(), 1);
+  for (std::size_t i = 0; i < module.nodes().size(); ++i) {
+    const ir::Node& n = bound.nodes()[i];
+    if (is_hard_csg(n.op)) {
+      double a = reduced[n.operands[0].index], b = reduced[n.operands[1].index];
+      // An unboundable operand stays as it is (the global step handles it).
+      reduced[i] = std::isfinite(a) && std::isfinite(b) ? 1 : INFINITY;
+      continue;
+    }
+    double a = ir::is_primitive(n.op) ? 1 : reduced[n.operands[0].index];
+    double b = ir::operand_count(n.op) == 2 ? reduced[n.operands[1].index] : 0;
+    reduced[i] = analysis::node_lipschitz(n, a, b, ir::is_primitive(n.op) ? 0 : radii[n.operands[0].index]).bound;
+  }
+
+  // The rewrite sees operands already rebuilt; `reduced` is indexed by the
+  // input's ids, so each rebuilt node is matched with its original.
+  std::size_t next_input = 0;
+  std::vector<std::uint32_t> reachable_order;
+  {
+    std::vector<bool> reachable(module.nodes().size(), false);
+    reachable[module.root.index] = true;
+    for (std::size_t i = module.nodes().size(); i-- > 0;) {
+      if (!reachable[i]) continue;
+      const ir::Node& n = module.nodes()[i];
+      for (int k = 0; k < ir::operand_count(n.op); ++k) reachable[n.operands[k].index] = true;
+    }
+    for (std::uint32_t i = 0; i < module.nodes().size(); ++i)
+      if (reachable[i]) reachable_order.push_back(i);
+  }
+  ir::Module out = rewrite(module, [&](ir::Module& into, const ir::Node& node, Span origin) {
+    // rewrite() visits the reachable nodes in input order, once each.
+    const std::uint32_t input = reachable_order[next_input++];
+    ir::Node n = node;
+    if (is_hard_csg(n.op)) {
+      const ir::Node& original = module.nodes()[input];
+      for (int k = 0; k < 2; ++k) {
+        double l = reduced[original.operands[k].index];
+        if (needs_reduction(l)) n.operands[k] = into.add(distance_scale(n.operands[k], 1 / l), into.origin(n.operands[k]));
+      }
+    }
+    return into.add(n, origin);
+  });
+  return out;
+}
+
+}  // namespace sdfc::passes
