@@ -65,7 +65,7 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 192u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 5e-04;
 const float kMaxDistance = 60.0;
 const float kNormalDelta = 5e-04;
@@ -112,24 +112,24 @@ float sd_torus(vec3 p, vec2 t) {
 }
 
 float scene_distance(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 3.0, 0.0);  // line 37
-  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 37
-  float d2 = d1;  // line 52
+  vec3 p0 = p + vec3(0.0, 3.0, 0.0);  // line 36
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 36
+  float d2 = d1;  // line 51
   if (length(p - vec3(0.16018759, -2.3742933, 7.5)) - 3.276073 < d2) {
     if (length(p - vec3(-2.2, -2.1, 7.5)) - 0.9 < d2) {
-      vec3 p3 = p + vec3(2.2, 2.1, -7.5);  // line 39
-      float d4 = sd_sphere(p3, 0.9);  // line 39
+      vec3 p3 = p + vec3(2.2, 2.1, -7.5);  // line 38
+      float d4 = sd_sphere(p3, 0.9);  // line 38
       d2 = min(d2, d4);
     }
     if (length(p - vec3(1.155311, -2.4899435, 7.5)) - 2.2742517 < d2) {
       if (length(p - vec3(0.0, -2.7, 7.5)) - 1.1 < d2) {
-        vec3 p5 = p + vec3(0.0, 2.7, -7.5);  // line 45
-        float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 45
+        vec3 p5 = p + vec3(0.0, 2.7, -7.5);  // line 44
+        float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 44
         d2 = min(d2, d6);
       }
       if (length(p - vec3(2.2, -2.3, 7.5)) - 1.2124356 < d2) {
-        vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 52
-        float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 52
+        vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 51
+        float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 51
         d2 = min(d2, d8);
       }
     }
@@ -139,25 +139,25 @@ float scene_distance(vec3 p) {
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 3.0, 0.0);  // line 37
-  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 37
-  float d2 = d1;  // line 52
+  vec3 p0 = p + vec3(0.0, 3.0, 0.0);  // line 36
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 36
+  float d2 = d1;  // line 51
   Material m3 = kMaterial0;
   if (length(p - vec3(0.16018759, -2.3742933, 7.5)) - 3.276073 < d2) {
     if (length(p - vec3(-2.2, -2.1, 7.5)) - 0.9 < d2) {
-      vec3 p4 = p + vec3(2.2, 2.1, -7.5);  // line 39
-      float d5 = sd_sphere(p4, 0.9);  // line 39
+      vec3 p4 = p + vec3(2.2, 2.1, -7.5);  // line 38
+      float d5 = sd_sphere(p4, 0.9);  // line 38
       if (d5 < d2) { d2 = d5; m3 = kMaterial1; }
     }
     if (length(p - vec3(1.155311, -2.4899435, 7.5)) - 2.2742517 < d2) {
       if (length(p - vec3(0.0, -2.7, 7.5)) - 1.1 < d2) {
-        vec3 p6 = p + vec3(0.0, 2.7, -7.5);  // line 45
-        float d7 = sd_torus(p6, vec2(0.8, 0.3));  // line 45
+        vec3 p6 = p + vec3(0.0, 2.7, -7.5);  // line 44
+        float d7 = sd_torus(p6, vec2(0.8, 0.3));  // line 44
         if (d7 < d2) { d2 = d7; m3 = kMaterial2; }
       }
       if (length(p - vec3(2.2, -2.3, 7.5)) - 1.2124356 < d2) {
-        vec3 p8 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 52
-        float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 52
+        vec3 p8 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 51
+        float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 51
         if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
       }
     }

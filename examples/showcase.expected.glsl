@@ -65,7 +65,7 @@ static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every devic
 #endif  // SDFC_SHADER_INTERFACE_H
 
 // Scene constants, baked in.
-const uint kMaxSteps = 200u;
+const uint kMaxSteps = 512u;
 const float kEpsilon = 5e-04;
 const float kMaxDistance = 60.0;
 const float kNormalDelta = 5e-04;

@@ -16,30 +16,55 @@ ir::Vec3 along(ir::Vec3 o, ir::Vec3 d, double t) { return {o.x + d.x * t, o.y + 
 
 }  // namespace
 
-TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction) {
+double hit_tolerance(const ir::Module& module, ir::Vec3 p) {
+  constexpr double kFloatSpacing = 0x1p-23;
+  double largest = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return std::max(module.settings.epsilon, 16 * largest * kFloatSpacing);
+}
+
+TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options) {
   const ir::RenderSettings& s = module.settings;
+  const std::uint32_t max_steps = options.max_steps ? options.max_steps : s.max_steps;
+  const ir::Vec3& camera = module.camera.position;
   TraceResult r;
-  double t = 0;
-  for (std::uint32_t i = 0; i < s.max_steps; ++i) {
+  double t = 0, closest = INFINITY, closest_t = 0;
+  bool sided = false;
+  for (std::uint32_t i = 0; i < max_steps; ++i) {
     r.steps = i + 1;
-    double d = distance(module, along(origin, direction, t));
-    if (d < s.epsilon) {
-      Sample hit = evaluate(module, along(origin, direction, t));
-      double len = std::sqrt(hit.gradient.x * hit.gradient.x + hit.gradient.y * hit.gradient.y +
-                             hit.gradient.z * hit.gradient.z);
-      r.depth = t;
-      r.material = hit.material;
-      // As scene_normal(): a vanishing gradient (a centre, a crease) gives "up", not NaN.
-      r.normal = len > 0 ? ir::Vec3{hit.gradient.x / len, hit.gradient.y / len, hit.gradient.z / len} : ir::Vec3{0, 1, 0};
-      return r;
+    ir::Vec3 p = along(origin, direction, t);
+    double d = r.side * distance(module, p);
+    double tolerance = hit_tolerance(module, {p.x - camera.x, p.y - camera.y, p.z - camera.z});
+    if (!sided) {
+      if (t == 0 && std::abs(d) < tolerance) {  // on a surface: decide a little way along
+        t = 4 * std::max(tolerance, s.epsilon);
+        continue;
+      }
+      if (d < 0) r.side = -1, d = -d;
+      sided = true;
     }
+    if (d < tolerance) {
+      r.depth = t;
+      break;
+    }
+    if (d < closest) closest = d, closest_t = t;
     t += d * s.step_scale;  // the compiler's Lipschitz step reduction, as the GPU does
-    if (t > s.max_distance) break;
+    if (t > s.max_distance) return r;
   }
+  if (r.depth < 0) {
+    r.exhausted = true;
+    r.depth = closest_t;
+  }
+  Sample hit = evaluate(module, along(origin, direction, r.depth));
+  double len = std::sqrt(hit.gradient.x * hit.gradient.x + hit.gradient.y * hit.gradient.y + hit.gradient.z * hit.gradient.z);
+  r.material = hit.material;
+  // As scene_normal(): a vanishing gradient (a centre, a crease) gives "up", not NaN.
+  r.normal = len > 0 ? ir::Vec3{r.side * hit.gradient.x / len, r.side * hit.gradient.y / len, r.side * hit.gradient.z / len}
+                     : ir::Vec3{0, 1, 0};
   return r;
 }
 
-TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads) {
+TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads,
+                 TraceOptions options) {
   TraceImage image;
   image.width = width, image.height = height;
   std::size_t pixels = std::size_t{width} * height;
@@ -50,11 +75,13 @@ TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t he
 
   const ir::CameraBasis basis = ir::camera_basis(module.camera);
   std::atomic<std::uint32_t> next_row{0};
+  std::atomic<std::size_t> exhausted{0};
   auto work = [&] {
     for (std::uint32_t y; (y = next_row.fetch_add(1)) < height;) {
       for (std::uint32_t x = 0; x < width; ++x) {
-        TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height));
+        TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height), options);
         std::size_t i = image.index(x, y);
+        exhausted += r.exhausted;
         image.depth[i] = r.depth, image.material[i] = r.material, image.normal[i] = r.normal, image.steps[i] = r.steps;
       }
     }
@@ -66,6 +93,7 @@ TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t he
     for (unsigned i = 1; i < threads; ++i) helpers.emplace_back(work);
     work();
   }  // joined here
+  image.exhausted = exhausted;
   return image;
 }
 

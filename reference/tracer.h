@@ -9,16 +9,38 @@
 namespace sdfc::reference {
 
 struct TraceResult {
-  double depth = -1;           // t along the ray at the hit; -1 on a miss
+  double depth = -1;           // t along the ray at the hit; -1 on a miss; the closest approach when exhausted
   std::uint32_t steps = 0;     // distance evaluations the march made (hit or miss)
   std::uint32_t material = 0;  // at the hit; 0 on a miss
-  ir::Vec3 normal;             // unit gradient at the hit, (0, 1, 0) where it vanishes; 0 on a miss
+  ir::Vec3 normal;             // unit gradient at the hit (towards the ray's side), (0, 1, 0) where it vanishes; 0 on a miss
+  bool exhausted = false;      // ran out of steps; depth is then where the distance was smallest
+  double side = 1;             // -1: the ray started inside a solid and marched -d
   bool hit() const { return depth >= 0; }
 };
 
-// March from `origin` along unit `direction`: t = 0; up to max_steps times,
-// d = sdf(origin + t direction); d < epsilon is a hit at t; t += d; t > max_distance is a miss.
-TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction);
+// How far a ray may march. By default the module's max_steps, as the GPU;
+// `converged()` lifts the cap so that no ray of a test scene stops for lack of
+// steps: the reference is then the surface, not the GPU's budget, and a
+// shortfall on the GPU shows up as a difference (tests assert that no
+// reference ray ran out).
+struct TraceOptions {
+  std::uint32_t max_steps = 0;  // 0: the module's
+  static TraceOptions converged() { return {1'000'000}; }
+};
+
+// The shader's tolerances (shaders/tolerances.glsl) in double: a hit is d
+// below epsilon or 16 float spacings of the point's largest camera-relative
+// coordinate, whatever the precision of the evaluation, so that the reference
+// and the GPU stop at the same surface.
+double hit_tolerance(const ir::Module& module, ir::Vec3 camera_relative_point);
+
+// March from `origin` along unit `direction`, as shaders/march.glsl: t = 0;
+// the sign of the first distance picks the side (a ray starting inside
+// marches -d; one starting on a surface decides a few epsilons along); up to
+// max_steps times, d = side·sdf(origin + t direction); d below the hit
+// tolerance is a hit at t; t += d·step_scale; t > max_distance is a miss;
+// out of steps, the closest approach.
+TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options = {});
 
 // Row-major, (0, 0) the top-left pixel, as the GPU's output buffer.
 struct TraceImage {
@@ -27,12 +49,14 @@ struct TraceImage {
   std::vector<std::uint32_t> material;
   std::vector<ir::Vec3> normal;  // unit gradient at the hit
   std::vector<std::uint32_t> steps;
+  std::size_t exhausted = 0;  // rays that ran out of steps
   std::size_t index(std::uint32_t x, std::uint32_t y) const { return std::size_t{y} * width + x; }
 };
 
 // Primary rays through every pixel centre (ir::camera_ray). Rows are shared out
 // over `threads` threads (0: hardware_concurrency); every pixel is independent,
 // so the image does not depend on the thread count.
-TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads = 0);
+TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads = 0,
+                 TraceOptions options = {});
 
 }  // namespace sdfc::reference

@@ -101,15 +101,34 @@ TEST(Tracer, BoxHitsMatchSlabs) {
   }
 }
 
-TEST(Tracer, StartingInsideHitsAtZero) {
+// A ray that starts inside a solid marches -d and finds the surface from
+// within: at the sphere's radius from its centre, its normal facing the ray.
+TEST(Tracer, StartingInsideFindsTheSurfaceFromWithin) {
   ir::Module m = scene("sphere { radius 1 } box { size 1; position 3 0 0 }");
-  for (ir::Vec3 o : {ir::Vec3{0.2, 0.1, 0}, ir::Vec3{3.3, 0.2, -0.1}, ir::Vec3{0, 0, 0}}) {
-    TraceResult r = trace_ray(m, o, unit({1, 2, 3}));
-    EXPECT_EQ(r.depth, 0);
-    EXPECT_EQ(r.steps, 1u);
+  const ir::Vec3 d = unit({1, 2, 3});
+  TraceResult centre = trace_ray(m, {0, 0, 0}, d);
+  ASSERT_TRUE(centre.hit());
+  EXPECT_EQ(centre.side, -1);
+  EXPECT_NEAR(centre.depth, 1, m.settings.epsilon);
+  EXPECT_NEAR(centre.normal.x * d.x + centre.normal.y * d.y + centre.normal.z * d.z, -1, 1e-6) << "faces the ray";
+  for (ir::Vec3 o : {ir::Vec3{0.2, 0.1, 0}, ir::Vec3{3.3, 0.2, -0.1}}) {
+    TraceResult r = trace_ray(m, o, d);
+    ASSERT_TRUE(r.hit());
+    EXPECT_EQ(r.side, -1);
+    EXPECT_GT(r.depth, 0.05);
+    EXPECT_LT(r.depth, 1.2);
     EXPECT_TRUE(finite(r.normal));
     EXPECT_NEAR(norm(r.normal), 1, 1e-12);
+    ir::Vec3 p{o.x + d.x * r.depth, o.y + d.y * r.depth, o.z + d.z * r.depth};
+    EXPECT_LT(std::abs(distance(m, p)), m.settings.epsilon);
   }
+  // On the surface: the ray going out sees the box, the ray going in the far side of the sphere.
+  TraceResult out = trace_ray(m, {1, 0, 0}, {1, 0, 0});
+  EXPECT_EQ(out.side, 1);
+  EXPECT_NEAR(out.depth, 1.5, 1e-2);
+  TraceResult in = trace_ray(m, {1, 0, 0}, {-1, 0, 0});
+  EXPECT_EQ(in.side, -1);
+  EXPECT_NEAR(in.depth, 2, 1e-2);
 }
 
 TEST(Tracer, MissReturnsMinusOne) {
@@ -151,7 +170,11 @@ TEST(Tracer, GrazingRaysStayFinite) {
   ASSERT_TRUE(tangent.hit());
   EXPECT_NEAR(tangent.depth, 5, std::sqrt(2 * m.settings.epsilon));
   EXPECT_GT(tangent.normal.y, 0.99);
-  EXPECT_EQ(trace_ray(m, rays[5].o, rays[5].d).depth, 0);
+  // Lying in the plane: on a surface at the start, so the side is decided a
+  // few epsilons along, where the ray is still on it: a hit there.
+  TraceResult in_plane = trace_ray(m, rays[5].o, rays[5].d);
+  ASSERT_TRUE(in_plane.hit());
+  EXPECT_LE(in_plane.depth, 4 * m.settings.epsilon * (1 + 1e-12));
 }
 
 TEST(Tracer, StepAndDistanceLimitsComeFromTheSettings) {
@@ -166,8 +189,12 @@ TEST(Tracer, StepAndDistanceLimitsComeFromTheSettings) {
   EXPECT_TRUE(trace_ray(plane, {0, 1, 0}, shallow).hit());
   ir::Module few_steps = scene("render { max_steps 3 } plane { }");
   TraceResult out_of_steps = trace_ray(few_steps, {0, 1, 0}, shallow);
-  EXPECT_EQ(out_of_steps.depth, -1);
+  EXPECT_TRUE(out_of_steps.exhausted);
   EXPECT_EQ(out_of_steps.steps, 3u);
+  // Shaded at its closest approach: the third point, the lowest the ray reached.
+  EXPECT_GT(out_of_steps.depth, 0);
+  EXPECT_LT(out_of_steps.depth, 10);
+  EXPECT_FALSE(trace_ray(few_steps, {0, 1, 0}, shallow, TraceOptions::converged()).exhausted);
   // max_distance: a sphere 9 units ahead is a hit by default, a miss with 3.
   EXPECT_DOUBLE_EQ(trace_ray(scene("sphere { position 0 0 10 }"), {0, 0, 0}, {0, 0, 1}).depth, 9);
   TraceResult near_only = trace_ray(scene("render { max_distance 3 } sphere { position 0 0 10 }"), {0, 0, 0}, {0, 0, 1});

@@ -110,7 +110,7 @@ TEST(FeatureRender, StepReductionIsWhatMakesDistortionsRenderRight) {
   CompileOutput bounded = compile(with_camera(twisted));
   ASSERT_LT(bounded.module->settings.step_scale, 0.5);
   CompileOutput forced = compile(std::string("render { step_scale 1 }\n") + with_camera(twisted));
-  reference::TraceImage cpu = reference::trace(*bounded.module, kSize, kSize);
+  reference::TraceImage cpu = converged_reference(*bounded.module, kSize, kSize);
   Comparison good = compare(render(bounded, iface::kViewShaded, kSize, kSize), cpu);
   Comparison bad = compare(render(forced, iface::kViewShaded, kSize, kSize), cpu);
   std::cout << "bounded: " << good.summary() << "\nstep_scale 1: " << bad.summary() << "\n";

@@ -87,10 +87,17 @@ Comparison compare(const rt::Frame& gpu, const reference::TraceImage& cpu) {
   return c;
 }
 
+reference::TraceImage converged_reference(const ir::Module& module, std::uint32_t width, std::uint32_t height) {
+  reference::TraceImage cpu = reference::trace(module, width, height, 0, reference::TraceOptions::converged());
+  EXPECT_EQ(cpu.exhausted, 0u) << "the reference must converge: a reference ray ran out of "
+                               << reference::TraceOptions::converged().max_steps << " steps";
+  return cpu;
+}
+
 void expect_matches_reference(const std::string& label, const rt::Frame& gpu, const ir::Module& module) {
-  reference::TraceImage cpu = reference::trace(module, gpu.width, gpu.height);
+  reference::TraceImage cpu = converged_reference(module, gpu.width, gpu.height);
   Comparison c = compare(gpu, cpu);
-  std::cout << "[ " << label << " ] " << c.summary() << "\n";
+  std::cout << "[ " << label << " ] " << c.summary() << "; GPU rays out of steps: " << gpu.exhausted_primary << "\n";
   EXPECT_GE(1.0 - double(c.mask_differs) / c.pixels, kMaskAgreement) << label << ": " << c.summary();
   if (c.both_hit > 0) {
     EXPECT_GE(1.0 - double(c.depth_out_of_tolerance) / c.both_hit, kMaskAgreement) << label << ": " << c.summary();

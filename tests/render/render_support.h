@@ -36,7 +36,9 @@ struct Comparison {
 };
 
 Comparison compare(const rt::Frame& gpu, const reference::TraceImage& cpu);
-// Traces the reference, compares, prints the counts, and asserts the tolerances.
+// The reference traced with no step cap that matters; asserts that no ray ran out.
+reference::TraceImage converged_reference(const ir::Module& module, std::uint32_t width, std::uint32_t height);
+// Traces the converged reference, compares, prints the counts, and asserts the tolerances.
 void expect_matches_reference(const std::string& label, const rt::Frame& gpu, const ir::Module& module);
 
 }  // namespace sdfc::test

@@ -30,6 +30,7 @@ TEST_P(ExampleRender, GpuMatchesCpuReferenceWithoutValidationMessages) {
   ASSERT_TRUE(out.ok && out.module);
   rt::Frame shaded = render(out, iface::kViewShaded);
   EXPECT_EQ(rt::count_non_finite(shaded), 0u) << name << ": NaN or Inf pixels";
+  EXPECT_EQ(shaded.exhausted_primary, 0u) << name << ": primary rays ran out of steps at the default settings";
   expect_matches_reference(name, shaded, *out.module);
 
   // The distance-field view marches identically and writes no colour.
