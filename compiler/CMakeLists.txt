@@ -1,8 +1,9 @@
-add_library(sdfc_compiler STATIC
+# The IR and what every stage shares: diagnostics, the IR with its verifier
+# and printer, and the analyses over it. The CPU reference builds on this
+# alone, so the compiler may use the reference (driver/view_checks.cpp).
+add_library(sdfc_ir STATIC
   diag/source.cpp
   diag/diagnostics.cpp
-  syntax/lexer.cpp
-  syntax/parser.cpp
   ir/ir.cpp
   ir/op_info.cpp
   ir/primitives.cpp
@@ -10,6 +11,16 @@ add_library(sdfc_compiler STATIC
   ir/camera_rays.cpp
   ir/printer.cpp
   ir/verifier.cpp
+  analysis/bounds.cpp
+  analysis/lipschitz.cpp
+  analysis/representable.cpp
+)
+target_include_directories(sdfc_ir PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sdfc_ir PUBLIC fmt::fmt-header-only)
+
+add_library(sdfc_compiler STATIC
+  syntax/lexer.cpp
+  syntax/parser.cpp
   lower/property_reader.cpp
   lower/primitives.cpp
   lower/modifiers.cpp
@@ -24,8 +35,6 @@ add_library(sdfc_compiler STATIC
   passes/simplify.cpp
   passes/union_bvh.cpp
   passes/pipeline.cpp
-  analysis/bounds.cpp
-  analysis/lipschitz.cpp
   codegen/glsl_literals.cpp
   codegen/primitive_calls.cpp
   codegen/sdf_emitter.cpp
@@ -39,10 +48,11 @@ add_library(sdfc_compiler STATIC
   driver/compile.cpp
   driver/output_file.cpp
   driver/parameter_values.cpp
+  driver/view_checks.cpp
 )
 target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_compiler
-  PUBLIC fmt::fmt-header-only
+  PUBLIC sdfc_ir fmt::fmt-header-only sdfc_reference
   PRIVATE sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)
 

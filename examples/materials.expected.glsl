@@ -38,6 +38,7 @@ const uint kWorkgroupSizeY = 8;
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
 const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
+const uint kViewNormal = 3;    // rgb = 0.5 * normal + 0.5 (the normal facing the ray's side), for checking normals
 
 const uint kMaxParameters = 16;
 
@@ -218,9 +219,10 @@ float hard_shadow(vec3 ro, vec3 rd, float max_t) {
 vec3 scene_normal(vec3 p, float h);
 
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
+  vec3 n = side * scene_normal(p, h);
+  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
   vec3 color = vec3(0.12, 0.12, 0.15) * mat.diffuse;
-  vec3 n = side * scene_normal(p, h);
   vec3 v = -rd;
   vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional

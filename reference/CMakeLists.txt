@@ -5,4 +5,4 @@ add_library(sdfc_reference STATIC
   tracer.cpp
   analytic.cpp)
 target_include_directories(sdfc_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(sdfc_reference PUBLIC sdfc_compiler PRIVATE Threads::Threads)
+target_link_libraries(sdfc_reference PUBLIC sdfc_ir PRIVATE Threads::Threads)

@@ -36,7 +36,8 @@ bool is_hit(float t) { return std::isfinite(t) && t >= 0.0f; }  // misses store 
 }  // namespace
 
 Rgba8Image to_rgba8(const Frame& frame, std::uint32_t view_mode) {
-  if (view_mode != iface::kViewShaded && view_mode != iface::kViewDistance && view_mode != iface::kViewExhausted)
+  if (view_mode != iface::kViewShaded && view_mode != iface::kViewDistance && view_mode != iface::kViewExhausted &&
+      view_mode != iface::kViewNormal)
     throw std::invalid_argument(fmt::format("unknown view mode {}", view_mode));
   const std::size_t count = std::size_t{frame.width} * frame.height;
   if (frame.pixels.size() != count * 4)
@@ -58,7 +59,9 @@ Rgba8Image to_rgba8(const Frame& frame, std::uint32_t view_mode) {
   for (std::size_t i = 0; i < count; ++i) {
     const float* in = &frame.pixels[i * 4];
     std::uint8_t* out = &image.pixels[i * 4];
-    if (view_mode == iface::kViewShaded || view_mode == iface::kViewExhausted) {
+    if (view_mode == iface::kViewNormal) {
+      for (int c = 0; c < 3; ++c) out[c] = to_unorm8(in[c]);  // an encoded vector, not a colour
+    } else if (view_mode == iface::kViewShaded || view_mode == iface::kViewExhausted) {
       for (int c = 0; c < 3; ++c) out[c] = to_unorm8(srgb_encode(in[c]));
     } else {
       float brightness = 0.0f;

@@ -77,6 +77,7 @@ std::optional<std::uint32_t> parse_view(std::string_view text) {
   if (text == "shaded") return sdfc::iface::kViewShaded;
   if (text == "distance") return sdfc::iface::kViewDistance;
   if (text == "exhausted") return sdfc::iface::kViewExhausted;
+  if (text == "normal") return sdfc::iface::kViewNormal;
   return std::nullopt;
 }
 
@@ -225,9 +226,9 @@ int main(int argc, char** argv) {
   app.add_option("--size", options.size, "image size WxH")
       ->capture_default_str()
       ->check(accepted_by(parse_size, "WxH with positive integers, e.g. 512x512"));
-  app.add_option("--view", options.view, "shaded | distance | exhausted (shaded, rays out of steps in magenta)")
+  app.add_option("--view", options.view, "shaded | distance | exhausted (shaded, rays out of steps in magenta) | normal (0.5 n + 0.5)")
       ->capture_default_str()
-      ->check(accepted_by(parse_view, "shaded, distance or exhausted"));
+      ->check(accepted_by(parse_view, "shaded, distance, exhausted or normal"));
   app.add_option("--device", options.device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
       ->capture_default_str()
       ->check(accepted_by(rt::parse_device_preference, "auto, gpu or cpu"));

@@ -34,6 +34,7 @@ const uint kWorkgroupSizeY = 8;
 const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
 const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
+const uint kViewNormal = 3;    // rgb = 0.5 * normal + 0.5 (the normal facing the ray's side), for checking normals
 
 const uint kMaxParameters = 16;
 

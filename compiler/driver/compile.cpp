@@ -7,12 +7,14 @@
 
 #include <fmt/format.h>
 
+#include "analysis/representable.h"
 #include "backend/interpreter/interpreter_shader.h"
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "codegen/glsl_codegen.h"
 #include "diag/diagnostics.h"
 #include "driver/parameter_values.h"
+#include "driver/view_checks.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "lower/lower.h"
@@ -107,6 +109,17 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
     for (const std::string& e : piped.errors) out.diagnostics += fmt::format("sdfc: error: {}\n", e);
     return out;
   }
+  // Values that combined into numbers a 32-bit shader cannot hold are the
+  // user's to fix, at the object responsible: never an internal error.
+  Diagnostics range;
+  analysis::check_representable(piped.module, range);
+  if (range.has_errors()) {
+    out.diagnostics += render_all(range, file);
+    return out;
+  }
+  Diagnostics view;
+  check_view(piped.module, view);
+  out.diagnostics += render_all(view, file);
   out.ir_text = ir::print(piped.module);
   if (options.backend == Backend::Interpret) {
     interpret(path, file, std::move(piped.module), options, out);

@@ -78,6 +78,12 @@ enum class Op : std::uint8_t {
 
 constexpr int kMaxParams = 13;
 
+// The largest magnitude a number the shader computes with may have: the
+// distance formulas square coordinates and sizes (length(), dot()), and a
+// 32-bit float overflows above 3.4e38, so 1e18 leaves room for a sum of
+// three squares and more. Checked where values combine (analysis/representable.h).
+constexpr double kLargestMagnitude = 1e18;
+
 constexpr std::int8_t kNoParameter = -1;
 
 struct Node {

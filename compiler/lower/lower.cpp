@@ -141,6 +141,14 @@ class Lowering {
     }
     l.color = r.vec3("color", l.color, Constraint::NonNegative, true);
     l.intensity = r.number("intensity", l.intensity, Constraint::NonNegative);
+    // The shader multiplies them: the product must stay a finite 32-bit float.
+    if (double radiance = std::max({l.color.x, l.color.y, l.color.z}) * l.intensity; radiance > ir::kLargestMagnitude) {
+      const ast::Property* at = r.find("intensity") ? r.find("intensity") : r.find("color");
+      diags_.error(at ? at->span : b.keyword_span,
+                   fmt::format("the light's color times its intensity is {:.3g}, beyond what the GPU's 32-bit floats "
+                               "can shade with (keep it <= {:.0e})",
+                               radiance, ir::kLargestMagnitude));
+    }
     l.shadows = r.on_off("shadows", l.shadows);
     r.finish();
     module_.lights.push_back(l);

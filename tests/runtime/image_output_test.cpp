@@ -54,6 +54,15 @@ TEST(ShadedView, EncodesLinearToSrgbAndClamps) {
   EXPECT_EQ(image.pixels, expected);
 }
 
+// The normal view holds 0.5 n + 0.5: written as is, not sRGB-encoded; the
+// exhausted view is shaded colour like the shaded view.
+TEST(NormalAndExhaustedViews, NormalsAreLinearExhaustedIsShaded) {
+  const Frame frame{2, 1, {0.5f, 1.0f, 0.0f, 3.0f, 0.25f, 0.75f, 1.5f, 3.0f}, {}};
+  const std::vector<std::uint8_t> normal{128, 255, 0, 255, 64, 191, 255, 255};
+  EXPECT_EQ(to_rgba8(frame, iface::kViewNormal).pixels, normal);
+  EXPECT_EQ(to_rgba8(frame, iface::kViewExhausted).pixels, to_rgba8(frame, iface::kViewShaded).pixels);
+}
+
 TEST(ToRgba8, RejectsUnknownViewAndMalformedFrame) {
   EXPECT_THROW(to_rgba8(distance_frame({1.0f}), 7), std::invalid_argument);
   EXPECT_THROW(to_rgba8(Frame{2, 2, {0.0f}, {}}, iface::kViewShaded), std::invalid_argument);

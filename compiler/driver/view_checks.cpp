@@ -1,0 +1,156 @@
+#include "driver/view_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "analysis/bounds.h"
+#include "evaluator.h"
+#include "ir/op_info.h"
+
+namespace sdfc {
+
+namespace {
+
+constexpr double kFloatSpacing = 0x1p-23;
+constexpr std::size_t kMaxWarningsPerKind = 8;  // a 1000-object scene says it 8 times, then counts
+
+double length(const ir::Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+// The operands of the union tree at the root: the scene's objects, each in
+// the root's frame.
+void collect_objects(const ir::Module& m, ir::NodeId id, std::vector<ir::NodeId>& out) {
+  const ir::Node& n = m.node(id);
+  if (n.op == ir::Op::Union) {
+    collect_objects(m, n.operands[0], out);
+    collect_objects(m, n.operands[1], out);
+  } else {
+    out.push_back(id);
+  }
+}
+
+// What the user wrote: the shape under the object's transforms.
+const char* object_name(const ir::Module& m, ir::NodeId id) {
+  while (m.node(id).op == ir::Op::Transform) id = m.node(id).operands[0];
+  return m.node(id).op == ir::Op::Union ? "group" : ir::op_name(m.node(id).op);
+}
+
+class Limited {
+ public:
+  Limited(Diagnostics& d) : d_(d) {}
+  void warning(Span at, std::string message) {
+    if (++count_ <= kMaxWarningsPerKind) d_.warning(at, std::move(message));
+  }
+  void summarize(const char* what) {
+    if (count_ > kMaxWarningsPerKind)
+      d_.warning({}, fmt::format("{} more objects {}", count_ - kMaxWarningsPerKind, what));
+  }
+
+ private:
+  Diagnostics& d_;
+  std::size_t count_ = 0;
+};
+
+void check_camera_position(const ir::Module& m, const std::vector<ir::NodeId>& objects, Diagnostics& diagnostics) {
+  const ir::Vec3& eye = m.camera.position;
+  double d = reference::distance(m, eye);
+  if (std::isfinite(d) && d >= m.settings.epsilon) return;
+  // Blame the object the camera is deepest in, or (on a surface) nearest to.
+  ir::NodeId blame = m.root;
+  double best = INFINITY;
+  for (ir::NodeId id : objects) {
+    ir::Module one = m;
+    one.root = id;
+    double own = reference::distance(one, eye);
+    double score = d < 0 ? own : std::abs(own);
+    if (score < best) best = score, blame = id;
+  }
+  const char* what = object_name(m, blame);
+  if (d < 0) {
+    diagnostics.warning(m.origin(blame),
+                        fmt::format("the camera is inside this {} (the distance field is {:.3g} there): rays start "
+                                    "inside the solid, so the picture shows its inside faces",
+                                    what, d));
+  } else {
+    diagnostics.warning(m.origin(blame),
+                        fmt::format("the camera is on the surface of this {} (the distance field is {:.3g} there, within "
+                                    "epsilon {:.3g}): each ray decides its side a few epsilons along; move the camera off it",
+                                    what, d, m.settings.epsilon));
+  }
+}
+
+// The smallest size of each primitive in world units: its positive size
+// parameters (op table) times the distance scale of the transforms above it.
+void check_features(const ir::Module& m, Diagnostics& diagnostics) {
+  Limited limited(diagnostics);
+  std::map<std::pair<std::uint32_t, double>, bool> seen;
+  std::size_t visits = 0;
+  auto visit = [&](auto&& self, ir::NodeId id, double scale) -> void {
+    if (++visits > 100000 || !seen.emplace(std::make_pair(id.index, scale), true).second) return;
+    const ir::Node& n = m.node(id);
+    if (ir::is_primitive(n.op)) {
+      double smallest = INFINITY;
+      const char* name = "";
+      int at = 0;
+      for (const ir::ParamField& field : ir::op_info(n.op).params) {
+        for (int i = 0; i < field.width; ++i, ++at)
+          if (field.positive && n.parameter[at] == ir::kNoParameter && n.params[at] * scale < smallest)
+            smallest = n.params[at] * scale, name = field.name;
+      }
+      if (smallest < 10 * m.settings.epsilon)
+        limited.warning(m.origin(id), fmt::format("this {}'s {} is {:.3g} in world units, under 10 x epsilon ({:.3g}): the "
+                                                  "hit test blurs it; lower 'render {{ epsilon ... }}'",
+                                                  ir::op_name(n.op), name, smallest, m.settings.epsilon));
+      return;
+    }
+    double inner = n.op == ir::Op::Transform ? scale * n.params[12] : scale;
+    for (int k = 0; k < ir::operand_count(n.op); ++k) self(self, n.operands[k], inner);
+  };
+  visit(visit, m.root, 1.0);
+  limited.summarize("have features smaller than 10 x epsilon");
+}
+
+void check_distances(const ir::Module& m, const std::vector<ir::NodeId>& objects, Diagnostics& diagnostics) {
+  const std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
+  const ir::RenderSettings& s = m.settings;
+  Limited beyond(diagnostics), coarse(diagnostics);
+  for (ir::NodeId id : objects) {
+    const analysis::BoundingSphere& sphere = spheres[id.index];
+    if (!sphere.bounded()) continue;
+    double centre = length(minus(sphere.center, m.camera.position));
+    double nearest = std::max(0.0, centre - sphere.radius);
+    const char* what = object_name(m, id);
+    if (nearest > s.max_distance) {
+      beyond.warning(m.origin(id), fmt::format("this {} is at least {:.3g} from the camera, beyond max_distance {:.3g}: it "
+                                               "is never drawn; raise 'render {{ max_distance ... }}'",
+                                               what, nearest, s.max_distance));
+      continue;
+    }
+    double spacing = (centre + sphere.radius) * kFloatSpacing;
+    if (16 * spacing > s.epsilon)
+      coarse.warning(m.origin(id),
+                     fmt::format("this {} reaches {:.3g} from the camera, where 32-bit floats are {:.3g} apart: its hits and "
+                                 "normals resolve only to about {:.3g}, coarser than epsilon {:.3g}",
+                                 what, centre + sphere.radius, spacing, 16 * spacing, s.epsilon));
+  }
+  beyond.summarize("are beyond max_distance");
+  coarse.summarize("are too far from the camera for epsilon");
+}
+
+}  // namespace
+
+void check_view(const ir::Module& module, Diagnostics& diagnostics) {
+  if (!module.root.valid()) return;
+  const ir::Module m = module.parameters.empty() ? module : ir::bind_parameters(module, ir::default_parameter_values(module));
+  std::vector<ir::NodeId> objects;
+  collect_objects(m, m.root, objects);
+  check_camera_position(m, objects, diagnostics);
+  check_distances(m, objects, diagnostics);
+  check_features(m, diagnostics);
+}
+
+}  // namespace sdfc
