@@ -9,6 +9,7 @@
 
 #include "analysis/bounds.h"
 #include "evaluator.h"
+#include "ir/camera_rays.h"
 #include "ir/op_info.h"
 
 namespace sdfc {
@@ -141,6 +142,37 @@ void check_distances(const ir::Module& m, const std::vector<ir::NodeId>& objects
   coarse.summarize("are too far from the camera for epsilon");
 }
 
+// A ray at slope s towards a plane from height h shrinks its distance by a
+// factor (1 - s) a step, so the one that meets the plane at max_distance D
+// needs about ln(h / epsilon) · D / h steps. Where the horizon is in view,
+// the rays near it need that many.
+void check_horizons(const ir::Module& m, const std::vector<ir::NodeId>& objects, Diagnostics& diagnostics) {
+  const ir::RenderSettings& s = m.settings;
+  const ir::CameraBasis camera = ir::camera_basis(m.camera);
+  for (ir::NodeId id : objects) {
+    ir::NodeId shape = id;
+    while (m.node(shape).op == ir::Op::Transform) shape = m.node(shape).operands[0];
+    if (m.node(shape).op != ir::Op::Plane) continue;
+    ir::Module one = m;
+    one.root = id;
+    reference::Sample at_eye = reference::evaluate(one, camera.position);
+    double h = std::abs(at_eye.distance);
+    if (!(h > s.epsilon)) continue;  // on the plane: the camera check says so
+    const ir::Vec3& n = at_eye.gradient;
+    double towards = std::abs(camera.forward.x * n.x + camera.forward.y * n.y + camera.forward.z * n.z) / std::max(length(n), 1e-300);
+    double half_fov = std::atan(camera.tan_half_fov);
+    if (towards >= std::sin(half_fov)) continue;  // the horizon is out of view
+    double steps = std::log(h / s.epsilon) * s.max_distance / h / s.step_scale;
+    if (steps <= s.max_steps) continue;
+    diagnostics.warning(m.origin(id),
+                        fmt::format("rays towards this plane's horizon need about {:.0f} steps to reach max_distance {:.3g} "
+                                    "from a camera {:.3g} above it, more than max_steps {}: the rays nearest the horizon run "
+                                    "out of steps (they are shaded where they came closest); raise 'render {{ max_steps ... }}' "
+                                    "or lower max_distance",
+                                    steps, s.max_distance, h, s.max_steps));
+  }
+}
+
 }  // namespace
 
 void check_view(const ir::Module& module, Diagnostics& diagnostics) {
@@ -150,6 +182,7 @@ void check_view(const ir::Module& module, Diagnostics& diagnostics) {
   collect_objects(m, m.root, objects);
   check_camera_position(m, objects, diagnostics);
   check_distances(m, objects, diagnostics);
+  check_horizons(m, objects, diagnostics);
   check_features(m, diagnostics);
 }
 

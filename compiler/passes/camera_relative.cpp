@@ -150,6 +150,13 @@ ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - 
 ir::Module make_camera_relative(const ir::Module& module, PassContext& context) {
   const ir::Vec3 c = module.camera.position;
   if (is_zero(c) || !module.root.valid()) return module;
+  // The shift is exact only as far as the scene file's own numbers are.
+  if (double spacing = max_abs(c) * 0x1p-52; spacing > module.settings.epsilon)
+    context.diagnostics.warning(
+        {}, fmt::format("the camera is {:.3g} from the origin, where even the scene file's double-precision numbers are {:.3g} "
+                        "apart, coarser than epsilon {:.3g}: positions there cannot be placed that finely; move the scene "
+                        "towards the origin",
+                        max_abs(c), spacing, module.settings.epsilon));
   ir::Module out = ir::copy_without_nodes(module);
   out.root = Shifter(module, out, context).shift(module.root, c);
   out.camera.position = {};

@@ -1,0 +1,27 @@
+// "More than one pixel off": a pixel of one image agrees with another image
+// when some pixel within one pixel of it there (its 3x3 neighbourhood) shows
+// the same thing. So a silhouette moved by under a pixel is not a
+// difference, and anything worse is.
+#pragma once
+#include <cstddef>
+
+#include "renderer.h"
+#include "tracer.h"
+
+namespace sdfc::extremes {
+
+struct Agreement {
+  std::size_t pixels = 0;
+  std::size_t off = 0;  // pixels with no agreeing pixel within one pixel
+  double fraction() const { return pixels ? double(off) / double(pixels) : 0; }
+};
+
+// A GPU frame in the normal view (rgb = 0.5 n + 0.5, w = t) against the
+// converged reference: hit or miss alike, depth within 1 % + 4 epsilon, and
+// normals within 18 degrees.
+Agreement agree_with_reference(const rt::Frame& normals, const reference::TraceImage& cpu, double epsilon);
+
+// Two shaded GPU frames: hit or miss alike and every colour channel within 0.05.
+Agreement agree_in_colour(const rt::Frame& a, const rt::Frame& b);
+
+}  // namespace sdfc::extremes
