@@ -56,12 +56,21 @@ class Shifter {
           warn_if_coarse(n, c, origin);
           return translate(copy(id), c, origin);
         }
-        // q = L (p + c) + o = L p + (L c + o), in double.
+        // q = L (p + c) + o = L p + (L c + o), in double: the offset takes
+        // the shift. Where an infinite repetition below can reduce it, the
+        // shift moves on down to it instead and this transform keeps only L.
         Mat3 l;
         for (int i = 0; i < 9; ++i) l[i] = k[i];
         ir::Vec3 lc = mat_vec(l, c);
-        rebuilt.params[9] += lc.x, rebuilt.params[10] += lc.y, rebuilt.params[11] += lc.z;
-        rebuilt.operands[0] = copy(n.operands[0]);
+        ir::Vec3 inner{lc.x + k[9], lc.y + k[10], lc.z + k[11]};
+        if (!reduces_shift(n.operands[0])) {
+          rebuilt.params[9] = inner.x, rebuilt.params[10] = inner.y, rebuilt.params[11] = inner.z;
+          rebuilt.operands[0] = copy(n.operands[0]);
+          return out_.add(rebuilt, origin);
+        }
+        rebuilt.params[9] = rebuilt.params[10] = rebuilt.params[11] = 0;
+        rebuilt.operands[0] = shift(n.operands[0], inner);
+        if (l == identity3() && k[12] == 1) return rebuilt.operands[0];
         return out_.add(rebuilt, origin);
       }
       default: break;
@@ -88,6 +97,31 @@ class Shifter {
     ir::NodeId inner = out_.add(rebuilt, origin);
     warn_if_coarse(n, above, origin);
     return translate(inner, above, origin);
+  }
+
+  // Whether an infinite repetition below (through transforms and operators
+  // of distances) would take a shift modulo its period.
+  bool reduces_shift(ir::NodeId id) {
+    if (auto it = reduces_.find(id.index); it != reduces_.end()) return it->second;
+    const ir::Node& n = in_.node(id);
+    bool reduces = false;
+    switch (n.op) {
+      case ir::Op::Repeat:
+        for (int axis = 0; axis < 3; ++axis) reduces |= n.params[axis] != 0 && n.params[3 + axis] == 0;
+        break;
+      case ir::Op::Transform:
+        reduces = !n.has_parameters() && reduces_shift(n.operands[0]);
+        break;
+      case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
+      case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
+      case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
+      case ir::Op::Round: case ir::Op::Onion:
+        for (int i = 0; i < ir::operand_count(n.op); ++i) reduces |= reduces_shift(n.operands[i]);
+        break;
+      default: break;
+    }
+    reduces_.emplace(id.index, reduces);
+    return reduces;
   }
 
   // A shape that is the same all along some direction ignores the shift along
@@ -141,6 +175,7 @@ class Shifter {
   PassContext& context_;
   std::map<std::tuple<std::uint32_t, double, double, double>, ir::NodeId> shifted_;
   std::map<std::uint32_t, ir::NodeId> copied_;
+  std::map<std::uint32_t, bool> reduces_;
 };
 
 ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }

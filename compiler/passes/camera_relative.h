@@ -6,8 +6,9 @@ namespace sdfc::passes {
 
 // Camera-relative compilation: moves the origin to the camera, in double
 // precision, before any constant becomes a 32-bit literal. The shift is pushed
-// down the tree: it composes into each transform's offset (so an object at
-// 1e6 next to a camera at 1e6 gets an offset of a few units), passes through
+// down the tree: through each transform (whose offset it absorbs, so an
+// object at 1e6 next to a camera at 1e6 ends with an offset of a few units
+// once fuse-transforms merges the chain again), passes through
 // operators that do not look at the point, is reduced modulo the period of an
 // infinite repetition, and stays above what needs absolute coordinates (a
 // twist, a mirror, a limited repetition at the world origin). The camera ends
