@@ -271,6 +271,10 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
       const rt::Frame image = renderer->render(size.width, size.height, iface::kViewShaded, 1, true);
       r.non_finite = rt::count_non_finite(image);
       if (r.non_finite > 0) progress(fmt::format("{}: warning: {} non-finite values", tag, r.non_finite));
+      r.exhausted_fraction = image.exhausted_primary_fraction();
+      r.exhausted_shadow = image.exhausted_shadow;
+      if (image.too_many_exhausted())
+        progress(fmt::format("{}: warning: {:.2f} % of primary rays ran out of steps", tag, 100 * r.exhausted_fraction));
       if (s == 0 && !run.wrote_image) {
         const fs::path png = options.out / "scenes" / (scene.name + ".png");
         if (const std::string error = rt::write_png(png, rt::to_rgba8(image, iface::kViewShaded)); !error.empty())

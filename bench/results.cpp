@@ -73,12 +73,12 @@ double stage(const std::optional<CompileTimings>& t, double CompileTimings::*mem
 
 void print_table(std::FILE* out, const std::vector<Result>& results) {
   const std::string header = fmt::format(
-      "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}",
-      "scene", "prims", "size", "variant", "gpu med", "gpu min", "gpu p90", "evals/px", "tests/px", "hit%", "codegen",
-      "glslang", "spv-opt", "spv-val", "pipeline", "spirv B");
+      "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}",
+      "scene", "prims", "size", "variant", "gpu med", "gpu min", "gpu p90", "evals/px", "tests/px", "hit%", "exh%",
+      "codegen", "glslang", "spv-opt", "spv-val", "pipeline", "spirv B");
   fmt::print(out, "{}\n", header);
-  fmt::print(out, "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
-             "", "", "", "", "ms", "ms", "ms", "(shaded)", "(shaded)", "", "ms", "ms", "ms", "ms", "ms", "");
+  fmt::print(out, "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
+             "", "", "", "", "ms", "ms", "ms", "(shaded)", "(shaded)", "", "", "ms", "ms", "ms", "ms", "ms", "");
   fmt::print(out, "{}\n", std::string(header.size(), '-'));
   std::string previous_scene;
   for (const Result& r : results) {
@@ -91,11 +91,12 @@ void print_table(std::FILE* out, const std::vector<Result>& results) {
     }
     const auto& t = r.compile;
     fmt::print(out,
-               "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
+               "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
                r.scene, r.primitives, size_text(r), r.variant, number(r.gpu_ms.median, 3, "n/a"),
                number(r.gpu_ms.min, 3, "n/a"), number(r.gpu_ms.p90, 3, "n/a"), number(r.evals_per_pixel, 1, "n/a"),
                number(r.bound_tests_per_pixel, 1, "n/a"),
-               number(100 * r.hit_fraction, 1, "n/a"), number(stage(t, &CompileTimings::codegen_ms), 2, "-"),
+               number(100 * r.hit_fraction, 1, "n/a"), number(100 * r.exhausted_fraction, 2, "n/a"),
+               number(stage(t, &CompileTimings::codegen_ms), 2, "-"),
                number(stage(t, &CompileTimings::glslang_ms), 2, "-"),
                number(stage(t, &CompileTimings::spirv_opt_ms), 2, "-"),
                number(stage(t, &CompileTimings::spirv_val_ms), 2, "-"), number(r.pipeline_ms, 2, "-"),
@@ -139,9 +140,11 @@ std::string write_json(const std::filesystem::path& path, const RunInfo& info, c
                      r.gpu_ms.count, json_number(r.gpu_ms.median), json_number(r.gpu_ms.min),
                      json_number(r.gpu_ms.p90), json_number(r.gpu_ms.mean), json_number(r.gpu_ms.max));
     s += fmt::format(",\n     \"evals_per_pixel\": {}, \"march_evals_per_pixel\": {}, \"bound_tests_per_pixel\": {}, "
-                     "\"hit_fraction\": {}, \"non_finite\": {}",
+                     "\"hit_fraction\": {}, \"non_finite\": {}, \"exhausted_primary_fraction\": {}, "
+                     "\"exhausted_shadow_rays\": {}",
                      json_number(r.evals_per_pixel), json_number(r.march_evals_per_pixel),
-                     json_number(r.bound_tests_per_pixel), json_number(r.hit_fraction), r.non_finite);
+                     json_number(r.bound_tests_per_pixel), json_number(r.hit_fraction), r.non_finite,
+                     json_number(r.exhausted_fraction), r.exhausted_shadow);
     if (t)
       s += fmt::format(",\n     \"compile_ms\": {{\"frontend\": {}, \"passes\": {}, \"codegen\": {}, \"glslang\": {}, "
                        "\"spirv_opt\": {}, \"spirv_val\": {}, \"total\": {}}}",
@@ -161,7 +164,7 @@ std::string write_json(const std::filesystem::path& path, const RunInfo& info, c
 std::string write_csv(const std::filesystem::path& path, const std::vector<Result>& results) {
   std::string s =
       "scene,primitives,grid,variant,width,height,ok,error,frames,gpu_median_ms,gpu_min_ms,gpu_p90_ms,gpu_mean_ms,"
-      "gpu_max_ms,evals_per_pixel,march_evals_per_pixel,bound_tests_per_pixel,hit_fraction,non_finite,frontend_ms,passes_ms,codegen_ms,"
+      "gpu_max_ms,evals_per_pixel,march_evals_per_pixel,bound_tests_per_pixel,hit_fraction,non_finite,exhausted_primary_fraction,exhausted_shadow_rays,frontend_ms,passes_ms,codegen_ms,"
       "glslang_ms,spirv_opt_ms,spirv_val_ms,compile_total_ms,compile_repetitions,pipeline_ms,spirv_bytes\n";
   for (const Result& r : results) {
     const auto& t = r.compile;
@@ -172,6 +175,7 @@ std::string write_csv(const std::filesystem::path& path, const std::vector<Resul
                      csv_number(r.gpu_ms.p90), csv_number(r.gpu_ms.mean), csv_number(r.gpu_ms.max));
     s += fmt::format("{},{},{},{},{},", csv_number(r.evals_per_pixel), csv_number(r.march_evals_per_pixel),
                      csv_number(r.bound_tests_per_pixel), csv_number(r.hit_fraction), r.non_finite);
+    s += fmt::format("{},{},", csv_number(r.exhausted_fraction), r.exhausted_shadow);
     s += fmt::format("{},{},{},{},{},{},{},", csv_number(stage(t, &CompileTimings::frontend_ms)),
                      csv_number(stage(t, &CompileTimings::passes_ms)),
                      csv_number(stage(t, &CompileTimings::codegen_ms)),

@@ -29,6 +29,8 @@ struct Result {
   double bound_tests_per_pixel = 0;     // bounding-sphere tests, shaded view (early-outs, table records); NaN: n/a
   double hit_fraction = 0;              // pixels whose primary ray hit; NaN: n/a
   std::size_t non_finite = 0;           // NaN/Inf floats in the read-back frame
+  double exhausted_fraction = 0;        // primary rays of the read-back frame that ran out of steps
+  std::uint32_t exhausted_shadow = 0;   // shadow rays of that frame that ran out of steps
 
   std::optional<CompileTimings> compile;  // each stage the median over the compile repetitions
   int compile_repetitions = 0;

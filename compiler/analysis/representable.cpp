@@ -65,9 +65,13 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
                                   "make the scene smaller, nearer the camera, or less extremely scaled",
                                   ir::op_name(n.op), what, why));
   };
+  // A bad number spoils what is built on it: report the root cause only.
+  std::vector<bool> spoiled(m.nodes().size(), false);
   for (std::size_t i = 0; i < m.nodes().size(); ++i) {
     if (!reachable[i]) continue;
     const ir::Node& n = m.nodes()[i];
+    for (int k = 0; k < ir::operand_count(n.op); ++k) spoiled[i] = spoiled[i] || spoiled[n.operands[k].index];
+    if (spoiled[i]) continue;
     for (int k = 0; k < field_count(n.op); ++k) {
       double v = n.params[k];
       if (n.parameter[k] != ir::kNoParameter) {
@@ -76,6 +80,7 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
       }
       if (std::string why = problem(v); !why.empty()) {
         report(i, fmt::format("'{}'", field_name(n.op, k)), why);
+        spoiled[i] = true;
         break;
       }
     }
@@ -83,11 +88,15 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
   // The early-outs' spheres: length(p - centre) - radius in the shader.
   const std::vector<BoundingSphere> spheres = bounding_spheres(m);
   for (std::size_t i = 0; i < spheres.size(); ++i) {
-    if (!reachable[i] || !spheres[i].bounded()) continue;
+    if (!reachable[i]) continue;
+    const ir::Node& n = m.nodes()[i];
+    for (int k = 0; k < ir::operand_count(n.op); ++k) spoiled[i] = spoiled[i] || spoiled[n.operands[k].index];
+    if (spoiled[i] || !spheres[i].bounded()) continue;
     const BoundingSphere& s = spheres[i];
     for (double v : {s.center.x, s.center.y, s.center.z, s.radius}) {
       if (std::abs(v) > ir::kLargestMagnitude) {
         report(i, "bounding sphere", problem(v));
+        spoiled[i] = true;
         break;
       }
     }

@@ -173,6 +173,20 @@ void check_horizons(const ir::Module& m, const std::vector<ir::NodeId>& objects,
   }
 }
 
+// Mesa's lavapipe stops every loop of a shader invocation after 65 535
+// iterations in all: a march that can take more renders wrong there only.
+void check_loop_budget(const ir::Module& m, Diagnostics& diagnostics) {
+  constexpr std::uint64_t kLavapipeIterations = 65535;
+  std::uint64_t shadowed = 0;
+  for (const ir::Light& l : m.lights) shadowed += l.shadows;
+  std::uint64_t worst = std::uint64_t{m.settings.max_steps} * (1 + shadowed) + 6;  // + the normal's 6 taps
+  if (worst > kLavapipeIterations)
+    diagnostics.warning({}, fmt::format("a pixel may take up to {} loop iterations (max_steps {} for the primary ray and each "
+                                        "of {} shadowed lights): Mesa's lavapipe stops a shader invocation's loops after "
+                                        "{} in all, so there the picture would be wrong; lower max_steps",
+                                        worst, m.settings.max_steps, shadowed, kLavapipeIterations));
+}
+
 }  // namespace
 
 void check_view(const ir::Module& module, Diagnostics& diagnostics) {
@@ -183,6 +197,7 @@ void check_view(const ir::Module& module, Diagnostics& diagnostics) {
   check_camera_position(m, objects, diagnostics);
   check_distances(m, objects, diagnostics);
   check_horizons(m, objects, diagnostics);
+  check_loop_budget(m, diagnostics);
   check_features(m, diagnostics);
 }
 

@@ -12,7 +12,10 @@ namespace sdfc {
 // - an object wholly beyond max_distance (it is never drawn);
 // - a primitive whose smallest size is under 10 x epsilon (the hit test blurs it);
 // - an object so far from the camera that 32-bit floats there are coarser
-//   than epsilon (hits and normals resolve only that finely).
+//   than epsilon (hits and normals resolve only that finely);
+// - a plane whose horizon is in view, where the rays near it need more than
+//   max_steps to reach max_distance;
+// - a march that can exceed lavapipe's 65 535 loop iterations per invocation.
 void check_view(const ir::Module& module, Diagnostics& diagnostics);
 
 }  // namespace sdfc

@@ -2,6 +2,7 @@ add_executable(compiler_tests
   lexer_test.cpp
   parser_test.cpp
   lower_test.cpp
+  view_checks_test.cpp
   diagnostics_test.cpp
   ir_test.cpp
   passes_test.cpp

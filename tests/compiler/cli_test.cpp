@@ -120,6 +120,22 @@ TEST_F(Cli, OptimizationLevels) {
   EXPECT_NE(test::read_file(path("o0.spv")), test::read_file(path("o1.spv")));
 }
 
+// The camera-relative shift is on by default and visible in the IR;
+// --absolute-coordinates keeps world coordinates.
+TEST_F(Cli, AbsoluteCoordinatesTurnsOffTheCameraRelativeShift) {
+  write("s.sdf", "camera { position 1000000 2 0; target 1000000 0 5 }\nsphere { position 1000000 0 5 }\n");
+  CliRun relative = sdfc(path("s.sdf") + " --emit ir");
+  ASSERT_EQ(relative.exit_code, 0) << relative.err;
+  EXPECT_NE(relative.out.find("camera position 0 0 0 "), std::string::npos) << relative.out;
+  EXPECT_NE(relative.out.find("world_origin 1000000 2 0\n"), std::string::npos) << relative.out;
+  EXPECT_NE(relative.out.find("offset 0 2 -5 "), std::string::npos) << relative.out;
+  CliRun absolute = sdfc(path("s.sdf") + " --emit ir --absolute-coordinates");
+  ASSERT_EQ(absolute.exit_code, 0) << absolute.err;
+  EXPECT_NE(absolute.out.find("camera position 1000000 2 0 "), std::string::npos) << absolute.out;
+  EXPECT_EQ(absolute.out.find("world_origin"), std::string::npos);
+  EXPECT_NE(absolute.out.find("offset -1000000 0 -5 "), std::string::npos) << absolute.out;
+}
+
 }  // namespace
 }  // namespace sdfc
 

@@ -63,6 +63,16 @@ TEST(Diagnostics, WarningsAloneDoNotFail) {
             "         ^~~\n");
 }
 
+// Each value within its own limit, their product beyond what the shader can shade with.
+TEST(Diagnostics, LightRadianceThatOverflowsIsAnError) {
+  EXPECT_EQ(errors_of("directional_light { color 1e30 1 1; intensity 1e30 }\nsphere { }\n"),
+            "test.sdf:1:37: error: the light's color times its intensity is 1e+60, beyond what the GPU's 32-bit floats can "
+            "shade with (keep it <= 1e+18)\n"
+            "directional_light { color 1e30 1 1; intensity 1e30 }\n"
+            "                                    ^~~~~~~~~~~~~~\n"
+            "1 error generated.\n");
+}
+
 TEST(Diagnostics, InvalidValuesAreCompileErrors) {
   struct Case { const char* source; const char* message; };
   const Case cases[] = {

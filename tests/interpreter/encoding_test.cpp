@@ -419,3 +419,30 @@ TEST_F(InterpretCli, SpecializedSceneTableTravelsBesideTheShader) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// Rays that run out of steps are counted by both back ends' shaders, reported
+// by sdfr (a warning above 0.1 %), and shown in magenta by --view exhausted.
+TEST_F(InterpretCli, SdfrReportsRaysThatRunOutOfSteps) {
+  const std::string scene = "camera { position 0 1 -4; target 0 0 0 }\nplane { position 0 -1 0 }\nsphere { }\n";
+  std::ofstream(path("short.sdf")) << "render { max_steps 6 }\n" << scene;
+  std::ofstream(path("enough.sdf")) << scene;
+  for (const char* backend : {"specialized", "interpret"}) {
+    const std::string common = std::string("--validation --size 32x32 --backend ") + backend + " ";
+    ASSERT_EQ(run(SDFR_BINARY, common + path("short.sdf") + " -o " + path("short.png")), 0) << err();
+    EXPECT_NE(out().find("exhausted rays: "), std::string::npos) << out();
+    EXPECT_EQ(out().find("exhausted rays: 0 primary"), std::string::npos) << backend << ": 6 steps cannot reach the floor\n" << out();
+    EXPECT_NE(err().find("of primary rays ran out of march steps"), std::string::npos) << err();
+    ASSERT_EQ(run(SDFR_BINARY, common + "--view exhausted " + path("short.sdf") + " -o " + path("magenta.png")), 0) << err();
+    EXPECT_NE(read(path("short.png")), read(path("magenta.png"))) << backend;
+    ASSERT_EQ(run(SDFR_BINARY, common + path("enough.sdf") + " -o " + path("enough.png")), 0) << err();
+    EXPECT_NE(out().find("exhausted rays: 0 primary (0.000 %)"), std::string::npos) << backend << "\n" << out();
+    EXPECT_EQ(err().find("ran out of march steps"), std::string::npos) << err();
+    ASSERT_EQ(run(SDFR_BINARY, common + "--view normal " + path("enough.sdf") + " -o " + path("normal.png")), 0) << err();
+  }
+}
+
+}  // namespace
+}  // namespace sdfc
