@@ -139,9 +139,17 @@ float spacing_at(vec3 p) {
   return max(max(a.x, a.y), a.z) * kFloatSpacing;
 }
 
-// A hit: d below epsilon, or below what the distance's rounding at p can
-// resolve, so that rays far from the camera converge rather than creep.
-float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// A hit: d below epsilon, or below what the distance's rounding can resolve
+// at a point whose largest coordinate is at most `reach` (for a ray from ro,
+// |ro|'s largest coordinate + t), so that far rays converge rather than creep.
+// Two operations a step; `reach` bounds |p| from above, never below.
+float hit_tolerance(float reach) { return max(kEpsilon, reach * (16.0 * kFloatSpacing)); }
+
+float reach_of(vec3 ro) {
+  vec3 a = abs(ro);
+  return max(max(a.x, a.y), a.z);
+}
 
 // The normal's difference step and the shadow ray's offset at a hit at p, t
 // along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
@@ -154,8 +162,7 @@ float surface_delta(vec3 p, float t) {
 vec3 scene_normal(vec3 p, float h);
 
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
-  vec3 n = side * scene_normal(p, h);
-  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
+  if (pc.view_mode == kViewNormal) return 0.5 * side * scene_normal(p, h) + 0.5;
   Material mat = scene_material(p);
   vec3 color = vec3(0.1, 0.1, 0.1) * mat.diffuse;
   return color;
@@ -193,10 +200,10 @@ MarchResult march(vec3 ro, vec3 rd) {
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
+  float reach = reach_of(ro);
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    vec3 p = ro + rd * t;
-    float d = r.side * scene_distance(p);
-    float tolerance = hit_tolerance(p);
+    float d = r.side * scene_distance(ro + rd * t);
+    float tolerance = hit_tolerance(reach + t);
     if (!sided) {
       if (t == 0.0 && abs(d) < tolerance) {
         t = 4.0 * max(tolerance, kNormalDelta);

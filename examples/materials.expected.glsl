@@ -179,9 +179,17 @@ float spacing_at(vec3 p) {
   return max(max(a.x, a.y), a.z) * kFloatSpacing;
 }
 
-// A hit: d below epsilon, or below what the distance's rounding at p can
-// resolve, so that rays far from the camera converge rather than creep.
-float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// A hit: d below epsilon, or below what the distance's rounding can resolve
+// at a point whose largest coordinate is at most `reach` (for a ray from ro,
+// |ro|'s largest coordinate + t), so that far rays converge rather than creep.
+// Two operations a step; `reach` bounds |p| from above, never below.
+float hit_tolerance(float reach) { return max(kEpsilon, reach * (16.0 * kFloatSpacing)); }
+
+float reach_of(vec3 ro) {
+  vec3 a = abs(ro);
+  return max(max(a.x, a.y), a.z);
+}
 
 // The normal's difference step and the shadow ray's offset at a hit at p, t
 // along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
@@ -204,10 +212,10 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 // 0 when a surface lies between `ro` and distance `max_t` along `rd`, else 1.
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
+  float reach = reach_of(ro);
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    vec3 p = ro + rd * t;
-    float d = scene_distance(p);
-    if (d < hit_tolerance(p)) return 0.0;
+    float d = scene_distance(ro + rd * t);
+    if (d < hit_tolerance(reach + t)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }
@@ -272,10 +280,10 @@ MarchResult march(vec3 ro, vec3 rd) {
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
+  float reach = reach_of(ro);
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    vec3 p = ro + rd * t;
-    float d = r.side * scene_distance(p);
-    float tolerance = hit_tolerance(p);
+    float d = r.side * scene_distance(ro + rd * t);
+    float tolerance = hit_tolerance(reach + t);
     if (!sided) {
       if (t == 0.0 && abs(d) < tolerance) {
         t = 4.0 * max(tolerance, kNormalDelta);

@@ -16,16 +16,16 @@ ir::Vec3 along(ir::Vec3 o, ir::Vec3 d, double t) { return {o.x + d.x * t, o.y + 
 
 }  // namespace
 
-double hit_tolerance(const ir::Module& module, ir::Vec3 p) {
+double hit_tolerance(const ir::Module& module, double reach) {
   constexpr double kFloatSpacing = 0x1p-23;
-  double largest = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  return std::max(module.settings.epsilon, 16 * largest * kFloatSpacing);
+  return std::max(module.settings.epsilon, reach * 16 * kFloatSpacing);
 }
 
 TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options) {
   const ir::RenderSettings& s = module.settings;
   const std::uint32_t max_steps = options.max_steps ? options.max_steps : s.max_steps;
   const ir::Vec3& camera = module.camera.position;
+  const double reach = std::max({std::abs(origin.x - camera.x), std::abs(origin.y - camera.y), std::abs(origin.z - camera.z)});
   TraceResult r;
   double t = 0, closest = INFINITY, closest_t = 0;
   bool sided = false;
@@ -33,7 +33,7 @@ TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direct
     r.steps = i + 1;
     ir::Vec3 p = along(origin, direction, t);
     double d = r.side * distance(module, p);
-    double tolerance = hit_tolerance(module, {p.x - camera.x, p.y - camera.y, p.z - camera.z});
+    double tolerance = hit_tolerance(module, reach + t);
     if (!sided) {
       if (t == 0 && std::abs(d) < tolerance) {  // on a surface: decide a little way along
         t = 4 * std::max(tolerance, s.epsilon);

@@ -28,11 +28,11 @@ struct TraceOptions {
   static TraceOptions converged() { return {1'000'000}; }
 };
 
-// The shader's tolerances (shaders/tolerances.glsl) in double: a hit is d
-// below epsilon or 16 float spacings of the point's largest camera-relative
-// coordinate, whatever the precision of the evaluation, so that the reference
-// and the GPU stop at the same surface.
-double hit_tolerance(const ir::Module& module, ir::Vec3 camera_relative_point);
+// The shader's tolerance (shaders/tolerances.glsl) in double: a hit is d
+// below epsilon or 16 float spacings of `reach` (the ray origin's largest
+// camera-relative coordinate + t), whatever the precision of the evaluation,
+// so that the reference and the GPU stop at the same surface.
+double hit_tolerance(const ir::Module& module, double reach);
 
 // March from `origin` along unit `direction`, as shaders/march.glsl: t = 0;
 // the sign of the first distance picks the side (a ray starting inside

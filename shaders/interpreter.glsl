@@ -320,11 +320,12 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance);
 float hard_shadow(vec3 ro, vec3 rd, float max_t);
 
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
-  vec3 n = side * interp_normal(p, h);
+  uint light_count = scene.header.counts.z;
+  vec3 n = vec3(0.0, 1.0, 0.0);
+  if (light_count > 0u || pc.view_mode == kViewNormal) n = side * interp_normal(p, h);
   if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
   vec3 color = scene.header.ambient.xyz * mat.diffuse;
-  uint light_count = scene.header.counts.z;
   if (light_count == 0u) return color;
   vec3 v = -rd;
   vec3 shadow_origin = p + n * (2.0 * h);

@@ -30,10 +30,10 @@ MarchResult march(vec3 ro, vec3 rd) {
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
+  float reach = reach_of(ro);
   for (uint i = 0u; i < kMaxSteps; ++i) {
-    vec3 p = ro + rd * t;
-    float d = r.side * scene_distance(p);
-    float tolerance = hit_tolerance(p);
+    float d = r.side * scene_distance(ro + rd * t);
+    float tolerance = hit_tolerance(reach + t);
     if (!sided) {
       if (t == 0.0 && abs(d) < tolerance) {
         t = 4.0 * max(tolerance, kNormalDelta);

@@ -11,9 +11,17 @@ float spacing_at(vec3 p) {
   return max(max(a.x, a.y), a.z) * kFloatSpacing;
 }
 
-// A hit: d below epsilon, or below what the distance's rounding at p can
-// resolve, so that rays far from the camera converge rather than creep.
-float hit_tolerance(vec3 p) { return max(kEpsilon, 16.0 * spacing_at(p)); }
+
+// A hit: d below epsilon, or below what the distance's rounding can resolve
+// at a point whose largest coordinate is at most `reach` (for a ray from ro,
+// |ro|'s largest coordinate + t), so that far rays converge rather than creep.
+// Two operations a step; `reach` bounds |p| from above, never below.
+float hit_tolerance(float reach) { return max(kEpsilon, reach * (16.0 * kFloatSpacing)); }
+
+float reach_of(vec3 ro) {
+  vec3 a = abs(ro);
+  return max(max(a.x, a.y), a.z);
+}
 
 // The normal's difference step and the shadow ray's offset at a hit at p, t
 // along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256

@@ -56,8 +56,13 @@ std::string shade_function(const ir::Module& m) {
   // h: the normal step and shadow offset at p (tolerances.glsl); side: -1 for
   // a ray that started inside a solid, whose normal then faces the viewer.
   std::string out = "vec3 shade(vec3 p, vec3 rd, float h, float side) {\n";
-  out += "  vec3 n = side * scene_normal(p, h);\n";
-  out += "  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;\n";
+  if (m.lights.empty()) {
+    // Unlit: the normal only for the normal view.
+    out += "  if (pc.view_mode == kViewNormal) return 0.5 * side * scene_normal(p, h) + 0.5;\n";
+  } else {
+    out += "  vec3 n = side * scene_normal(p, h);\n";
+    out += "  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;\n";
+  }
   out += "  Material mat = scene_material(p);\n";
   out += fmt::format("  vec3 color = {} * mat.diffuse;\n", vec3_literal(m.ambient));
   if (!m.lights.empty()) out += "  vec3 v = -rd;\n";
