@@ -77,6 +77,7 @@ const vec3 kCameraForward = vec3(0.0, -0.38274032, 0.92385596);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.92385596, 0.38274032);
 const float kTanHalfFov = 0.36397022;
+const bool kRaysMayStartInside = false;
 
 // Per-object surface properties for the Phong model.
 struct Material {
@@ -331,7 +332,8 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground,
+// kRaysMayStartInside),
 // tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
@@ -366,7 +368,7 @@ MarchResult march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = r.side * scene_distance(ro + rd * t);
     float tolerance = hit_tolerance(reach + t);
-    if (!sided) {
+    if (kRaysMayStartInside && !sided) {
       if (t == 0.0 && abs(d) < tolerance) {
         t = 4.0 * max(tolerance, kNormalDelta);
         continue;

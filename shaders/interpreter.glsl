@@ -25,6 +25,7 @@ layout(std430, binding = kSceneBinding) restrict readonly buffer Scene {
 #define kCameraForward (scene.header.camera_forward.xyz)
 #define kCameraRight (scene.header.camera_right.xyz)
 #define kCameraUp (scene.header.camera_up.xyz)
+#define kRaysMayStartInside true
 
 vec4 scene_vec4(uint word) { return uintBitsToFloat(scene.words[word]); }
 

@@ -1,5 +1,6 @@
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground),
+// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground,
+// kRaysMayStartInside),
 // tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
@@ -34,7 +35,7 @@ MarchResult march(vec3 ro, vec3 rd) {
   for (uint i = 0u; i < kMaxSteps; ++i) {
     float d = r.side * scene_distance(ro + rd * t);
     float tolerance = hit_tolerance(reach + t);
-    if (!sided) {
+    if (kRaysMayStartInside && !sided) {
       if (t == 0.0 && abs(d) < tolerance) {
         t = 4.0 * max(tolerance, kNormalDelta);
         continue;

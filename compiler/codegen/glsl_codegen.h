@@ -14,6 +14,9 @@ struct GlslOptions {
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
   bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
   TableWalk scene_tables = TableWalk::Preorder;  // with early_outs: large unions as a scene table
+  // The camera is known to be outside every solid (driver/view_checks.h):
+  // the march then needs no code for rays that start inside or on a surface.
+  bool camera_outside = false;
 };
 
 struct GlslShader {

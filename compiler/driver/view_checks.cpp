@@ -189,6 +189,12 @@ void check_loop_budget(const ir::Module& m, Diagnostics& diagnostics) {
 
 }  // namespace
 
+bool camera_certainly_outside(const ir::Module& module) {
+  if (!module.root.valid() || !module.parameters.empty()) return false;
+  double d = reference::distance(module, module.camera.position);
+  return std::isfinite(d) && d > 2 * module.settings.epsilon;
+}
+
 void check_view(const ir::Module& module, Diagnostics& diagnostics) {
   if (!module.root.valid()) return;
   const ir::Module m = module.parameters.empty() ? module : ir::bind_parameters(module, ir::default_parameter_values(module));

@@ -18,4 +18,8 @@ namespace sdfc {
 // - a march that can exceed lavapipe's 65 535 loop iterations per invocation.
 void check_view(const ir::Module& module, Diagnostics& diagnostics);
 
+// Whether every primary ray certainly starts outside every solid: no live
+// parameters, and the field at the camera above twice epsilon.
+bool camera_certainly_outside(const ir::Module& module);
+
 }  // namespace sdfc

@@ -200,3 +200,23 @@ TEST(Codegen, MidSizedUnionsAreSplitIntoPartFunctions) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+using test::glsl_of;
+using test::has;
+
+// Only a scene whose camera may sit inside (or on) a solid carries the
+// march's code for rays that start inside; live parameters could move a
+// surface onto the camera, so they keep it too.
+TEST(Codegen, InsideRayHandlingOnlyWhereTheCameraMayBeInside) {
+  EXPECT_TRUE(has(glsl_of("camera { position 0 0 -5; target 0 0 0 }\nsphere { }"), "const bool kRaysMayStartInside = false;"));
+  EXPECT_TRUE(has(glsl_of("camera { position 0 0 0; target 0 0 1 }\nsphere { radius 2 }"), "const bool kRaysMayStartInside = true;"));
+  EXPECT_TRUE(has(glsl_of("camera { position 0 0 -1; target 0 0 1 }\nsphere { }"), "const bool kRaysMayStartInside = true;"));
+  EXPECT_TRUE(has(glsl_of("camera { position 0 0 -5; target 0 0 0 }\nparam r { default 1; min 0.5; max 6 }\nsphere { radius r }"),
+                  "const bool kRaysMayStartInside = true;"));
+}
+
+}  // namespace
+}  // namespace sdfc
