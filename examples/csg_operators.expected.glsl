@@ -115,11 +115,9 @@ float scene_distance(vec3 p) {
       vec3 p3 = p + vec3(3.0, 3.2, -8.0);  // line 24
       float d4 = sd_box(p3, vec3(0.8, 0.8, 0.8));  // line 24
       float d5 = d4;  // line 28
-      if (length(p3 - vec3(0.6, 0.6, -0.6)) - 1.0 < d5) {
-        vec3 p6 = p3 + vec3(-0.6, -0.6, 0.6);  // line 28
-        float d7 = sd_sphere(p6, 1.0);  // line 28
-        d5 = min(d5, d7);
-      }
+      vec3 p6 = p3 + vec3(-0.6, -0.6, 0.6);  // line 28
+      float d7 = sd_sphere(p6, 1.0);  // line 28
+      d5 = min(d5, d7);
       d2 = min(d2, d5);
     }
     if (length(p - vec3(1.9817927, -2.9454482, 7.745448)) - 2.4656124 < d2) {
@@ -156,11 +154,9 @@ Material scene_material(vec3 p) {
       float d5 = sd_box(p4, vec3(0.8, 0.8, 0.8));  // line 24
       float d6 = d5;  // line 28
       Material m7 = kMaterial1;
-      if (length(p4 - vec3(0.6, 0.6, -0.6)) - 1.0 < d6) {
-        vec3 p8 = p4 + vec3(-0.6, -0.6, 0.6);  // line 28
-        float d9 = sd_sphere(p8, 1.0);  // line 28
-        if (d9 < d6) { d6 = d9; m7 = kMaterial2; }
-      }
+      vec3 p8 = p4 + vec3(-0.6, -0.6, 0.6);  // line 28
+      float d9 = sd_sphere(p8, 1.0);  // line 28
+      if (d9 < d6) { d6 = d9; m7 = kMaterial2; }
       if (d6 < d2) { d2 = d6; m3 = m7; }
     }
     if (length(p - vec3(1.9817927, -2.9454482, 7.745448)) - 2.4656124 < d2) {

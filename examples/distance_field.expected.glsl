@@ -114,11 +114,9 @@ float scene_distance(vec3 p) {
     float d4 = sd_box(p3, vec3(0.75, 0.75, 0.75));  // line 17
     d2 = min(d2, d4);
   }
-  if (length(p - vec3(2.6, -3.0, 7.0)) - 1.0 < d2) {
-    vec3 p5 = p + vec3(-2.6, 3.0, -7.0);  // line 22
-    float d6 = sd_sphere(p5, 1.0);  // line 22
-    d2 = min(d2, d6);
-  }
+  vec3 p5 = p + vec3(-2.6, 3.0, -7.0);  // line 22
+  float d6 = sd_sphere(p5, 1.0);  // line 22
+  d2 = min(d2, d6);
   return d2;
 }
 

@@ -118,17 +118,13 @@ float scene_distance(vec3 p) {
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 36
   float d2 = d1;  // line 51
   if (length(p - vec3(0.16018759, -2.3742933, 7.5)) - 3.276073 < d2) {
-    if (length(p - vec3(-2.2, -2.1, 7.5)) - 0.9 < d2) {
-      vec3 p3 = p + vec3(2.2, 2.1, -7.5);  // line 38
-      float d4 = sd_sphere(p3, 0.9);  // line 38
-      d2 = min(d2, d4);
-    }
+    vec3 p3 = p + vec3(2.2, 2.1, -7.5);  // line 38
+    float d4 = sd_sphere(p3, 0.9);  // line 38
+    d2 = min(d2, d4);
     if (length(p - vec3(1.155311, -2.4899435, 7.5)) - 2.2742517 < d2) {
-      if (length(p - vec3(0.0, -2.7, 7.5)) - 1.1 < d2) {
-        vec3 p5 = p + vec3(0.0, 2.7, -7.5);  // line 44
-        float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 44
-        d2 = min(d2, d6);
-      }
+      vec3 p5 = p + vec3(0.0, 2.7, -7.5);  // line 44
+      float d6 = sd_torus(p5, vec2(0.8, 0.3));  // line 44
+      d2 = min(d2, d6);
       if (length(p - vec3(2.2, -2.3, 7.5)) - 1.2124356 < d2) {
         vec3 p7 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 51
         float d8 = sd_box(p7, vec3(0.7, 0.7, 0.7));  // line 51
@@ -146,17 +142,13 @@ Material scene_material(vec3 p) {
   float d2 = d1;  // line 51
   Material m3 = kMaterial0;
   if (length(p - vec3(0.16018759, -2.3742933, 7.5)) - 3.276073 < d2) {
-    if (length(p - vec3(-2.2, -2.1, 7.5)) - 0.9 < d2) {
-      vec3 p4 = p + vec3(2.2, 2.1, -7.5);  // line 38
-      float d5 = sd_sphere(p4, 0.9);  // line 38
-      if (d5 < d2) { d2 = d5; m3 = kMaterial1; }
-    }
+    vec3 p4 = p + vec3(2.2, 2.1, -7.5);  // line 38
+    float d5 = sd_sphere(p4, 0.9);  // line 38
+    if (d5 < d2) { d2 = d5; m3 = kMaterial1; }
     if (length(p - vec3(1.155311, -2.4899435, 7.5)) - 2.2742517 < d2) {
-      if (length(p - vec3(0.0, -2.7, 7.5)) - 1.1 < d2) {
-        vec3 p6 = p + vec3(0.0, 2.7, -7.5);  // line 44
-        float d7 = sd_torus(p6, vec2(0.8, 0.3));  // line 44
-        if (d7 < d2) { d2 = d7; m3 = kMaterial2; }
-      }
+      vec3 p6 = p + vec3(0.0, 2.7, -7.5);  // line 44
+      float d7 = sd_torus(p6, vec2(0.8, 0.3));  // line 44
+      if (d7 < d2) { d2 = d7; m3 = kMaterial2; }
       if (length(p - vec3(2.2, -2.3, 7.5)) - 1.2124356 < d2) {
         vec3 p8 = mat3(0.9063078, 0.0, 0.42261827, 0.0, 1.0, 0.0, -0.42261827, 0.0, 0.9063078) * p + vec3(1.1757598, 2.3, -7.7270684);  // line 51
         float d9 = sd_box(p8, vec3(0.7, 0.7, 0.7));  // line 51

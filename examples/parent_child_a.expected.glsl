@@ -111,11 +111,9 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(2.5, 3.0, -5.0);  // line 16
   float d1 = sd_box(p0, vec3(1.0, 1.0, 1.0));  // line 16
   float d2 = d1;  // line 19
-  if (length(p - vec3(-2.5, -3.0, 5.0)) - 1.55 < d2) {
-    vec3 p3 = p + vec3(2.5, 3.0, -5.0);  // line 19
-    float d4 = sd_torus(p3, vec2(1.3, 0.25));  // line 19
-    d2 = min(d2, d4);
-  }
+  vec3 p3 = p + vec3(2.5, 3.0, -5.0);  // line 19
+  float d4 = sd_torus(p3, vec2(1.3, 0.25));  // line 19
+  d2 = min(d2, d4);
   vec3 p5 = p + vec3(1.9, 2.4, -4.4);  // line 22
   float d6 = sd_sphere(p5, 1.35);  // line 22
   float d7 = max(d2, -d6);  // line 22
@@ -128,11 +126,9 @@ Material scene_material(vec3 p) {
   float d1 = sd_box(p0, vec3(1.0, 1.0, 1.0));  // line 16
   float d2 = d1;  // line 19
   Material m3 = kMaterial0;
-  if (length(p - vec3(-2.5, -3.0, 5.0)) - 1.55 < d2) {
-    vec3 p4 = p + vec3(2.5, 3.0, -5.0);  // line 19
-    float d5 = sd_torus(p4, vec2(1.3, 0.25));  // line 19
-    if (d5 < d2) { d2 = d5; m3 = kMaterial1; }
-  }
+  vec3 p4 = p + vec3(2.5, 3.0, -5.0);  // line 19
+  float d5 = sd_torus(p4, vec2(1.3, 0.25));  // line 19
+  if (d5 < d2) { d2 = d5; m3 = kMaterial1; }
   vec3 p6 = p + vec3(1.9, 2.4, -4.4);  // line 22
   float d7 = sd_sphere(p6, 1.35);  // line 22
   float d8 = max(d2, -d7);  // line 22

@@ -113,11 +113,9 @@ float scene_distance(vec3 p) {
   float d3 = sd_sphere(p2, 1.35);  // line 19
   float d4 = max(d1, -d3);  // line 19
   float d5 = d4;  // line 22
-  if (length(p - vec3(-2.5, -3.0, 5.0)) - 1.55 < d5) {
-    vec3 p6 = p + vec3(2.5, 3.0, -5.0);  // line 22
-    float d7 = sd_torus(p6, vec2(1.3, 0.25));  // line 22
-    d5 = min(d5, d7);
-  }
+  vec3 p6 = p + vec3(2.5, 3.0, -5.0);  // line 22
+  float d7 = sd_torus(p6, vec2(1.3, 0.25));  // line 22
+  d5 = min(d5, d7);
   return d5;
 }
 
@@ -130,11 +128,9 @@ Material scene_material(vec3 p) {
   float d4 = max(d1, -d3);  // line 19
   float d5 = d4;  // line 22
   Material m6 = kMaterial0;
-  if (length(p - vec3(-2.5, -3.0, 5.0)) - 1.55 < d5) {
-    vec3 p7 = p + vec3(2.5, 3.0, -5.0);  // line 22
-    float d8 = sd_torus(p7, vec2(1.3, 0.25));  // line 22
-    if (d8 < d5) { d5 = d8; m6 = kMaterial1; }
-  }
+  vec3 p7 = p + vec3(2.5, 3.0, -5.0);  // line 22
+  float d8 = sd_torus(p7, vec2(1.3, 0.25));  // line 22
+  if (d8 < d5) { d5 = d8; m6 = kMaterial1; }
   return m6;
 }
 

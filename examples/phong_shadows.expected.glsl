@@ -108,11 +108,9 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 2.5, 0.0);  // line 18
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 18
   float d2 = d1;  // line 25
-  if (length(p - vec3(-1.2, -1.5, 6.0)) - 1.0 < d2) {
-    vec3 p3 = p + vec3(1.2, 1.5, -6.0);  // line 20
-    float d4 = sd_sphere(p3, 1.0);  // line 20
-    d2 = min(d2, d4);
-  }
+  vec3 p3 = p + vec3(1.2, 1.5, -6.0);  // line 20
+  float d4 = sd_sphere(p3, 1.0);  // line 20
+  d2 = min(d2, d4);
   if (length(p - vec3(1.3, -1.8, 6.5)) - 1.2124356 < d2) {
     vec3 p5 = mat3(0.8660254, 0.0, 0.5, 0.0, 1.0, 0.0, -0.5, 0.0, 0.8660254) * p + vec3(2.124167, 1.8, -6.2791653);  // line 25
     float d6 = sd_box(p5, vec3(0.7, 0.7, 0.7));  // line 25

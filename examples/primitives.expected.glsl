@@ -281,11 +281,9 @@ float scene_distance(vec3 p) {
     if (length(p - vec3(-1.9071525, -8.522802, 9.530469)) - 3.6692939 < d2) {
       if (length(p - vec3(-1.7716142, -8.533936, 7.972386)) - 2.6403716 < d2) {
         if (length(p - vec3(-3.2, -8.5455, 8.009988)) - 1.4111243 < d2) {
-          if (length(p - vec3(-3.2, -8.5, 7.1)) - 0.5 < d2) {
-            vec3 p5 = p + vec3(3.2, 8.5, -7.1);  // line 19
-            float d6 = sd_sphere(p5, 0.5);  // line 19
-            d2 = min(d2, d6);
-          }
+          vec3 p5 = p + vec3(3.2, 8.5, -7.1);  // line 19
+          float d6 = sd_sphere(p5, 0.5);  // line 19
+          d2 = min(d2, d6);
           if (length(p - vec3(-3.2, -8.59, 8.9)) - 0.52 < d2) {
             vec3 p7 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(3.2, 8.9, 8.59);  // line 26
             float d8 = sd_capped_torus(p7, vec2(0.70710677, -0.70710677), 0.4, 0.12);  // line 26
@@ -298,11 +296,9 @@ float scene_distance(vec3 p) {
             float d10 = sd_box(p9, vec3(0.45, 0.45, 0.45));  // line 20
             d2 = min(d2, d10);
           }
-          if (length(p - vec3(0.0, -8.5, 8.9)) - 0.64031243 < d2) {
-            vec3 p11 = p + vec3(0.0, 8.5, -8.9);  // line 28
-            float d12 = sd_cylinder(p11, 0.4, 0.5);  // line 28
-            d2 = min(d2, d12);
-          }
+          vec3 p11 = p + vec3(0.0, 8.5, -8.9);  // line 28
+          float d12 = sd_cylinder(p11, 0.4, 0.5);  // line 28
+          d2 = min(d2, d12);
         }
       }
       if (length(p - vec3(-2.0289047, -8.512802, 10.930073)) - 2.6569614 < d2) {
@@ -391,11 +387,9 @@ float scene_distance(vec3 p) {
               float d38 = sd_tri_prism(p37, vec2(0.25, 0.4));  // line 36
               d2 = min(d2, d38);
             }
-            if (length(p - vec3(3.2, -8.45, 10.7)) - 0.55 < d2) {
-              vec3 p39 = p + vec3(-3.2, 8.45, -10.7);  // line 37
-              float d40 = sd_capsule(p39, 0.3, 0.25);  // line 37
-              d2 = min(d2, d40);
-            }
+            vec3 p39 = p + vec3(-3.2, 8.45, -10.7);  // line 37
+            float d40 = sd_capsule(p39, 0.3, 0.25);  // line 37
+            d2 = min(d2, d40);
           }
         }
       }
@@ -417,11 +411,9 @@ Material scene_material(vec3 p) {
     if (length(p - vec3(-1.9071525, -8.522802, 9.530469)) - 3.6692939 < d2) {
       if (length(p - vec3(-1.7716142, -8.533936, 7.972386)) - 2.6403716 < d2) {
         if (length(p - vec3(-3.2, -8.5455, 8.009988)) - 1.4111243 < d2) {
-          if (length(p - vec3(-3.2, -8.5, 7.1)) - 0.5 < d2) {
-            vec3 p6 = p + vec3(3.2, 8.5, -7.1);  // line 19
-            float d7 = sd_sphere(p6, 0.5);  // line 19
-            if (d7 < d2) { d2 = d7; m3 = kMaterial1; }
-          }
+          vec3 p6 = p + vec3(3.2, 8.5, -7.1);  // line 19
+          float d7 = sd_sphere(p6, 0.5);  // line 19
+          if (d7 < d2) { d2 = d7; m3 = kMaterial1; }
           if (length(p - vec3(-3.2, -8.59, 8.9)) - 0.52 < d2) {
             vec3 p8 = mat3(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0) * p + vec3(3.2, 8.9, 8.59);  // line 26
             float d9 = sd_capped_torus(p8, vec2(0.70710677, -0.70710677), 0.4, 0.12);  // line 26
@@ -434,11 +426,9 @@ Material scene_material(vec3 p) {
             float d11 = sd_box(p10, vec3(0.45, 0.45, 0.45));  // line 20
             if (d11 < d2) { d2 = d11; m3 = kMaterial2; }
           }
-          if (length(p - vec3(0.0, -8.5, 8.9)) - 0.64031243 < d2) {
-            vec3 p12 = p + vec3(0.0, 8.5, -8.9);  // line 28
-            float d13 = sd_cylinder(p12, 0.4, 0.5);  // line 28
-            if (d13 < d2) { d2 = d13; m3 = kMaterial4; }
-          }
+          vec3 p12 = p + vec3(0.0, 8.5, -8.9);  // line 28
+          float d13 = sd_cylinder(p12, 0.4, 0.5);  // line 28
+          if (d13 < d2) { d2 = d13; m3 = kMaterial4; }
         }
       }
       if (length(p - vec3(-2.0289047, -8.512802, 10.930073)) - 2.6569614 < d2) {
@@ -527,11 +517,9 @@ Material scene_material(vec3 p) {
               float d39 = sd_tri_prism(p38, vec2(0.25, 0.4));  // line 36
               if (d39 < d2) { d2 = d39; m3 = kMaterial2; }
             }
-            if (length(p - vec3(3.2, -8.45, 10.7)) - 0.55 < d2) {
-              vec3 p40 = p + vec3(-3.2, 8.45, -10.7);  // line 37
-              float d41 = sd_capsule(p40, 0.3, 0.25);  // line 37
-              if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
-            }
+            vec3 p40 = p + vec3(-3.2, 8.45, -10.7);  // line 37
+            float d41 = sd_capsule(p40, 0.3, 0.25);  // line 37
+            if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
           }
         }
       }

@@ -179,7 +179,7 @@ class Emitter {
   void join_union(ir::NodeId id, const std::string& p, Running& acc, const std::string& comment) {
     const ir::Node& n = m_.node(id);
     const analysis::BoundingSphere& sphere = (*spheres_)[id.index];
-    bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_primitive(n.op);
+    bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_cheap_placed_primitive(m_, id);
     if (guard) open_guard(sphere, p, acc.distance);
     if (guard && split_ && n.op == ir::Op::Union && !in_part_ && !in_table_ && union_leaves(id) <= kLeavesPerPart) {
       call_part(id, p, acc, comment);

@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "ir/op_info.h"
+#include "ir/primitives.h"
 
 namespace sdfc::ir {
 
@@ -68,6 +69,17 @@ std::vector<double> extreme_parameter_values(const Module& m) {
   std::vector<double> v;
   for (const Parameter& p : m.parameters) v.push_back(std::abs(p.max) >= std::abs(p.min) ? p.max : p.min);
   return v;
+}
+
+bool is_cheap_placed_primitive(const Module& m, NodeId id) {
+  while (m.node(id).op == Op::Transform) {
+    const Node& t = m.node(id);
+    for (int i = 0; i < 9; ++i)
+      if (t.params[i] != (i % 4 == 0 ? 1 : 0) || t.parameter[i] != kNoParameter) return false;
+    if (t.params[12] != 1) return false;
+    id = t.operands[0];
+  }
+  return is_primitive(m.node(id).op) && primitive_facts(m.node(id).op).cheap;
 }
 
 std::vector<double> default_parameter_values(const Module& m) {

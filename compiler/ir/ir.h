@@ -209,6 +209,14 @@ Module bind_parameters(const Module& m, const std::vector<double>& values);
 // Each parameter at whichever end of its range has the larger magnitude: the
 // conservative values for bounds and Lipschitz analyses.
 std::vector<double> extreme_parameter_values(const Module& m);
+
+// A cheap primitive (PrimitiveFacts::cheap) under nothing but translations:
+// the union early-outs evaluate it rather than test its bounding sphere
+// first, which would cost about as much. Camera-relative compilation places
+// every object, so this decides most leaves. Measured on the H200
+// (compare-builds-on-device.sh): a guard per translated sphere or box cost
+// up to 30 % on small scenes; rotated or dearer shapes keep theirs.
+bool is_cheap_placed_primitive(const Module& m, NodeId id);
 std::vector<double> default_parameter_values(const Module& m);
 
 }  // namespace sdfc::ir

@@ -14,6 +14,9 @@ struct PrimitiveFacts {
   double lipschitz;  // upper bound on the gradient magnitude of the field
   // Radius of an origin-centred sphere enclosing the shape; infinity when unbounded.
   double (*bounding_radius)(const Node& node);
+  // Its distance costs about what a bounding-sphere test does (a length or
+  // two): not worth testing a sphere first when it is only translated.
+  bool cheap;
 };
 
 const PrimitiveFacts& primitive_facts(Op op);
