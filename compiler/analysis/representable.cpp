@@ -47,13 +47,7 @@ int field_count(ir::Op op) {
 
 void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
   if (!m.root.valid()) return;
-  std::vector<bool> reachable(m.nodes().size(), false);
-  reachable[m.root.index] = true;
-  for (std::size_t i = m.nodes().size(); i-- > 0;) {
-    if (!reachable[i]) continue;
-    const ir::Node& n = m.nodes()[i];
-    for (int k = 0; k < ir::operand_count(n.op); ++k) reachable[n.operands[k].index] = true;
-  }
+  const std::vector<bool> reachable = ir::reachable_nodes(m);
   // One error per node: its first bad number says what to change.
   std::vector<bool> reported(m.nodes().size(), false);
   auto report = [&](std::size_t i, const std::string& what, const std::string& why) {

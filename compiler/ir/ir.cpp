@@ -71,6 +71,18 @@ std::vector<double> extreme_parameter_values(const Module& m) {
   return v;
 }
 
+std::vector<bool> reachable_nodes(const Module& m) {
+  std::vector<bool> reachable(m.nodes().size(), false);
+  if (!m.root.valid()) return reachable;
+  reachable[m.root.index] = true;
+  for (std::size_t i = m.nodes().size(); i-- > 0;) {
+    if (!reachable[i]) continue;
+    const Node& n = m.nodes()[i];
+    for (int k = 0; k < operand_count(n.op); ++k) reachable[n.operands[k].index] = true;
+  }
+  return reachable;
+}
+
 bool is_cheap_placed_primitive(const Module& m, NodeId id) {
   while (m.node(id).op == Op::Transform) {
     const Node& t = m.node(id);

@@ -210,6 +210,10 @@ Module bind_parameters(const Module& m, const std::vector<double>& values);
 // conservative values for bounds and Lipschitz analyses.
 std::vector<double> extreme_parameter_values(const Module& m);
 
+// Which nodes the root reaches, by NodeId::index (all false without a root).
+// Operands precede users in the arena, so one backward sweep finds them.
+std::vector<bool> reachable_nodes(const Module& m);
+
 // A cheap primitive (PrimitiveFacts::cheap) under nothing but translations:
 // the union early-outs evaluate it rather than test its bounding sphere
 // first, which would cost about as much. Camera-relative compilation places

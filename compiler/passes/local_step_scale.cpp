@@ -52,17 +52,9 @@ ir::Module reduce_steps_locally(const ir::Module& module) {
   // input's ids, so each rebuilt node is matched with its original.
   std::size_t next_input = 0;
   std::vector<std::uint32_t> reachable_order;
-  {
-    std::vector<bool> reachable(module.nodes().size(), false);
-    reachable[module.root.index] = true;
-    for (std::size_t i = module.nodes().size(); i-- > 0;) {
-      if (!reachable[i]) continue;
-      const ir::Node& n = module.nodes()[i];
-      for (int k = 0; k < ir::operand_count(n.op); ++k) reachable[n.operands[k].index] = true;
-    }
-    for (std::uint32_t i = 0; i < module.nodes().size(); ++i)
-      if (reachable[i]) reachable_order.push_back(i);
-  }
+  const std::vector<bool> reachable = ir::reachable_nodes(module);
+  for (std::uint32_t i = 0; i < module.nodes().size(); ++i)
+    if (reachable[i]) reachable_order.push_back(i);
   ir::Module out = rewrite(module, [&](ir::Module& into, const ir::Node& node, Span origin) {
     // rewrite() visits the reachable nodes in input order, once each.
     const std::uint32_t input = reachable_order[next_input++];

@@ -11,13 +11,7 @@ ir::Module rebuild(const ir::Module& in, const NodeRewriter& rewriter) {
   if (!in.root.valid()) return out;
   // Operands precede users in the arena, so one forward sweep over the
   // reachable set visits every node after its operands: no recursion needed.
-  std::vector<bool> reachable(in.nodes().size(), false);
-  reachable[in.root.index] = true;
-  for (std::size_t i = in.nodes().size(); i-- > 0;) {
-    if (!reachable[i]) continue;
-    const ir::Node& n = in.nodes()[i];
-    for (int k = 0; k < ir::operand_count(n.op); ++k) reachable[n.operands[k].index] = true;
-  }
+  const std::vector<bool> reachable = ir::reachable_nodes(in);
   std::vector<ir::NodeId> mapped(in.nodes().size());
   for (std::size_t i = 0; i < in.nodes().size(); ++i) {
     if (!reachable[i]) continue;
