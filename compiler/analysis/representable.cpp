@@ -95,6 +95,11 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
       }
     }
   }
+  // The global step: 1 / L of what is left at the root (step-scale pass).
+  if (std::string why = problem(m.settings.step_scale); !why.empty() || m.settings.step_scale <= 0)
+    diagnostics.error({}, fmt::format("the march's step scale {} (1 / the Lipschitz bound of the scene's distortions); "
+                                      "make the twist, bend or displacement at the root milder",
+                                      why.empty() ? "is not positive" : why));
   const ir::Camera& c = m.camera;
   for (double v : {c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z}) {
     if (std::string why = problem(v); !why.empty()) {
