@@ -1,6 +1,7 @@
 // The extremes suite's cases: scenes at the edges of what 32-bit floats and
 // sphere tracing handle, each with what the user must get.
 #pragma once
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,8 @@ struct ExtremeCase {
 };
 
 std::vector<ExtremeCase> extreme_cases();
+
+// gtest prints a case by its name.
+inline void PrintTo(const ExtremeCase& c, std::ostream* os) { *os << c.name; }
 
 }  // namespace sdfc::extremes
