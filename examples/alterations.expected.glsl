@@ -179,23 +179,18 @@ Material scene_material(vec3 p) {
 // float resolves at p. Shader coordinates are camera-relative (the compiler
 // shifts the scene by the camera position), so |p| is about the distance from
 // the camera and these floors stay small where the picture needs detail.
-const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2)
-
-// The float spacing of p's largest coordinate (within a factor of two).
-float spacing_at(vec3 p) {
-  vec3 a = abs(p);
-  return max(max(a.x, a.y), a.z) * kFloatSpacing;
-}
-
+const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2) (ir::kFloatSpacing)
+const float kHitSpacings = 16.0;            // ir::kHitSpacings
 
 // A hit: d below epsilon, or below what the distance's rounding can resolve
 // at a point whose largest coordinate is at most `reach` (for a ray from ro,
 // |ro|'s largest coordinate + t), so that far rays converge rather than creep.
 // Two operations a step; `reach` bounds |p| from above, never below.
-float hit_tolerance(float reach) { return max(kEpsilon, reach * (16.0 * kFloatSpacing)); }
+float hit_tolerance(float reach) { return max(kEpsilon, reach * (kHitSpacings * kFloatSpacing)); }
 
-float reach_of(vec3 ro) {
-  vec3 a = abs(ro);
+// The largest coordinate of p: its float spacing is about reach_of(p) * kFloatSpacing.
+float reach_of(vec3 p) {
+  vec3 a = abs(p);
   return max(max(a.x, a.y), a.z);
 }
 
@@ -204,7 +199,7 @@ float reach_of(vec3 ro) {
 // float spacings at p (so the differences resolve), whichever is largest.
 float surface_delta(vec3 p, float t) {
   float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
-  return max(kNormalDelta, max(0.1 * footprint, 256.0 * spacing_at(p)));
+  return max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).

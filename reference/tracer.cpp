@@ -17,8 +17,7 @@ ir::Vec3 along(ir::Vec3 o, ir::Vec3 d, double t) { return {o.x + d.x * t, o.y + 
 }  // namespace
 
 double hit_tolerance(const ir::Module& module, double reach) {
-  constexpr double kFloatSpacing = 0x1p-23;
-  return std::max(module.settings.epsilon, reach * 16 * kFloatSpacing);
+  return std::max(module.settings.epsilon, reach * ir::kHitSpacings * ir::kFloatSpacing);
 }
 
 TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options) {

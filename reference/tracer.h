@@ -31,7 +31,9 @@ struct TraceOptions {
 // The shader's tolerance (shaders/tolerances.glsl) in double: a hit is d
 // below epsilon or 16 float spacings of `reach` (the ray origin's largest
 // camera-relative coordinate + t), whatever the precision of the evaluation,
-// so that the reference and the GPU stop at the same surface.
+// so that the reference and the GPU stop at the same surface. The GPU's
+// coordinates are camera-relative (the camera-relative pass), so its reach
+// |ro| is this camera-relative one whatever frame the module is in.
 double hit_tolerance(const ir::Module& module, double reach);
 
 // March from `origin` along unit `direction`, as shaders/march.glsl: t = 0;

@@ -21,6 +21,7 @@ constexpr std::uint32_t kTimestampEnd = 1;
 constexpr std::size_t kFloatsPerPixel = 4;  // one vec4 per pixel
 // The counters before the pixels (interface.h), zeroed before every dispatch.
 constexpr VkDeviceSize kHeaderBytes = iface::kOutputHeaderWords * sizeof(std::uint32_t);
+static_assert(kHeaderBytes % 16 == 0, "std430 places the vec4 pixels at the next 16-byte boundary");
 
 std::uint32_t group_count(std::uint32_t pixels, std::uint32_t group_size) {
   return (pixels + group_size - 1) / group_size;

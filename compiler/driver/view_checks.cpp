@@ -9,6 +9,8 @@
 
 #include "analysis/bounds.h"
 #include "evaluator.h"
+#include "tracer.h"
+#include "ir/affine.h"
 #include "ir/camera_rays.h"
 #include "ir/op_info.h"
 
@@ -16,10 +18,8 @@ namespace sdfc {
 
 namespace {
 
-constexpr double kFloatSpacing = 0x1p-23;
 constexpr std::size_t kMaxWarningsPerKind = 8;  // a 1000-object scene says it 8 times, then counts
 
-double length(const ir::Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
 ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
 // The operands of the union tree at the root: the scene's objects, each in
@@ -108,7 +108,15 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
                                                   ir::op_name(n.op), name, smallest, m.settings.epsilon));
       return;
     }
-    double inner = n.op == ir::Op::Transform ? scale * n.params[12] : scale;
+    // A transform maps p to L p: a local size f is at least f / |L| in the
+    // parent's units. (Its distance scale is not a size: local-step-scale
+    // divides distorted objects' distances without shrinking them.)
+    double inner = scale;
+    if (n.op == ir::Op::Transform) {
+      Mat3 l;
+      for (int i = 0; i < 9; ++i) l[i] = n.params[i];
+      inner = scale / singular_values(l).largest;
+    }
     for (int k = 0; k < ir::operand_count(n.op); ++k) self(self, n.operands[k], inner);
   };
   visit(visit, m.root, 1.0);
@@ -131,12 +139,12 @@ void check_distances(const ir::Module& m, const std::vector<ir::NodeId>& objects
                                                what, nearest, s.max_distance));
       continue;
     }
-    double spacing = (centre + sphere.radius) * kFloatSpacing;
-    if (16 * spacing > s.epsilon)
+    double spacing = (centre + sphere.radius) * ir::kFloatSpacing;
+    if (ir::kHitSpacings * spacing > s.epsilon)
       coarse.warning(m.origin(id),
                      fmt::format("this {} reaches {:.3g} from the camera, where 32-bit floats are {:.3g} apart: its hits and "
                                  "normals resolve only to about {:.3g}, coarser than epsilon {:.3g}",
-                                 what, centre + sphere.radius, spacing, 16 * spacing, s.epsilon));
+                                 what, centre + sphere.radius, spacing, ir::kHitSpacings * spacing, s.epsilon));
   }
   beyond.summarize("are beyond max_distance");
   coarse.summarize("are too far from the camera for epsilon");
@@ -191,8 +199,11 @@ void check_loop_budget(const ir::Module& m, Diagnostics& diagnostics) {
 
 bool camera_certainly_outside(const ir::Module& module) {
   if (!module.root.valid() || !module.parameters.empty()) return false;
-  double d = reference::distance(module, module.camera.position);
-  return std::isfinite(d) && d > 2 * module.settings.epsilon;
+  const ir::Vec3& eye = module.camera.position;
+  double d = reference::distance(module, eye);
+  // The first step's hit tolerance, there (large when coordinates are absolute).
+  double reach = std::max({std::abs(eye.x), std::abs(eye.y), std::abs(eye.z)});
+  return std::isfinite(d) && d > 2 * reference::hit_tolerance(module, reach);
 }
 
 void check_view(const ir::Module& module, Diagnostics& diagnostics) {

@@ -78,6 +78,13 @@ enum class Op : std::uint8_t {
 
 constexpr int kMaxParams = 13;
 
+// The spacing of 32-bit floats in [1, 2): x's float neighbours are about
+// |x| · kFloatSpacing away. The shader's hit tolerance never goes below
+// kHitSpacings of them at the point (shaders/tolerances.glsl, which spells
+// the same numbers in GLSL).
+constexpr double kFloatSpacing = 0x1p-23;
+constexpr double kHitSpacings = 16;
+
 // The largest magnitude a number the shader computes with may have: the
 // distance formulas square coordinates and sizes (length(), dot()), and a
 // 32-bit float overflows above 3.4e38, so 1e18 leaves room for a sum of

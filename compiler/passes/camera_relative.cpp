@@ -14,7 +14,6 @@ namespace sdfc::passes {
 
 namespace {
 
-constexpr double kFloatSpacing = 0x1p-23;  // the spacing of 32-bit floats in [1, 2)
 
 bool is_zero(const ir::Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 double component(const ir::Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
@@ -28,6 +27,10 @@ class Shifter {
   // A node that evaluates `id` at p + c.
   ir::NodeId shift(ir::NodeId id, ir::Vec3 c) {
     if (is_zero(c)) return copy(id);
+    // An overflowed shift (L c beyond double range) stays above as it is:
+    // the representability check then reports it at the object. (And no NaN
+    // enters the memo's ordered keys.)
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return translate(copy(id), c, in_.origin(id));
     auto key = std::make_tuple(id.index, c.x, c.y, c.z);
     if (auto it = shifted_.find(key); it != shifted_.end()) return it->second;
     ir::NodeId result = compute(id, c);
@@ -140,8 +143,9 @@ class Shifter {
   // Where the shift must stay above an operator that looks at the point, the
   // operator sees coordinates about |c| large.
   void warn_if_coarse(const ir::Node& n, const ir::Vec3& c, Span origin) {
-    double spacing = max_abs(c) * kFloatSpacing;
-    if (spacing <= in_.settings.epsilon) return;
+    // Coarser than epsilon: the hit tolerance's float floor there exceeds it.
+    double spacing = max_abs(c) * ir::kFloatSpacing;
+    if (ir::kHitSpacings * spacing <= in_.settings.epsilon) return;
     context_.diagnostics.warning(
         origin, fmt::format("this {} is evaluated about {:.3g} units from its own origin, where 32-bit floats are {:.3g} apart, "
                             "coarser than epsilon {:.3g}: its surface and shading will be noisy; move its contents to its "

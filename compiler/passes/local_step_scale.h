@@ -8,8 +8,11 @@ namespace sdfc::passes {
 // subtraction, its distance is divided by L there (a distance-scale-only
 // transform). The result is a valid distance bound with the same surface, and
 // 1-Lipschitz, so the global step stays 1 and only rays near the distorted
-// object march slowly. Smooth blends combine their operands' values, so they
-// are scaled as a whole where they enter a hard operator. A user-set
+// object march slowly. Only where every path to the root keeps zero sets
+// (hard operators, transforms, repetition, mirror, elongate, twist, bend):
+// round, onion, displacement and the blends read other levels of the field,
+// so below them nothing is divided; a blend is divided as a whole where it
+// enters a hard operator. A user-set
 // `render { step_scale }` is an override: the field is then left as it is.
 ir::Module reduce_steps_locally(const ir::Module& module);
 

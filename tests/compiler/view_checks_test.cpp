@@ -31,6 +31,9 @@ TEST(ViewChecks, FeaturesUnderTenEpsilon) {
   // A scale shrinks the feature too.
   EXPECT_TRUE(has(errors_of("sphere { radius 0.5; scale 0.01 }\n"), "radius is 0.005 in world units"));
   EXPECT_FALSE(has(errors_of("render { epsilon 0.0001 }\ntorus { radius 1; tube 0.005 }\n"), "warning"));
+  // A distance scale is not a size: the per-object step reduction divides a
+  // displaced sphere's distance by 51, not its radius.
+  EXPECT_FALSE(has(errors_of("plane { }\nsphere { radius 0.3; displace 0.05 1000 }\n"), "10 x epsilon"));
 }
 
 TEST(ViewChecks, ObjectsWhereFloatsAreCoarserThanEpsilon) {

@@ -55,7 +55,7 @@ std::vector<ExtremeCase> extreme_cases() {
   // From about 1e13 the scene file's own doubles cannot place the objects
   // (double spacing there is 2e-3 and more): the positions themselves move.
   for (double offset : {1e13, 1e15})
-    cases.push_back({"offset_" + number_name(offset), "offsets", small_scene(offset, 1), Expect::Warn, "coarser than epsilon",
+    cases.push_back({"offset_" + number_name(offset), "offsets", small_scene(offset, 1), Expect::Warn, "double-precision numbers",
                      0.005, "offset_0"});
   // Scales: with epsilon and max_distance scaled along they must match; left
   // at their defaults the compiler must say why the picture is wrong.

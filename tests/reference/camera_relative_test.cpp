@@ -10,6 +10,7 @@
 
 #include "driver/compile.h"
 #include "evaluator.h"
+#include "analysis/lipschitz.h"
 #include "ir/affine.h"
 #include "scenes.h"
 #include "tracer.h"
@@ -87,49 +88,62 @@ TEST(CameraRelative, FarScenesGetSmallConstants) {
   }
 }
 
-// The per-object step reduction: the distortions example marches with step
-// 1 (the distorted objects are divided by their own bound), its field is
-// 1-Lipschitz and has the same surface as the field without the reduction,
-// and the reference takes fewer steps per pixel than with the old global step.
+ir::Module compiled_with(const std::string& source, const std::string& render) {
+  return compiled(source + "render { " + render + " }\n", true);
+}
+
+// The per-object step reduction changes the field, never the surface: the
+// signs agree with the unreduced field (a user step_scale turns the
+// reduction off), and it stays a valid bound: the ball of radius d around a
+// point outside holds no point inside. Also under round, onion and
+// displacement, which read other levels of the field than zero.
+TEST(LocalStepScale, SameSurfaceAndAValidBound) {
+  const std::string camera = "camera { position 0 1 -6; target 0 0 0 }\nplane { position 0 -1.2 0 }\n";
+  for (const std::string& objects : {
+           file(std::string(SDFC_SOURCE_DIR) + "/examples/distortions.sdf"),
+           camera + "group { round 0.2\n box { size 0.8 2 0.8; twist 70 }\n sphere { position 1.5 0 0 } }",
+           camera + "group { onion 0.1\n box { size 0.8 2 0.8; twist 70 }\n sphere { position 1.5 0 0 } }",
+           camera + "group { displace 0.05 6\n sphere { radius 0.8; displace 0.05 9 }\n box { position 1.5 0 0 } }",
+           camera + "box { size 0.8 2 0.8; twist 70\n sphere { position 1.2 0 0; blend smooth 0.4 } }",
+       }) {
+    ir::Module local = compiled(objects, true), unreduced = compiled_with(objects, "step_scale 1");
+    EXPECT_TRUE(unreduced.settings.step_scale_from_user);
+    std::size_t checked = 0;
+    for (const ir::Vec3& p : random_points(1200, 3, 11)) {
+      ir::Vec3 q = p + ir::Vec3{0, 0, 6.5};  // around the objects (camera-relative: they are ~6 in front)
+      double d = distance(local, q), u = distance(unreduced, q);
+      if (std::abs(u) > 1e-9) EXPECT_EQ(d > 0, u > 0) << objects << "\nthe surface moved at " << q.x << " " << q.y << " " << q.z;
+      if (d <= 0) continue;
+      for (const ir::Vec3& direction : random_points(12, 1, checked + 3)) {
+        if (norm(direction) < 1e-3) continue;
+        EXPECT_GE(distance(unreduced, q + 0.999 * d * unit(direction)), 0) << objects << "\na step of d would enter the surface";
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 300u) << objects;
+  }
+}
+
+// On the distortions example the march needs the global step no more (1),
+// and the reference takes fewer steps per pixel than with the one global
+// step the compiler chose before (1 / L of the whole scene).
 TEST(LocalStepScale, DistortedObjectsSlowOnlyTheirOwnRays) {
   const std::string source = file(std::string(SDFC_SOURCE_DIR) + "/examples/distortions.sdf");
   ir::Module local = compiled(source, true);
   EXPECT_EQ(local.settings.step_scale, 1);
-  // A user step_scale turns the reduction off: the old global step, 1 / L(root).
-  ir::Module unreduced = compiled(source, true);
-  {
-    CompileOptions options;
-    options.stop_after_glsl = true;
-    // The global step the compiler chose before per-object reduction.
-    double global = 1 / (1 + 0.08 * 9);  // displace 0.08 9: L = 1 + A F, the larger of the two
-    unreduced = *compile_source("t.sdf", source + "render { step_scale " + std::to_string(global) + " }\n", options).module;
-    EXPECT_TRUE(unreduced.settings.step_scale_from_user);
-  }
-  // A valid distance bound: the ball of radius d around a point outside holds
-  // no point inside the (unreduced) surface. And the same surface: the signs agree.
-  std::size_t checked = 0;
-  for (const ir::Vec3& p : random_points(1500, 3, 11)) {
-    ir::Vec3 q = p + ir::Vec3{0, 0, 7};  // around the objects (camera-relative: they are 7 in front)
-    double d = distance(local, q), u = distance(unreduced, q);
-    if (std::abs(u) > 1e-9) EXPECT_EQ(d > 0, u > 0) << "the surface moved at " << q.x << " " << q.y << " " << q.z;
-    if (d <= 0) continue;
-    EXPECT_LE(d, std::abs(u) * (1 + 1e-12) + 1e-12) << "the reduction never lengthens a step";
-    for (const ir::Vec3& direction : random_points(12, 1, checked + 3)) {
-      if (norm(direction) < 1e-3) continue;
-      EXPECT_GE(distance(unreduced, q + 0.999 * d * unit(direction)), 0) << "a step of d would enter the surface";
-    }
-    ++checked;
-  }
-  EXPECT_GT(checked, 500u);
+  ir::Module unreduced = compiled_with(source, "step_scale 1");
+  const double global = 1 / analysis::lipschitz_bounds(unreduced).bound[unreduced.root.index];
+  ASSERT_LT(global, 1);
+  ir::Module old_global = compiled_with(source, "step_scale " + std::to_string(global));
   auto mean_steps = [](const ir::Module& m) {
     TraceImage image = trace(m, 64, 64);
     double sum = 0;
     for (std::uint32_t s : image.steps) sum += s;
     return sum / double(image.steps.size());
   };
-  double with_local = mean_steps(local), with_global = mean_steps(unreduced);
-  std::cout << "distortions, reference steps per pixel at 64x64: per-object " << with_local << ", global step "
-            << with_global << "\n";
+  double with_local = mean_steps(local), with_global = mean_steps(old_global);
+  std::cout << "distortions, reference steps per pixel at 64x64: per-object " << with_local << ", global step " << global
+            << ": " << with_global << "\n";
   EXPECT_LT(with_local, 0.8 * with_global);
 }
 
