@@ -22,16 +22,23 @@ constexpr std::size_t kMaxWarningsPerKind = 8;  // a 1000-object scene says it 8
 
 ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
-// The operands of the union tree at the root: the scene's objects, each in
-// the root's frame.
-void collect_objects(const ir::Module& m, ir::NodeId id, std::vector<ir::NodeId>& out) {
-  const ir::Node& n = m.node(id);
-  if (n.op == ir::Op::Union) {
-    collect_objects(m, n.operands[0], out);
-    collect_objects(m, n.operands[1], out);
-  } else {
-    out.push_back(id);
+// The operands of the union tree at the root, in source order: the scene's
+// objects, each in the root's frame. An explicit stack: at -O0 the tree is a
+// chain as long as the object list.
+std::vector<ir::NodeId> collect_objects(const ir::Module& m) {
+  std::vector<ir::NodeId> out, stack{m.root};
+  while (!stack.empty()) {
+    ir::NodeId id = stack.back();
+    stack.pop_back();
+    const ir::Node& n = m.node(id);
+    if (n.op != ir::Op::Union) {
+      out.push_back(id);
+      continue;
+    }
+    stack.push_back(n.operands[1]);
+    stack.push_back(n.operands[0]);
   }
+  return out;
 }
 
 // What the user wrote: the shape under the object's transforms.
@@ -90,8 +97,11 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
   Limited limited(diagnostics);
   std::map<std::pair<std::uint32_t, double>, bool> seen;
   std::size_t visits = 0;
-  auto visit = [&](auto&& self, ir::NodeId id, double scale) -> void {
-    if (++visits > 100000 || !seen.emplace(std::make_pair(id.index, scale), true).second) return;
+  std::vector<std::pair<ir::NodeId, double>> stack{{m.root, 1.0}};
+  while (!stack.empty() && ++visits <= 100000) {
+    const auto [id, scale] = stack.back();
+    stack.pop_back();
+    if (!seen.emplace(std::make_pair(id.index, scale), true).second) continue;
     const ir::Node& n = m.node(id);
     if (ir::is_primitive(n.op)) {
       double smallest = INFINITY;
@@ -106,7 +116,7 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
         limited.warning(m.origin(id), fmt::format("this {}'s {} is {:.3g} in world units, under 10 x epsilon ({:.3g}): the "
                                                   "hit test blurs it; lower 'render {{ epsilon ... }}'",
                                                   ir::op_name(n.op), name, smallest, m.settings.epsilon));
-      return;
+      continue;
     }
     // A transform maps p to L p: a local size f is at least f / |L| in the
     // parent's units. (Its distance scale is not a size: local-step-scale
@@ -117,9 +127,8 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
       for (int i = 0; i < 9; ++i) l[i] = n.params[i];
       inner = scale / singular_values(l).largest;
     }
-    for (int k = 0; k < ir::operand_count(n.op); ++k) self(self, n.operands[k], inner);
-  };
-  visit(visit, m.root, 1.0);
+    for (int k = ir::operand_count(n.op); k-- > 0;) stack.emplace_back(n.operands[k], inner);
+  }
   limited.summarize("have features smaller than 10 x epsilon");
 }
 
@@ -209,8 +218,7 @@ bool camera_certainly_outside(const ir::Module& module) {
 void check_view(const ir::Module& module, Diagnostics& diagnostics) {
   if (!module.root.valid()) return;
   const ir::Module m = module.parameters.empty() ? module : ir::bind_parameters(module, ir::default_parameter_values(module));
-  std::vector<ir::NodeId> objects;
-  collect_objects(m, m.root, objects);
+  const std::vector<ir::NodeId> objects = collect_objects(m);
   check_camera_position(m, objects, diagnostics);
   check_distances(m, objects, diagnostics);
   check_horizons(m, objects, diagnostics);

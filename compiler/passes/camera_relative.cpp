@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <vector>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -20,111 +22,183 @@ double component(const ir::Vec3& v, int axis) { return axis == 0 ? v.x : axis ==
 void set_component(ir::Vec3& v, int axis, double value) { (axis == 0 ? v.x : axis == 1 ? v.y : v.z) = value; }
 double max_abs(const ir::Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
+bool is_distance_op(ir::Op op) {
+  switch (op) {
+    case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
+    case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
+    case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
+    case ir::Op::Round: case ir::Op::Onion:
+      return true;
+    default: return false;
+  }
+}
+
+// Along this axis, what shift c_axis of the point the operator takes modulo
+// its period (an infinite repetition), or passes unchanged to its operand.
+enum class AxisShift { Above, AboveModulo, Through };
+AxisShift axis_shift(const ir::Node& n, int axis) {
+  const auto& k = n.params;
+  switch (n.op) {
+    case ir::Op::Repeat:
+      if (k[axis] == 0) return AxisShift::Through;
+      return k[3 + axis] == 0 && n.parameter[axis] == ir::kNoParameter ? AxisShift::AboveModulo : AxisShift::Above;
+    case ir::Op::Mirror: return k[axis] == 0 ? AxisShift::Through : AxisShift::Above;
+    case ir::Op::Elongate:
+      return k[axis] == 0 && n.parameter[axis] == ir::kNoParameter ? AxisShift::Through : AxisShift::Above;
+    default: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters
+  }
+}
+
+// The shift a (constant) transform's operand sees: q = L (p + c) + o = L p + (L c + o).
+ir::Vec3 shift_through_transform(const ir::Node& n, const ir::Vec3& c) {
+  Mat3 l;
+  for (int i = 0; i < 9; ++i) l[i] = n.params[i];
+  ir::Vec3 lc = mat_vec(l, c);
+  return {lc.x + n.params[9], lc.y + n.params[10], lc.z + n.params[11]};
+}
+
+// Iterative (an explicit stack): a scene of tens of thousands of objects is
+// a union chain that deep before union-bvh balances it.
 class Shifter {
  public:
-  Shifter(const ir::Module& in, ir::Module& out, PassContext& context) : in_(in), out_(out), context_(context) {}
+  Shifter(const ir::Module& in, ir::Module& out, PassContext& context)
+      : in_(in), out_(out), context_(context), copied_(in.nodes().size()), reduces_(in.nodes().size(), false) {
+    // Operands precede users: one forward sweep copies every reachable node
+    // (what ends unused is dropped by the caller's rewrite) and decides
+    // which subtrees hold an infinite repetition that can reduce a shift.
+    const std::vector<bool> reachable = ir::reachable_nodes(in);
+    for (std::size_t i = 0; i < in.nodes().size(); ++i) {
+      if (!reachable[i]) continue;
+      ir::Node n = in.nodes()[i];
+      bool reduces = false;
+      if (n.op == ir::Op::Repeat)
+        for (int axis = 0; axis < 3; ++axis) reduces |= axis_shift(n, axis) == AxisShift::AboveModulo;
+      else if (n.op == ir::Op::Transform)
+        reduces = !n.has_parameters() && reduces_[n.operands[0].index];
+      else if (is_distance_op(n.op))
+        for (int k = 0; k < ir::operand_count(n.op); ++k) reduces = reduces || reduces_[n.operands[k].index];
+      reduces_[i] = reduces;
+      for (int k = 0; k < ir::operand_count(n.op); ++k) n.operands[k] = copied_[n.operands[k].index];
+      copied_[i] = out.add(n, in.origin(ir::NodeId{static_cast<std::uint32_t>(i)}));
+    }
+  }
 
-  // A node that evaluates `id` at p + c.
-  ir::NodeId shift(ir::NodeId id, ir::Vec3 c) {
-    if (is_zero(c)) return copy(id);
-    // An overflowed shift (L c beyond double range) stays above as it is:
-    // the representability check then reports it at the object. (And no NaN
-    // enters the memo's ordered keys.)
-    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return translate(copy(id), c, in_.origin(id));
-    auto key = std::make_tuple(id.index, c.x, c.y, c.z);
-    if (auto it = shifted_.find(key); it != shifted_.end()) return it->second;
-    ir::NodeId result = compute(id, c);
-    shifted_.emplace(key, result);
-    return result;
+  // A node that evaluates `root` at p + c.
+  ir::NodeId shift(ir::NodeId root, ir::Vec3 c) {
+    if (auto done = immediate(root, c)) return *done;
+    struct Frame {
+      ir::NodeId id;
+      ir::Vec3 c;
+      bool expanded;
+    };
+    std::vector<Frame> stack{{root, c, false}};
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      if (shifted_.count(key(top.id, top.c))) {
+        stack.pop_back();
+      } else if (!top.expanded) {
+        top.expanded = true;
+        const Frame parent = top;  // push_back may move `top`
+        for (const auto& [child, s] : requests(parent.id, parent.c))
+          if (!immediate(child, s) && !shifted_.count(key(child, s))) stack.push_back({child, s, false});
+      } else {
+        const Frame done = top;
+        stack.pop_back();
+        shifted_.emplace(key(done.id, done.c), compute(done.id, done.c));
+      }
+    }
+    return shifted_.at(key(root, c));
   }
 
  private:
+  using Key = std::tuple<std::uint32_t, double, double, double>;
+  static Key key(ir::NodeId id, const ir::Vec3& c) { return {id.index, c.x, c.y, c.z}; }
+
+  // Shifts that need no traversal: none at all, or one that overflowed
+  // (L c beyond double range), which stays above as it is for the
+  // representability check to report at the object (and keeps NaN out of
+  // the memo's ordered keys).
+  std::optional<ir::NodeId> immediate(ir::NodeId id, const ir::Vec3& c) {
+    if (is_zero(c)) return copied_[id.index];
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return translate(copied_[id.index], c, in_.origin(id));
+    return std::nullopt;
+  }
+
+  ir::NodeId result(ir::NodeId id, const ir::Vec3& c) {
+    if (auto done = immediate(id, c)) return *done;
+    return shifted_.at(key(id, c));
+  }
+
+  // Where the shift goes below `id`: its operands and their shifts.
+  std::vector<std::pair<ir::NodeId, ir::Vec3>> requests(ir::NodeId id, const ir::Vec3& c) const {
+    const ir::Node& n = in_.node(id);
+    std::vector<std::pair<ir::NodeId, ir::Vec3>> out;
+    if (ir::is_primitive(n.op)) return out;
+    if (is_distance_op(n.op)) {
+      for (int k = 0; k < ir::operand_count(n.op); ++k) out.emplace_back(n.operands[k], c);
+    } else if (n.op == ir::Op::Transform) {
+      if (!n.has_parameters() && reduces_[n.operands[0].index]) out.emplace_back(n.operands[0], shift_through_transform(n, c));
+    } else {
+      out.emplace_back(n.operands[0], split(n, c).first);
+    }
+    return out;
+  }
+
+  // A point operator's shift: (below it, above it).
+  static std::pair<ir::Vec3, ir::Vec3> split(const ir::Node& n, const ir::Vec3& c) {
+    ir::Vec3 below, above;
+    for (int axis = 0; axis < 3; ++axis) {
+      double ca = component(c, axis);
+      switch (axis_shift(n, axis)) {
+        case AxisShift::Through: set_component(below, axis, ca); break;
+        case AxisShift::AboveModulo: set_component(above, axis, std::fmod(ca, n.params[axis])); break;
+        case AxisShift::Above: set_component(above, axis, ca); break;
+      }
+    }
+    return {below, above};
+  }
+
+  // `id` at p + c, its operands' shifted forms already built.
   ir::NodeId compute(ir::NodeId id, const ir::Vec3& c) {
     const ir::Node& n = in_.node(id);
     const Span origin = in_.origin(id);
-    if (ir::is_primitive(n.op)) return translate(copy(id), along_what_matters(n, c), origin);
+    if (ir::is_primitive(n.op)) return translate(copied_[id.index], along_what_matters(n, c), origin);
     ir::Node rebuilt = n;
-    const auto& k = n.params;
-    switch (n.op) {
+    if (is_distance_op(n.op)) {
       // Operators of distances only: the shift moves to every operand.
-      case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
-      case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
-      case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
-      case ir::Op::Round: case ir::Op::Onion:
-        for (int i = 0; i < ir::operand_count(n.op); ++i) rebuilt.operands[i] = shift(n.operands[i], c);
-        return out_.add(rebuilt, origin);
-      case ir::Op::Transform: {
-        // A live position is a push constant, which cannot take the shift.
-        if (n.has_parameters()) {
-          warn_if_coarse(n, c, origin);
-          return translate(copy(id), c, origin);
-        }
-        // q = L (p + c) + o = L p + (L c + o), in double: the offset takes
-        // the shift. Where an infinite repetition below can reduce it, the
-        // shift moves on down to it instead and this transform keeps only L.
-        Mat3 l;
-        for (int i = 0; i < 9; ++i) l[i] = k[i];
-        ir::Vec3 lc = mat_vec(l, c);
-        ir::Vec3 inner{lc.x + k[9], lc.y + k[10], lc.z + k[11]};
-        if (!reduces_shift(n.operands[0])) {
-          rebuilt.params[9] = inner.x, rebuilt.params[10] = inner.y, rebuilt.params[11] = inner.z;
-          rebuilt.operands[0] = copy(n.operands[0]);
-          return out_.add(rebuilt, origin);
-        }
-        rebuilt.params[9] = rebuilt.params[10] = rebuilt.params[11] = 0;
-        rebuilt.operands[0] = shift(n.operands[0], inner);
-        if (l == identity3() && k[12] == 1) return rebuilt.operands[0];
+      for (int k = 0; k < ir::operand_count(n.op); ++k) rebuilt.operands[k] = result(n.operands[k], c);
+      return out_.add(rebuilt, origin);
+    }
+    if (n.op == ir::Op::Transform) {
+      // A live position is a push constant, which cannot take the shift.
+      if (n.has_parameters()) {
+        warn_if_coarse(n, c, origin);
+        return translate(copied_[id.index], c, origin);
+      }
+      // In double, the offset takes the shift. Where an infinite repetition
+      // below can reduce it, the shift moves on down to it instead and this
+      // transform keeps only its linear part.
+      const ir::Vec3 inner = shift_through_transform(n, c);
+      if (!reduces_[n.operands[0].index]) {
+        rebuilt.params[9] = inner.x, rebuilt.params[10] = inner.y, rebuilt.params[11] = inner.z;
+        rebuilt.operands[0] = copied_[n.operands[0].index];
         return out_.add(rebuilt, origin);
       }
-      default: break;
+      rebuilt.params[9] = rebuilt.params[10] = rebuilt.params[11] = 0;
+      rebuilt.operands[0] = result(n.operands[0], inner);
+      Mat3 l;
+      for (int i = 0; i < 9; ++i) l[i] = n.params[i];
+      if (l == identity3() && n.params[12] == 1) return rebuilt.operands[0];
+      return out_.add(rebuilt, origin);
     }
     // Operators that look at the point: along the axes they pass through
     // unchanged the shift moves below them; along the others it stays above,
     // reduced modulo the period for an infinite repetition.
-    ir::Vec3 below, above;
-    for (int axis = 0; axis < 3; ++axis) {
-      double ca = component(c, axis);
-      bool passes_through = false;
-      switch (n.op) {
-        case ir::Op::Repeat:
-          passes_through = k[axis] == 0;
-          if (!passes_through && k[3 + axis] == 0 && n.parameter[axis] == ir::kNoParameter) ca = std::fmod(ca, k[axis]);
-          break;
-        case ir::Op::Mirror: passes_through = k[axis] == 0; break;
-        case ir::Op::Elongate: passes_through = k[axis] == 0 && n.parameter[axis] == ir::kNoParameter; break;
-        default: break;  // twist, bend, displacement: every coordinate matters
-      }
-      set_component(passes_through ? below : above, axis, passes_through ? component(c, axis) : ca);
-    }
-    rebuilt.operands[0] = shift(n.operands[0], below);
+    const auto [below, above] = split(n, c);
+    rebuilt.operands[0] = result(n.operands[0], below);
     ir::NodeId inner = out_.add(rebuilt, origin);
     warn_if_coarse(n, above, origin);
     return translate(inner, above, origin);
-  }
-
-  // Whether an infinite repetition below (through transforms and operators
-  // of distances) would take a shift modulo its period.
-  bool reduces_shift(ir::NodeId id) {
-    if (auto it = reduces_.find(id.index); it != reduces_.end()) return it->second;
-    const ir::Node& n = in_.node(id);
-    bool reduces = false;
-    switch (n.op) {
-      case ir::Op::Repeat:
-        for (int axis = 0; axis < 3; ++axis) reduces |= n.params[axis] != 0 && n.params[3 + axis] == 0;
-        break;
-      case ir::Op::Transform:
-        reduces = !n.has_parameters() && reduces_shift(n.operands[0]);
-        break;
-      case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
-      case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
-      case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
-      case ir::Op::Round: case ir::Op::Onion:
-        for (int i = 0; i < ir::operand_count(n.op); ++i) reduces |= reduces_shift(n.operands[i]);
-        break;
-      default: break;
-    }
-    reduces_.emplace(id.index, reduces);
-    return reduces;
   }
 
   // A shape that is the same all along some direction ignores the shift along
@@ -164,22 +238,12 @@ class Shifter {
     return out_.add(t, origin);
   }
 
-  // The subtree as it is.
-  ir::NodeId copy(ir::NodeId id) {
-    if (auto it = copied_.find(id.index); it != copied_.end()) return it->second;
-    ir::Node n = in_.node(id);
-    for (int i = 0; i < ir::operand_count(n.op); ++i) n.operands[i] = copy(n.operands[i]);
-    ir::NodeId result = out_.add(n, in_.origin(id));
-    copied_.emplace(id.index, result);
-    return result;
-  }
-
   const ir::Module& in_;
   ir::Module& out_;
   PassContext& context_;
-  std::map<std::tuple<std::uint32_t, double, double, double>, ir::NodeId> shifted_;
-  std::map<std::uint32_t, ir::NodeId> copied_;
-  std::map<std::uint32_t, bool> reduces_;
+  std::vector<ir::NodeId> copied_;  // each input node as it is, in `out_`
+  std::vector<bool> reduces_;       // an infinite repetition below can reduce a shift
+  std::map<Key, ir::NodeId> shifted_;
 };
 
 ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }

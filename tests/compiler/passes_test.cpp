@@ -251,3 +251,23 @@ TEST(DeadSubtrees, DisjointSubtractionIsDropped) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// 20 000 objects are a union chain that deep before union-bvh balances it:
+// the camera-relative pass and the view checks walk it without recursing.
+TEST(CameraRelative, LongObjectListsCompile) {
+  std::string scene = "camera { position 5 3 -10; target 5 0 5 }\nrender { max_distance 300 }\n";
+  for (int i = 0; i < 20000; ++i)
+    scene += "sphere { radius 0.2; position " + std::to_string(i % 100) + " 0 " + std::to_string(i / 100) + " }\n";
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("long.sdf", scene, options);
+  EXPECT_TRUE(out.ok) << out.diagnostics.substr(0, 500);
+  ASSERT_TRUE(out.module);
+  EXPECT_EQ(out.module->camera.position, (ir::Vec3{}));
+}
+
+}  // namespace
+}  // namespace sdfc
