@@ -70,8 +70,8 @@ void check_camera_position(const ir::Module& m, const std::vector<ir::NodeId>& o
   // Blame the object the camera is deepest in, or (on a surface) nearest to.
   ir::NodeId blame = m.root;
   double best = INFINITY;
+  ir::Module one = m;  // one copy, re-rooted at each object: the evaluator reads module.root
   for (ir::NodeId id : objects) {
-    ir::Module one = m;
     one.root = id;
     double own = reference::distance(one, eye);
     double score = d < 0 ? own : std::abs(own);
@@ -166,11 +166,11 @@ void check_distances(const ir::Module& m, const std::vector<ir::NodeId>& objects
 void check_horizons(const ir::Module& m, const std::vector<ir::NodeId>& objects, Diagnostics& diagnostics) {
   const ir::RenderSettings& s = m.settings;
   const ir::CameraBasis camera = ir::camera_basis(m.camera);
+  ir::Module one = m;  // one copy, re-rooted at each plane
   for (ir::NodeId id : objects) {
     ir::NodeId shape = id;
     while (m.node(shape).op == ir::Op::Transform) shape = m.node(shape).operands[0];
     if (m.node(shape).op != ir::Op::Plane) continue;
-    ir::Module one = m;
     one.root = id;
     reference::Sample at_eye = reference::evaluate(one, camera.position);
     double h = std::abs(at_eye.distance);
