@@ -320,7 +320,7 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.33686078, 0.84215194, -0.42107597);
-    float lit = hard_shadow(shadow_origin, l, kMaxDistance);
+    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;
     color += lit * phong(n, v, l, mat, vec3(1.0, 1.0, 1.0));
   }
   return color;

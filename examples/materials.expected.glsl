@@ -223,14 +223,14 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.39405522, 0.78811044, -0.47286624);
-    float lit = hard_shadow(shadow_origin, l, kMaxDistance);
+    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;
     color += lit * phong(n, v, l, mat, vec3(0.9, 0.864, 0.81));
   }
   {  // light 1: point
     vec3 to_light = vec3(3.0, 1.0, 4.5) - p;
     float dist = length(to_light);
     vec3 l = to_light / max(dist, 1e-20);
-    float lit = hard_shadow(shadow_origin, l, dist);
+    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, dist) : 1.0;
     color += lit * phong(n, v, l, mat, vec3(0.3, 0.36, 0.6));
   }
   return color;

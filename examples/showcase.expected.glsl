@@ -344,14 +344,14 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   vec3 shadow_origin = p + n * (2.0 * h);
   {  // light 0: directional
     vec3 l = vec3(0.42107597, 0.84215194, -0.33686078);
-    float lit = hard_shadow(shadow_origin, l, kMaxDistance);
+    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;
     color += lit * phong(n, v, l, mat, vec3(1.0, 0.95, 0.85));
   }
   {  // light 1: point
     vec3 to_light = vec3(-8.0, -0.5, 7.0) - p;
     float dist = length(to_light);
     vec3 l = to_light / max(dist, 1e-20);
-    float lit = hard_shadow(shadow_origin, l, dist);
+    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, dist) : 1.0;
     color += lit * phong(n, v, l, mat, vec3(0.25, 0.3, 0.5));
   }
   return color;

@@ -345,7 +345,8 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
       max_t = length(to_light);
       l = to_light / max(max_t, 1e-20);
     }
-    float lit = info.y != 0u ? hard_shadow(shadow_origin, l, max_t) : 1.0;
+    // A ray that started inside a solid casts no shadow rays (glsl_codegen.cpp says why).
+    float lit = info.y != 0u && side > 0.0 ? hard_shadow(shadow_origin, l, max_t) : 1.0;
     color += lit * phong(n, v, l, mat, radiance);
   }
   return color;

@@ -58,6 +58,8 @@ std::string material_constants(const ir::Module& m) {
 std::string shade_function(const ir::Module& m) {
   // h: the normal step and shadow offset at p (tolerances.glsl); side: -1 for
   // a ray that started inside a solid, whose normal then faces the viewer.
+  // Such a ray casts no shadow rays: inside matter every one would be
+  // blocked, and the inside faces would show as one flat ambient colour.
   std::string out = "vec3 shade(vec3 p, vec3 rd, float h, float side) {\n";
   if (m.lights.empty()) {
     // Unlit: the normal only for the normal view.
@@ -77,11 +79,11 @@ std::string shade_function(const ir::Module& m) {
     out += fmt::format("  {{  // light {}: {}\n", i, l.kind == ir::LightKind::Directional ? "directional" : "point");
     if (l.kind == ir::LightKind::Directional) {
       out += fmt::format("    vec3 l = {};\n", vec3_literal(-l.direction.x, -l.direction.y, -l.direction.z));
-      if (l.shadows) out += "    float lit = hard_shadow(shadow_origin, l, kMaxDistance);\n";
+      if (l.shadows) out += "    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;\n";
     } else {
       out += fmt::format("    vec3 to_light = {} - p;\n    float dist = length(to_light);\n    vec3 l = to_light / max(dist, 1e-20);\n",
                          vec3_literal(l.position));
-      if (l.shadows) out += "    float lit = hard_shadow(shadow_origin, l, dist);\n";
+      if (l.shadows) out += "    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, dist) : 1.0;\n";
     }
     out += fmt::format("    color += {}phong(n, v, l, mat, {});\n", l.shadows ? "lit * " : "", vec3_literal(radiance));
     out += "  }\n";

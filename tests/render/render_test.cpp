@@ -186,3 +186,26 @@ TEST(Render, HardShadowsDarkenExactlyTheShadowedFloor) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// A camera inside a solid sees the inside faces shaded by their facing, not
+// one flat ambient colour: the floor under a light from above is bright, the
+// ceiling dark, and both back ends agree.
+TEST(Render, CameraInsideASolidSeesItsInsideFacesLit) {
+  const std::string scene = "camera { position 0 0 0; target 0 0 1; fov 70 }\ndirectional_light { direction -0.4 -1 0.5 }\n"
+                            "box { size 3 2 4 }\n";
+  CompileOutput out = test::compile(scene);
+  ASSERT_TRUE(out.ok) << out.diagnostics;
+  EXPECT_NE(out.diagnostics.find("the camera is inside this box"), std::string::npos) << out.diagnostics;
+  rt::Frame frame = test::render(out, iface::kViewShaded, 64, 64);
+  EXPECT_EQ(rt::count_non_finite(frame), 0u);
+  auto green = [&](std::uint32_t x, std::uint32_t y) { return frame.pixels[4 * (std::size_t{y} * 64 + x) + 1]; };
+  for (std::uint32_t y : {0u, 32u, 63u}) EXPECT_GE(frame.pixels[4 * (std::size_t{y} * 64 + 32) + 3], 0.0f) << "row " << y << " hits";
+  EXPECT_GT(green(32, 63), green(32, 32) + 0.1f) << "the floor is lit more than the far wall";
+  EXPECT_GT(green(32, 32), green(32, 0) + 0.1f) << "the far wall more than the ceiling";
+}
+
+}  // namespace
+}  // namespace sdfc
