@@ -42,7 +42,7 @@ TEST(Codegen, ShadowCodeOnlyForLightsThatCastShadows) {
   EXPECT_TRUE(has(no_shadows, "phong("));
   EXPECT_FALSE(has(no_shadows, "hard_shadow"));
   std::string one_of_two = glsl_of("directional_light { shadows off }\npoint_light { shadows on }\nsphere { }");
-  EXPECT_TRUE(has(one_of_two, "float lit = hard_shadow(shadow_origin, l, dist);"));
+  EXPECT_TRUE(has(one_of_two, "float lit = side > 0.0 ? hard_shadow(shadow_origin, l, dist) : 1.0;"));
   EXPECT_FALSE(has(one_of_two, "hard_shadow(shadow_origin, l, kMaxDistance)"));
 }
 
