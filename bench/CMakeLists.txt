@@ -6,7 +6,6 @@ add_executable(sdfc-bench
   results.cpp
   targets.cpp
   scenes.cpp
-  stats.cpp
   variants.cpp)
 target_include_directories(sdfc-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc-bench PRIVATE

@@ -31,7 +31,7 @@
 #include "renderer.h"
 #include "results.h"
 #include "scenes.h"
-#include "stats.h"
+#include "timing_stats.h"
 #include "targets.h"
 #include "variants.h"
 #include "vulkan_check.h"
@@ -142,7 +142,7 @@ sdfc::CompileTimings median_timings(const std::vector<sdfc::CompileTimings>& run
   auto median_of = [&](double sdfc::CompileTimings::*member) {
     std::vector<double> values;
     for (const auto& t : runs) values.push_back(t.*member);
-    return bench::quantile(values, 0.5);
+    return rt::quantile(values, 0.5);
   };
   sdfc::CompileTimings t;
   t.frontend_ms = median_of(&sdfc::CompileTimings::frontend_ms);
@@ -265,7 +265,7 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
       progress(fmt::format("{} {}: {} warm-up + {} timed frames", tag, size.text(), options.warmup, options.frames));
       warm_up_clocks(*renderer, size, options.warmup);
       const rt::Frame timed = renderer->render(size.width, size.height, iface::kViewShaded, options.frames, false);
-      r.gpu_ms = bench::summarize(timed.gpu_ms);
+      r.gpu_ms = rt::summarize(timed.gpu_ms);
 
       // One read-back frame: NaN check, and the scene's picture at the first size.
       const rt::Frame image = renderer->render(size.width, size.height, iface::kViewShaded, 1, true);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "driver/compile.h"
-#include "stats.h"
+#include "timing_stats.h"
 
 namespace sdfc::bench {
 
@@ -23,7 +23,7 @@ struct Result {
   bool ok = false;
   std::string error;  // why !ok (compile diagnostics, a Vulkan error)
 
-  Summary gpu_ms;                       // over the measured frames; count 0 without timestamps
+  rt::Summary gpu_ms;                       // over the measured frames; count 0 without timestamps
   double evals_per_pixel = 0;           // shaded view of the instrumented build; NaN: n/a
   double march_evals_per_pixel = 0;     // distance view (primary rays only); NaN: n/a
   double bound_tests_per_pixel = 0;     // bounding-sphere tests, shaded view (early-outs, table records); NaN: n/a

@@ -12,6 +12,9 @@
 #include <cstdint>
 namespace sdfc::iface {
 using uint = std::uint32_t;
+struct vec4 {
+  float x, y, z, w;
+};
 #define SDFC_PUSH_CONSTANTS struct PushConstants
 #define SDFC_PUSH_INSTANCE
 #else
@@ -39,6 +42,12 @@ const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
 const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 const uint kViewNormal = 3;    // rgb = 0.5 * normal + 0.5 (the normal facing the ray's side), for checking normals
+const uint kViewSteps = 4;     // r = march steps of the primary ray (a heat map: where the scene is slow)
+// An instrumented build's counts (instrument_evaluations) as a heat map of
+// primitive evaluations per pixel. The shader shades as in kViewShaded, so the
+// count includes normals and shadow rays; only the host's picture differs.
+const uint kViewEvaluations = 5;
+const uint kViewCount = 6;
 
 const uint kMaxParameters = 16;
 
@@ -46,9 +55,17 @@ SDFC_PUSH_CONSTANTS {
   uint width;
   uint height;
   uint view_mode;
-  uint reserved;
+  // > 0: the camera below replaces the one baked into the shader (a viewer's
+  // orbit camera; tan of half the vertical field of view); 0: the scene's own.
+  float live_tan_half_fov;
   // The scene's live `param` values, by slot (the IR's Module::parameters).
   float params[kMaxParameters];
+  // The live camera, in the shader's (camera-relative) coordinates: unit
+  // screen-right, screen-up and forward vectors in xyz, the position's x, y
+  // and z in their w.
+  vec4 live_right;
+  vec4 live_up;
+  vec4 live_forward;
 } SDFC_PUSH_INSTANCE;
 
 #ifndef __cplusplus
@@ -59,7 +76,7 @@ layout(std430, binding = kOutputBinding) restrict buffer Output {
 #endif
 
 #ifdef __cplusplus
-static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
+static_assert(sizeof(PushConstants) == 128);  // the 128 bytes every device offers
 }  // namespace sdfc::iface
 #endif
 
@@ -78,6 +95,7 @@ const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.9486833, 0.31622776);
 const float kTanHalfFov = 0.46630767;
 const bool kRaysMayStartInside = false;
+const bool kLiveCamera = false;
 
 // Per-object surface properties for the Phong model.
 struct Material {
@@ -196,24 +214,42 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
 // (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground,
-// kRaysMayStartInside),
+// kRaysMayStartInside, kLiveCamera),
 // tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
 
+// The scene's camera, or the one a viewer pushes (interface.h) in a shader
+// built for one (kLiveCamera): a uniform branch, folded away elsewhere.
+struct Camera {
+  vec3 position;
+  vec3 forward;
+  vec3 right;
+  vec3 up;
+  float tan_half_fov;
+};
+
+Camera frame_camera() {
+  if (kLiveCamera && pc.live_tan_half_fov > 0.0)
+    return Camera(vec3(pc.live_right.w, pc.live_up.w, pc.live_forward.w), pc.live_forward.xyz, pc.live_right.xyz,
+                  pc.live_up.xyz, pc.live_tan_half_fov);
+  return Camera(kCameraPosition, kCameraForward, kCameraRight, kCameraUp, kTanHalfFov);
+}
+
 // Pixel centre → unit ray direction; pixel (0, 0) is the top-left corner.
-vec3 camera_ray(uvec2 pixel) {
+vec3 camera_ray(Camera cam, uvec2 pixel) {
   vec2 resolution = vec2(pc.width, pc.height);
   vec2 ndc = (vec2(pixel) + 0.5) / resolution * 2.0 - 1.0;
   float aspect = resolution.x / resolution.y;
-  return normalize(kCameraForward + (ndc.x * aspect * kTanHalfFov) * kCameraRight -
-                   (ndc.y * kTanHalfFov) * kCameraUp);
+  return normalize(cam.forward + (ndc.x * aspect * cam.tan_half_fov) * cam.right -
+                   (ndc.y * cam.tan_half_fov) * cam.up);
 }
 
 struct MarchResult {
   float t;         // hit distance; -1 when the ray left kMaxDistance
   float side;      // 1 for a ray that started outside every solid, -1 inside
   bool exhausted;  // out of steps: t is then the closest approach
+  uint steps;      // scene_distance() evaluations the march took
 };
 
 // Sphere tracing from ro along unit rd. The field's sign where the ray starts
@@ -223,12 +259,13 @@ struct MarchResult {
 // runs out of steps returns the point where it came closest (the smallest
 // distance seen): it is shaded there and counted, never drawn as background.
 MarchResult march(vec3 ro, vec3 rd) {
-  MarchResult r = MarchResult(0.0, 1.0, false);
+  MarchResult r = MarchResult(0.0, 1.0, false, 0u);
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
   float reach = reach_of(ro);
   for (uint i = 0u; i < kMaxSteps; ++i) {
+    r.steps = i + 1u;
     float d = r.side * scene_distance(ro + rd * t);
     float tolerance = hit_tolerance(reach + t);
     if (kRaysMayStartInside && !sided) {
@@ -282,12 +319,15 @@ vec3 scene_normal(vec3 p, float h) {
 void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
-  vec3 rd = camera_ray(pixel);
-  MarchResult hit = march(kCameraPosition, rd);
+  Camera cam = frame_camera();
+  vec3 rd = camera_ray(cam, pixel);
+  MarchResult hit = march(cam.position, rd);
   if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
-  vec3 color = pc.view_mode == kViewDistance ? vec3(0.0) : kBackground;
-  if (hit.t >= 0.0 && pc.view_mode != kViewDistance) {
-    vec3 p = kCameraPosition + rd * hit.t;
+  bool unlit = pc.view_mode == kViewDistance || pc.view_mode == kViewSteps;
+  vec3 color = unlit ? vec3(0.0) : kBackground;
+  if (pc.view_mode == kViewSteps) color.r = float(hit.steps);
+  if (hit.t >= 0.0 && !unlit) {
+    vec3 p = cam.position + rd * hit.t;
     color = shade(p, rd, surface_delta(p, hit.t), hit.side);
     if (hit.exhausted && pc.view_mode == kViewExhausted) color = vec3(1.0, 0.0, 1.0);
   }

@@ -4,6 +4,7 @@ add_library(sdfc_runtime STATIC
   image_output.cpp
   renderer.cpp
   spirv_file.cpp
+  timing_stats.cpp
   vulkan_check.cpp
   vulkan_context.cpp)
 target_include_directories(sdfc_runtime PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -35,10 +35,55 @@ bool is_hit(float t) { return std::isfinite(t) && t >= 0.0f; }  // misses store 
 
 }  // namespace
 
+namespace {
+// Indexed by iface::kView*.
+constexpr std::string_view kViewNames[] = {"shaded", "distance", "exhausted", "normal", "steps", "evaluations"};
+static_assert(std::size(kViewNames) == iface::kViewCount);
+}  // namespace
+
+std::optional<std::uint32_t> parse_view_mode(std::string_view name) {
+  for (std::uint32_t i = 0; i < iface::kViewCount; ++i)
+    if (kViewNames[i] == name) return i;
+  return std::nullopt;
+}
+
+std::string_view view_mode_name(std::uint32_t view_mode) {
+  return view_mode < iface::kViewCount ? kViewNames[view_mode] : std::string_view("unknown");
+}
+
+bool is_heat_view(std::uint32_t view_mode) {
+  return view_mode == iface::kViewSteps || view_mode == iface::kViewEvaluations;
+}
+
+HeatScale heat_scale(const Frame& frame) {
+  HeatScale scale;
+  const std::size_t count = frame.pixels.size() / 4;
+  for (std::size_t i = 0; i < count; ++i) {
+    const float v = frame.pixels[i * 4];
+    if (!std::isfinite(v)) continue;
+    scale.max = std::max(scale.max, double(v));
+    scale.mean += v;
+  }
+  if (count > 0) scale.mean /= double(count);
+  return scale;
+}
+
+std::array<std::uint8_t, 3> heat_colour(float unit) {
+  // sRGB stops, evenly spaced; linear between them.
+  static constexpr float kStops[][3] = {
+      {0, 0, 0}, {80, 18, 123}, {200, 40, 60}, {245, 125, 20}, {250, 220, 40}, {255, 255, 255}};
+  constexpr int kLast = int(std::size(kStops)) - 1;
+  const float at = (unit > 0.0f ? std::min(unit, 1.0f) : 0.0f) * kLast;
+  const int i = std::min(int(at), kLast - 1);
+  const float f = at - float(i);
+  std::array<std::uint8_t, 3> rgb{};
+  for (int c = 0; c < 3; ++c)
+    rgb[c] = static_cast<std::uint8_t>(std::lround(kStops[i][c] + (kStops[i + 1][c] - kStops[i][c]) * f));
+  return rgb;
+}
+
 Rgba8Image to_rgba8(const Frame& frame, std::uint32_t view_mode) {
-  if (view_mode != iface::kViewShaded && view_mode != iface::kViewDistance && view_mode != iface::kViewExhausted &&
-      view_mode != iface::kViewNormal)
-    throw std::invalid_argument(fmt::format("unknown view mode {}", view_mode));
+  if (view_mode >= iface::kViewCount) throw std::invalid_argument(fmt::format("unknown view mode {}", view_mode));
   const std::size_t count = std::size_t{frame.width} * frame.height;
   if (frame.pixels.size() != count * 4)
     throw std::invalid_argument(fmt::format("{}x{} frame holds {} floats, expected {}", frame.width,
@@ -55,11 +100,15 @@ Rgba8Image to_rgba8(const Frame& frame, std::uint32_t view_mode) {
     }
   }
   const float t_range = t_max - t_min;
+  const float heat_max = is_heat_view(view_mode) ? float(heat_scale(frame).max) : 0.0f;
 
   for (std::size_t i = 0; i < count; ++i) {
     const float* in = &frame.pixels[i * 4];
     std::uint8_t* out = &image.pixels[i * 4];
-    if (view_mode == iface::kViewNormal) {
+    if (is_heat_view(view_mode)) {
+      const auto rgb = heat_colour(heat_max > 0.0f ? in[0] / heat_max : 0.0f);
+      std::copy(rgb.begin(), rgb.end(), out);
+    } else if (view_mode == iface::kViewNormal) {
       for (int c = 0; c < 3; ++c) out[c] = to_unorm8(in[c]);  // an encoded vector, not a colour
     } else if (view_mode == iface::kViewShaded || view_mode == iface::kViewExhausted) {
       for (int c = 0; c < 3; ++c) out[c] = to_unorm8(srgb_encode(in[c]));

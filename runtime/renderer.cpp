@@ -37,14 +37,12 @@ double Frame::median_gpu_ms() const {
   return sorted.size() % 2 == 1 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 }
 
-namespace {
-
 // A buffer of `size` bytes in memory with the `required` flags (see
 // VulkanContext::try_find_memory_type for `preferred` and `avoided`), mapped
 // when host-visible.
 BufferAllocation allocate_buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
-                                 VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0,
-                                 VkMemoryPropertyFlags avoided = 0) {
+                                 VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred,
+                                 VkMemoryPropertyFlags avoided) {
   const VkDevice device = context.device();
   BufferAllocation allocation;
   VkBufferCreateInfo buffer_info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -76,6 +74,8 @@ BufferAllocation allocate_buffer(const VulkanContext& context, VkDeviceSize size
   allocation.size = size;
   return allocation;
 }
+
+namespace {
 
 constexpr VkMemoryPropertyFlags kHostCoherent =
     VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -265,8 +265,19 @@ void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t v
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout(), 0, 1,
                           &descriptor_set_, 0, nullptr);
-  iface::PushConstants push{width, height, view_mode, 0, {}};
+  iface::PushConstants push{};
+  push.width = width;
+  push.height = height;
+  push.view_mode = view_mode;
   std::copy(parameters_.begin(), parameters_.end(), push.params);
+  push.live_tan_half_fov = camera_.tan_half_fov;
+  const auto& pos = camera_.position;
+  const auto& fwd = camera_.forward;
+  const auto& right = camera_.right;
+  const auto& up = camera_.up;
+  push.live_right = {right[0], right[1], right[2], pos[0]};
+  push.live_up = {up[0], up[1], up[2], pos[1]};
+  push.live_forward = {fwd[0], fwd[1], fwd[2], pos[2]};
   vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
   vkCmdDispatch(cmd, group_count(width, iface::kWorkgroupSizeX),
                 group_count(height, iface::kWorkgroupSizeY), 1);

@@ -8,6 +8,7 @@
 // Where device memory is system memory anyway (integrated GPUs, lavapipe),
 // the shader writes one host-visible buffer directly.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -44,6 +45,17 @@ struct Frame {
   bool too_many_exhausted() const { return exhausted_primary_fraction() > kExhaustedWarningFraction; }
 };
 
+// A camera that replaces the one baked into the shader (interface.h's live
+// camera), in the shader's coordinates: unit vectors, and tan_half_fov > 0.
+// The default (tan_half_fov = 0) keeps the baked camera.
+struct LiveCamera {
+  std::array<float, 3> position{};
+  std::array<float, 3> forward{};
+  std::array<float, 3> right{};
+  std::array<float, 3> up{};
+  float tan_half_fov = 0;
+};
+
 // Where the shader's output lives (see the top of this file).
 enum class OutputMemory {
   Auto,    // Direct on unified-memory devices with a device-local host-visible type, else Staged
@@ -67,6 +79,13 @@ struct BufferAllocation {
     size = 0;
   }
 };
+
+// A buffer of `size` bytes in memory with all `required` property flags
+// (VulkanContext::try_find_memory_type picks among types by `preferred` and
+// `avoided`), persistently mapped when host-visible. Throws VulkanError.
+BufferAllocation allocate_buffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                                 VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0,
+                                 VkMemoryPropertyFlags avoided = 0);
 
 class Renderer {
  public:
@@ -96,6 +115,8 @@ class Renderer {
   // The live parameter values pushed with every frame (slot order; at most
   // iface::kMaxParameters). Changing them needs no recompile.
   void set_parameters(std::span<const float> values);
+  // The camera pushed with every frame; changing it needs no recompile.
+  void set_camera(const LiveCamera& camera) { camera_ = camera; }
 
   Frame render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames = 1,
                bool read_back = true);
@@ -110,6 +131,7 @@ class Renderer {
   const VulkanContext& context_;
   const ComputePipeline& pipeline_;
   std::vector<float> parameters_;
+  LiveCamera camera_;
   bool staged_ = false;
   DescriptorPool descriptor_pool_;
   VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;  // freed with descriptor_pool_

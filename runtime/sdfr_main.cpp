@@ -72,14 +72,6 @@ std::optional<ImageSize> parse_size(std::string_view text) {
   return ImageSize{*width, *height};
 }
 
-// "shaded" | "distance" as the shader's view_mode push constant.
-std::optional<std::uint32_t> parse_view(std::string_view text) {
-  if (text == "shaded") return sdfc::iface::kViewShaded;
-  if (text == "distance") return sdfc::iface::kViewDistance;
-  if (text == "exhausted") return sdfc::iface::kViewExhausted;
-  if (text == "normal") return sdfc::iface::kViewNormal;
-  return std::nullopt;
-}
 
 // A CLI11 check from one of the parse_* functions: "" when it accepts the text.
 template <typename Parse>
@@ -130,6 +122,7 @@ std::optional<Shader> load_shader(const Options& options) {
     compile_options.optimize = options.opt_level > 0;
     if (interpret) compile_options.backend = sdfc::Backend::Interpret;
     compile_options.parameter_values = options.parameter_values;
+    compile_options.instrument_evaluations = *rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations;
     sdfc::CompileOutput compiled = sdfc::compile_file(options.input.string(), compile_options);
     fmt::print(stderr, "{}", compiled.diagnostics);
     if (!compiled.ok) return std::nullopt;
@@ -137,6 +130,10 @@ std::optional<Shader> load_shader(const Options& options) {
     std::vector<float> defaults;
     for (const sdfc::ir::Parameter& p : compiled.module->parameters) defaults.push_back(static_cast<float>(p.value));
     return Shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(defaults)};
+  }
+  if (*rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations) {
+    fmt::print(stderr, "error: --view evaluations needs the scene (.sdf): it renders an instrumented build of it\n");
+    return std::nullopt;
   }
   if (!options.parameter_values.empty()) {
     fmt::print(stderr, "error: --param needs the scene (.sdf): a compiled shader does not record its parameters\n");
@@ -169,7 +166,7 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
 
   rt::Renderer renderer(context, pipeline, shader.scene_buffer);
   renderer.set_parameters(shader.parameters);
-  const std::uint32_t view = *parse_view(options.view);  // validated by CLI11
+  const std::uint32_t view = *rt::parse_view_mode(options.view);  // validated by CLI11
   const rt::Frame frame = renderer.render(size.width, size.height, view, options.frames);
   if (frame.gpu_ms.empty())
     fmt::print("gpu time: unavailable (the queue has no timestamp support)\n");
@@ -185,6 +182,11 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
                "warning: {:.2f} % of primary rays ran out of march steps (shaded at their closest approach); "
                "raise 'render {{ max_steps ... }}' or see them with --view exhausted\n",
                100 * frame.exhausted_primary_fraction());
+  if (rt::is_heat_view(view)) {
+    const rt::HeatScale scale = rt::heat_scale(frame);
+    fmt::print("{} per pixel: mean {:.1f}, max {:.0f} (the colours run from black at 0 to white at the max)\n",
+               view == sdfc::iface::kViewSteps ? "march steps" : "primitive evaluations", scale.mean, scale.max);
+  }
   if (const std::size_t bad = rt::count_non_finite(frame); bad > 0)
     fmt::print(stderr, "warning: the shader wrote {} non-finite values\n", bad);
 
@@ -226,9 +228,11 @@ int main(int argc, char** argv) {
   app.add_option("--size", options.size, "image size WxH")
       ->capture_default_str()
       ->check(accepted_by(parse_size, "WxH with positive integers, e.g. 512x512"));
-  app.add_option("--view", options.view, "shaded | distance | exhausted (shaded, rays out of steps in magenta) | normal (0.5 n + 0.5)")
+  app.add_option("--view", options.view,
+                 "shaded | distance | exhausted (shaded, rays out of steps in magenta) | normal (0.5 n + 0.5) | "
+                 "steps (heat map of march steps) | evaluations (heat map of primitive evaluations, an instrumented build)")
       ->capture_default_str()
-      ->check(accepted_by(parse_view, "shaded, distance, exhausted or normal"));
+      ->check(accepted_by(rt::parse_view_mode, std::string(rt::kViewModeNames)));
   app.add_option("--device", options.device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
       ->capture_default_str()
       ->check(accepted_by(rt::parse_device_preference, "auto, gpu or cpu"));

@@ -52,8 +52,10 @@ struct QueueChoice {
   std::uint32_t timestamp_valid_bits;  // 0: this family cannot write timestamps
 };
 
-// The first compute-capable queue family, preferring one that supports timestamps.
-std::optional<QueueChoice> compute_queue_family(VkPhysicalDevice device) {
+// The first compute-capable queue family, preferring one that supports
+// timestamps. With a surface, only a family that also draws (the overlay) and
+// presents to it.
+std::optional<QueueChoice> compute_queue_family(VkPhysicalDevice device, VkSurfaceKHR surface) {
   std::uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
@@ -61,6 +63,11 @@ std::optional<QueueChoice> compute_queue_family(VkPhysicalDevice device) {
   std::optional<QueueChoice> best;
   for (std::uint32_t i = 0; i < count; ++i) {
     if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) == 0) continue;
+    if (surface != VK_NULL_HANDLE) {
+      VkBool32 presents = VK_FALSE;
+      VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &presents));
+      if (!presents || (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) == 0) continue;
+    }
     if (!best || (best->timestamp_valid_bits == 0 && families[i].timestampValidBits > 0))
       best = QueueChoice{i, families[i].timestampValidBits};
   }
@@ -73,15 +80,15 @@ struct Candidate {
   QueueChoice queue;
 };
 
-// Every physical device with a compute queue.
-std::vector<Candidate> compute_devices(VkInstance instance) {
+// Every physical device with a compute queue (that presents to `surface`, when given).
+std::vector<Candidate> compute_devices(VkInstance instance, VkSurfaceKHR surface) {
   std::uint32_t count = 0;
   VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
   VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
   std::vector<Candidate> candidates;
   for (VkPhysicalDevice device : devices) {
-    const std::optional<QueueChoice> queue = compute_queue_family(device);
+    const std::optional<QueueChoice> queue = compute_queue_family(device, surface);
     if (!queue) continue;
     Candidate candidate{device, {}, *queue};
     vkGetPhysicalDeviceProperties(device, &candidate.properties);
@@ -114,7 +121,12 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
   const DevicePreference preference = resolve_preference(options.device);
   // A constructor that throws runs no destructor: release what exists so far.
   try {
-    create_instance(options.validation || validation_forced_by_env());
+    create_instance(options.validation || validation_forced_by_env(), options.instance_extensions);
+    if (options.create_surface) {
+      surface_ = options.create_surface(instance_);
+      if (surface_ == VK_NULL_HANDLE)
+        throw VulkanError("the window system could not make a Vulkan surface", VK_ERROR_INITIALIZATION_FAILED);
+    }
     pick_physical_device(preference);
     create_device();
   } catch (...) {
@@ -128,6 +140,7 @@ VulkanContext::~VulkanContext() { destroy(); }
 void VulkanContext::destroy() noexcept {
   if (command_pool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device_, command_pool_, nullptr);
   if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
+  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface_, nullptr);
   if (messenger_ != VK_NULL_HANDLE) {
     auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
@@ -136,6 +149,7 @@ void VulkanContext::destroy() noexcept {
   if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
   command_pool_ = VK_NULL_HANDLE;
   device_ = VK_NULL_HANDLE;
+  surface_ = VK_NULL_HANDLE;
   messenger_ = VK_NULL_HANDLE;
   instance_ = VK_NULL_HANDLE;
 }
@@ -143,15 +157,21 @@ void VulkanContext::destroy() noexcept {
 VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::on_debug_message(
     VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT /*types*/,
     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user_data) {
-  // Vulkan calls this synchronously on the thread making the offending call;
-  // this runtime makes all its calls from one thread, so no lock is needed.
-  auto* messages = static_cast<std::vector<std::string>*>(user_data);
+  // Vulkan calls this synchronously on the thread making the offending call,
+  // which may be a viewer's compile thread: hence the lock.
+  auto* context = static_cast<VulkanContext*>(user_data);
   const char* level = severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
-  messages->push_back(fmt::format("[{}] {}", level, data->pMessage));
+  const std::lock_guard lock(context->messages_mutex_);
+  context->messages_.push_back(fmt::format("[{}] {}", level, data->pMessage));
   return VK_FALSE;  // never abort the call that triggered the message
 }
 
-void VulkanContext::create_instance(bool validation) {
+std::vector<std::string> VulkanContext::validation_messages() const {
+  const std::lock_guard lock(messages_mutex_);
+  return messages_;
+}
+
+void VulkanContext::create_instance(bool validation, const std::vector<std::string>& wanted_extensions) {
   if (validation && !validation_layer_available())
     throw VulkanError(fmt::format("validation requested but {} is not installed", kValidationLayer),
                       VK_ERROR_LAYER_NOT_PRESENT);
@@ -168,18 +188,20 @@ void VulkanContext::create_instance(bool validation) {
                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   messenger_info.pfnUserCallback = &VulkanContext::on_debug_message;
-  messenger_info.pUserData = &messages_;
+  messenger_info.pUserData = this;
 
   const char* layers[] = {kValidationLayer};
-  const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
+  std::vector<const char*> extensions;
+  for (const std::string& name : wanted_extensions) extensions.push_back(name.c_str());
+  if (validation) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   info.pApplicationInfo = &app;
+  info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
   if (validation) {
     info.pNext = &messenger_info;  // also covers vkCreateInstance/vkDestroyInstance themselves
     info.enabledLayerCount = 1;
     info.ppEnabledLayerNames = layers;
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = extensions;
   }
   VK_CHECK(vkCreateInstance(&info, nullptr, &instance_));
 
@@ -193,7 +215,7 @@ void VulkanContext::create_instance(bool validation) {
 }
 
 void VulkanContext::pick_physical_device(DevicePreference preference) {
-  const std::vector<Candidate> candidates = compute_devices(instance_);
+  const std::vector<Candidate> candidates = compute_devices(instance_, surface_);
   const Candidate* chosen = nullptr;
   auto best_gpu = std::ranges::max_element(candidates, {}, [](const Candidate& c) {
     return gpu_rank(c.properties.deviceType);
@@ -228,9 +250,14 @@ void VulkanContext::create_device() {
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
 
+  const char* swapchain[] = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
+  if (surface_ != VK_NULL_HANDLE) {
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = swapchain;
+  }
   VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
@@ -279,7 +306,7 @@ std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryP
 }
 
 bool report_validation(const VulkanContext& context) {
-  const std::vector<std::string>& messages = context.validation_messages();
+  const std::vector<std::string> messages = context.validation_messages();
   if (!context.validation_enabled() || messages.empty()) return false;
   fmt::print(stderr, "{} validation message(s):\n", messages.size());
   for (const std::string& message : messages) fmt::print(stderr, "  {}\n", message);

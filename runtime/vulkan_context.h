@@ -3,6 +3,8 @@
 // does not depend on the shader.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +27,13 @@ struct ContextOptions {
   DevicePreference device = DevicePreference::Auto;
   // SDFC_VALIDATION=1 in the environment forces this on.
   bool validation = false;
+  // Presenting to a window: the instance extensions its surface needs (from
+  // the window system, e.g. glfwGetRequiredInstanceExtensions) and a function
+  // that makes the surface once the instance exists. The context then owns
+  // the surface, picks a queue family that computes, draws and presents to
+  // it, and enables VK_KHR_swapchain.
+  std::vector<std::string> instance_extensions;
+  std::function<VkSurfaceKHR(VkInstance)> create_surface;
 };
 
 class VulkanContext {
@@ -38,6 +47,11 @@ class VulkanContext {
   VulkanContext(const VulkanContext&) = delete;
   VulkanContext& operator=(const VulkanContext&) = delete;
 
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical_device() const { return physical_device_; }
+  std::uint32_t queue_family() const { return queue_family_; }
+  // VK_NULL_HANDLE unless ContextOptions::create_surface was given.
+  VkSurfaceKHR surface() const { return surface_; }
   VkDevice device() const { return device_; }
   VkQueue queue() const { return queue_; }
   VkCommandPool command_pool() const { return command_pool_; }
@@ -55,8 +69,9 @@ class VulkanContext {
   std::uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }   // 0: no timestamps
 
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
-  // Every warning and error the validation layer (or loader) reported so far.
-  const std::vector<std::string>& validation_messages() const { return messages_; }
+  // Every warning and error the validation layer (or loader) reported so far,
+  // from any thread (a viewer creates pipelines on a background thread).
+  std::vector<std::string> validation_messages() const;
 
   // A memory type allowed by `type_bits` with all `required` flags, preferring
   // one that also has `preferred`; throws VulkanError when there is none.
@@ -69,7 +84,7 @@ class VulkanContext {
                                                     VkMemoryPropertyFlags avoided = 0) const;
 
  private:
-  void create_instance(bool validation);
+  void create_instance(bool validation, const std::vector<std::string>& extensions);
   void pick_physical_device(DevicePreference preference);
   void create_device();
   void destroy() noexcept;
@@ -80,6 +95,7 @@ class VulkanContext {
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
@@ -88,6 +104,7 @@ class VulkanContext {
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  mutable std::mutex messages_mutex_;
   std::vector<std::string> messages_;
 };
 

@@ -8,6 +8,9 @@
 #include <cstdint>
 namespace sdfc::iface {
 using uint = std::uint32_t;
+struct vec4 {
+  float x, y, z, w;
+};
 #define SDFC_PUSH_CONSTANTS struct PushConstants
 #define SDFC_PUSH_INSTANCE
 #else
@@ -35,6 +38,12 @@ const uint kViewShaded = 0;    // Phong shading with shadows
 const uint kViewDistance = 1;  // no lighting: only t is written (the distance-field view)
 const uint kViewExhausted = 2; // shaded, with rays that ran out of steps in magenta
 const uint kViewNormal = 3;    // rgb = 0.5 * normal + 0.5 (the normal facing the ray's side), for checking normals
+const uint kViewSteps = 4;     // r = march steps of the primary ray (a heat map: where the scene is slow)
+// An instrumented build's counts (instrument_evaluations) as a heat map of
+// primitive evaluations per pixel. The shader shades as in kViewShaded, so the
+// count includes normals and shadow rays; only the host's picture differs.
+const uint kViewEvaluations = 5;
+const uint kViewCount = 6;
 
 const uint kMaxParameters = 16;
 
@@ -42,9 +51,17 @@ SDFC_PUSH_CONSTANTS {
   uint width;
   uint height;
   uint view_mode;
-  uint reserved;
+  // > 0: the camera below replaces the one baked into the shader (a viewer's
+  // orbit camera; tan of half the vertical field of view); 0: the scene's own.
+  float live_tan_half_fov;
   // The scene's live `param` values, by slot (the IR's Module::parameters).
   float params[kMaxParameters];
+  // The live camera, in the shader's (camera-relative) coordinates: unit
+  // screen-right, screen-up and forward vectors in xyz, the position's x, y
+  // and z in their w.
+  vec4 live_right;
+  vec4 live_up;
+  vec4 live_forward;
 } SDFC_PUSH_INSTANCE;
 
 #ifndef __cplusplus
@@ -55,7 +72,7 @@ layout(std430, binding = kOutputBinding) restrict buffer Output {
 #endif
 
 #ifdef __cplusplus
-static_assert(sizeof(PushConstants) == 80);  // within the 128 bytes every device offers
+static_assert(sizeof(PushConstants) == 128);  // the 128 bytes every device offers
 }  // namespace sdfc::iface
 #endif
 

@@ -26,6 +26,7 @@ layout(std430, binding = kSceneBinding) restrict readonly buffer Scene {
 #define kCameraRight (scene.header.camera_right.xyz)
 #define kCameraUp (scene.header.camera_up.xyz)
 #define kRaysMayStartInside true
+#define kLiveCamera true
 
 vec4 scene_vec4(uint word) { return uintBitsToFloat(scene.words[word]); }
 

@@ -10,6 +10,7 @@ packages=(
   libglm-dev libfmt-dev libcli11-dev nlohmann-json3-dev libstb-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libglfw3-dev libimgui-dev
+  xvfb xauth
 )
 
 missing=()

@@ -17,6 +17,10 @@ struct GlslOptions {
   // The camera is known to be outside every solid (driver/view_checks.h):
   // the march then needs no code for rays that start inside or on a surface.
   bool camera_outside = false;
+  // The shader takes the camera a viewer pushes (interface.h's live camera)
+  // instead of the baked one. Off, the camera stays constants the compiler
+  // folds into the march.
+  bool live_camera = false;
 };
 
 struct GlslShader {

@@ -129,7 +129,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   start = Clock::now();
   codegen::GlslShader shader = codegen::generate_shader(
       piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
-                     camera_certainly_outside(piped.module)});
+                     !options.camera_moves && camera_certainly_outside(piped.module), options.camera_moves});
   out.glsl = std::move(shader.text);
   // A scene table (large unions as data) travels like the interpreter's scene buffer.
   const auto* table_bytes = reinterpret_cast<const std::byte*>(shader.scene_table.data());

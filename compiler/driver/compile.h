@@ -26,6 +26,11 @@ struct CompileOptions {
   bool stop_after_glsl = false;              // skip glslang (for --emit glsl|ir)
   // The camera-relative pass (passes/camera_relative.h); off only to measure it.
   bool camera_relative = true;
+  // A viewer moves the camera: the shader reads it from the push constants
+  // (interface.h's live camera) and keeps the code for rays that start
+  // inside a solid, whatever the scene's own camera sees. (The interpreter's
+  // shader always does both.)
+  bool camera_moves = false;
   // Benchmarks: count primitive evaluations per pixel; the shader then writes
   // (count, 0, 0, t) instead of the shaded colour. See interface.h.
   bool instrument_evaluations = false;

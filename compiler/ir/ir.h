@@ -157,6 +157,7 @@ struct Camera {
   Vec3 target{0, 0, 0};
   Vec3 up{0, 1, 0};
   double fov_degrees = 60;  // vertical
+  friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 struct RenderSettings {

@@ -1,4 +1,4 @@
-#include "stats.h"
+#include "timing_stats.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <vector>
 
-namespace sdfc::bench {
+namespace sdfc::rt {
 namespace {
 
 double sorted_quantile(const std::vector<double>& sorted, double q) {
@@ -42,4 +42,4 @@ Summary summarize(std::span<const double> values) {
   return s;
 }
 
-}  // namespace sdfc::bench
+}  // namespace sdfc::rt

@@ -2,7 +2,7 @@
 #pragma once
 #include <span>
 
-namespace sdfc::bench {
+namespace sdfc::rt {
 
 struct Summary {
   int count = 0;
@@ -15,4 +15,4 @@ Summary summarize(std::span<const double> values);
 // The q-quantile (0 <= q <= 1) of `values`, same interpolation; NaN when empty.
 double quantile(std::span<const double> values, double q);
 
-}  // namespace sdfc::bench
+}  // namespace sdfc::rt

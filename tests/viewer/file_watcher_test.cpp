@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <poll.h>
+
+#include "file_watcher.h"
+#include "script.h"
+
+namespace sdfc::view {
+namespace {
+
+// poll() until the watcher reports or a second passes.
+bool changed_within_a_second(FileWatcher& watcher) {
+  pollfd fd{watcher.fd(), POLLIN, 0};
+  ::poll(&fd, 1, 1000);
+  return watcher.poll();
+}
+
+class FileWatcherTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("sdfview-watch-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    file_ = dir_ / "scene.sdf";
+    std::ofstream(file_) << "sphere { }\n";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_, file_;
+};
+
+TEST_F(FileWatcherTest, SeesEverySaveByRenameNotJustTheFirst) {
+  FileWatcher watcher(file_);
+  EXPECT_FALSE(watcher.poll());
+  for (int save = 0; save < 3; ++save) {
+    ASSERT_EQ(save_like_an_editor(file_, "box { }\n"), "");
+    EXPECT_TRUE(changed_within_a_second(watcher)) << "save " << save;
+    EXPECT_FALSE(watcher.poll()) << "a save is one change";
+  }
+}
+
+TEST_F(FileWatcherTest, SeesAnInPlaceWrite) {
+  FileWatcher watcher(file_);
+  std::ofstream(file_, std::ios::trunc) << "box { }\n";
+  EXPECT_TRUE(changed_within_a_second(watcher));
+}
+
+TEST_F(FileWatcherTest, IgnoresOtherFilesInTheDirectory) {
+  FileWatcher watcher(file_);
+  std::ofstream(dir_ / "other.sdf") << "box { }\n";
+  std::ofstream(dir_ / "scene.sdf.bak") << "box { }\n";
+  pollfd fd{watcher.fd(), POLLIN, 0};
+  ::poll(&fd, 1, 200);
+  EXPECT_FALSE(watcher.poll());
+}
+
+TEST_F(FileWatcherTest, AMissingDirectoryIsAnError) {
+  EXPECT_THROW(FileWatcher(dir_ / "no-such-dir" / "scene.sdf"), std::system_error);
+}
+
+}  // namespace
+}  // namespace sdfc::view

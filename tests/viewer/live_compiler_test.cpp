@@ -1,0 +1,160 @@
+// The compile thread against lavapipe with the validation layer: what it
+// posts for a first read, a broken save, a fix and a half-written file, and
+// that its shader with the live camera at the scene's camera draws what the
+// baked shader draws.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "live_compiler.h"
+#include "orbit_camera.h"
+#include "renderer.h"
+#include "script.h"
+#include "interface.h"
+#include "validated_test.h"
+
+namespace sdfc::view {
+namespace {
+
+constexpr const char* kScene = R"(camera { position 0 1.5 -4; target 0 0.5 0; fov 50 }
+directional_light { direction -0.5 -1 0.3; shadows on }
+param radius { default 0.6; min 0.2; max 1.0 }
+plane { }
+sphere { position 0 0.6 0; radius radius }
+)";
+
+class LiveCompilerTest : public rt::test::ValidatedTest {
+ protected:
+  void SetUp() override {
+    ValidatedTest::SetUp();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("sdfview-live-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    file_ = dir_ / "scene.sdf";
+    std::ofstream(file_) << kScene;
+  }
+  void TearDown() override {
+    std::filesystem::remove_all(dir_);
+    ValidatedTest::TearDown();
+  }
+  // Results until one for `generation` of `kind` (or any failure of it) arrives; 60 s at most.
+  std::vector<CompiledScene> wait_for(LiveCompiler& compiler, std::uint64_t generation, ShaderKind kind) {
+    std::vector<CompiledScene> all;
+    const auto deadline = Clock::now() + std::chrono::seconds(60);
+    while (Clock::now() < deadline) {
+      for (CompiledScene& r : compiler.take_results()) {
+        const bool done = r.generation == generation && (r.kind == kind || !r.ok);
+        all.push_back(std::move(r));
+        if (done) return all;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ADD_FAILURE() << "no result for version " << generation;
+    return all;
+  }
+  std::filesystem::path dir_, file_;
+};
+
+TEST_F(LiveCompilerTest, PreviewThenSpecializedThenErrorsThenRecovery) {
+  LiveCompiler compiler(context(), file_);
+  std::vector<CompiledScene> first = wait_for(compiler, 1, ShaderKind::Specialized);
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_EQ(first[0].kind, ShaderKind::Interpreter);
+  EXPECT_EQ(first[1].kind, ShaderKind::Specialized);
+  for (const CompiledScene& r : first) {
+    EXPECT_TRUE(r.ok) << r.diagnostics;
+    ASSERT_TRUE(r.module && r.pipeline);
+    EXPECT_EQ(r.module->parameters.size(), 1u);
+  }
+  EXPECT_FALSE(first[0].scene_buffer.empty()) << "the interpreter reads the scene from a buffer";
+  EXPECT_EQ(compiler.compiles_started(), 2u);
+
+  ASSERT_EQ(save_like_an_editor(file_, "plane { }\nsphere { radius -1 }\n"), "");
+  std::vector<CompiledScene> broken = wait_for(compiler, 2, ShaderKind::Interpreter);
+  ASSERT_FALSE(broken.empty());
+  EXPECT_FALSE(broken.back().ok);
+  EXPECT_NE(broken.back().diagnostics.find("scene.sdf:2:17: error:"), std::string::npos) << broken.back().diagnostics;
+  EXPECT_FALSE(broken.back().pipeline);
+
+  ASSERT_EQ(save_like_an_editor(file_, kScene), "");
+  std::vector<CompiledScene> fixed = wait_for(compiler, 3, ShaderKind::Specialized);
+  EXPECT_TRUE(fixed.back().ok) << fixed.back().diagnostics;
+
+  // A save caught half-way is one more failed compile, never a crash.
+  std::ofstream(file_, std::ios::trunc) << std::string(kScene).substr(0, 70);
+  std::vector<CompiledScene> half = wait_for(compiler, 4, ShaderKind::Specialized);
+  EXPECT_FALSE(half.back().ok);
+  EXPECT_NE(half.back().diagnostics.find("error:"), std::string::npos);
+}
+
+TEST_F(LiveCompilerTest, WithoutPreviewOnlyTheSpecializedShader) {
+  LiveCompiler compiler(context(), file_, /*preview=*/false);
+  std::vector<CompiledScene> first = wait_for(compiler, 1, ShaderKind::Specialized);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_TRUE(first[0].ok) << first[0].diagnostics;
+  EXPECT_EQ(compiler.compiles_started(), 1u);
+}
+
+TEST_F(LiveCompilerTest, InstrumentedOnRequest) {
+  LiveCompiler compiler(context(), file_, /*preview=*/false);
+  wait_for(compiler, 1, ShaderKind::Specialized);
+  compiler.request(true);
+  std::vector<CompiledScene> again = wait_for(compiler, 2, ShaderKind::Specialized);
+  ASSERT_TRUE(again.back().ok) << again.back().diagnostics;
+  EXPECT_TRUE(again.back().instrumented);
+  rt::Renderer renderer(context(), *again.back().pipeline, again.back().scene_buffer);
+  const rt::Frame frame = renderer.render(32, 24, iface::kViewShaded);
+  float most = 0;
+  for (std::size_t i = 0; i < frame.pixels.size(); i += 4) most = std::max(most, frame.pixels[i]);
+  EXPECT_GE(most, 2.0f) << "every pixel that marches counts at least one evaluation per step";
+}
+
+// The viewer's shader with the live camera placed at the scene's camera draws
+// what sdfr's baked shader draws; a turned camera draws something else.
+TEST_F(LiveCompilerTest, LiveCameraAtTheSceneCameraMatchesTheBakedCamera) {
+  LiveCompiler compiler(context(), file_, /*preview=*/true);
+  std::vector<CompiledScene> results = wait_for(compiler, 1, ShaderKind::Specialized);
+  CompileOutput baked = compile_source("scene.sdf", kScene, {});
+  ASSERT_TRUE(baked.ok) << baked.diagnostics;
+  const rt::ComputePipeline baked_pipeline(context(), baked.spirv);
+  rt::Renderer baked_renderer(context(), baked_pipeline);
+  baked_renderer.set_parameters(std::vector<float>{0.6f});
+  const rt::Frame expected = baked_renderer.render(64, 48, iface::kViewShaded);
+
+  for (const CompiledScene& r : results) {
+    ASSERT_TRUE(r.ok) << r.diagnostics;
+    rt::Renderer renderer(context(), *r.pipeline, r.scene_buffer);
+    renderer.set_parameters(std::vector<float>{0.6f});
+    const ir::Camera world{{r.module->camera.position.x + r.module->world_origin.x,
+                            r.module->camera.position.y + r.module->world_origin.y,
+                            r.module->camera.position.z + r.module->world_origin.z},
+                           {r.module->camera.target.x + r.module->world_origin.x,
+                            r.module->camera.target.y + r.module->world_origin.y,
+                            r.module->camera.target.z + r.module->world_origin.z},
+                           r.module->camera.up,
+                           r.module->camera.fov_degrees};
+    renderer.set_camera(live_camera(world, r.module->world_origin));
+    const rt::Frame live = renderer.render(64, 48, iface::kViewShaded);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < live.pixels.size(); ++i)
+      if (std::abs(live.pixels[i] - expected.pixels[i]) > 2e-3f * std::max(1.0f, std::abs(expected.pixels[i]))) ++differ;
+    // Tolerance: 0.2 % relative per float; the interpreter evaluates the same
+    // formulas in another order, so a few silhouette floats may differ.
+    EXPECT_LE(differ, live.pixels.size() / 200) << shader_kind_name(r.kind) << ": " << differ << " floats differ";
+
+    OrbitCamera turned(world);
+    turned.orbit(180, 0);
+    renderer.set_camera(live_camera(turned.camera(), r.module->world_origin));
+    const rt::Frame other = renderer.render(64, 48, iface::kViewShaded);
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < other.pixels.size(); ++i)
+      if (std::abs(other.pixels[i] - expected.pixels[i]) > 1e-2f) ++changed;
+    EXPECT_GT(changed, other.pixels.size() / 20) << "the pushed camera must move the view";
+  }
+}
+
+}  // namespace
+}  // namespace sdfc::view

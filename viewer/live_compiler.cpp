@@ -1,0 +1,218 @@
+#include "live_compiler.h"
+
+#include <cerrno>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include "file_watcher.h"
+
+namespace sdfc::view {
+
+const char* shader_kind_name(ShaderKind kind) {
+  return kind == ShaderKind::Interpreter ? "interpreter (preview)" : "specialized";
+}
+
+namespace {
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::optional<std::string> read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+LiveCompiler::LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview,
+                           bool optimize)
+    : context_(context), file_(std::move(file)), preview_(preview), optimize_(optimize) {
+  wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (wake_fd_ < 0) throw std::system_error(errno, std::generic_category(), "eventfd");
+  thread_ = std::thread([this] { run(); });
+}
+
+LiveCompiler::~LiveCompiler() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = write(wake_fd_, &one, sizeof one);
+  thread_.join();
+  close(wake_fd_);
+}
+
+std::vector<CompiledScene> LiveCompiler::take_results() {
+  const std::lock_guard lock(mutex_);
+  return std::exchange(results_, {});
+}
+
+void LiveCompiler::request(bool instrumented) {
+  {
+    const std::lock_guard lock(mutex_);
+    requested_ = true;
+    instrumented_ = instrumented;
+    busy_ = true;
+  }
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = write(wake_fd_, &one, sizeof one);
+}
+
+void LiveCompiler::set_parameter_values(std::map<std::string, double> values) {
+  const std::lock_guard lock(mutex_);
+  parameter_values_ = std::move(values);
+}
+
+void LiveCompiler::post(CompiledScene result) {
+  result.diagnostics = std::exchange(watch_warning_, {}) + result.diagnostics;
+  const std::lock_guard lock(mutex_);
+  results_.push_back(std::move(result));
+}
+
+bool LiveCompiler::superseded() {
+  pollfd fds[2] = {{wake_fd_, POLLIN, 0}, {watcher_ ? watcher_->fd() : -1, POLLIN, 0}};
+  if (::poll(fds, 2, 0) > 0) return true;
+  const std::lock_guard lock(mutex_);
+  return requested_ || stop_;
+}
+
+void LiveCompiler::run() {
+  // A watcher that cannot start (the directory vanished) still leaves the
+  // first compile and requests working.
+  try {
+    watcher_.emplace(file_);
+  } catch (const std::system_error& e) {
+    watch_warning_ = fmt::format("sdfview: warning: edits will not be seen: {}\n", e.what());
+  }
+  std::uint64_t generation = 0;
+  for (;;) {
+    bool instrumented = false;
+    {
+      const std::lock_guard lock(mutex_);
+      if (stop_) return;
+      instrumented = instrumented_;
+      if (requested_) {
+        requested_ = false;
+        busy_ = true;
+        compile(++generation, Clock::now(), instrumented);
+        continue;
+      }
+    }
+    busy_ = false;
+    pollfd fds[2] = {{wake_fd_, POLLIN, 0}, {watcher_ ? watcher_->fd() : -1, POLLIN, 0}};
+    if (::poll(fds, 2, -1) < 0 && errno != EINTR) return;
+    std::uint64_t drained = 0;
+    while (read(wake_fd_, &drained, sizeof drained) > 0) {
+    }
+    if (watcher_ && watcher_->poll()) {
+      const std::lock_guard lock(mutex_);
+      requested_ = true;
+    }
+  }
+}
+
+// Called with mutex_ held; releases it while compiling.
+void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented) {
+  std::map<std::string, double> values = parameter_values_;
+  mutex_.unlock();
+  struct Relock {
+    std::mutex& m;
+    ~Relock() { m.lock(); }
+  } relock{mutex_};
+
+  CompiledScene base;
+  base.generation = generation;
+  base.instrumented = instrumented;
+  base.changed_at = changed_at;
+  const std::optional<std::string> source = read_file(file_);
+  if (!source) {
+    base.diagnostics = fmt::format("sdfview: error: cannot read '{}'\n", file_.string());
+    post(std::move(base));
+    return;
+  }
+
+  CompileOptions options;
+  options.optimize = optimize_;
+  options.camera_moves = true;
+  options.instrument_evaluations = instrumented;
+
+  if (preview_) {
+    ++compiles_started_;
+    CompileOptions interpret = options;
+    interpret.backend = Backend::Interpret;
+    for (const auto& [name, value] : values) interpret.parameter_values.push_back(fmt::format("{}={}", name, value));
+    CompileOutput out = compile_source(file_.string(), *source, interpret);
+    if (!out.ok && !interpret.parameter_values.empty()) {
+      // The edit renamed a parameter or narrowed its range: its defaults, then.
+      interpret.parameter_values.clear();
+      out = compile_source(file_.string(), *source, interpret);
+    }
+    CompiledScene preview = base;
+    preview.kind = ShaderKind::Interpreter;
+    preview.ok = out.ok;
+    preview.diagnostics = out.diagnostics;
+    preview.timings = out.timings;
+    if (out.ok) {
+      try {
+        preview.pipeline = interpreter_pipeline(out.spirv, instrumented, preview.pipeline_ms);
+        preview.module = std::move(out.module);
+        preview.scene_buffer = std::move(out.scene_buffer);
+      } catch (const std::exception& e) {
+        preview.ok = false;
+        preview.diagnostics += fmt::format("sdfview: error: the interpreter pipeline: {}\n", e.what());
+      }
+    }
+    const bool failed = !preview.ok;
+    post(std::move(preview));
+    // The specialized compile reads the same text: it fails the same way.
+    if (failed || superseded()) return;
+  }
+
+  ++compiles_started_;
+  CompileOutput out = compile_source(file_.string(), *source, options);
+  CompiledScene specialized = base;
+  specialized.kind = ShaderKind::Specialized;
+  specialized.ok = out.ok;
+  specialized.diagnostics = out.diagnostics;
+  specialized.timings = out.timings;
+  if (out.ok) {
+    if (superseded()) return;  // a newer version is waiting: skip the pipeline
+    try {
+      const auto start = Clock::now();
+      specialized.pipeline = std::make_shared<const rt::ComputePipeline>(context_, out.spirv,
+                                                                         rt::bindings_for(out.scene_buffer));
+      specialized.pipeline_ms = ms_since(start);
+      specialized.module = std::move(out.module);
+      specialized.scene_buffer = std::move(out.scene_buffer);
+    } catch (const std::exception& e) {
+      specialized.ok = false;
+      specialized.diagnostics += fmt::format("sdfview: error: pipeline creation failed: {}\n", e.what());
+    }
+  }
+  post(std::move(specialized));
+}
+
+std::shared_ptr<const rt::ComputePipeline> LiveCompiler::interpreter_pipeline(const std::vector<std::uint32_t>& spirv,
+                                                                              bool instrumented, double& created_ms) {
+  std::shared_ptr<const rt::ComputePipeline>& cached = interpreter_[instrumented ? 1 : 0];
+  created_ms = 0;
+  if (!cached) {
+    const auto start = Clock::now();
+    cached = std::make_shared<const rt::ComputePipeline>(context_, spirv, rt::PipelineBindings::OutputAndScene);
+    created_ms = ms_since(start);
+  }
+  return cached;
+}
+
+}  // namespace sdfc::view

@@ -1,0 +1,50 @@
+// The viewer's camera: it orbits, pans and zooms about a target point, in
+// world coordinates (double), and starts as the scene file's camera. The
+// shader gets it as a live camera (interface.h) in its camera-relative
+// coordinates, through the one camera model of ir/camera_rays.h.
+#pragma once
+#include <optional>
+
+#include <glm/vec3.hpp>
+
+#include "analysis/bounds.h"
+#include "ir/ir.h"
+#include "renderer.h"
+
+namespace sdfc::view {
+
+class OrbitCamera {
+ public:
+  explicit OrbitCamera(const ir::Camera& start);
+
+  // Turns about the target: `yaw` about the up axis, `pitch` towards it
+  // (degrees; the pitch stops short of the poles).
+  void orbit(double yaw_degrees, double pitch_degrees);
+  // Moves target and eye sideways, in units of the view's height at the target.
+  void pan(double right, double up);
+  // Divides the distance to the target by `factor` (> 1 moves closer).
+  void zoom(double factor);
+  // Moves eye and target along the view (WASD fly), in units of the distance.
+  void fly(double forward, double right);
+  // Looks at the whole of `sphere` (world coordinates) from the current direction.
+  void frame(const analysis::BoundingSphere& sphere);
+
+  ir::Camera camera() const;
+
+ private:
+  glm::dvec3 target_;
+  glm::dvec3 offset_;  // eye - target
+  glm::dvec3 up_;      // unit
+  double fov_degrees_;
+};
+
+// `camera` (world coordinates) as the shader's live camera: shifted into the
+// module's camera-relative coordinates (Module::world_origin).
+rt::LiveCamera live_camera(const ir::Camera& camera, const ir::Vec3& world_origin);
+
+// The world-space sphere around everything bounded in the scene: through the
+// root's unions, so an infinite ground plane does not make it unbounded;
+// nullopt when nothing is bounded.
+std::optional<analysis::BoundingSphere> scene_extent(const ir::Module& module);
+
+}  // namespace sdfc::view

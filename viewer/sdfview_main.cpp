@@ -1,0 +1,55 @@
+// sdfview: the hot-reload viewer. Only parses flags; the viewer is sdfc_viewer.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "image_output.h"
+#include "viewer.h"
+#include "vulkan_context.h"
+
+int main(int argc, char** argv) {
+  sdfc::view::ViewerOptions options;
+  std::string size = "960x720";
+  std::string device = "auto";
+  std::string script, screenshot, latency_json;
+  bool no_preview = false;
+  int opt_level = 1;
+
+  CLI::App app{"Shows a signed-distance scene and redraws it whenever the file is saved."};
+  app.add_option("scene", options.scene, "scene.sdf")->required()->check(CLI::ExistingFile);
+  app.add_option("--size", size, "window (or offscreen image) size WxH")->capture_default_str();
+  app.add_option("--view", options.view, std::string(sdfc::rt::kViewModeNames))->capture_default_str();
+  app.add_option("--script", script, "run the steps in this file (see README: Live editing)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--screenshot", screenshot, "write the view as a PNG once the specialized shader shows, then quit");
+  app.add_flag("--offscreen", options.offscreen, "no window: render into an image (with --script or --screenshot)");
+  app.add_option("--latency-json", latency_json, "write the edit-to-frame latencies as JSON on quitting");
+  app.add_flag("--no-preview", no_preview, "do not show the interpreter while the specialized shader compiles");
+  app.add_option("-O", opt_level, "-O0: no IR passes, no spirv-opt")->capture_default_str()->check(CLI::Range(0, 1));
+  app.add_option("--device", device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+  app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 3");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+
+  const auto x = size.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(size);
+    options.width = static_cast<std::uint32_t>(std::stoul(size.substr(0, x)));
+    options.height = static_cast<std::uint32_t>(std::stoul(size.substr(x + 1)));
+    if (options.width == 0 || options.height == 0) throw std::invalid_argument(size);
+  } catch (const std::exception&) {
+    fmt::print(stderr, "sdfview: error: --size must be WxH with positive integers (got '{}')\n", size);
+    return 1;
+  }
+  if (!script.empty()) options.script = script;
+  if (!screenshot.empty()) options.screenshot = screenshot;
+  if (!latency_json.empty()) options.latency_json = latency_json;
+  options.preview = !no_preview;
+  options.optimize = opt_level > 0;
+  options.device = *sdfc::rt::parse_device_preference(device);
+  return sdfc::view::run_viewer(options);
+}

@@ -1,0 +1,36 @@
+// The viewer: a window (or an offscreen image) that shows the scene file as
+// it is saved. See README.md ("Live editing") for what a user does with it.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "vulkan_context.h"
+
+namespace sdfc::view {
+
+struct ViewerOptions {
+  std::filesystem::path scene;
+  std::uint32_t width = 960, height = 720;
+  // No window: render into an image only (machines without a display; the
+  // script and --screenshot still work).
+  bool offscreen = false;
+  std::optional<std::filesystem::path> script;
+  // Write the view as a PNG once the specialized shader shows, then quit.
+  std::optional<std::filesystem::path> screenshot;
+  // Edit latencies as JSON when the viewer quits (the table goes to stdout).
+  std::optional<std::filesystem::path> latency_json;
+  std::string view = "shaded";
+  bool preview = true;  // show the interpreter while the specialized shader compiles
+  bool optimize = true;
+  rt::DevicePreference device = rt::DevicePreference::Auto;
+  bool validation = false;
+};
+
+// Runs until the window closes, the script quits or the screenshot is
+// written. Returns the exit status: 0, 1 for a failed script step or
+// screenshot, 2 for a Vulkan or window failure, 3 for validation messages.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace sdfc::view
