@@ -61,6 +61,7 @@ struct Options {
   int compile_repetitions = 3;
   bool quick = false;
   bool validation = false;
+  bool scenes_only = false;  // --write-scenes: the .sdf files, nothing measured
 };
 
 // --quick: small images, few frames, one compile each; explicit flags still win.
@@ -403,6 +404,10 @@ int run(const Options& options) {
       fmt::print(stderr, "error: {}\n", message);
       return kUserError;
     }
+  if (options.scenes_only) {
+    fmt::print("wrote {} scene(s) to {}\n", scenes.size(), (options.out / "scenes").string());
+    return kOk;
+  }
 
   const rt::VulkanContext context(
       {.device = *rt::parse_device_preference(options.device), .validation = options.validation});
@@ -500,6 +505,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", options.quick,
                fmt::format("smoke run: sizes {}, {} warm-up + {} frames, {} compile, scenes {} (explicit flags win)",
                            kQuickSizes, kQuickWarmup, kQuickFrames, kQuickCompileRepetitions, kQuickScenes));
+  app.add_flag("--write-scenes", options.scenes_only,
+               "only write the scenes' .sdf files to OUT/scenes (for other benchmarks, e.g. bench/viewer-latency.sh)");
   app.add_flag("--validation", options.validation,
                "enable the Khronos validation layer; any message makes the exit code 3");
 

@@ -40,6 +40,7 @@ EditLatency& LatencyLog::entry(const CompiledScene& scene) {
 }
 
 void LatencyLog::shown(const CompiledScene& scene, Clock::time_point shown_at) {
+  if (!scene.from_save) return;  // the first read or an instrumented rebuild: no edit to time
   EditLatency& e = entry(scene);
   double& field = scene.kind == ShaderKind::Interpreter ? e.to_preview_ms : e.to_specialized_ms;
   if (field < 0) field = ms_between(e.saved_at, shown_at);
@@ -48,13 +49,17 @@ void LatencyLog::shown(const CompiledScene& scene, Clock::time_point shown_at) {
 std::string LatencyLog::table() const {
   std::string out = fmt::format("{:<34} {:>6} {:>9} {:>9} {:>9}\n", "save -> first frame showing it", "edits",
                                 "p50 ms", "p95 ms", "max ms");
-  auto row = [&](const char* name, const std::vector<double>& values) {
+  auto row = [](const char* name, const std::vector<double>& values) {
     if (values.empty()) return fmt::format("{:<34} {:>6}\n", name, 0);
     return fmt::format("{:<34} {:>6} {:>9.1f} {:>9.1f} {:>9.1f}\n", name, values.size(), rt::quantile(values, 0.5),
                        rt::quantile(values, 0.95), *std::ranges::max_element(values));
   };
   out += row("interpreter preview", samples(edits_, &EditLatency::to_preview_ms));
   out += row("specialized shader", samples(edits_, &EditLatency::to_specialized_ms));
+  out += fmt::format("{:<34} {:>6} {:>9} {:>9} {:>9}\n", "render loop frame time", "frames", "p50 ms", "p95 ms",
+                     "max ms");
+  out += row("  no compile running", idle_frames_ms_);
+  out += row("  while compiling", compiling_frames_ms_);
   return out;
 }
 
@@ -68,6 +73,11 @@ std::string LatencyLog::json() const {
                 {"p95_ms", values.empty() ? 0.0 : rt::quantile(values, 0.95)},
                 {"samples_ms", values}};
   }
+  for (const auto& [which, values] : {std::pair{"frames_idle", &idle_frames_ms_},
+                                      std::pair{"frames_compiling", &compiling_frames_ms_}})
+    j[which] = {{"frames", values->size()},
+                {"p50_ms", values->empty() ? 0.0 : rt::quantile(*values, 0.5)},
+                {"p95_ms", values->empty() ? 0.0 : rt::quantile(*values, 0.95)}};
   return j.dump(2) + "\n";
 }
 

@@ -105,7 +105,7 @@ void LiveCompiler::run() {
       if (requested_) {
         requested_ = false;
         busy_ = true;
-        compile(++generation, Clock::now(), instrumented);
+        compile(++generation, Clock::now(), instrumented, std::exchange(saved_, false));
         continue;
       }
     }
@@ -118,12 +118,14 @@ void LiveCompiler::run() {
     if (watcher_ && watcher_->poll()) {
       const std::lock_guard lock(mutex_);
       requested_ = true;
+      saved_ = true;
     }
   }
 }
 
 // Called with mutex_ held; releases it while compiling.
-void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented) {
+void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented,
+                           bool from_save) {
   std::map<std::string, double> values = parameter_values_;
   mutex_.unlock();
   struct Relock {
@@ -135,6 +137,7 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
   base.generation = generation;
   base.instrumented = instrumented;
   base.changed_at = changed_at;
+  base.from_save = from_save;
   const std::optional<std::string> source = read_file(file_);
   if (!source) {
     base.diagnostics = fmt::format("sdfview: error: cannot read '{}'\n", file_.string());

@@ -40,6 +40,7 @@ struct CompiledScene {
   ShaderKind kind = ShaderKind::Specialized;
   bool instrumented = false;     // counts evaluations (the evaluations view)
   Clock::time_point changed_at;  // when the compile thread saw the save
+  bool from_save = false;        // a save started it (not the first read or a request)
   bool ok = false;
   std::string diagnostics;       // rendered, clang style; warnings too when ok
   // The rest only when ok.
@@ -76,7 +77,7 @@ class LiveCompiler {
 
  private:
   void run();
-  void compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented);
+  void compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented, bool from_save);
   // True when a newer save or request is waiting: the current compile is stale.
   bool superseded();
   std::shared_ptr<const rt::ComputePipeline> interpreter_pipeline(const std::vector<std::uint32_t>& spirv,
@@ -92,6 +93,7 @@ class LiveCompiler {
   std::vector<CompiledScene> results_;
   std::map<std::string, double> parameter_values_;
   bool requested_ = true;             // compile the first version at once
+  bool saved_ = false;                // the request came from a save
   bool instrumented_ = false;
   bool stop_ = false;
 

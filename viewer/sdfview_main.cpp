@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   std::string size = "960x720";
   std::string device = "auto";
   std::string script, screenshot, latency_json;
-  bool no_preview = false;
+  std::string preview = "auto";
   int opt_level = 1;
 
   CLI::App app{"Shows a signed-distance scene and redraws it whenever the file is saved."};
@@ -23,7 +23,10 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot", screenshot, "write the view as a PNG once the specialized shader shows, then quit");
   app.add_flag("--offscreen", options.offscreen, "no window: render into an image (with --script or --screenshot)");
   app.add_option("--latency-json", latency_json, "write the edit-to-frame latencies as JSON on quitting");
-  app.add_flag("--no-preview", no_preview, "do not show the interpreter while the specialized shader compiles");
+  app.add_option("--preview", preview,
+                 "auto | on | off: show the interpreter while the specialized shader compiles (auto: on GPUs only)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   app.add_option("-O", opt_level, "-O0: no IR passes, no spirv-opt")->capture_default_str()->check(CLI::Range(0, 1));
   app.add_option("--device", device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
       ->capture_default_str()
@@ -48,7 +51,9 @@ int main(int argc, char** argv) {
   if (!script.empty()) options.script = script;
   if (!screenshot.empty()) options.screenshot = screenshot;
   if (!latency_json.empty()) options.latency_json = latency_json;
-  options.preview = !no_preview;
+  options.preview = preview == "on"    ? sdfc::view::Preview::On
+                    : preview == "off" ? sdfc::view::Preview::Off
+                                       : sdfc::view::Preview::Auto;
   options.optimize = opt_level > 0;
   options.device = *sdfc::rt::parse_device_preference(device);
   return sdfc::view::run_viewer(options);

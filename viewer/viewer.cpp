@@ -112,6 +112,7 @@ class Viewer {
   rt::Rgba8Image picture_;
   std::uint32_t display_view_ = iface::kViewShaded;
   double frame_ms_ = 0;
+  double render_ms_ = 0, picture_ms_ = 0, present_ms_ = 0;  // the parts of a frame, wall clock
   std::uint64_t frames_ = 0;
   std::uint64_t screenshots_ = 0;
 
@@ -151,7 +152,12 @@ Viewer::Viewer(const ViewerOptions& options)
     swapchain_ = std::make_unique<Swapchain>(*context_, w, h);
     overlay_ = std::make_unique<Overlay>(*context_, *window_, *swapchain_);
   }
-  compiler_ = std::make_unique<LiveCompiler>(*context_, options.scene, options.preview, options.optimize);
+  // The interpreter is slow on CPU devices (lavapipe runs both sides of its
+  // switch for every lane): there a preview frame took longer than the
+  // specialized compile (bench/results/lavapipe-viewer), so auto skips it.
+  const bool preview = options.preview == Preview::On || (options.preview == Preview::Auto && !context_->is_cpu());
+  fmt::print("preview: {}\n", preview ? "interpreter, then the specialized shader" : "none (the specialized shader only)");
+  compiler_ = std::make_unique<LiveCompiler>(*context_, options.scene, preview, options.optimize);
   if (controls_.view == iface::kViewEvaluations) compiler_->request(true);
 }
 
@@ -187,6 +193,7 @@ void Viewer::install(CompiledScene scene) {
   meta.generation = showing_->scene.generation;
   meta.kind = showing_->scene.kind;
   meta.changed_at = showing_->scene.changed_at;
+  meta.from_save = showing_->scene.from_save;
   installed_since_present_.push_back(meta);
 }
 
@@ -308,8 +315,12 @@ void Viewer::render_and_present() {
     rt::Renderer& renderer = *showing_->renderer;
     renderer.set_parameters(controls_.parameters);
     renderer.set_camera(live_camera(camera_->camera(), showing_->scene.module->world_origin));
+    const Clock::time_point render_start = Clock::now();
     frame_ = renderer.render(width, height, shader_view, 1, true);
+    render_ms_ = ms_since(render_start);
+    const Clock::time_point picture_start = Clock::now();
     picture_ = rt::to_rgba8(frame_, display_view_);
+    picture_ms_ = ms_since(picture_start);
     ++frames_;
   }
   for (std::size_t i = 0; i < controls_.parameters.size(); ++i)
@@ -327,6 +338,9 @@ void Viewer::render_and_present() {
     facts.compiling = compiler_->busy();
     facts.gpu_ms = frame_.gpu_ms.empty() ? 0 : frame_.gpu_ms.back();
     facts.frame_ms = frame_ms_;
+    facts.render_ms = render_ms_;
+    facts.picture_ms = picture_ms_;
+    facts.present_ms = present_ms_;
     facts.width = frame_.width;
     facts.height = frame_.height;
     if (showing_) {
@@ -347,7 +361,10 @@ void Viewer::render_and_present() {
       controls_.view = view_before;
       set_view(chosen);
     }
-    if (!swapchain_->present(picture_, [&](VkCommandBuffer cmd) { overlay_->record(cmd); })) {
+    const Clock::time_point present_start = Clock::now();
+    const bool presented = swapchain_->present(picture_, [&](VkCommandBuffer cmd) { overlay_->record(cmd); });
+    present_ms_ = ms_since(present_start);
+    if (!presented) {
       std::uint32_t w = 0, h = 0;
       window_->framebuffer_size(w, h);
       swapchain_->recreate(w, h);
@@ -399,6 +416,9 @@ void Viewer::write_status(const std::filesystem::path& path) const {
   j["frames"] = frames_;
   j["gpu_ms"] = frame_.gpu_ms.empty() ? 0.0 : frame_.gpu_ms.back();
   j["frame_ms"] = frame_ms_;
+  j["render_ms"] = render_ms_;
+  j["picture_ms"] = picture_ms_;
+  j["present_ms"] = present_ms_;
   j["exhausted_primary"] = frame_.exhausted_primary;
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, choice] : parameter_choices_) params[name] = choice.value;
@@ -545,6 +565,7 @@ int Viewer::run() {
     }
     if (!showing_) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // nothing to draw yet
     frame_ms_ = ms_since(start);
+    if (showing_) latency_.frame(frame_ms_, compiler_->busy());
   }
   if (!latency_.edits().empty()) {
     fmt::print("{}", latency_.table());

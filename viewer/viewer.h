@@ -10,6 +10,9 @@
 
 namespace sdfc::view {
 
+// Whether to show the interpreter while the specialized shader compiles.
+enum class Preview { Auto, On, Off };  // Auto: on for GPUs, off for CPU devices
+
 struct ViewerOptions {
   std::filesystem::path scene;
   std::uint32_t width = 960, height = 720;
@@ -22,7 +25,7 @@ struct ViewerOptions {
   // Edit latencies as JSON when the viewer quits (the table goes to stdout).
   std::optional<std::filesystem::path> latency_json;
   std::string view = "shaded";
-  bool preview = true;  // show the interpreter while the specialized shader compiles
+  Preview preview = Preview::Auto;
   bool optimize = true;
   rt::DevicePreference device = rt::DevicePreference::Auto;
   bool validation = false;
