@@ -33,8 +33,10 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
-scenes=$(for n in $counts; do printf 'grid%s,' "$n"; done)
-"$bench" --write-scenes --scenes "${scenes%,}" --out "$out" >/dev/null
+# The scenes from sdfc-bench, unless OUT/scenes holds them already (a machine
+# that carries only sdfview).
+scenes=$(for n in $counts; do [ -f "$out/scenes/grid$n.sdf" ] || printf 'grid%s,' "$n"; done)
+[ -z "$scenes" ] || "$bench" --write-scenes --scenes "${scenes%,}" --out "$out" >/dev/null
 
 for n in $counts; do
   dir="$out/grid$n"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -40,6 +41,24 @@ namespace {
 constexpr std::string_view kViewNames[] = {"shaded", "distance", "exhausted", "normal", "steps", "evaluations"};
 static_assert(std::size(kViewNames) == iface::kViewCount);
 }  // namespace
+
+namespace {
+std::optional<std::uint32_t> parse_positive(std::string_view text) {
+  std::uint32_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value == 0) return std::nullopt;
+  return value;
+}
+}  // namespace
+
+std::optional<ImageSize> parse_image_size(std::string_view text) {
+  const auto x = text.find('x');
+  if (x == std::string_view::npos) return std::nullopt;
+  const auto width = parse_positive(text.substr(0, x));
+  const auto height = parse_positive(text.substr(x + 1));
+  if (!width || !height) return std::nullopt;
+  return ImageSize{*width, *height};
+}
 
 std::optional<std::uint32_t> parse_view_mode(std::string_view name) {
   for (std::uint32_t i = 0; i < iface::kViewCount; ++i)

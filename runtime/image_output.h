@@ -21,6 +21,13 @@ std::optional<std::uint32_t> parse_view_mode(std::string_view name);
 std::string_view view_mode_name(std::uint32_t view_mode);
 inline constexpr std::string_view kViewModeNames = "shaded, distance, exhausted, normal, steps or evaluations";
 
+struct ImageSize {
+  std::uint32_t width;
+  std::uint32_t height;
+};
+// "WxH" with both positive, e.g. "640x480" (--size of sdfr and sdfview).
+std::optional<ImageSize> parse_image_size(std::string_view text);
+
 struct Rgba8Image {
   std::uint32_t width = 0;
   std::uint32_t height = 0;

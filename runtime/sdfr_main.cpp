@@ -50,29 +50,6 @@ struct Options {
   std::vector<std::string> parameter_values;  // --param NAME=VALUE
 };
 
-struct ImageSize {
-  std::uint32_t width;
-  std::uint32_t height;
-};
-
-std::optional<std::uint32_t> parse_positive(std::string_view text) {
-  std::uint32_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || value == 0) return std::nullopt;
-  return value;
-}
-
-// "WxH" with both positive, e.g. "640x480".
-std::optional<ImageSize> parse_size(std::string_view text) {
-  const auto x = text.find('x');
-  if (x == std::string_view::npos) return std::nullopt;
-  const auto width = parse_positive(text.substr(0, x));
-  const auto height = parse_positive(text.substr(x + 1));
-  if (!width || !height) return std::nullopt;
-  return ImageSize{*width, *height};
-}
-
-
 // A CLI11 check from one of the parse_* functions: "" when it accepts the text.
 template <typename Parse>
 CLI::Validator accepted_by(Parse parse, std::string expected) {
@@ -160,7 +137,7 @@ std::optional<Shader> load_shader(const Options& options) {
 
 // Pipeline and renderer live only inside this function, so that any validation
 // messages their destruction triggers are recorded before the caller checks.
-int render_to_png(const rt::VulkanContext& context, const Shader& shader, const Options& options, ImageSize size) {
+int render_to_png(const rt::VulkanContext& context, const Shader& shader, const Options& options, rt::ImageSize size) {
   const rt::ComputePipeline pipeline(context, shader.spirv, rt::bindings_for(shader.scene_buffer));
   fmt::print("pipeline creation: {:.3f} ms\n", pipeline.creation_ms());
 
@@ -199,7 +176,7 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
 
 
 int run(const Options& options) {
-  const ImageSize size = *parse_size(options.size);  // validated by CLI11
+  const rt::ImageSize size = *rt::parse_image_size(options.size);  // validated by CLI11
   const std::optional<Shader> shader = load_shader(options);
   if (!shader) return kUserError;
 
@@ -227,7 +204,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", options.output, "PNG file to write")->required();
   app.add_option("--size", options.size, "image size WxH")
       ->capture_default_str()
-      ->check(accepted_by(parse_size, "WxH with positive integers, e.g. 512x512"));
+      ->check(accepted_by(rt::parse_image_size, "WxH with positive integers, e.g. 512x512"));
   app.add_option("--view", options.view,
                  "shaded | distance | exhausted (shaded, rays out of steps in magenta) | normal (0.5 n + 0.5) | "
                  "steps (heat map of march steps) | evaluations (heat map of primitive evaluations, an instrumented build)")

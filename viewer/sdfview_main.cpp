@@ -38,16 +38,13 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
 
-  const auto x = size.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument(size);
-    options.width = static_cast<std::uint32_t>(std::stoul(size.substr(0, x)));
-    options.height = static_cast<std::uint32_t>(std::stoul(size.substr(x + 1)));
-    if (options.width == 0 || options.height == 0) throw std::invalid_argument(size);
-  } catch (const std::exception&) {
+  const std::optional<sdfc::rt::ImageSize> parsed = sdfc::rt::parse_image_size(size);
+  if (!parsed) {
     fmt::print(stderr, "sdfview: error: --size must be WxH with positive integers (got '{}')\n", size);
     return 1;
   }
+  options.width = parsed->width;
+  options.height = parsed->height;
   if (!script.empty()) options.script = script;
   if (!screenshot.empty()) options.screenshot = screenshot;
   if (!latency_json.empty()) options.latency_json = latency_json;

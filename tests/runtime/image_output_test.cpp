@@ -68,6 +68,53 @@ TEST(ToRgba8, RejectsUnknownViewAndMalformedFrame) {
   EXPECT_THROW(to_rgba8(Frame{2, 2, {0.0f}, {}}, iface::kViewShaded), std::invalid_argument);
 }
 
+// A 1-row frame of counts in r, as the steps view and an instrumented build write them.
+Frame count_frame(std::initializer_list<float> counts) {
+  Frame frame{static_cast<std::uint32_t>(counts.size()), 1, {}, {}};
+  for (float c : counts) frame.pixels.insert(frame.pixels.end(), {c, 0.0f, 0.0f, 1.0f});
+  return frame;
+}
+
+TEST(HeatViews, RunFromBlackAtZeroToWhiteAtTheFramesMost) {
+  for (std::uint32_t view : {iface::kViewSteps, iface::kViewEvaluations}) {
+    const Frame frame = count_frame({0.0f, 40.0f, 10.0f, 20.0f});
+    const Rgba8Image image = to_rgba8(frame, view);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(image.pixels[0 * 4 + c], 0);    // no steps: black
+      EXPECT_EQ(image.pixels[1 * 4 + c], 255);  // the most: white
+    }
+    // Brighter with more steps (the ramp's luminance rises).
+    auto luminance = [&](std::size_t i) {
+      return 0.2126 * image.pixels[i * 4] + 0.7152 * image.pixels[i * 4 + 1] + 0.0722 * image.pixels[i * 4 + 2];
+    };
+    EXPECT_LT(luminance(2), luminance(3));
+    EXPECT_LT(luminance(3), luminance(1));
+    const HeatScale scale = heat_scale(frame);
+    EXPECT_DOUBLE_EQ(scale.max, 40.0);
+    EXPECT_DOUBLE_EQ(scale.mean, 17.5);
+  }
+  EXPECT_TRUE(is_heat_view(iface::kViewSteps));
+  EXPECT_FALSE(is_heat_view(iface::kViewShaded));
+  EXPECT_EQ(heat_colour(-1.0f), heat_colour(0.0f));  // clamped
+  EXPECT_EQ(heat_colour(2.0f), heat_colour(1.0f));
+}
+
+TEST(ViewNames, RoundTripAndRejectUnknown) {
+  for (std::uint32_t view = 0; view < iface::kViewCount; ++view)
+    EXPECT_EQ(parse_view_mode(view_mode_name(view)), view);
+  EXPECT_FALSE(parse_view_mode("heat"));
+  EXPECT_EQ(parse_view_mode("steps"), iface::kViewSteps);
+}
+
+TEST(ImageSize, ParsesWxHAndRejectsTheRest) {
+  const auto size = parse_image_size("640x480");
+  ASSERT_TRUE(size);
+  EXPECT_EQ(size->width, 640u);
+  EXPECT_EQ(size->height, 480u);
+  for (const char* bad : {"640", "0x480", "640x", "x480", "640x480x2", "-1x2", "64 x48"})
+    EXPECT_FALSE(parse_image_size(bad)) << bad;
+}
+
 TEST(CountNonFinite, CountsPlantedValues) {
   Frame frame{4, 4, std::vector<float>(64, 0.5f), {}};
   EXPECT_EQ(count_non_finite(frame), 0u);
