@@ -61,25 +61,5 @@ for n in $counts; do
 done
 
 if command -v python3 >/dev/null; then
-  python3 - "$out" $counts <<'PY'
-import json, sys
-out, counts = sys.argv[1], sys.argv[2:]
-rows = []
-for n in counts:
-    j = json.load(open(f"{out}/grid{n}.latency.json"))
-    rows.append((n, j["preview"], j["specialized"], j["frames_idle"], j["frames_compiling"]))
-with open(f"{out}/viewer_latency.csv", "w") as f:
-    f.write("primitives,edits,preview_p50_ms,preview_p95_ms,specialized_p50_ms,specialized_p95_ms,"
-            "frame_idle_p50_ms,frame_compiling_p50_ms,frame_compiling_p95_ms\n")
-    for n, p, s, idle, busy in rows:
-        f.write(f"{n},{s['edits']},{p['p50_ms']:.1f},{p['p95_ms']:.1f},{s['p50_ms']:.1f},{s['p95_ms']:.1f},"
-                f"{idle['p50_ms']:.1f},{busy['p50_ms']:.1f},{busy['p95_ms']:.1f}\n")
-with open(f"{out}/viewer_latency.md", "w") as f:
-    f.write("| primitives | edits | save → preview p50 / p95 ms | save → specialized p50 / p95 ms "
-            "| frame ms idle p50 | frame ms compiling p50 / p95 |\n|---|---|---|---|---|---|\n")
-    for n, p, s, idle, busy in rows:
-        f.write(f"| {n} | {s['edits']} | {p['p50_ms']:.1f} / {p['p95_ms']:.1f} | {s['p50_ms']:.1f} / {s['p95_ms']:.1f} "
-                f"| {idle['p50_ms']:.1f} | {busy['p50_ms']:.1f} / {busy['p95_ms']:.1f} |\n")
-print(open(f"{out}/viewer_latency.md").read())
-PY
+  python3 "$(dirname "$0")/viewer-latency-table.py" "$out" $counts
 fi

@@ -160,18 +160,8 @@ Renderer::Renderer(const VulkanContext& context, const ComputePipeline& pipeline
     query_pool_ = QueryPool(device, raw_queries);
   }
 
-  const VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence raw_fence = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &raw_fence));
-  fence_ = Fence(device, raw_fence);
-
-  VkCommandBufferAllocateInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  command_info.commandPool = context.command_pool();
-  command_info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  command_info.commandBufferCount = 1;
-  VkCommandBuffer raw_command_buffer = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateCommandBuffers(device, &command_info, &raw_command_buffer));
-  command_buffer_ = CommandBuffer(device, context.command_pool(), raw_command_buffer);
+  fence_ = context.create_fence();
+  command_buffer_ = context.allocate_command_buffer();
 
   if (!scene_buffer.empty()) upload_scene(scene_buffer);
 }

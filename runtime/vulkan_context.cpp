@@ -267,6 +267,24 @@ void VulkanContext::create_device() {
   VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
 }
 
+CommandBuffer VulkanContext::allocate_command_buffer() const {
+  VkCommandBufferAllocateInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  info.commandPool = command_pool_;
+  info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  info.commandBufferCount = 1;
+  VkCommandBuffer handle = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &info, &handle));
+  return CommandBuffer(device_, command_pool_, handle);
+}
+
+Fence VulkanContext::create_fence(bool signaled) const {
+  VkFenceCreateInfo info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  if (signaled) info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  VkFence handle = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device_, &info, nullptr, &handle));
+  return Fence(device_, handle);
+}
+
 std::string VulkanContext::device_type_name() const {
   switch (properties_.deviceType) {
     case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";

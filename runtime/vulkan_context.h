@@ -11,6 +11,8 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 
+#include "device_object.h"
+
 namespace sdfc::rt {
 
 enum class DevicePreference {
@@ -67,6 +69,10 @@ class VulkanContext {
   const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_properties_; }
   float timestamp_period() const { return properties_.limits.timestampPeriod; }  // ns per tick
   std::uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }   // 0: no timestamps
+
+  // A primary command buffer from the context's pool (resettable), and a fence.
+  CommandBuffer allocate_command_buffer() const;
+  Fence create_fence(bool signaled = false) const;
 
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
   // Every warning and error the validation layer (or loader) reported so far,

@@ -32,6 +32,28 @@ std::optional<std::string> read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
+// `out` as the result of a `kind` compile, with the pipeline `make_pipeline`
+// builds from it (which may throw: then the result failed and says why).
+template <typename MakePipeline>
+CompiledScene finish(const CompiledScene& base, ShaderKind kind, CompileOutput& out, MakePipeline make_pipeline) {
+  CompiledScene result = base;
+  result.kind = kind;
+  result.ok = out.ok;
+  result.diagnostics = out.diagnostics;
+  result.timings = out.timings;
+  if (!out.ok) return result;
+  try {
+    result.pipeline = make_pipeline(out, result.pipeline_ms);
+    result.module = std::move(out.module);
+    result.scene_buffer = std::move(out.scene_buffer);
+  } catch (const std::exception& e) {
+    result.ok = false;
+    result.pipeline.reset();
+    result.diagnostics += fmt::format("sdfview: error: the {} pipeline: {}\n", shader_kind_name(kind), e.what());
+  }
+  return result;
+}
+
 }  // namespace
 
 LiveCompiler::LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview,
@@ -161,21 +183,9 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
       interpret.parameter_values.clear();
       out = compile_source(file_.string(), *source, interpret);
     }
-    CompiledScene preview = base;
-    preview.kind = ShaderKind::Interpreter;
-    preview.ok = out.ok;
-    preview.diagnostics = out.diagnostics;
-    preview.timings = out.timings;
-    if (out.ok) {
-      try {
-        preview.pipeline = interpreter_pipeline(out.spirv, instrumented, preview.pipeline_ms);
-        preview.module = std::move(out.module);
-        preview.scene_buffer = std::move(out.scene_buffer);
-      } catch (const std::exception& e) {
-        preview.ok = false;
-        preview.diagnostics += fmt::format("sdfview: error: the interpreter pipeline: {}\n", e.what());
-      }
-    }
+    CompiledScene preview = finish(base, ShaderKind::Interpreter, out, [&](const CompileOutput& o, double& ms) {
+      return interpreter_pipeline(o.spirv, instrumented, ms);
+    });
     const bool failed = !preview.ok;
     post(std::move(preview));
     // The specialized compile reads the same text: it fails the same way.
@@ -184,25 +194,13 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
 
   ++compiles_started_;
   CompileOutput out = compile_source(file_.string(), *source, options);
-  CompiledScene specialized = base;
-  specialized.kind = ShaderKind::Specialized;
-  specialized.ok = out.ok;
-  specialized.diagnostics = out.diagnostics;
-  specialized.timings = out.timings;
-  if (out.ok) {
-    if (superseded()) return;  // a newer version is waiting: skip the pipeline
-    try {
-      const auto start = Clock::now();
-      specialized.pipeline = std::make_shared<const rt::ComputePipeline>(context_, out.spirv,
-                                                                         rt::bindings_for(out.scene_buffer));
-      specialized.pipeline_ms = ms_since(start);
-      specialized.module = std::move(out.module);
-      specialized.scene_buffer = std::move(out.scene_buffer);
-    } catch (const std::exception& e) {
-      specialized.ok = false;
-      specialized.diagnostics += fmt::format("sdfview: error: pipeline creation failed: {}\n", e.what());
-    }
-  }
+  if (out.ok && superseded()) return;  // a newer version is waiting: skip the pipeline
+  CompiledScene specialized = finish(base, ShaderKind::Specialized, out, [&](const CompileOutput& o, double& ms) {
+    const auto start = Clock::now();
+    auto pipeline = std::make_shared<const rt::ComputePipeline>(context_, o.spirv, rt::bindings_for(o.scene_buffer));
+    ms = ms_since(start);
+    return pipeline;
+  });
   post(std::move(specialized));
 }
 

@@ -94,19 +94,8 @@ Swapchain::Swapchain(const rt::VulkanContext& context, std::uint32_t width, std:
   render_pass_ = create_render_pass(device, format_);
   acquired_ = create_semaphore(device);
 
-  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first frame has nothing to wait for
-  VkFence fence = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &fence));
-  fence_ = rt::Fence(device, fence);
-
-  VkCommandBufferAllocateInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  command_info.commandPool = context.command_pool();
-  command_info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  command_info.commandBufferCount = 1;
-  VkCommandBuffer command_buffer = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateCommandBuffers(device, &command_info, &command_buffer));
-  command_buffer_ = rt::CommandBuffer(device, context.command_pool(), command_buffer);
+  fence_ = context.create_fence(/*signaled=*/true);  // the first frame has nothing to wait for
+  command_buffer_ = context.allocate_command_buffer();
 
   create(width, height);
 }

@@ -1,6 +1,7 @@
 // One small scene per modeling feature, rendered on the GPU and traced by the
 // CPU reference (tolerances in render_support.h), plus checks of what a
 // feature must do to the picture.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -197,6 +198,27 @@ TEST(ParameterRender, ParametersAreRejectedWhereTheyWouldBeBakedIn) {
   EXPECT_FALSE(out.ok);
   EXPECT_NE(out.diagnostics.find("parameter 'k' cannot drive 'size': this value is baked into the shader"), std::string::npos)
       << out.diagnostics;
+}
+
+// The steps view writes the primary ray's march steps: the CPU reference,
+// which marches the same way, counts the same on nearly every pixel; rays
+// that graze the sphere take more steps than those that meet it head on.
+TEST(StepsView, CountsTheMarchStepsTheReferenceCounts) {
+  const char* scene = "camera { position 0 0 -5; target 0 0 0; fov 40 }\nsphere { radius 1 }\n";
+  CompileOutput compiled = test::compile(scene);
+  ASSERT_TRUE(compiled.ok) << compiled.diagnostics;
+  const rt::Frame gpu = test::render(compiled, iface::kViewSteps, 48, 48);
+  const reference::TraceImage cpu = reference::trace(*compiled.module, 48, 48);
+  std::size_t equal = 0;
+  for (std::size_t i = 0; i < 48 * 48; ++i) equal += gpu.pixels[4 * i] == float(cpu.steps[i]);
+  EXPECT_GE(equal, 48u * 48u * 98 / 100) << equal << " of " << 48 * 48 << " pixels take the reference's steps";
+  const float centre = gpu.pixels[4 * (24 * 48 + 24)];
+  float rim = 0;  // the most steps along the middle row, where rays graze the silhouette
+  for (std::uint32_t x = 0; x < 48; ++x) rim = std::max(rim, gpu.pixels[4 * (24 * 48 + x)]);
+  EXPECT_GE(centre, 1.0f);
+  EXPECT_GT(rim, 2 * centre);
+  const rt::HeatScale scale = rt::heat_scale(gpu);
+  EXPECT_NEAR(scale.max, double(*std::max_element(cpu.steps.begin(), cpu.steps.end())), 2.0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <poll.h>
 
 #include "file_watcher.h"
+#include "scratch_dir.h"
 #include "script.h"
 
 namespace sdfc::view {
@@ -22,16 +23,9 @@ bool changed_within_a_second(FileWatcher& watcher) {
 
 class FileWatcherTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("sdfview-watch-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    file_ = dir_ / "scene.sdf";
-    std::ofstream(file_) << "sphere { }\n";
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_, file_;
+  void SetUp() override { std::ofstream(file_) << "sphere { }\n"; }
+  test::ScratchDir dir_{"sdfview-watch"};
+  std::filesystem::path file_ = dir_ / "scene.sdf";
 };
 
 TEST_F(FileWatcherTest, SeesEverySaveByRenameNotJustTheFirst) {

@@ -11,6 +11,7 @@
 #include "live_compiler.h"
 #include "orbit_camera.h"
 #include "renderer.h"
+#include "scratch_dir.h"
 #include "script.h"
 #include "interface.h"
 #include "validated_test.h"
@@ -29,16 +30,7 @@ class LiveCompilerTest : public rt::test::ValidatedTest {
  protected:
   void SetUp() override {
     ValidatedTest::SetUp();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("sdfview-live-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    file_ = dir_ / "scene.sdf";
     std::ofstream(file_) << kScene;
-  }
-  void TearDown() override {
-    std::filesystem::remove_all(dir_);
-    ValidatedTest::TearDown();
   }
   // Results until one for `generation` of `kind` (or any failure of it) arrives; 60 s at most.
   std::vector<CompiledScene> wait_for(LiveCompiler& compiler, std::uint64_t generation, ShaderKind kind) {
@@ -55,7 +47,8 @@ class LiveCompilerTest : public rt::test::ValidatedTest {
     ADD_FAILURE() << "no result for version " << generation;
     return all;
   }
-  std::filesystem::path dir_, file_;
+  test::ScratchDir dir_{"sdfview-live"};
+  std::filesystem::path file_ = dir_ / "scene.sdf";
 };
 
 TEST_F(LiveCompilerTest, PreviewThenSpecializedThenErrorsThenRecovery) {

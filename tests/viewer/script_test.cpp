@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 
+#include "scratch_dir.h"
 #include "script.h"
 
 namespace sdfc::view {
@@ -43,8 +44,7 @@ TEST(Script, ReportsTheLineOfABadStep) {
 }
 
 TEST(Script, EditorStyleSaveReplacesTheFileByRename) {
-  const auto dir = std::filesystem::temp_directory_path() / "sdfview-script-test";
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("sdfview-script");
   const auto target = dir / "scene.sdf";
   { std::ofstream(target) << "old"; }
   struct stat before {}, after {};
@@ -56,8 +56,7 @@ TEST(Script, EditorStyleSaveReplacesTheFileByRename) {
   EXPECT_EQ(text, "new text");
   EXPECT_NE(before.st_ino, after.st_ino) << "a new file renamed into place, as editors save";
   // Nothing but the target is left behind.
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
-  std::filesystem::remove_all(dir);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);
 }
 
 }  // namespace

@@ -15,6 +15,8 @@
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
+#include "scratch_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -82,6 +84,10 @@ plane { }
 sphere { position -0.8 0.6 0; radius radius }
 box { position 0.9 0.5 0.3; size 0.8 }
 )";
+// Another edit (the box grows), and one that moves the file's camera.
+const std::string kVersion2b = std::string(kVersion2).replace(std::string(kVersion2).find("size 0.8"), 8, "size 1.1");
+const std::string kVersion4 =
+    std::string(kVersion2).replace(0, std::string(kVersion2).find(';'), "camera { position 1 2 -5");
 constexpr const char* kBroken = R"(camera { position 0 1.5 -4; target 0 0.5 0; fov 50 }
 plane { }
 sphere { position 0 0.6 0; radius -2 }
@@ -95,20 +101,12 @@ constexpr double kDifferingShare = 0.005;
 
 class ViewerWindow : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / fmt::format("sdfview-window-{}", ::getpid());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
   fs::path at(const std::string& name) const { return dir_ / name; }
   int sdfr(const fs::path& scene, const fs::path& png, const std::string& extra = "") const {
     return run(fmt::format("'{}' '{}' -o '{}' --size 160x120 {} > /dev/null", SDFR_PATH, scene.string(), png.string(),
                            extra));
   }
-  fs::path dir_;
+  sdfc::view::test::ScratchDir dir_{"sdfview-window"};
 };
 
 TEST_F(ViewerWindow, EditBreakFixSliderCameraResize) {
@@ -116,7 +114,9 @@ TEST_F(ViewerWindow, EditBreakFixSliderCameraResize) {
   write(at("v1.sdf"), kVersion1);
   write(at("v2.sdf"), kVersion2);
   write(at("broken.sdf"), kBroken);
-  const std::string d = dir_.string() + "/";
+  write(at("v2b.sdf"), kVersion2b);
+  write(at("v4.sdf"), kVersion4);
+  const std::string d = dir_.path().string() + "/";
   write(at("script.txt"), fmt::format(R"(wait-compile
 screenshot {0}shot_v1.png
 status {0}s_v1.json
@@ -155,6 +155,15 @@ resize 200 140
 wait-frames 5
 screenshot {0}shot_resized.png
 status {0}s_resized.json
+orbit 30 0
+wait-frames 1
+status {0}s_orbited.json
+write-file {0}scene.sdf {0}v2b.sdf
+wait-compile
+status {0}s_kept.json
+write-file {0}scene.sdf {0}v4.sdf
+wait-compile
+status {0}s_new_camera.json
 quit
 )",
                                       d));
@@ -225,6 +234,14 @@ quit
   EXPECT_EQ(resized.width, 200);
   EXPECT_EQ(resized.height, 140);
   EXPECT_EQ(read_status(at("s_resized.json"))["width"], 200);
+
+  // A reload keeps the user's camera, unless the file's camera changed.
+  const nlohmann::json orbited = read_status(at("s_orbited.json")), kept = read_status(at("s_kept.json"));
+  EXPECT_GT(kept["generation"], orbited["generation"]);
+  EXPECT_EQ(kept["camera"], orbited["camera"]);
+  EXPECT_NE(orbited["camera"]["position"], (nlohmann::json{0.0, 1.5, -4.0}));
+  const nlohmann::json moved = read_status(at("s_new_camera.json"));
+  EXPECT_EQ(moved["camera"]["position"], (nlohmann::json{1.0, 2.0, -5.0}));
 }
 
 TEST_F(ViewerWindow, ScreenshotFlagWritesTheViewAndQuits) {
