@@ -34,6 +34,28 @@ float srgb_encode(float linear) {
 
 bool is_hit(float t) { return std::isfinite(t) && t >= 0.0f; }  // misses store t = -1
 
+// to_unorm8(srgb_encode(linear)) without a pow per channel (the viewer
+// converts every frame): the 255 linear values at which the rounded byte
+// steps up, found once by bisecting the same formula, then a binary search.
+// Equal to the formula wherever it is monotonic, i.e. everywhere.
+std::uint8_t srgb8(float linear) {
+  static const std::array<float, 255> steps = [] {
+    std::array<float, 255> t{};
+    for (int k = 0; k < 255; ++k) {
+      // The smallest float whose byte is above k.
+      float lo = 0.0f, hi = 1.0f;
+      while (std::nextafter(lo, 1.0f) < hi) {
+        const float mid = lo + (hi - lo) / 2;
+        (to_unorm8(srgb_encode(mid)) > k ? hi : lo) = mid;
+      }
+      t[k] = hi;
+    }
+    return t;
+  }();
+  if (!(linear > 0.0f)) return 0;  // NaN too
+  return static_cast<std::uint8_t>(std::upper_bound(steps.begin(), steps.end(), linear) - steps.begin());
+}
+
 }  // namespace
 
 namespace {
@@ -130,7 +152,7 @@ Rgba8Image to_rgba8(const Frame& frame, std::uint32_t view_mode) {
     } else if (view_mode == iface::kViewNormal) {
       for (int c = 0; c < 3; ++c) out[c] = to_unorm8(in[c]);  // an encoded vector, not a colour
     } else if (view_mode == iface::kViewShaded || view_mode == iface::kViewExhausted) {
-      for (int c = 0; c < 3; ++c) out[c] = to_unorm8(srgb_encode(in[c]));
+      for (int c = 0; c < 3; ++c) out[c] = srgb8(in[c]);
     } else {
       float brightness = 0.0f;
       if (is_hit(in[3])) {

@@ -56,6 +56,28 @@ TEST(ShadedView, EncodesLinearToSrgbAndClamps) {
 
 // The normal view holds 0.5 n + 0.5: written as is, not sRGB-encoded; the
 // exhausted view is shaded colour like the shaded view.
+// Every linear value lands on the byte the sRGB curve (here in double, an
+// independent formula) rounds to, give or take the float rounding at a step.
+TEST(ShadedView, SrgbBytesFollowTheCurveAcrossTheRange) {
+  constexpr int kValues = 20000;
+  Frame frame{kValues, 1, {}, {}};
+  for (int i = 0; i < kValues; ++i) frame.pixels.insert(frame.pixels.end(), {float(i) / (kValues - 1), 0, 0, 1});
+  const Rgba8Image image = to_rgba8(frame, iface::kViewShaded);
+  int exact = 0, previous = 0;
+  for (int i = 0; i < kValues; ++i) {
+    const double c = double(float(i) / (kValues - 1));
+    const double srgb = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+    const int expected = int(std::lround(srgb * 255)), got = image.pixels[std::size_t(i) * 4];
+    EXPECT_LE(std::abs(got - expected), 1) << c;
+    exact += got == expected;
+    EXPECT_GE(got, previous) << "monotonic";
+    previous = got;
+  }
+  EXPECT_GE(exact, kValues * 999 / 1000);
+  EXPECT_EQ(image.pixels[0], 0);
+  EXPECT_EQ(image.pixels[std::size_t(kValues - 1) * 4], 255);
+}
+
 TEST(NormalAndExhaustedViews, NormalsAreLinearExhaustedIsShaded) {
   const Frame frame{2, 1, {0.5f, 1.0f, 0.0f, 3.0f, 0.25f, 0.75f, 1.5f, 3.0f}, {}};
   const std::vector<std::uint8_t> normal{128, 255, 0, 255, 64, 191, 255, 255};
