@@ -12,6 +12,7 @@
 #include "orbit_camera.h"
 #include "renderer.h"
 #include "scratch_dir.h"
+#include "test_scene.h"
 #include "script.h"
 #include "interface.h"
 #include "validated_test.h"
@@ -19,12 +20,7 @@
 namespace sdfc::view {
 namespace {
 
-constexpr const char* kScene = R"(camera { position 0 1.5 -4; target 0 0.5 0; fov 50 }
-directional_light { direction -0.5 -1 0.3; shadows on }
-param radius { default 0.6; min 0.2; max 1.0 }
-plane { }
-sphere { position 0 0.6 0; radius radius }
-)";
+constexpr const char* kScene = test::kSphereOnPlane;
 
 class LiveCompilerTest : public rt::test::ValidatedTest {
  protected:

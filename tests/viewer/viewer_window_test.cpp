@@ -16,6 +16,7 @@
 #include <stb/stb_image.h>
 
 #include "scratch_dir.h"
+#include "test_scene.h"
 
 namespace {
 
@@ -70,12 +71,7 @@ int run(const std::string& command) {
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-constexpr const char* kVersion1 = R"(camera { position 0 1.5 -4; target 0 0.5 0; fov 50 }
-directional_light { direction -0.5 -1 0.3; shadows on }
-param radius { default 0.6; min 0.2; max 1.0 }
-plane { }
-sphere { position 0 0.6 0; radius radius }
-)";
+constexpr const char* kVersion1 = sdfc::view::test::kSphereOnPlane;
 // The edit: a box joins, the sphere moves.
 constexpr const char* kVersion2 = R"(camera { position 0 1.5 -4; target 0 0.5 0; fov 50 }
 directional_light { direction -0.5 -1 0.3; shadows on }
