@@ -21,11 +21,13 @@ echo "== validated smoke run" | tee "$RES/smoke.log"
 .device/bin/sdfview examples/showcase.sdf --offscreen --device "${DEVICE:-gpu}" --validation --size 512x512 \
   --screenshot "$RES/showcase.png" >> "$RES/smoke.log" 2>&1
 echo "exit status: $?" >> "$RES/smoke.log"
-for preview in on off; do
+for preview in ${PREVIEWS:-on off}; do
   work=/tmp/lat-$preview
   mkdir -p "$work"
   cp -r .device/lat/scenes "$work/"
-  SDFVIEW=.device/bin/sdfview bash bench/viewer-latency.sh "$work" --edits "${EDITS:-50}" --size "${SIZE:-512x512}" \
+  edits=${EDITS:-50}
+  [ "$preview" = off ] && edits=${EDITS_OFF:-$edits}
+  SDFVIEW=.device/bin/sdfview timeout "${RUN_TIMEOUT:-200}" bash bench/viewer-latency.sh "$work" --edits "$edits" --size "${SIZE:-512x512}" \
     --counts "${COUNTS:-10 100 1000}" --offscreen --device "${DEVICE:-gpu}" --preview "$preview" > "$RES/run-$preview.log" 2>&1
   echo "preview $preview: exit status $?" >> "$RES/run-$preview.log"
   mkdir -p "$RES/preview-$preview"
