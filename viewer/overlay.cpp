@@ -96,8 +96,9 @@ void Overlay::build(const OverlayFacts& f, OverlayControls& c) {
   ImGui::Begin("sdfview", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   text(fmt::format("{}  ({})", f.scene, f.device));
   text(fmt::format("showing: {}, version {}{}", f.showing, f.generation, f.compiling ? "  - compiling..." : ""));
-  text(fmt::format("{}x{}   gpu {:.2f} ms   frame {:.1f} ms (render {:.1f}, picture {:.1f}, present {:.1f})", f.width,
-                   f.height, f.gpu_ms, f.frame_ms, f.render_ms, f.picture_ms, f.present_ms));
+  text(fmt::format("{}x{}   gpu {}   frame {:.1f} ms (render {:.1f}, picture {:.1f}, present {:.1f})", f.width,
+                   f.height, f.gpu_ms >= 0 ? fmt::format("{:.2f} ms", f.gpu_ms) : std::string("-"), f.frame_ms,
+                   f.render_ms, f.picture_ms, f.present_ms));
   text(fmt::format("compiles started: {}", f.compiles));
   text(fmt::format("compile {:.1f} ms: front end {:.1f}, passes {:.1f}, codegen {:.1f}, glslang {:.1f}, "
                    "spirv-opt {:.1f}, val {:.1f}; pipeline {:.1f}",

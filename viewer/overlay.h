@@ -28,7 +28,7 @@ struct OverlayFacts {
   std::uint64_t generation = 0;
   std::uint64_t compiles = 0;
   bool compiling = false;
-  double gpu_ms = 0, frame_ms = 0;
+  double gpu_ms = -1, frame_ms = 0;  // gpu_ms < 0: not known
   double render_ms = 0, picture_ms = 0, present_ms = 0;  // wall clock: dispatch + wait, to 8 bits, to the window
   std::uint32_t width = 0, height = 0;
   CompileTimings timings;

@@ -336,7 +336,9 @@ void Viewer::render_and_present() {
     facts.generation = showing_ ? showing_->scene.generation : 0;
     facts.compiles = compiler_->compiles_started();
     facts.compiling = compiler_->busy();
-    facts.gpu_ms = frame_.gpu_ms.empty() ? 0 : frame_.gpu_ms.back();
+    // lavapipe's timestamps in a window read a few microseconds (offscreen
+    // they are right): on a CPU device the render's wall time says it.
+    facts.gpu_ms = frame_.gpu_ms.empty() || context_->is_cpu() ? -1 : frame_.gpu_ms.back();
     facts.frame_ms = frame_ms_;
     facts.render_ms = render_ms_;
     facts.picture_ms = picture_ms_;
