@@ -94,7 +94,7 @@ const vec3 kCameraForward = vec3(-0.43095443, -0.26719174, 0.86190885);
 const vec3 kCameraRight = vec3(0.8944272, 0.0, 0.4472136);
 const vec3 kCameraUp = vec3(-0.11949178, 0.9636434, 0.23898356);
 const float kTanHalfFov = 0.41421357;
-const bool kRaysMayStartInside = false;
+const bool kRaysMayStartInside = true;
 const bool kLiveCamera = false;
 
 // Per-object surface properties for the Phong model.
@@ -163,61 +163,61 @@ float sd_sphere(vec3 p, float r) {
 }
 
 float scene_distance(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 18
-  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 18
-  float d2 = d1;  // line 43
+  vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 21
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
+  float d2 = d1;  // line 46
   if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
     if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
       if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
-        vec3 p3 = p + vec3(5.0, 0.0, 0.0);  // line 35
+        vec3 p3 = p + vec3(5.0, 0.0, 0.0);  // line 38
         vec3 p4 = vec3(abs(p3.x), p3.y, p3.z);
-        vec3 p5 = p4 + vec3(-3.0, 3.0, -10.0);  // line 36
+        vec3 p5 = p4 + vec3(-3.0, 3.0, -10.0);  // line 39
         vec3 p6 = vec3(p5.x, p5.y, repeat_axis_limited(p5.z, 2.0, 4.0));
-        float d7 = sd_box(p6, vec3(0.2, 1.5, 0.2));  // line 36
-        float d8 = d7 - 0.05;  // line 36
+        float d7 = sd_box(p6, vec3(0.2, 1.5, 0.2));  // line 39
+        float d8 = d7 - 0.05;  // line 39
         d2 = min(d2, d8);
       }
       if (length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807 < d2) {
-        vec3 p9 = p + vec3(0.0, 0.0, 0.0);  // line 40
-        vec3 p10 = p9 + vec3(5.0, 4.1, -7.4);  // line 40
+        vec3 p9 = p + vec3(0.0, 0.0, 0.0);  // line 43
+        vec3 p10 = p9 + vec3(5.0, 4.1, -7.4);  // line 43
         vec3 p11 = p10;
-        p11.xy = rotate2(p10.xy, 0.34906584 * p10.x);
-        float d12 = sd_box(p11, vec3(1.5, 0.125, 0.125));  // line 40
-        float d13 = d12 - 0.05;  // line 40
+        p11.xy = rotate2(p10.xy, (pc.params[1] * 0.017453292) * p10.x);
+        float d12 = sd_box(p11, vec3(1.5, 0.125, 0.125));  // line 43
+        float d13 = d12 - 0.05;  // line 43
         float b14 = length(p10) - 1.5603807;
         float d15 = b14 > 1.5603807 ? b14 : d13;
-        float d16 = d15 * 0.59403926;
+        float d16 = d15 * 0.47430795;
         d2 = min(d2, d16);
       }
     }
-    if (length(p - vec3(-5.0, -2.9835584, 10.97158)) - 3.2689345 < d2) {
-      if (length(p - vec3(-5.0, -2.615686, 9.930043)) - 2.1643405 < d2) {
-        vec3 p17 = p + vec3(5.0, 3.6, -10.0);  // line 23
-        float d18 = sd_sphere(p17, 1.0);  // line 23
-        vec3 p19 = p + vec3(5.0, 2.3, -10.0);  // line 24
-        float d20 = sd_sphere(p19, 0.7);  // line 24
-        float d21 = smooth_min(d18, d20, 0.4);  // line 24
-        vec3 p22 = p + vec3(5.0, 1.3, -10.0);  // line 25
-        float d23 = sd_sphere(p22, 0.5);  // line 25
-        float d24 = d23;  // line 29
+    if (length(p - vec3(-5.0, -2.9544413, 10.966525)) - 3.2835512 < d2) {
+      if (length(p - vec3(-5.0, -2.5804956, 9.946607)) - 2.197241 < d2) {
+        vec3 p17 = p + vec3(5.0, 3.6, -10.0);  // line 26
+        float d18 = sd_sphere(p17, 1.0);  // line 26
+        vec3 p19 = p + vec3(5.0, 2.3, -10.0);  // line 27
+        float d20 = sd_sphere(p19, 0.7);  // line 27
+        float d21 = smooth_min(d18, d20, 0.4);  // line 27
+        vec3 p22 = p + vec3(5.0, 1.3, -10.0);  // line 28
+        float d23 = sd_sphere(p22, pc.params[0]);  // line 28
+        float d24 = d23;  // line 32
         if (length(p22 - vec3(0.0, 0.0, -0.6)) - 0.42 < d24) {
-          vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 29
-          float d26 = sd_sphere(p25, 0.12);  // line 29
+          vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 32
+          float d26 = sd_sphere(p25, 0.12);  // line 32
           d24 = min(d24, d26);
         }
-        float d27 = smooth_min(d21, d24, 0.3);  // line 25
+        float d27 = smooth_min(d21, d24, 0.3);  // line 28
         d2 = min(d2, d27);
       }
       if (length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078 < d2) {
-        vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 43
-        vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 43
+        vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 46
+        vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 46
         vec3 p30 = p29;
         p30.xz = rotate2(p29.xz, 0.7853982 * p29.y);
-        float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 43
-        vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 49
-        float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 49
-        float d34 = max(d31, -d33);  // line 49
-        float d35 = abs(d34) - 0.05;  // line 46
+        float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 46
+        vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 52
+        float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 52
+        float d34 = max(d31, -d33);  // line 52
+        float d35 = abs(d34) - 0.05;  // line 49
         float b36 = length(p29) - 1.1177078;
         float d37 = b36 > 1.1177078 ? b36 : d35;
         float d38 = d37 * 0.45279816;
@@ -230,64 +230,64 @@ float scene_distance(vec3 p) {
 
 // The material at p, evaluated once per shaded point.
 Material scene_material(vec3 p) {
-  vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 18
-  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 18
-  float d2 = d1;  // line 43
+  vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 21
+  float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
+  float d2 = d1;  // line 46
   Material m3 = kMaterial0;
   if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
     if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
       if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
-        vec3 p4 = p + vec3(5.0, 0.0, 0.0);  // line 35
+        vec3 p4 = p + vec3(5.0, 0.0, 0.0);  // line 38
         vec3 p5 = vec3(abs(p4.x), p4.y, p4.z);
-        vec3 p6 = p5 + vec3(-3.0, 3.0, -10.0);  // line 36
+        vec3 p6 = p5 + vec3(-3.0, 3.0, -10.0);  // line 39
         vec3 p7 = vec3(p6.x, p6.y, repeat_axis_limited(p6.z, 2.0, 4.0));
-        float d8 = sd_box(p7, vec3(0.2, 1.5, 0.2));  // line 36
-        float d9 = d8 - 0.05;  // line 36
+        float d8 = sd_box(p7, vec3(0.2, 1.5, 0.2));  // line 39
+        float d9 = d8 - 0.05;  // line 39
         if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
       }
       if (length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807 < d2) {
-        vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 40
-        vec3 p11 = p10 + vec3(5.0, 4.1, -7.4);  // line 40
+        vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 43
+        vec3 p11 = p10 + vec3(5.0, 4.1, -7.4);  // line 43
         vec3 p12 = p11;
-        p12.xy = rotate2(p11.xy, 0.34906584 * p11.x);
-        float d13 = sd_box(p12, vec3(1.5, 0.125, 0.125));  // line 40
-        float d14 = d13 - 0.05;  // line 40
+        p12.xy = rotate2(p11.xy, (pc.params[1] * 0.017453292) * p11.x);
+        float d13 = sd_box(p12, vec3(1.5, 0.125, 0.125));  // line 43
+        float d14 = d13 - 0.05;  // line 43
         float b15 = length(p11) - 1.5603807;
         float d16 = b15 > 1.5603807 ? b15 : d14;
-        float d17 = d16 * 0.59403926;
+        float d17 = d16 * 0.47430795;
         if (d17 < d2) { d2 = d17; m3 = kMaterial4; }
       }
     }
-    if (length(p - vec3(-5.0, -2.9835584, 10.97158)) - 3.2689345 < d2) {
-      if (length(p - vec3(-5.0, -2.615686, 9.930043)) - 2.1643405 < d2) {
-        vec3 p18 = p + vec3(5.0, 3.6, -10.0);  // line 23
-        float d19 = sd_sphere(p18, 1.0);  // line 23
-        vec3 p20 = p + vec3(5.0, 2.3, -10.0);  // line 24
-        float d21 = sd_sphere(p20, 0.7);  // line 24
-        float d22 = smooth_min(d19, d21, 0.4);  // line 24
-        vec3 p23 = p + vec3(5.0, 1.3, -10.0);  // line 25
-        float d24 = sd_sphere(p23, 0.5);  // line 25
-        float d25 = d24;  // line 29
+    if (length(p - vec3(-5.0, -2.9544413, 10.966525)) - 3.2835512 < d2) {
+      if (length(p - vec3(-5.0, -2.5804956, 9.946607)) - 2.197241 < d2) {
+        vec3 p18 = p + vec3(5.0, 3.6, -10.0);  // line 26
+        float d19 = sd_sphere(p18, 1.0);  // line 26
+        vec3 p20 = p + vec3(5.0, 2.3, -10.0);  // line 27
+        float d21 = sd_sphere(p20, 0.7);  // line 27
+        float d22 = smooth_min(d19, d21, 0.4);  // line 27
+        vec3 p23 = p + vec3(5.0, 1.3, -10.0);  // line 28
+        float d24 = sd_sphere(p23, pc.params[0]);  // line 28
+        float d25 = d24;  // line 32
         Material m26 = kMaterial1;
         if (length(p23 - vec3(0.0, 0.0, -0.6)) - 0.42 < d25) {
-          vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 29
-          float d28 = sd_sphere(p27, 0.12);  // line 29
+          vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 32
+          float d28 = sd_sphere(p27, 0.12);  // line 32
           if (d28 < d25) { d25 = d28; m26 = kMaterial2; }
         }
-        float d29 = smooth_min(d22, d25, 0.3);  // line 25
+        float d29 = smooth_min(d22, d25, 0.3);  // line 28
         Material m30 = mix_material(m26, kMaterial1, smooth_weight(d22, d25, 0.3));
         if (d29 < d2) { d2 = d29; m3 = m30; }
       }
       if (length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078 < d2) {
-        vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 43
-        vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 43
+        vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 46
+        vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 46
         vec3 p33 = p32;
         p33.xz = rotate2(p32.xz, 0.7853982 * p32.y);
-        float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 43
-        vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 49
-        float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 49
-        float d37 = max(d34, -d36);  // line 49
-        float d38 = abs(d37) - 0.05;  // line 46
+        float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 46
+        vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 52
+        float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 52
+        float d37 = max(d34, -d36);  // line 52
+        float d38 = abs(d37) - 0.05;  // line 49
         float b39 = length(p32) - 1.1177078;
         float d40 = b39 > 1.1177078 ? b39 : d38;
         float d41 = d40 * 0.45279816;

@@ -20,6 +20,7 @@
 #include "backend/spirv_instructions.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
+#include "driver/parameter_values.h"
 #include "image_output.h"
 #include "interface.h"
 #include "renderer.h"
@@ -104,9 +105,8 @@ std::optional<Shader> load_shader(const Options& options) {
     fmt::print(stderr, "{}", compiled.diagnostics);
     if (!compiled.ok) return std::nullopt;
     fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
-    std::vector<float> defaults;
-    for (const sdfc::ir::Parameter& p : compiled.module->parameters) defaults.push_back(static_cast<float>(p.value));
-    return Shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(defaults)};
+    std::vector<float> values = sdfc::parameter_push_values(*compiled.module);
+    return Shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(values)};
   }
   if (*rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations) {
     fmt::print(stderr, "error: --view evaluations needs the scene (.sdf): it renders an instrumented build of it\n");

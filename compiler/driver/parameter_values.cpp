@@ -40,4 +40,10 @@ std::string assign_parameters(ir::Module& module, std::span<const std::string> a
   return {};
 }
 
+std::vector<float> parameter_push_values(const ir::Module& module) {
+  std::vector<float> values;
+  for (const ir::Parameter& p : module.parameters) values.push_back(static_cast<float>(p.value));
+  return values;
+}
+
 }  // namespace sdfc

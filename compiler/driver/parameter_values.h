@@ -4,6 +4,7 @@
 #pragma once
 #include <span>
 #include <string>
+#include <vector>
 
 #include "ir/ir.h"
 
@@ -13,5 +14,10 @@ namespace sdfc {
 // first error: not NAME=VALUE, an unknown name (with "did you mean"), a value
 // that is not a finite number, or one outside the declared [min, max].
 std::string assign_parameters(ir::Module& module, std::span<const std::string> assignments);
+
+// The values to push for `module`'s live parameters, by slot: their
+// defaults (or what assign_parameters set). A renderer that pushes none
+// draws every parameter as 0.
+std::vector<float> parameter_push_values(const ir::Module& module);
 
 }  // namespace sdfc

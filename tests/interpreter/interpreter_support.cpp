@@ -1,5 +1,7 @@
 #include "interpreter_support.h"
 
+#include "driver/parameter_values.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -46,6 +48,7 @@ const rt::ComputePipeline& pipeline_for(const std::vector<std::uint32_t>& spirv)
 
 rt::Frame render_interpreted(const CompileOutput& compiled, std::uint32_t view, std::uint32_t w, std::uint32_t h) {
   rt::Renderer renderer(context(), pipeline_for(compiled.spirv), compiled.scene_buffer);
+  renderer.set_parameters(parameter_push_values(*compiled.module));  // the interpreter bakes them; harmless
   return renderer.render(w, h, view);
 }
 

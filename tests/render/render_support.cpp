@@ -1,5 +1,7 @@
 #include "render_support.h"
 
+#include "driver/parameter_values.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -46,6 +48,7 @@ rt::Frame render(const CompileOutput& compiled, std::uint32_t view, std::uint32_
   // A scene table (large unions as data, codegen/scene_table.h) is bound when there is one.
   rt::ComputePipeline pipeline(context(), compiled.spirv, rt::bindings_for(compiled.scene_buffer));
   rt::Renderer renderer(context(), pipeline, compiled.scene_buffer);
+  renderer.set_parameters(parameter_push_values(*compiled.module));
   return renderer.render(w, h, view);
 }
 
@@ -88,7 +91,12 @@ Comparison compare(const rt::Frame& gpu, const reference::TraceImage& cpu) {
 }
 
 reference::TraceImage converged_reference(const ir::Module& module, std::uint32_t width, std::uint32_t height) {
-  reference::TraceImage cpu = reference::trace(module, width, height, 0, reference::TraceOptions::converged());
+  // The reference evaluates constants: live parameters at the values the GPU
+  // was given (render() pushes the module's; a module bound already is unchanged).
+  std::vector<double> values;
+  for (const ir::Parameter& p : module.parameters) values.push_back(double(float(p.value)));
+  const ir::Module bound = ir::bind_parameters(module, values);
+  reference::TraceImage cpu = reference::trace(bound, width, height, 0, reference::TraceOptions::converged());
   EXPECT_EQ(cpu.exhausted, 0u) << "the reference must converge: a reference ray ran out of "
                                << reference::TraceOptions::converged().max_steps << " steps";
   return cpu;

@@ -27,6 +27,7 @@ std::vector<std::string> examples();
 rt::VulkanContext& context();
 
 CompileOutput compile(const std::string& source, bool optimize = true);
+// Pushes the module's live parameter values (parameter_push_values).
 rt::Frame render(const CompileOutput& compiled, std::uint32_t view, std::uint32_t w, std::uint32_t h);
 
 struct Comparison {
@@ -36,7 +37,8 @@ struct Comparison {
 };
 
 Comparison compare(const rt::Frame& gpu, const reference::TraceImage& cpu);
-// The reference traced with no step cap that matters; asserts that no ray ran out.
+// The reference traced with no step cap that matters, live parameters at
+// their values in the module; asserts that no ray ran out.
 reference::TraceImage converged_reference(const ir::Module& module, std::uint32_t width, std::uint32_t height);
 // Traces the converged reference, compares, prints the counts, and asserts the tolerances.
 void expect_matches_reference(const std::string& label, const rt::Frame& gpu, const ir::Module& module);
