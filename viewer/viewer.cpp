@@ -162,6 +162,11 @@ Viewer::Viewer(const ViewerOptions& options)
 }
 
 void Viewer::install(CompiledScene scene) {
+  // The renderer first: if the device refuses it, nothing else changes.
+  Showing next;
+  next.pipeline = std::move(scene.pipeline);
+  next.renderer = std::make_unique<rt::Renderer>(*context_, *next.pipeline, scene.scene_buffer);
+  scene.scene_buffer.clear();
   const ir::Module& module = *scene.module;
   const ir::Camera camera = world_camera(module);
   // The user's camera stays over an edit unless the file's camera changed.
@@ -181,10 +186,6 @@ void Viewer::install(CompiledScene scene) {
   }
   parameter_choices_ = std::move(choices);
 
-  Showing next;
-  next.pipeline = std::move(scene.pipeline);
-  next.renderer = std::make_unique<rt::Renderer>(*context_, *next.pipeline, scene.scene_buffer);
-  scene.scene_buffer.clear();
   next.scene = std::move(scene);
   showing_.reset();  // the old renderer before the new one is used
   showing_ = std::move(next);
@@ -218,11 +219,19 @@ void Viewer::take_compiles() {
           now.kind == ShaderKind::Specialized && now.instrumented == result.instrumented)
         continue;
     }
-    if (result.generation >= error_generation_) {
+    const std::uint64_t generation = result.generation;
+    try {
+      install(std::move(result));
+    } catch (const std::invalid_argument& e) {  // e.g. a scene buffer larger than the device allows
+      error_ = fmt::format("sdfview: error: {}\n", e.what());
+      error_generation_ = generation;
+      fmt::print(stderr, "{}", error_);
+      continue;
+    }
+    if (generation >= error_generation_) {
       if (!error_.empty()) fmt::print(stderr, "sdfview: {} compiles again\n", options_.scene.string());
       error_.clear();
     }
-    install(std::move(result));
   }
   // The parameter values the interpreter bakes in, for the next compile.
   std::map<std::string, double> values;
