@@ -21,6 +21,13 @@ echo "== validated smoke run" | tee "$RES/smoke.log"
 .device/bin/sdfview examples/showcase.sdf --offscreen --device "${DEVICE:-gpu}" --validation --size 512x512 \
   --screenshot "$RES/showcase.png" >> "$RES/smoke.log" 2>&1
 echo "exit status: $?" >> "$RES/smoke.log"
+# Packed after every run: a call stopped at its time limit still returns what was measured.
+pack() {
+  tar -C "$RES" -cf "$OUT/results.tar" .
+  { cat "$RES/gpu.txt" "$RES/smoke.log"; for f in "$RES"/preview-*/grid*.txt; do echo "== $f"; cat "$f"; done; } \
+    > "$OUT/summary.txt" 2>/dev/null
+}
+pack
 for preview in ${PREVIEWS:-on off}; do
   work=/tmp/lat-$preview
   mkdir -p "$work"
@@ -32,7 +39,6 @@ for preview in ${PREVIEWS:-on off}; do
   echo "preview $preview: exit status $?" >> "$RES/run-$preview.log"
   mkdir -p "$RES/preview-$preview"
   cp "$work"/grid*.latency.json "$work"/grid*.txt "$RES/preview-$preview/" 2>/dev/null
+  pack
 done
-tar -C "$RES" -cf "$OUT/results.tar" .
-{ cat "$RES/gpu.txt" "$RES/smoke.log"; for f in "$RES"/preview-*/grid*.txt; do echo "== $f"; cat "$f"; done; } > "$OUT/summary.txt"
 cat "$OUT/summary.txt"
