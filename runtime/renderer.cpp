@@ -10,6 +10,7 @@
 
 #include "compute_pipeline.h"
 #include "interface.h"
+#include "timing_stats.h"
 #include "vulkan_check.h"
 #include "vulkan_context.h"
 
@@ -29,13 +30,7 @@ std::uint32_t group_count(std::uint32_t pixels, std::uint32_t group_size) {
 
 }  // namespace
 
-double Frame::median_gpu_ms() const {
-  if (gpu_ms.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> sorted = gpu_ms;
-  std::ranges::sort(sorted);
-  const std::size_t mid = sorted.size() / 2;
-  return sorted.size() % 2 == 1 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
-}
+double Frame::median_gpu_ms() const { return quantile(gpu_ms, 0.5); }  // NaN when empty
 
 // A buffer of `size` bytes in memory with the `required` flags (see
 // VulkanContext::try_find_memory_type for `preferred` and `avoided`), mapped

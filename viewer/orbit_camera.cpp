@@ -69,6 +69,13 @@ ir::Camera OrbitCamera::camera() const {
   return {to_ir(target_ + offset_), to_ir(target_), to_ir(up_), fov_degrees_};
 }
 
+ir::Camera world_camera(const ir::Module& module) {
+  ir::Camera c = module.camera;
+  c.position = to_ir(to_glm(c.position) + to_glm(module.world_origin));
+  c.target = to_ir(to_glm(c.target) + to_glm(module.world_origin));
+  return c;
+}
+
 rt::LiveCamera live_camera(const ir::Camera& camera, const ir::Vec3& world_origin) {
   ir::Camera shifted = camera;
   shifted.position = to_ir(to_glm(camera.position) - to_glm(world_origin));

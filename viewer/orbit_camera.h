@@ -38,6 +38,10 @@ class OrbitCamera {
   double fov_degrees_;
 };
 
+// The module's camera in world coordinates (the IR's is camera-relative:
+// Module::world_origin).
+ir::Camera world_camera(const ir::Module& module);
+
 // `camera` (world coordinates) as the shader's live camera: shifted into the
 // module's camera-relative coordinates (Module::world_origin).
 rt::LiveCamera live_camera(const ir::Camera& camera, const ir::Vec3& world_origin);

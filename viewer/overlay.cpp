@@ -122,9 +122,14 @@ void Overlay::build(const OverlayFacts& f, OverlayControls& c) {
 
   ImGui::Separator();
   int view = int(c.view);
-  const char* views[] = {"shaded", "distance", "exhausted", "normal", "steps", "evaluations"};
-  static_assert(std::size(views) == iface::kViewCount);
-  ImGui::Combo("view (1-6)", &view, views, int(std::size(views)));
+  // The names are literals (image_output.cpp), so their data ends in a NUL.
+  ImGui::Combo(
+      "view (1-6)", &view,
+      [](void*, int i, const char** name) {
+        *name = rt::view_mode_name(std::uint32_t(i)).data();
+        return true;
+      },
+      nullptr, int(iface::kViewCount));
   c.view = std::uint32_t(view);
   if (rt::is_heat_view(c.view)) colour_bar(f.heat, c.view == iface::kViewSteps ? "march steps" : "evaluations");
   ImGui::SliderFloat("render scale", &c.render_scale, 0.25f, 1.0f, "%.2f");

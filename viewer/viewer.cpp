@@ -39,15 +39,6 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// The scene's camera in world coordinates (the IR's is camera-relative).
-ir::Camera world_camera(const ir::Module& m) {
-  ir::Camera c = m.camera;
-  const ir::Vec3& o = m.world_origin;
-  c.position = {c.position.x + o.x, c.position.y + o.y, c.position.z + o.z};
-  c.target = {c.target.x + o.x, c.target.y + o.y, c.target.z + o.z};
-  return c;
-}
-
 // What draws the picture now. The renderer refers to the pipeline: it is
 // declared after it, so it is destroyed first.
 struct Showing {
@@ -201,12 +192,12 @@ void Viewer::install(CompiledScene scene) {
 void Viewer::take_compiles() {
   for (CompiledScene& result : compiler_->take_results()) {
     latest_generation_ = std::max(latest_generation_, result.generation);
-    if (result.generation > printed_generation_ || !result.ok) {
-      // Once per version (the preview and the specialized compile say the same).
-      if (!result.diagnostics.empty() && (result.generation > printed_generation_ || result.diagnostics != error_))
-        fmt::print(stderr, "{}", result.diagnostics);
-      printed_generation_ = std::max(printed_generation_, result.generation);
-    }
+    // Once per version (the preview and the specialized compile say the
+    // same), and a failure whose text is not already the error showing.
+    const bool new_version = result.generation > printed_generation_;
+    if (!result.diagnostics.empty() && (new_version || (!result.ok && result.diagnostics != error_)))
+      fmt::print(stderr, "{}", result.diagnostics);
+    printed_generation_ = std::max(printed_generation_, result.generation);
     if (!result.ok) {
       error_ = result.diagnostics.empty() ? "the compile failed" : result.diagnostics;
       error_generation_ = result.generation;

@@ -117,14 +117,7 @@ TEST_F(LiveCompilerTest, LiveCameraAtTheSceneCameraMatchesTheBakedCamera) {
     ASSERT_TRUE(r.ok) << r.diagnostics;
     rt::Renderer renderer(context(), *r.pipeline, r.scene_buffer);
     renderer.set_parameters(std::vector<float>{0.6f});
-    const ir::Camera world{{r.module->camera.position.x + r.module->world_origin.x,
-                            r.module->camera.position.y + r.module->world_origin.y,
-                            r.module->camera.position.z + r.module->world_origin.z},
-                           {r.module->camera.target.x + r.module->world_origin.x,
-                            r.module->camera.target.y + r.module->world_origin.y,
-                            r.module->camera.target.z + r.module->world_origin.z},
-                           r.module->camera.up,
-                           r.module->camera.fov_degrees};
+    const ir::Camera world = world_camera(*r.module);
     renderer.set_camera(live_camera(world, r.module->world_origin));
     const rt::Frame live = renderer.render(64, 48, iface::kViewShaded);
     std::size_t differ = 0;
