@@ -9,6 +9,7 @@ add_library(sdfc_ir STATIC
   ir/primitives.cpp
   ir/affine.cpp
   ir/camera_rays.cpp
+  ir/render_quality.cpp
   ir/printer.cpp
   ir/verifier.cpp
   analysis/bounds.cpp
@@ -48,6 +49,7 @@ add_library(sdfc_compiler STATIC
   driver/compile.cpp
   driver/output_file.cpp
   driver/parameter_values.cpp
+  driver/quality_overrides.cpp
   driver/view_checks.cpp
 )
 target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

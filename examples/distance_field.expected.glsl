@@ -84,7 +84,10 @@ static_assert(sizeof(PushConstants) == 128);  // the 128 bytes every device offe
 
 // Scene constants, baked in.
 const uint kMaxSteps = 512u;
+const uint kShadowSteps = 512u;
 const float kEpsilon = 0.001;
+const float kEpsilonPixels = 0.0;
+const float kOverRelaxation = 1.0;
 const float kMaxDistance = 100.0;
 const float kNormalDelta = 0.001;
 const float kStepScale = 1.0;
@@ -151,11 +154,20 @@ Material scene_material(vec3 p) {
 const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2) (ir::kFloatSpacing)
 const float kHitSpacings = 16.0;            // ir::kHitSpacings
 
-// A hit: d below epsilon, or below what the distance's rounding can resolve
-// at a point whose largest coordinate is at most `reach` (for a ray from ro,
-// |ro|'s largest coordinate + t), so that far rays converge rather than creep.
-// Two operations a step; `reach` bounds |p| from above, never below.
-float hit_tolerance(float reach) { return max(kEpsilon, reach * (kHitSpacings * kFloatSpacing)); }
+// The angle one pixel spans (2 tan(fov / 2) / height), and the primary ray's
+// hit distance once it is known (for shadow rays): set by main().
+float g_pixel_angle = 0.0;
+float g_hit_t = 0.0;
+
+// A hit: d below epsilon, below kEpsilonPixels pixel footprints at distance t
+// from the camera (render { epsilon_pixels }), or below what the distance's
+// rounding can resolve at a point whose largest coordinate is at most `reach`
+// (for a ray from ro, |ro|'s largest coordinate + t), so that far rays
+// converge rather than creep. `reach` bounds |p| from above, never below.
+float hit_tolerance(float reach, float t) {
+  float user = kEpsilonPixels > 0.0 ? max(kEpsilon, kEpsilonPixels * g_pixel_angle * t) : kEpsilon;
+  return max(user, reach * (kHitSpacings * kFloatSpacing));
+}
 
 // The largest coordinate of p: its float spacing is about reach_of(p) * kFloatSpacing.
 float reach_of(vec3 p) {
@@ -167,11 +179,30 @@ float reach_of(vec3 p) {
 // along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
 // float spacings at p (so the differences resolve), whichever is largest.
 float surface_delta(vec3 p, float t) {
-  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  float footprint = t * g_pixel_angle;
   return max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
 }
 
-vec3 scene_normal(vec3 p, float h);
+// Central differences (the seed's equation 2): 6 evaluations, error O(h^2).
+// A zero gradient (a crease or a centre) gives "up" rather than NaN. A loop
+// that is not unrolled, so the driver inlines scene_distance() here once
+// rather than six times: on the NVIDIA driver pipeline creation grows with
+// every inlined copy (grid256: 22 s with eight copies in the shader).
+// g[axis] = d(p + h) - d(p - h), as written out, to the bit (0 + a = a, a + -b = a - b).
+vec3 normal_central(vec3 p, float h) {
+  vec3 g = vec3(0.0);
+  [[dont_unroll]] for (int i = 0; i < 6; ++i) {
+    int axis = i >> 1;
+    float side = (i & 1) == 0 ? 1.0 : -1.0;
+    vec3 offset = vec3(0.0);
+    offset[axis] = side * h;
+    g[axis] += side * scene_distance(p + offset);
+  }
+  float len = length(g);
+  return len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0);
+}
+
+vec3 scene_normal(vec3 p, float h) { return normal_central(p, h); }
 
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
   if (pc.view_mode == kViewNormal) return 0.5 * side * scene_normal(p, h) + 0.5;
@@ -181,8 +212,8 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
 }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
-// (kCamera*, kEpsilon, kMaxSteps, kMaxDistance, kNormalDelta, kBackground,
-// kRaysMayStartInside, kLiveCamera),
+// (kCamera*, kEpsilon, kEpsilonPixels, kMaxSteps, kMaxDistance, kNormalDelta,
+// kStepScale, kOverRelaxation, kBackground, kRaysMayStartInside, kLiveCamera),
 // tolerances.glsl, scene_distance() and shade() before it.
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
@@ -226,16 +257,26 @@ struct MarchResult {
 // A camera on a surface decides a few normal steps along the ray. A ray that
 // runs out of steps returns the point where it came closest (the smallest
 // distance seen): it is shaded there and counted, never drawn as background.
+//
+// Over-relaxation (kOverRelaxation = omega > 1; Keinert et al. 2014, "Enhanced
+// Sphere Tracing"): each step is omega × the safe radius. The step is safe as
+// long as the sphere at the new point overlaps the last one (their radii sum
+// to at least the step); where they do not, a surface may lie in the gap, so
+// the march goes back to the last point's own sphere and continues unrelaxed.
+// A point reached by a failed step is never taken as a hit.
 MarchResult march(vec3 ro, vec3 rd) {
   MarchResult r = MarchResult(0.0, 1.0, false, 0u);
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
   float reach = reach_of(ro);
+  float omega = kOverRelaxation;
+  float last_radius = 0.0;  // the last point's safe step, d * kStepScale
+  float last_step = 0.0;    // the step that led here
   for (uint i = 0u; i < kMaxSteps; ++i) {
     r.steps = i + 1u;
     float d = r.side * scene_distance(ro + rd * t);
-    float tolerance = hit_tolerance(reach + t);
+    float tolerance = hit_tolerance(reach + t, t);
     if (kRaysMayStartInside && !sided) {
       if (t == 0.0 && abs(d) < tolerance) {
         t = 4.0 * max(tolerance, kNormalDelta);
@@ -247,6 +288,13 @@ MarchResult march(vec3 ro, vec3 rd) {
       }
       sided = true;
     }
+    float radius = d * kStepScale;
+    if (kOverRelaxation > 1.0 && omega > 1.0 && radius + last_radius < last_step) {
+      t -= last_step - last_radius;
+      omega = 1.0;
+      last_step = 0.0;
+      continue;
+    }
     if (d < tolerance) {
       r.t = t;
       return r;
@@ -255,8 +303,16 @@ MarchResult march(vec3 ro, vec3 rd) {
       closest = d;
       r.t = t;
     }
-    t += d * kStepScale;
+    last_radius = radius;
+    last_step = kOverRelaxation > 1.0 ? radius * omega : radius;
+    t += last_step;
     if (t > kMaxDistance) {
+      if (kOverRelaxation > 1.0 && omega > 1.0) {  // a relaxed step past the end may have skipped a surface
+        t -= last_step - last_radius;
+        omega = 1.0;
+        last_step = 0.0;
+        continue;
+      }
       r.t = -1.0;
       return r;
     }
@@ -265,31 +321,14 @@ MarchResult march(vec3 ro, vec3 rd) {
   return r;
 }
 
-// Central differences (the seed's equation 2). A zero gradient (a crease or a
-// centre) gives "up" rather than NaN. A loop that is not unrolled, so the
-// driver inlines scene_distance() here once rather than six times: on the
-// NVIDIA driver pipeline creation grows with every inlined copy (grid256:
-// 22 s with eight copies in the shader). g[axis] = d(p + h) - d(p - h), as
-// written out, to the bit (0 + a = a, a + -b = a - b).
-vec3 scene_normal(vec3 p, float h) {
-  vec3 g = vec3(0.0);
-  [[dont_unroll]] for (int i = 0; i < 6; ++i) {
-    int axis = i >> 1;
-    float side = (i & 1) == 0 ? 1.0 : -1.0;
-    vec3 offset = vec3(0.0);
-    offset[axis] = side * h;
-    g[axis] += side * scene_distance(p + offset);
-  }
-  float len = length(g);
-  return len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0);
-}
-
 void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= pc.width || pixel.y >= pc.height) return;
   Camera cam = frame_camera();
+  g_pixel_angle = 2.0 * cam.tan_half_fov / float(pc.height);
   vec3 rd = camera_ray(cam, pixel);
   MarchResult hit = march(cam.position, rd);
+  g_hit_t = hit.t;
   if (hit.exhausted) atomicAdd(out_image.stats[kStatPrimaryExhausted], 1u);
   bool unlit = pc.view_mode == kViewDistance || pc.view_mode == kViewSteps;
   vec3 color = unlit ? vec3(0.0) : kBackground;

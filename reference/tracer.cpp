@@ -16,11 +16,20 @@ ir::Vec3 along(ir::Vec3 o, ir::Vec3 d, double t) { return {o.x + d.x * t, o.y + 
 
 }  // namespace
 
-double hit_tolerance(const ir::Module& module, double reach) {
-  return std::max(module.settings.epsilon, reach * ir::kHitSpacings * ir::kFloatSpacing);
+double hit_tolerance(const ir::Module& module, double reach) { return hit_tolerance(module, reach, 0, 0); }
+
+double hit_tolerance(const ir::Module& module, double reach, double t, double pixel_angle, TraceOptions options) {
+  const ir::RenderSettings& s = module.settings;
+  double user = options.epsilon > 0 ? options.epsilon : std::max(s.epsilon, s.epsilon_pixels * pixel_angle * t);
+  return std::max(user, reach * ir::kHitSpacings * ir::kFloatSpacing);
 }
 
-TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options) {
+double pixel_angle(const ir::Module& module, std::uint32_t height) {
+  return 2 * ir::camera_basis(module.camera).tan_half_fov / height;
+}
+
+TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options,
+                      double pixel_angle) {
   const ir::RenderSettings& s = module.settings;
   const std::uint32_t max_steps = options.max_steps ? options.max_steps : s.max_steps;
   const ir::Vec3& camera = module.camera.position;
@@ -32,10 +41,10 @@ TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direct
     r.steps = i + 1;
     ir::Vec3 p = along(origin, direction, t);
     double d = r.side * distance(module, p);
-    double tolerance = hit_tolerance(module, reach + t);
+    double tolerance = hit_tolerance(module, reach + t, t, pixel_angle, options);
     if (!sided) {
       if (t == 0 && std::abs(d) < tolerance) {  // on a surface: decide a little way along
-        t = 4 * std::max(tolerance, s.epsilon);
+        t = 4 * std::max(tolerance, options.epsilon > 0 ? options.epsilon : s.epsilon);
         continue;
       }
       if (d < 0) r.side = -1, d = -d;
@@ -73,12 +82,13 @@ TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t he
   image.steps.assign(pixels, 0);
 
   const ir::CameraBasis basis = ir::camera_basis(module.camera);
+  const double angle = pixel_angle(module, height);
   std::atomic<std::uint32_t> next_row{0};
   std::atomic<std::size_t> exhausted{0};
   auto work = [&] {
     for (std::uint32_t y; (y = next_row.fetch_add(1)) < height;) {
       for (std::uint32_t x = 0; x < width; ++x) {
-        TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height), options);
+        TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height), options, angle);
         std::size_t i = image.index(x, y);
         exhausted += r.exhausted;
         image.depth[i] = r.depth, image.material[i] = r.material, image.normal[i] = r.normal, image.steps[i] = r.steps;

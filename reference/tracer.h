@@ -25,7 +25,12 @@ struct TraceResult {
 // reference ray ran out).
 struct TraceOptions {
   std::uint32_t max_steps = 0;  // 0: the module's
+  // The hit tolerance's epsilon; 0: the module's (with its epsilon_pixels).
+  // The sweep's reference sets a tiny one: the surface itself, not where a
+  // setting stops.
+  double epsilon = 0;
   static TraceOptions converged() { return {1'000'000}; }
+  static TraceOptions exact(double epsilon) { return {1'000'000, epsilon}; }
 };
 
 // The shader's tolerance (shaders/tolerances.glsl) in double: a hit is d
@@ -34,7 +39,10 @@ struct TraceOptions {
 // so that the reference and the GPU stop at the same surface. The GPU's
 // coordinates are camera-relative (the camera-relative pass), so its reach
 // |ro| is this camera-relative one whatever frame the module is in.
+// With the module's epsilon_pixels, the tolerance also grows to that many
+// pixel footprints at distance t (pixel_angle: 2 tan(fov / 2) / height).
 double hit_tolerance(const ir::Module& module, double reach);
+double hit_tolerance(const ir::Module& module, double reach, double t, double pixel_angle, TraceOptions options = {});
 
 // March from `origin` along unit `direction`, as shaders/march.glsl: t = 0;
 // the sign of the first distance picks the side (a ray starting inside
@@ -42,7 +50,10 @@ double hit_tolerance(const ir::Module& module, double reach);
 // max_steps times, d = side·sdf(origin + t direction); d below the hit
 // tolerance is a hit at t; t += d·step_scale; t > max_distance is a miss;
 // out of steps, the closest approach.
-TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options = {});
+TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direction, TraceOptions options = {},
+                      double pixel_angle = 0);
+// The angle a pixel of an image `height` rows high spans under the module's camera.
+double pixel_angle(const ir::Module& module, std::uint32_t height);
 
 // Row-major, (0, 0) the top-left pixel, as the GPU's output buffer.
 struct TraceImage {

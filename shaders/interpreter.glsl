@@ -4,7 +4,7 @@
 // scene_encoding.cpp) and evaluates the SDF with a loop and a switch per
 // instruction. Expects, before it: interface.h, interpreter_layout.h,
 // material.glsl, material_mix.glsl, ops/*.glsl and every sdf/*.glsl; after it:
-// tolerances.glsl, lighting/phong.glsl, lighting/hard_shadow.glsl and march.glsl, which read
+// tolerances.glsl, normals/*.glsl, lighting/*.glsl and march.glsl, which read
 // the scene constants through the macros below and are the very code the
 // specialized shader uses.
 
@@ -25,6 +25,12 @@ layout(std430, binding = kSceneBinding) restrict readonly buffer Scene {
 #define kCameraForward (scene.header.camera_forward.xyz)
 #define kCameraRight (scene.header.camera_right.xyz)
 #define kCameraUp (scene.header.camera_up.xyz)
+#define kShadowSteps (scene.header.options.x)
+#define kEpsilonPixels (scene.header.quality.x)
+#define kOverRelaxation (scene.header.quality.y)
+#define kSoftness (scene.header.quality.z)
+#define kAoDistance (scene.header.quality.w)
+#define kAoSamples (scene.header.options.w)
 #define kRaysMayStartInside true
 #define kLiveCamera true
 
@@ -299,35 +305,33 @@ Material scene_material(vec3 p) {
   return top_material;
 }
 
-// march.glsl's scene_normal() as a loop, with the same operations in the same
-// order (so the same normal): it evaluates scene_distance() at one place in
-// the code instead of six, which keeps the fully inlined shader about half
-// the size.
-vec3 interp_normal(vec3 p, float h) {
-  vec3 g = vec3(0.0);
-  for (int i = 0; i < 6; ++i) {
-    int axis = i >> 1;
-    float sign_of_step = (i & 1) == 0 ? 1.0 : -1.0;
-    vec3 step_to = vec3(0.0);
-    step_to[axis] = sign_of_step * h;
-    g[axis] += sign_of_step * scene_distance(p + step_to);
-  }
-  float len = length(g);
-  return len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0);
+// The estimator the header names (normals/*.glsl, the very code the
+// specialized shader includes one of).
+vec3 normal_central(vec3 p, float h);
+vec3 normal_forward(vec3 p, float h);
+vec3 normal_tetrahedral(vec3 p, float h);
+vec3 scene_normal(vec3 p, float h) {
+  uint estimator = scene.header.options.y;
+  if (estimator == 1u) return normal_forward(p, h);
+  if (estimator == 2u) return normal_tetrahedral(p, h);
+  return normal_central(p, h);
 }
 
-// Phong with ambient and hard shadows, as glsl_codegen.cpp's shade(), over
-// the lights in the buffer.
+// Phong with ambient (occluded when the header asks) and hard or soft
+// shadows, as glsl_codegen.cpp's shade(), over the lights in the buffer.
 vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance);
 float hard_shadow(vec3 ro, vec3 rd, float max_t);
+float soft_shadow(vec3 ro, vec3 rd, float max_t);
+float ambient_occlusion(vec3 p, vec3 n);
 
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
   uint light_count = scene.header.counts.z;
   vec3 n = vec3(0.0, 1.0, 0.0);
-  if (light_count > 0u || pc.view_mode == kViewNormal) n = side * interp_normal(p, h);
+  if (light_count > 0u || pc.view_mode == kViewNormal || kAoSamples > 0u) n = side * scene_normal(p, h);
   if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
-  vec3 color = scene.header.ambient.xyz * mat.diffuse;
+  float occlusion = kAoSamples > 0u && side > 0.0 ? ambient_occlusion(p, n) : 1.0;
+  vec3 color = occlusion * scene.header.ambient.xyz * mat.diffuse;
   if (light_count == 0u) return color;
   vec3 v = -rd;
   vec3 shadow_origin = p + n * (2.0 * h);
@@ -347,7 +351,9 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
       l = to_light / max(max_t, 1e-20);
     }
     // A ray that started inside a solid casts no shadow rays (glsl_codegen.cpp says why).
-    float lit = info.y != 0u && side > 0.0 ? hard_shadow(shadow_origin, l, max_t) : 1.0;
+    float lit = 1.0;
+    if (info.y != 0u && side > 0.0)
+      lit = scene.header.options.z == 1u ? soft_shadow(shadow_origin, l, max_t) : hard_shadow(shadow_origin, l, max_t);
     color += lit * phong(n, v, l, mat, radiance);
   }
   return color;

@@ -32,7 +32,7 @@ struct uvec4 {
 #endif
 
 const uint kSceneMagic = 0x49464453u;  // "SDFI" in little-endian bytes
-const uint kSceneVersion = 1u;
+const uint kSceneVersion = 2u;
 
 // Fixed-size stacks of the shader's evaluation loop. The encoder rejects, as a
 // compile error, a scene whose program would need deeper ones.
@@ -55,6 +55,8 @@ struct SceneHeader {
   vec4 march;             // epsilon, max_distance, normal delta max(epsilon, 1e-4), step_scale
   vec4 background;        // rgb, 0
   vec4 ambient;           // rgb, 0
+  vec4 quality;           // epsilon_pixels, omega (over-relaxation), softness, ao_distance
+  uvec4 options;          // shadow_steps, normal estimator, shadow kind (ir/render_quality.h's order), ao_samples
 };
 
 // ---- Program
@@ -138,7 +140,7 @@ const uint kOpSkipUnlessCloser = 41u;
 const uint kOpCount = 42u;
 
 #ifdef __cplusplus
-static_assert(sizeof(SceneHeader) == 10 * sizeof(uvec4));
+static_assert(sizeof(SceneHeader) == 12 * sizeof(uvec4));
 }  // namespace sdfc::interp
 #endif
 

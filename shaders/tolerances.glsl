@@ -6,11 +6,20 @@
 const float kFloatSpacing = 1.1920929e-7;  // 2^-23: float spacing in [1, 2) (ir::kFloatSpacing)
 const float kHitSpacings = 16.0;            // ir::kHitSpacings
 
-// A hit: d below epsilon, or below what the distance's rounding can resolve
-// at a point whose largest coordinate is at most `reach` (for a ray from ro,
-// |ro|'s largest coordinate + t), so that far rays converge rather than creep.
-// Two operations a step; `reach` bounds |p| from above, never below.
-float hit_tolerance(float reach) { return max(kEpsilon, reach * (kHitSpacings * kFloatSpacing)); }
+// The angle one pixel spans (2 tan(fov / 2) / height), and the primary ray's
+// hit distance once it is known (for shadow rays): set by main().
+float g_pixel_angle = 0.0;
+float g_hit_t = 0.0;
+
+// A hit: d below epsilon, below kEpsilonPixels pixel footprints at distance t
+// from the camera (render { epsilon_pixels }), or below what the distance's
+// rounding can resolve at a point whose largest coordinate is at most `reach`
+// (for a ray from ro, |ro|'s largest coordinate + t), so that far rays
+// converge rather than creep. `reach` bounds |p| from above, never below.
+float hit_tolerance(float reach, float t) {
+  float user = kEpsilonPixels > 0.0 ? max(kEpsilon, kEpsilonPixels * g_pixel_angle * t) : kEpsilon;
+  return max(user, reach * (kHitSpacings * kFloatSpacing));
+}
 
 // The largest coordinate of p: its float spacing is about reach_of(p) * kFloatSpacing.
 float reach_of(vec3 p) {
@@ -22,6 +31,6 @@ float reach_of(vec3 p) {
 // along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
 // float spacings at p (so the differences resolve), whichever is largest.
 float surface_delta(vec3 p, float t) {
-  float footprint = t * 2.0 * kTanHalfFov / float(pc.height);
+  float footprint = t * g_pixel_angle;
   return max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
 }

@@ -21,7 +21,15 @@ std::string scene_constants(const ir::Module& m, bool camera_outside, bool live_
   ir::CameraBasis cam = ir::camera_basis(m.camera);
   std::string out = "// Scene constants, baked in.\n";
   out += fmt::format("const uint kMaxSteps = {}u;\n", s.max_steps);
+  out += fmt::format("const uint kShadowSteps = {}u;\n", s.shadow_steps);
   out += fmt::format("const float kEpsilon = {};\n", float_literal(s.epsilon));
+  out += fmt::format("const float kEpsilonPixels = {};\n", float_literal(s.epsilon_pixels));
+  out += fmt::format("const float kOverRelaxation = {};\n", float_literal(s.omega));
+  if (s.shadows == ir::ShadowKind::Soft) out += fmt::format("const float kSoftness = {};\n", float_literal(s.softness));
+  if (s.ao_samples > 0) {
+    out += fmt::format("const uint kAoSamples = {}u;\n", s.ao_samples);
+    out += fmt::format("const float kAoDistance = {};\n", float_literal(s.ao_distance));
+  }
   out += fmt::format("const float kMaxDistance = {};\n", float_literal(s.max_distance));
   // The smallest normal step and shadow-ray offset; tolerances.glsl raises it
   // with the pixel footprint and the float spacing at the hit.
@@ -57,6 +65,14 @@ std::string material_constants(const ir::Module& m) {
   return out;
 }
 
+const char* shadow_function(ir::ShadowKind kind) { return kind == ir::ShadowKind::Soft ? "soft_shadow" : "hard_shadow"; }
+
+// The normal estimator the settings chose, as scene_normal(): only its code is in the shader.
+std::string normal_function(ir::NormalEstimator e) {
+  return fmt::format("{}\nvec3 scene_normal(vec3 p, float h) {{ return normal_{}(p, h); }}\n",
+                     embedded::file(fmt::format("normals/{}.glsl", ir::name_of(e))), ir::name_of(e));
+}
+
 std::string shade_function(const ir::Module& m) {
   // h: the normal step and shadow offset at p (tolerances.glsl); side: -1 for
   // a ray that started inside a solid, whose normal then faces the viewer.
@@ -71,21 +87,29 @@ std::string shade_function(const ir::Module& m) {
     out += "  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;\n";
   }
   out += "  Material mat = scene_material(p);\n";
-  out += fmt::format("  vec3 color = {} * mat.diffuse;\n", vec3_literal(m.ambient));
+  if (m.settings.ao_samples > 0) {
+    // Inside a solid the field is negative all around: no occlusion estimate.
+    out += fmt::format("  float occlusion = side > 0.0 ? ambient_occlusion(p, {}) : 1.0;\n",
+                       m.lights.empty() ? "scene_normal(p, h)" : "n");
+    out += fmt::format("  vec3 color = occlusion * {} * mat.diffuse;\n", vec3_literal(m.ambient));
+  } else {
+    out += fmt::format("  vec3 color = {} * mat.diffuse;\n", vec3_literal(m.ambient));
+  }
   if (!m.lights.empty()) out += "  vec3 v = -rd;\n";
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
   if (any_shadows) out += "  vec3 shadow_origin = p + n * (2.0 * h);\n";
+  const char* shadow = shadow_function(m.settings.shadows);
   for (std::size_t i = 0; i < m.lights.size(); ++i) {
     const ir::Light& l = m.lights[i];
     ir::Vec3 radiance{l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity};
     out += fmt::format("  {{  // light {}: {}\n", i, l.kind == ir::LightKind::Directional ? "directional" : "point");
     if (l.kind == ir::LightKind::Directional) {
       out += fmt::format("    vec3 l = {};\n", vec3_literal(-l.direction.x, -l.direction.y, -l.direction.z));
-      if (l.shadows) out += "    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;\n";
+      if (l.shadows) out += fmt::format("    float lit = side > 0.0 ? {}(shadow_origin, l, kMaxDistance) : 1.0;\n", shadow);
     } else {
       out += fmt::format("    vec3 to_light = {} - p;\n    float dist = length(to_light);\n    vec3 l = to_light / max(dist, 1e-20);\n",
                          vec3_literal(l.position));
-      if (l.shadows) out += "    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, dist) : 1.0;\n";
+      if (l.shadows) out += fmt::format("    float lit = side > 0.0 ? {}(shadow_origin, l, dist) : 1.0;\n", shadow);
     }
     out += fmt::format("    color += {}phong(n, v, l, mat, {});\n", l.shadows ? "lit * " : "", vec3_literal(radiance));
     out += "  }\n";
@@ -127,9 +151,10 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   out += std::string(embedded::file("tolerances.glsl")) + "\n";
   if (!m.lights.empty()) out += std::string(embedded::file("lighting/phong.glsl")) + "\n";
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
-  if (any_shadows) out += std::string(embedded::file("lighting/hard_shadow.glsl")) + "\n";
-  // shade() calls scene_normal(), defined in march.glsl: declare it first.
-  out += "vec3 scene_normal(vec3 p, float h);\n\n";
+  if (any_shadows)
+    out += fmt::format("{}\n", embedded::file(fmt::format("lighting/{}.glsl", shadow_function(m.settings.shadows))));
+  if (m.settings.ao_samples > 0) out += std::string(embedded::file("lighting/ambient_occlusion.glsl")) + "\n";
+  out += normal_function(m.settings.normals) + "\n";
   out += shade_function(m) + "\n";
   out += embedded::file("march.glsl");
   return {std::move(out), std::move(sdf.table_data)};

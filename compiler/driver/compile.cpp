@@ -94,6 +94,10 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
     out.diagnostics += fmt::format("sdfc: error: {}\n", error);
     return out;
   }
+  if (const std::string error = apply_quality_overrides(lowered->settings, options.quality); !error.empty()) {
+    out.diagnostics += fmt::format("sdfc: error: {}\n", error);
+    return out;
+  }
 
   start = Clock::now();
   passes::PipelineOptions pipeline_options;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "codegen/scene_table.h"
+#include "driver/quality_overrides.h"
 #include "ir/ir.h"
 
 namespace sdfc {
@@ -43,6 +44,8 @@ struct CompileOptions {
   // (driver/parameter_values.h); the runtime pushes them, the interpreter
   // bakes them into its scene buffer.
   std::vector<std::string> parameter_values;
+  // Quality knobs from the command line, over the scene file's `render { }`.
+  QualityOverrides quality;
 };
 
 struct CompileTimings {

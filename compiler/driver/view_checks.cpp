@@ -196,12 +196,15 @@ void check_loop_budget(const ir::Module& m, Diagnostics& diagnostics) {
   constexpr std::uint64_t kLavapipeIterations = 65535;
   std::uint64_t shadowed = 0;
   for (const ir::Light& l : m.lights) shadowed += l.shadows;
-  std::uint64_t worst = std::uint64_t{m.settings.max_steps} * (1 + shadowed) + 6;  // + the normal's 6 taps
+  const ir::RenderSettings& s = m.settings;
+  // + the normal's taps and the ambient-occlusion samples
+  std::uint64_t worst = std::uint64_t{s.max_steps} + std::uint64_t{s.shadow_steps} * shadowed + 6 + s.ao_samples;
   if (worst > kLavapipeIterations)
-    diagnostics.warning({}, fmt::format("a pixel may take up to {} loop iterations (max_steps {} for the primary ray and each "
-                                        "of {} shadowed lights): Mesa's lavapipe stops a shader invocation's loops after "
-                                        "{} in all, so there the picture would be wrong; lower max_steps",
-                                        worst, m.settings.max_steps, shadowed, kLavapipeIterations));
+    diagnostics.warning({}, fmt::format("a pixel may take up to {} loop iterations (max_steps {} for the primary ray, "
+                                        "shadow_steps {} for each of {} shadowed lights): Mesa's lavapipe stops a shader "
+                                        "invocation's loops after {} in all, so there the picture would be wrong; lower "
+                                        "max_steps or shadow_steps",
+                                        worst, s.max_steps, s.shadow_steps, shadowed, kLavapipeIterations));
 }
 
 }  // namespace

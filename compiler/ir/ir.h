@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "diag/source.h"
+#include "ir/render_quality.h"
 
 namespace sdfc::ir {
 
@@ -160,10 +161,27 @@ struct Camera {
   friend bool operator==(const Camera&, const Camera&) = default;
 };
 
+// The defaults are the `balanced` preset's (ir/render_quality.cpp).
 struct RenderSettings {
+  Quality quality = Quality::Balanced;  // the preset the knobs below started from
   std::uint32_t max_steps = 512;
+  std::uint32_t shadow_steps = 512;  // march steps of each shadow ray
   double epsilon = 0.001;
+  // A hit also when d < epsilon_pixels · t · (the pixel's angle): the
+  // tolerance grows with the pixel footprint along the ray. 0 = off.
+  double epsilon_pixels = 0;
   double max_distance = 100;
+  // Over-relaxed sphere tracing (Keinert et al. 2014): each step is omega ×
+  // the safe one, falling back to the safe step where consecutive spheres stop
+  // overlapping. 1 = plain sphere tracing.
+  double omega = 1;
+  NormalEstimator normals = NormalEstimator::Central;
+  ShadowKind shadows = ShadowKind::Hard;
+  double softness = 16;  // soft shadows: larger is sharper (the k of min k·d/t)
+  // Ambient occlusion: this many field samples along the normal, up to
+  // ao_distance from the surface; 0 = none.
+  std::uint32_t ao_samples = 0;
+  double ao_distance = 0.5;
   // Each march step is distance × step_scale: 1 / (the Lipschitz bound of the
   // field), set by the lipschitz pass unless the user chose one.
   double step_scale = 1;

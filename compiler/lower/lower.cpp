@@ -115,9 +115,21 @@ class Lowering {
   void render(const ast::Block& b) {
     PropertyReader r(b.properties, "render", diags_);
     ir::RenderSettings& s = module_.settings;
+    // The preset first: the knobs set beside it override its values.
+    ir::apply_preset(s, static_cast<ir::Quality>(r.choice("quality", static_cast<std::size_t>(s.quality), ir::kQualityNames)));
     s.max_steps = r.integer_in("max_steps", s.max_steps, 1, 10000);
+    // Without its own cap, a shadow ray gets the primary rays' when the scene sets that.
+    s.shadow_steps = r.integer_in("shadow_steps", r.has("max_steps") ? s.max_steps : s.shadow_steps, 1, 10000);
     s.epsilon = r.number("epsilon", s.epsilon, Constraint::Positive);
+    s.epsilon_pixels = r.number("epsilon_pixels", s.epsilon_pixels, Constraint::NonNegative);
     s.max_distance = r.number("max_distance", s.max_distance, Constraint::Positive);
+    s.omega = r.number_in("omega", s.omega, 1, ir::kMaxOmega, false, false);
+    s.normals = static_cast<ir::NormalEstimator>(
+        r.choice("normals", static_cast<std::size_t>(s.normals), ir::kNormalEstimatorNames));
+    s.shadows = static_cast<ir::ShadowKind>(r.choice("shadows", static_cast<std::size_t>(s.shadows), ir::kShadowKindNames));
+    s.softness = r.number_in("softness", s.softness, 0, 1e6, true, false);
+    s.ao_samples = r.integer_in("ambient_occlusion", s.ao_samples, 0, 64);
+    s.ao_distance = r.number("ao_distance", s.ao_distance, Constraint::Positive);
     s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
     if (r.has("step_scale")) {
       s.step_scale = r.number_in("step_scale", 1, 0, 1, true, false);

@@ -280,6 +280,19 @@ bool PropertyReader::on_off(std::string_view name, bool fallback) {
   return fallback;
 }
 
+std::size_t PropertyReader::choice(std::string_view name, std::size_t fallback, std::span<const std::string_view> choices) {
+  const ast::Property* p = take(name);
+  if (!p || !arity(*p, 1, "one name")) return fallback;
+  const ast::Value& v = p->values[0];
+  if (v.kind == ast::Value::Kind::Name)
+    for (std::size_t i = 0; i < choices.size(); ++i)
+      if (choices[i] == v.name) return i;
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i) list += fmt::format("{}'{}'", i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ", choices[i]);
+  diags_.error(v.span, fmt::format("'{}' expects {}, found {}", name, list, describe_value(v)));
+  return fallback;
+}
+
 const ast::Value* PropertyReader::name(std::string_view name) {
   const ast::Property* p = take(name);
   if (!p || !arity(*p, 1, "one name")) return nullptr;

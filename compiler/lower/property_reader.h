@@ -2,6 +2,7 @@
 // a property as known; finish() reports the rest as unknown, with a suggestion.
 #pragma once
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,8 @@ class PropertyReader {
   // Three numbers; with `allow_single`, one number n means (n, n, n).
   ir::Vec3 vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint = Constraint::Any, bool allow_single = false);
   bool on_off(std::string_view name, bool fallback);
+  // One of `choices` (by index); `fallback` when absent or wrong (after reporting).
+  std::size_t choice(std::string_view name, std::size_t fallback, std::span<const std::string_view> choices);
   // A name value (e.g. a material); nullptr when absent or wrong.
   const ast::Value* name(std::string_view name);
 

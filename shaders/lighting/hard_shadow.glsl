@@ -1,10 +1,12 @@
 // 0 when a surface lies between `ro` and distance `max_t` along `rd`, else 1.
+// Hit as the primary ray's tolerance at its hit (g_hit_t), so a shadow ray
+// resolves what the picture shows.
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   float reach = reach_of(ro);
-  for (uint i = 0u; i < kMaxSteps; ++i) {
+  for (uint i = 0u; i < kShadowSteps; ++i) {
     float d = scene_distance(ro + rd * t);
-    if (d < hit_tolerance(reach + t)) return 0.0;
+    if (d < hit_tolerance(reach + t, g_hit_t)) return 0.0;
     t += d * kStepScale;
     if (t >= max_t) return 1.0;
   }

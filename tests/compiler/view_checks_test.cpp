@@ -54,8 +54,8 @@ TEST(ViewChecks, MarchesLongerThanLavapipesLoopLimit) {
   std::string lights;
   for (int i = 0; i < 6; ++i) lights += "directional_light { direction " + std::to_string(i - 3) + " -1 0.5 }\n";
   std::string more = errors_of("render { max_steps 10000 }\n" + lights + "sphere { }\n");
-  EXPECT_TRUE(has(more, "warning: a pixel may take up to 70006 loop iterations (max_steps 10000 for the primary ray and each "
-                        "of 6 shadowed lights): Mesa's lavapipe stops")) << more;
+  EXPECT_TRUE(has(more, "warning: a pixel may take up to 70006 loop iterations (max_steps 10000 for the primary ray, "
+                        "shadow_steps 10000 for each of 6 shadowed lights): Mesa's lavapipe stops")) << more;
   EXPECT_FALSE(has(errors_of("render { max_steps 10000 }\ndirectional_light { }\npoint_light { }\nsphere { }\n"), "lavapipe"));
 }
 

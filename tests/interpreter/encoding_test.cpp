@@ -56,7 +56,9 @@ static_assert(offsetof(SceneHeader, sections) == 32);
 static_assert(offsetof(SceneHeader, camera_position) == 48);
 static_assert(offsetof(SceneHeader, march) == 112);
 static_assert(offsetof(SceneHeader, ambient) == 144);
-static_assert(sizeof(SceneHeader) == 160 && sizeof(uvec4) == 16 && sizeof(vec4) == 16);
+static_assert(offsetof(SceneHeader, quality) == 160);
+static_assert(offsetof(SceneHeader, options) == 176);
+static_assert(sizeof(SceneHeader) == 192 && sizeof(uvec4) == 16 && sizeof(vec4) == 16);
 
 const char* kSmallScene =
     "camera { position 0 2 -6; target 0 0.5 0; fov 50 }\n"
@@ -259,7 +261,9 @@ uvec4 member(uint i) {
   if (i == 7u) return floatBitsToUint(scene.header.march);
   if (i == 8u) return floatBitsToUint(scene.header.background);
   if (i == 9u) return floatBitsToUint(scene.header.ambient);
-  return scene.words[i - 10u];
+  if (i == 10u) return floatBitsToUint(scene.header.quality);
+  if (i == 11u) return scene.header.options;
+  return scene.words[i - 12u];
 }
 
 void main() {
@@ -326,7 +330,7 @@ TEST_F(InterpretCli, SdfcWritesTheGenericShaderAndTheSceneBesideIt) {
   EXPECT_EQ(std::memcmp(scene.data(), expected.scene_buffer.data(), scene.size()), 0);
 
   EXPECT_EQ(run(SDFC_BINARY, "--backend interpret --emit scene " + path("s.sdf")), 0) << err();
-  EXPECT_EQ(out().rfind("; sdfc scene buffer v1:", 0), 0u) << out();
+  EXPECT_EQ(out().rfind("; sdfc scene buffer v2:", 0), 0u) << out();
   EXPECT_NE(out().find(": torus material #"), std::string::npos) << out();
   EXPECT_NE(out().find(" translated ("), std::string::npos) << out();
 

@@ -304,6 +304,10 @@ EncodedScene encode_scene(const ir::Module& module, const EncodeOptions& options
   header.march = vec(word(s.epsilon, s.max_distance, s.epsilon, s.step_scale));
   header.background = vec(word(s.background));
   header.ambient = vec(word(m.ambient));
+  header.quality = vec(word(s.epsilon_pixels, s.omega, s.softness, s.ao_distance));
+  static_assert(static_cast<uint>(ir::NormalEstimator::Forward) == 1 && static_cast<uint>(ir::NormalEstimator::Tetrahedral) == 2 &&
+                static_cast<uint>(ir::ShadowKind::Soft) == 1);  // interpreter.glsl's numbers
+  header.options = {s.shadow_steps, static_cast<uint>(s.normals), static_cast<uint>(s.shadows), s.ao_samples};
 
   EncodedScene out;
   out.bytes.reserve(sizeof(SceneHeader) + std::size_t{total_words} * sizeof(uvec4));
@@ -388,6 +392,9 @@ std::string disassemble_scene(std::span<const std::byte> bytes) {
                      vec_text(h.camera_right), vec_text(h.camera_up));
   out += fmt::format("march max_steps {} (epsilon, max_distance, normal_delta, step_scale) {}\n", h.counts.x, vec_text(h.march));
   out += fmt::format("background {} ambient {}\n", vec_text(h.background), vec_text(h.ambient));
+  out += fmt::format("quality (epsilon_pixels, omega, softness, ao_distance) {} shadow_steps {} normals {} shadows {} "
+                     "ambient_occlusion {}\n",
+                     vec_text(h.quality), h.options.x, h.options.y, h.options.z, h.options.w);
   for (uint i = 0; i < h.counts.y; ++i) {
     std::size_t at = h.sections.x + std::size_t{i} * kMaterialWords;
     out += fmt::format("material #{} (diffuse, specular) {} shininess {}\n", i, vec_text(as_vec(read_word(bytes, at))),
