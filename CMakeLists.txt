@@ -33,6 +33,7 @@ add_subdirectory(shaders)
 add_subdirectory(compiler)
 add_subdirectory(reference)
 add_subdirectory(runtime)
+add_subdirectory(accuracy)
 add_subdirectory(viewer)
 
 if(SDFC_BUILD_TESTS)

@@ -3,6 +3,7 @@
 add_library(sdfc_reference STATIC
   evaluator.cpp
   tracer.cpp
+  shading.cpp
   analytic.cpp)
 target_include_directories(sdfc_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_reference PUBLIC sdfc_ir PRIVATE Threads::Threads)

@@ -71,6 +71,18 @@ TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direct
   return r;
 }
 
+void parallel_rows(std::uint32_t height, unsigned threads, const std::function<void(std::uint32_t)>& row) {
+  std::atomic<std::uint32_t> next_row{0};
+  auto work = [&] {
+    for (std::uint32_t y; (y = next_row.fetch_add(1)) < height;) row(y);
+  };
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, std::max<std::uint32_t>(height, 1));
+  std::vector<std::jthread> helpers;
+  for (unsigned i = 1; i < threads; ++i) helpers.emplace_back(work);
+  work();
+}  // helpers join here
+
 TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads,
                  TraceOptions options) {
   TraceImage image;
@@ -83,25 +95,15 @@ TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t he
 
   const ir::CameraBasis basis = ir::camera_basis(module.camera);
   const double angle = pixel_angle(module, height);
-  std::atomic<std::uint32_t> next_row{0};
   std::atomic<std::size_t> exhausted{0};
-  auto work = [&] {
-    for (std::uint32_t y; (y = next_row.fetch_add(1)) < height;) {
-      for (std::uint32_t x = 0; x < width; ++x) {
-        TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height), options, angle);
-        std::size_t i = image.index(x, y);
-        exhausted += r.exhausted;
-        image.depth[i] = r.depth, image.material[i] = r.material, image.normal[i] = r.normal, image.steps[i] = r.steps;
-      }
+  parallel_rows(height, threads, [&](std::uint32_t y) {
+    for (std::uint32_t x = 0; x < width; ++x) {
+      TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height), options, angle);
+      std::size_t i = image.index(x, y);
+      exhausted += r.exhausted;
+      image.depth[i] = r.depth, image.material[i] = r.material, image.normal[i] = r.normal, image.steps[i] = r.steps;
     }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, std::max<std::uint32_t>(height, 1));
-  {
-    std::vector<std::jthread> helpers;
-    for (unsigned i = 1; i < threads; ++i) helpers.emplace_back(work);
-    work();
-  }  // joined here
+  });
   image.exhausted = exhausted;
   return image;
 }

@@ -2,6 +2,7 @@
 // the module's render settings and camera.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ir/ir.h"
@@ -65,6 +66,10 @@ struct TraceImage {
   std::size_t exhausted = 0;  // rays that ran out of steps
   std::size_t index(std::uint32_t x, std::uint32_t y) const { return std::size_t{y} * width + x; }
 };
+
+// Calls row(y) for every y < height, rows shared out over `threads` threads
+// (0: hardware_concurrency); returns when all are done.
+void parallel_rows(std::uint32_t height, unsigned threads, const std::function<void(std::uint32_t)>& row);
 
 // Primary rays through every pixel centre (ir::camera_ray). Rows are shared out
 // over `threads` threads (0: hardware_concurrency); every pixel is independent,

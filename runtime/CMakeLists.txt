@@ -2,6 +2,7 @@
 add_library(sdfc_runtime STATIC
   compute_pipeline.cpp
   image_output.cpp
+  render_stats.cpp
   renderer.cpp
   spirv_file.cpp
   timing_stats.cpp

@@ -18,11 +18,13 @@
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "backend/spirv_instructions.h"
+#include "cli/quality_flags.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
 #include "driver/parameter_values.h"
 #include "image_output.h"
 #include "interface.h"
+#include "render_stats.h"
 #include "renderer.h"
 #include "spirv_file.h"
 #include "vulkan_check.h"
@@ -49,6 +51,8 @@ struct Options {
   int opt_level = 1;
   std::string backend = "specialized";
   std::vector<std::string> parameter_values;  // --param NAME=VALUE
+  sdfc::QualityOverrides quality;             // --quality, --epsilon, ...
+  bool stats = false;
 };
 
 // A CLI11 check from one of the parse_* functions: "" when it accepts the text.
@@ -65,6 +69,9 @@ struct Shader {
   std::vector<std::uint32_t> spirv;
   std::vector<std::byte> scene_buffer;  // the interpreter's scene or a scene table: bound at iface::kSceneBinding
   std::vector<float> parameters;        // the scene's live `param` defaults (a .spv has none recorded)
+  // --stats of a scene: the instrumented build (evaluations per pixel); empty otherwise.
+  std::vector<std::uint32_t> instrumented_spirv;
+  std::vector<std::byte> instrumented_scene_buffer;
 };
 
 // The scene buffer sdfc wrote beside a compiled shader (<shader>.scene): the
@@ -100,13 +107,27 @@ std::optional<Shader> load_shader(const Options& options) {
     compile_options.optimize = options.opt_level > 0;
     if (interpret) compile_options.backend = sdfc::Backend::Interpret;
     compile_options.parameter_values = options.parameter_values;
+    compile_options.quality = options.quality;
     compile_options.instrument_evaluations = *rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations;
     sdfc::CompileOutput compiled = sdfc::compile_file(options.input.string(), compile_options);
     fmt::print(stderr, "{}", compiled.diagnostics);
     if (!compiled.ok) return std::nullopt;
     fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
     std::vector<float> values = sdfc::parameter_push_values(*compiled.module);
-    return Shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(values)};
+    Shader shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(values)};
+    if (options.stats && !compile_options.instrument_evaluations) {
+      compile_options.instrument_evaluations = true;
+      sdfc::CompileOutput counted = sdfc::compile_file(options.input.string(), compile_options);
+      if (!counted.ok) return std::nullopt;  // its diagnostics were the first compile's
+      shader.instrumented_spirv = std::move(counted.spirv);
+      shader.instrumented_scene_buffer = std::move(counted.scene_buffer);
+    }
+    return shader;
+  }
+  if (!options.quality.empty()) {
+    fmt::print(stderr, "error: quality flags ({}) need the scene (.sdf): a compiled shader has its settings baked in\n",
+               options.quality.describe());
+    return std::nullopt;
   }
   if (*rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations) {
     fmt::print(stderr, "error: --view evaluations needs the scene (.sdf): it renders an instrumented build of it\n");
@@ -163,6 +184,20 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
     const rt::HeatScale scale = rt::heat_scale(frame);
     fmt::print("{} per pixel: mean {:.1f}, max {:.0f} (the colours run from black at 0 to white at the max)\n",
                view == sdfc::iface::kViewSteps ? "march steps" : "primitive evaluations", scale.mean, scale.max);
+  }
+  if (options.stats) {
+    // One more frame in the steps view, and the instrumented build's frame (a scene only).
+    const rt::Frame steps = renderer.render(size.width, size.height, sdfc::iface::kViewSteps);
+    std::optional<rt::Frame> counted;
+    if (view == sdfc::iface::kViewEvaluations) {
+      counted = frame;
+    } else if (!shader.instrumented_spirv.empty()) {
+      const rt::ComputePipeline counting(context, shader.instrumented_spirv, rt::bindings_for(shader.instrumented_scene_buffer));
+      rt::Renderer counting_renderer(context, counting, shader.instrumented_scene_buffer);
+      counting_renderer.set_parameters(shader.parameters);
+      counted = counting_renderer.render(size.width, size.height, sdfc::iface::kViewShaded);
+    }
+    fmt::print("{}", rt::format_stats(rt::render_stats(frame, &steps, counted ? &*counted : nullptr)));
   }
   if (const std::size_t bad = rt::count_non_finite(frame); bad > 0)
     fmt::print(stderr, "warning: the shader wrote {} non-finite values\n", bad);
@@ -224,6 +259,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"specialized", "interpret"}));
   app.add_option("--param", options.parameter_values,
                  "NAME=VALUE: a live parameter's value for this render (repeatable; within its declared range)");
+  app.add_flag("--stats", options.stats,
+               "report march steps and primitive evaluations per pixel (mean, p99), rays out of steps and rays that "
+               "left max_distance (renders a steps-view frame and an instrumented build)");
+  sdfc::cli::add_quality_flags(app, options.quality);
   app.add_option("-O", options.opt_level, "-O0 skips spirv-opt when compiling a .sdf")
       ->capture_default_str()
       ->check(CLI::Range(0, 1));

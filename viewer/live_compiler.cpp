@@ -57,8 +57,8 @@ CompiledScene finish(const CompiledScene& base, ShaderKind kind, CompileOutput& 
 }  // namespace
 
 LiveCompiler::LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview,
-                           bool optimize)
-    : context_(context), file_(std::move(file)), preview_(preview), optimize_(optimize) {
+                           bool optimize, QualityOverrides quality)
+    : context_(context), file_(std::move(file)), preview_(preview), optimize_(optimize), quality_(std::move(quality)) {
   wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   if (wake_fd_ < 0) throw std::system_error(errno, std::generic_category(), "eventfd");
   thread_ = std::thread([this] { run(); });
@@ -169,6 +169,7 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
 
   CompileOptions options;
   options.optimize = optimize_;
+  options.quality = quality_;
   options.camera_moves = true;
   options.instrument_evaluations = instrumented;
 

@@ -55,8 +55,9 @@ class LiveCompiler {
  public:
   // Starts the thread, which compiles the file once at once. `preview`:
   // compile for the interpreter before the specialized shader.
+  // `quality`: command-line knobs over the file's render { }.
   LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview = true,
-               bool optimize = true);
+               bool optimize = true, QualityOverrides quality = {});
   ~LiveCompiler();  // stops and joins the thread
   LiveCompiler(const LiveCompiler&) = delete;
   LiveCompiler& operator=(const LiveCompiler&) = delete;
@@ -88,6 +89,7 @@ class LiveCompiler {
   std::filesystem::path file_;
   bool preview_;
   bool optimize_;
+  QualityOverrides quality_;
 
   std::mutex mutex_;                  // guards the members below it
   std::vector<CompiledScene> results_;

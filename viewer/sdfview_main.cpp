@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/quality_flags.h"
 #include "image_output.h"
 #include "viewer.h"
 #include "vulkan_context.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
   app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 3");
+  sdfc::cli::add_quality_flags(app, options.quality);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -148,7 +148,7 @@ Viewer::Viewer(const ViewerOptions& options)
   // specialized compile (bench/results/lavapipe-viewer), so auto skips it.
   const bool preview = options.preview == Preview::On || (options.preview == Preview::Auto && !context_->is_cpu());
   fmt::print("preview: {}\n", preview ? "interpreter, then the specialized shader" : "none (the specialized shader only)");
-  compiler_ = std::make_unique<LiveCompiler>(*context_, options.scene, preview, options.optimize);
+  compiler_ = std::make_unique<LiveCompiler>(*context_, options.scene, preview, options.optimize, options.quality);
   if (controls_.view == iface::kViewEvaluations) compiler_->request(true);
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "driver/quality_overrides.h"
 #include "vulkan_context.h"
 
 namespace sdfc::view {
@@ -27,6 +28,7 @@ struct ViewerOptions {
   std::string view = "shaded";
   Preview preview = Preview::Auto;
   bool optimize = true;
+  QualityOverrides quality;  // --quality, --epsilon, ...: over the file's render { }
   rt::DevicePreference device = rt::DevicePreference::Auto;
   bool validation = false;
 };

@@ -9,6 +9,7 @@
 
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
+#include "cli/quality_flags.h"
 #include "driver/compile.h"
 #include "driver/output_file.h"
 #include "passes/pipeline.h"
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   CLI::App app{"sdfc: compiles a signed-distance-function scene into a specialized raymarching compute shader", "sdfc"};
   std::string input, output, emit = "spirv";
   int opt_level = 1;
+  sdfc::CompileOptions options;
+  sdfc::cli::add_quality_flags(app, options.quality);
   std::vector<std::string> print_after;
   bool print_after_all = false, show_time = false;
   app.add_option("input", input, "scene file (.sdf)")->required();
@@ -59,7 +62,6 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  sdfc::CompileOptions options;
   options.optimize = opt_level != 0;
   options.print_ir_after = print_after;
   options.passes = only_passes;

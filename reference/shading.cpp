@@ -1,0 +1,130 @@
+#include "shading.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "evaluator.h"
+#include "ir/camera_rays.h"
+
+namespace sdfc::reference {
+
+namespace {
+
+using ir::Vec3;
+
+Vec3 add(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3 sub(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec3 scaled(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+Vec3 times(Vec3 a, Vec3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+
+struct Shader {
+  const ir::Module& m;
+  TraceOptions options;
+  double pixel_angle;
+  double epsilon() const { return options.epsilon > 0 ? options.epsilon : m.settings.epsilon; }
+  std::uint32_t shadow_steps() const { return options.max_steps ? options.max_steps : m.settings.shadow_steps; }
+
+  // The light reaching p from direction l within max_t: 1 or 0 (hard), the
+  // penumbra estimate min softness·d/t (soft); exhausted marches count as lit.
+  double shadow(Vec3 origin, Vec3 l, double max_t, std::size_t& exhausted) const {
+    const ir::RenderSettings& s = m.settings;
+    const Vec3& camera = m.camera.position;
+    const double reach = std::max({std::abs(origin.x - camera.x), std::abs(origin.y - camera.y), std::abs(origin.z - camera.z)});
+    double t = 0, lit = 1;
+    for (std::uint32_t i = 0; i < shadow_steps(); ++i) {
+      double d = distance(m, add(origin, scaled(l, t)));
+      if (d < std::max(epsilon(), (reach + t) * ir::kHitSpacings * ir::kFloatSpacing)) return 0;
+      if (s.shadows == ir::ShadowKind::Soft && t > 0) lit = std::min(lit, s.softness * d / t);
+      t += d * s.step_scale;
+      if (t >= max_t) return lit;
+    }
+    ++exhausted;
+    return lit;
+  }
+
+  // As shaders/lighting/ambient_occlusion.glsl: the weighted shortfall of the field along n.
+  double occlusion(Vec3 p, Vec3 n) const {
+    const ir::RenderSettings& s = m.settings;
+    double occluded = 0, weight = 1, total = 0;
+    for (std::uint32_t i = 1; i <= s.ao_samples; ++i) {
+      double h = s.ao_distance * i / s.ao_samples;
+      double d = distance(m, add(p, scaled(n, h)));
+      occluded += weight * std::clamp((h - d) / h, 0.0, 1.0);
+      total += weight;
+      weight *= 0.5;
+    }
+    return total > 0 ? 1 - occluded / total : 1;
+  }
+
+  Vec3 color(Vec3 origin, Vec3 rd, const TraceResult& hit, std::size_t& exhausted) const {
+    if (!hit.hit()) return m.settings.background;
+    const Vec3 p = add(origin, scaled(rd, hit.depth));
+    const Vec3 n = hit.normal;
+    const ir::Material mat = evaluate(m, p).blended;
+    const bool outside = hit.side > 0;
+    double ao = outside && m.settings.ao_samples > 0 ? occlusion(p, n) : 1;
+    Vec3 c = scaled(times(m.ambient, mat.diffuse), ao);
+    // The shadow ray's start: a tenth of the pixel footprint (as the GPU's
+    // surface_delta) or a few epsilons off the surface, twice over.
+    const double h = std::max(0.1 * hit.depth * pixel_angle, 4 * epsilon());
+    const Vec3 shadow_origin = add(p, scaled(n, 2 * h));
+    const Vec3 v = scaled(rd, -1);
+    for (const ir::Light& light : m.lights) {
+      Vec3 l;
+      double max_t = m.settings.max_distance;
+      if (light.kind == ir::LightKind::Directional) {
+        l = scaled(light.direction, -1);
+      } else {
+        Vec3 to_light = sub(light.position, p);
+        max_t = length(to_light);
+        l = scaled(to_light, 1 / std::max(max_t, 1e-20));
+      }
+      double lit = light.shadows && outside ? shadow(shadow_origin, l, max_t, exhausted) : 1;
+      double n_dot_l = dot(n, l);
+      if (n_dot_l <= 0 || lit <= 0) continue;
+      Vec3 r = sub(scaled(n, 2 * n_dot_l), l);  // reflect(-l, n)
+      double spec = mat.specular * std::pow(std::max(dot(r, v), 0.0), mat.shininess);
+      Vec3 radiance = scaled(light.color, light.intensity);
+      c = add(c, scaled(times(radiance, add(scaled(mat.diffuse, n_dot_l), {spec, spec, spec})), lit));
+    }
+    return c;
+  }
+};
+
+}  // namespace
+
+ShadedImage shade(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads, TraceOptions options) {
+  ShadedImage image;
+  TraceImage& trace = image.trace;
+  trace.width = width, trace.height = height;
+  const std::size_t pixels = std::size_t{width} * height;
+  trace.depth.assign(pixels, -1);
+  trace.material.assign(pixels, 0);
+  trace.normal.assign(pixels, {});
+  trace.steps.assign(pixels, 0);
+  image.color.assign(pixels, {});
+
+  const ir::CameraBasis basis = ir::camera_basis(module.camera);
+  const Shader shader{module, options, pixel_angle(module, height)};
+  std::atomic<std::size_t> exhausted{0}, shadow_exhausted{0};
+  parallel_rows(height, threads, [&](std::uint32_t y) {
+    std::size_t row_shadow_exhausted = 0;
+    for (std::uint32_t x = 0; x < width; ++x) {
+      const Vec3 rd = ir::camera_ray(basis, x, y, width, height);
+      TraceResult r = trace_ray(module, basis.position, rd, options, shader.pixel_angle);
+      const std::size_t i = trace.index(x, y);
+      exhausted += r.exhausted;
+      trace.depth[i] = r.depth, trace.material[i] = r.material, trace.normal[i] = r.normal, trace.steps[i] = r.steps;
+      image.color[i] = shader.color(basis.position, rd, r, row_shadow_exhausted);
+    }
+    shadow_exhausted += row_shadow_exhausted;
+  });
+  trace.exhausted = exhausted;
+  image.shadow_exhausted = shadow_exhausted;
+  return image;
+}
+
+}  // namespace sdfc::reference
