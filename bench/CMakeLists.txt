@@ -6,10 +6,13 @@ add_executable(sdfc-bench
   results.cpp
   targets.cpp
   scenes.cpp
-  variants.cpp)
+  sweep.cpp
+  variants.cpp
+  warm_up.cpp)
 target_include_directories(sdfc-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc-bench PRIVATE
-  sdfc_runtime sdfc_compiler sdfc_shader_files fmt::fmt-header-only CLI11::CLI11)
+  sdfc_runtime sdfc_compiler sdfc_accuracy sdfc_reference sdfc_shader_files fmt::fmt-header-only CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 
 if(SDFC_BUILD_TESTS)
   # End to end on lavapipe with the validation layer: two small scenes, tiny

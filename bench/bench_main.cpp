@@ -31,11 +31,13 @@
 #include "renderer.h"
 #include "results.h"
 #include "scenes.h"
+#include "sweep.h"
 #include "timing_stats.h"
 #include "targets.h"
 #include "variants.h"
 #include "vulkan_check.h"
 #include "vulkan_context.h"
+#include "warm_up.h"
 
 namespace {
 
@@ -181,19 +183,6 @@ void make_renderer(const rt::VulkanContext& context, const bench::PreparedShader
   renderer.emplace(context, *pipeline, shader.scene_buffer);
 }
 
-// At least `frames` untimed frames, and more until kWarmUpMs have passed: a
-// discrete GPU idles at a low clock while the CPU compiles and builds the
-// pipeline (the H100 sat at 360 of 1980 MHz), and three frames of a fast
-// scene are over before it boosts, so those rows measured the clock ramp.
-constexpr double kWarmUpMs = 300;
-
-void warm_up_clocks(rt::Renderer& renderer, ImageSize size, int frames) {
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(); };
-  for (int done = 0; done < frames || elapsed_ms() < kWarmUpMs; ++done)
-    renderer.render(size.width, size.height, iface::kViewShaded, 1, false);
-}
-
 struct Run {
   const Options& options;
   const std::vector<ImageSize>& sizes;
@@ -264,7 +253,7 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
       bench::Result r = base;
       r.width = size.width, r.height = size.height;
       progress(fmt::format("{} {}: {} warm-up + {} timed frames", tag, size.text(), options.warmup, options.frames));
-      warm_up_clocks(*renderer, size, options.warmup);
+      bench::warm_up_clocks(*renderer, size.width, size.height, options.warmup);
       const rt::Frame timed = renderer->render(size.width, size.height, iface::kViewShaded, options.frames, false);
       r.gpu_ms = rt::summarize(timed.gpu_ms);
 
@@ -473,6 +462,7 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "sweep") return sdfc::bench::sweep_main(argc - 1, argv + 1);
   Options options;
   options.scenes = join(bench::default_scene_names(), ",");
   CLI::App app{"Benchmarks sdfc's generated shaders on one Vulkan device: GPU time, primitive evaluations per\n"

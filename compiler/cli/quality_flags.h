@@ -10,32 +10,34 @@
 
 namespace sdfc::cli {
 
+struct QualityFlag {
+  const char* knob;  // its name in `render { }` and for set_quality_knob()
+  const char* flag;
+  const char* help;
+};
+
+inline constexpr QualityFlag kQualityFlags[] = {
+    {"quality", "--quality", "draft | balanced | exact: a preset for the knobs below (they override it)"},
+    {"epsilon", "--epsilon", "hit tolerance, absolute (> 0)"},
+    {"epsilon_pixels", "--epsilon-pixels", "hit tolerance in pixel footprints along the ray (0 = off)"},
+    {"max_steps", "--max-steps", "march steps per primary ray"},
+    {"shadow_steps", "--shadow-steps", "march steps per shadow ray"},
+    {"max_distance", "--max-distance", "a ray that travels this far has missed"},
+    {"omega", "--omega", "over-relaxation factor of the march, in [1, 2] (1 = plain sphere tracing)"},
+    {"normals", "--normals", "central | forward | tetrahedral"},
+    {"shadows", "--shadows", "hard | soft"},
+    {"softness", "--softness", "soft shadows: the penumbra's k (larger is sharper)"},
+    {"ambient_occlusion", "--ambient-occlusion", "ambient-occlusion samples along the normal (0 = off)"},
+    {"ao_distance", "--ao-distance", "how far from the surface ambient occlusion looks"},
+};
+
 inline void add_quality_flags(CLI::App& app, QualityOverrides& overrides) {
-  struct Flag {
-    const char* name;  // the knob's name in `render { }`
-    const char* flag;
-    const char* help;
-  };
-  static const Flag flags[] = {
-      {"quality", "--quality", "draft | balanced | exact: a preset for the knobs below (they override it)"},
-      {"epsilon", "--epsilon", "hit tolerance, absolute (> 0)"},
-      {"epsilon_pixels", "--epsilon-pixels", "hit tolerance in pixel footprints along the ray (0 = off)"},
-      {"max_steps", "--max-steps", "march steps per primary ray"},
-      {"shadow_steps", "--shadow-steps", "march steps per shadow ray"},
-      {"max_distance", "--max-distance", "a ray that travels this far has missed"},
-      {"omega", "--omega", "over-relaxation factor of the march, in [1, 2] (1 = plain sphere tracing)"},
-      {"normals", "--normals", "central | forward | tetrahedral"},
-      {"shadows", "--shadows", "hard | soft"},
-      {"softness", "--softness", "soft shadows: the penumbra's k (larger is sharper)"},
-      {"ambient_occlusion", "--ambient-occlusion", "ambient-occlusion samples along the normal (0 = off)"},
-      {"ao_distance", "--ao-distance", "how far from the surface ambient occlusion looks"},
-  };
-  for (const Flag& f : flags) {
-    std::string name = f.name;
+  for (const QualityFlag& f : kQualityFlags) {
+    std::string knob = f.knob;
     app.add_option_function<std::string>(
            f.flag,
-           [&overrides, name](const std::string& value) {
-             if (std::string error = set_quality_knob(overrides, name, value); !error.empty()) throw CLI::ValidationError(error);
+           [&overrides, knob](const std::string& value) {
+             if (std::string error = set_quality_knob(overrides, knob, value); !error.empty()) throw CLI::ValidationError(error);
            },
            f.help)
         ->group("Quality (over the scene's render { })");
