@@ -234,11 +234,14 @@ float reach_of(vec3 p) {
 }
 
 // The normal's difference step and the shadow ray's offset at a hit at p, t
-// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
-// float spacings at p (so the differences resolve), whichever is largest.
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, 256
+// float spacings at p (so the differences resolve), or the hit tolerance at
+// t (so a shadow ray, which hits at that tolerance, starts clear of the
+// surface it leaves), whichever is largest.
 float surface_delta(vec3 p, float t) {
   float footprint = t * g_pixel_angle;
-  return max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
+  float delta = max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
+  return kEpsilonPixels > 0.0 ? max(delta, hit_tolerance(reach_of(p), t)) : delta;
 }
 
 // Phong reflection for one light: diffuse + specular (ambient is added once).
@@ -355,8 +358,9 @@ struct MarchResult {
 // Sphere Tracing"): each step is omega × the safe radius. The step is safe as
 // long as the sphere at the new point overlaps the last one (their radii sum
 // to at least the step); where they do not, a surface may lie in the gap, so
-// the march goes back to the last point's own sphere and continues unrelaxed.
-// A point reached by a failed step is never taken as a hit.
+// the march goes back to the last point's own sphere and continues unrelaxed
+// until the field grows again. A point reached by a failed step is never
+// taken as a hit.
 MarchResult march(vec3 ro, vec3 rd) {
   MarchResult r = MarchResult(0.0, 1.0, false, 0u);
   float t = 0.0;
@@ -396,11 +400,16 @@ MarchResult march(vec3 ro, vec3 rd) {
       closest = d;
       r.t = t;
     }
+    // Relaxing again once the field grows (the ray has passed what stopped
+    // it): every relaxed step is still checked as above.
+    if (kOverRelaxation > 1.0 && radius > last_radius) omega = kOverRelaxation;
     last_radius = radius;
     last_step = kOverRelaxation > 1.0 ? radius * omega : radius;
     t += last_step;
     if (t > kMaxDistance) {
-      if (kOverRelaxation > 1.0 && omega > 1.0) {  // a relaxed step past the end may have skipped a surface
+      // A relaxed step past the end may have skipped a surface before it: back
+      // to the safe step, unless that too is past the end.
+      if (kOverRelaxation > 1.0 && omega > 1.0 && t - (last_step - last_radius) <= kMaxDistance) {
         t -= last_step - last_radius;
         omega = 1.0;
         last_step = 0.0;

@@ -28,9 +28,12 @@ float reach_of(vec3 p) {
 }
 
 // The normal's difference step and the shadow ray's offset at a hit at p, t
-// along a primary ray: epsilon, a tenth of the pixel footprint at t, or 256
-// float spacings at p (so the differences resolve), whichever is largest.
+// along a primary ray: epsilon, a tenth of the pixel footprint at t, 256
+// float spacings at p (so the differences resolve), or the hit tolerance at
+// t (so a shadow ray, which hits at that tolerance, starts clear of the
+// surface it leaves), whichever is largest.
 float surface_delta(vec3 p, float t) {
   float footprint = t * g_pixel_angle;
-  return max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
+  float delta = max(kNormalDelta, max(0.1 * footprint, 256.0 * kFloatSpacing * reach_of(p)));
+  return kEpsilonPixels > 0.0 ? max(delta, hit_tolerance(reach_of(p), t)) : delta;
 }

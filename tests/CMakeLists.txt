@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_subdirectory(compiler)
 add_subdirectory(reference)
+add_subdirectory(accuracy)
 add_subdirectory(runtime)
 add_subdirectory(render)
 add_subdirectory(interpreter)

@@ -12,6 +12,7 @@ add_executable(compiler_tests
   cli_test.cpp
   modifiers_test.cpp
   lipschitz_test.cpp
+  quality_test.cpp
   spirv_backend_test.cpp
   scene_helpers.cpp)
 target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main)

@@ -1,0 +1,3 @@
+add_executable(accuracy_tests error_metrics_test.cpp)
+target_link_libraries(accuracy_tests PRIVATE sdfc_accuracy GTest::gtest_main)
+gtest_discover_tests(accuracy_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,129 @@
+// The quality knobs: `render { }` properties, presets, command-line
+// overrides, and the code each puts in the shader (only what is chosen).
+#include <gtest/gtest.h>
+
+#include "driver/compile.h"
+#include "driver/quality_overrides.h"
+#include "ir/render_quality.h"
+#include "scene_helpers.h"
+
+namespace sdfc {
+namespace {
+
+using test::errors_of;
+using test::glsl_of;
+using test::has;
+using test::module_from;
+
+TEST(Quality, TheDefaultsAreTheBalancedPreset) {
+  ir::RenderSettings defaults;
+  ir::RenderSettings balanced;
+  ir::apply_preset(balanced, ir::Quality::Balanced);
+  EXPECT_EQ(defaults.epsilon, balanced.epsilon);
+  EXPECT_EQ(defaults.epsilon_pixels, balanced.epsilon_pixels);
+  EXPECT_EQ(defaults.max_steps, balanced.max_steps);
+  EXPECT_EQ(defaults.shadow_steps, balanced.shadow_steps);
+  EXPECT_EQ(defaults.omega, balanced.omega);
+  EXPECT_EQ(defaults.normals, balanced.normals);
+}
+
+TEST(Quality, APresetSetsItsKnobsAndPropertiesBesideItWin) {
+  ir::Module draft = module_from("render { quality draft }\nsphere { }");
+  ir::QualityKnobs knobs = ir::preset_knobs(ir::Quality::Draft);
+  EXPECT_EQ(draft.settings.quality, ir::Quality::Draft);
+  EXPECT_EQ(draft.settings.max_steps, knobs.max_steps);
+  EXPECT_EQ(draft.settings.omega, knobs.omega);
+  EXPECT_EQ(draft.settings.normals, knobs.normals);
+  // Order in the block does not matter: the preset comes first.
+  ir::Module mixed = module_from("render { omega 1.2; quality draft; normals central }\nsphere { }");
+  EXPECT_EQ(mixed.settings.omega, 1.2);
+  EXPECT_EQ(mixed.settings.normals, ir::NormalEstimator::Central);
+  EXPECT_EQ(mixed.settings.max_steps, knobs.max_steps);
+}
+
+TEST(Quality, EveryKnobReadsFromRender) {
+  ir::Module m = module_from(
+      "render { epsilon_pixels 0.5; shadow_steps 99; omega 1.4; normals tetrahedral; shadows soft; softness 4; "
+      "ambient_occlusion 6; ao_distance 0.3 }\nsphere { }");
+  const ir::RenderSettings& s = m.settings;
+  EXPECT_EQ(s.epsilon_pixels, 0.5);
+  EXPECT_EQ(s.shadow_steps, 99u);
+  EXPECT_EQ(s.omega, 1.4);
+  EXPECT_EQ(s.normals, ir::NormalEstimator::Tetrahedral);
+  EXPECT_EQ(s.shadows, ir::ShadowKind::Soft);
+  EXPECT_EQ(s.softness, 4);
+  EXPECT_EQ(s.ao_samples, 6u);
+  EXPECT_EQ(s.ao_distance, 0.3);
+}
+
+TEST(Quality, ShadowRaysFollowTheScenesStepCapUnlessGivenTheirOwn) {
+  EXPECT_EQ(module_from("render { max_steps 77 }\nsphere { }").settings.shadow_steps, 77u);
+  EXPECT_EQ(module_from("render { max_steps 77; shadow_steps 20 }\nsphere { }").settings.shadow_steps, 20u);
+}
+
+TEST(Quality, BadValuesAreErrorsAtTheValue) {
+  EXPECT_TRUE(has(errors_of("render { omega 2.5 }\nsphere { }"), "test.sdf:1:16: error: 'omega' must be in [1, 2]"));
+  EXPECT_TRUE(has(errors_of("render { normals sobel }\nsphere { }"),
+                  "error: 'normals' expects 'central', 'forward' or 'tetrahedral', found"));
+  EXPECT_TRUE(has(errors_of("render { quality ultra }\nsphere { }"), "error: 'quality' expects 'draft', 'balanced' or 'exact'"));
+  EXPECT_TRUE(has(errors_of("render { shadows on }\nsphere { }"), "error: 'shadows' expects 'hard' or 'soft'"));
+  EXPECT_TRUE(has(errors_of("render { epsilon_pixels -1 }\nsphere { }"), "error:"));
+  EXPECT_TRUE(has(errors_of("render { ambient_occlusion 65 }\nsphere { }"), "error: 'ambient_occlusion' must be a whole number from 0 to 64"));
+}
+
+TEST(QualityOverrides, FlagsParseAsTheLanguageDoes) {
+  QualityOverrides o;
+  EXPECT_EQ(set_quality_knob(o, "normals", "tetra"), "");
+  EXPECT_EQ(*o.normals, ir::NormalEstimator::Tetrahedral);
+  EXPECT_NE(set_quality_knob(o, "omega", "3"), "");
+  EXPECT_NE(set_quality_knob(o, "epsilon", "0"), "");
+  EXPECT_NE(set_quality_knob(o, "max_steps", "1.5"), "");
+  EXPECT_NE(set_quality_knob(o, "bogus", "1"), "");
+  EXPECT_EQ(set_quality_knob(o, "max_steps", "300"), "");
+  EXPECT_EQ(o.describe(), "max_steps=300 normals=tetrahedral");
+}
+
+TEST(QualityOverrides, TheCommandLineWinsOverTheFileAndThePresetComesFirst) {
+  CompileOptions options;
+  ASSERT_EQ(set_quality_knob(options.quality, "max_steps", "64"), "");
+  ASSERT_EQ(set_quality_knob(options.quality, "quality", "exact"), "");
+  CompileOutput out = compile_source("t.sdf", "render { max_steps 1000; omega 1.7 }\nsphere { }", options);
+  ASSERT_TRUE(out.ok) << out.diagnostics;
+  EXPECT_EQ(out.module->settings.max_steps, 64u);  // the flag, over both the preset and the file
+  EXPECT_EQ(out.module->settings.omega, ir::preset_knobs(ir::Quality::Exact).omega);  // the preset, over the file
+}
+
+TEST(QualityCodegen, OnlyTheChosenNormalEstimatorIsInTheShader) {
+  std::string central = glsl_of("sphere { }");
+  EXPECT_TRUE(has(central, "vec3 normal_central("));
+  EXPECT_FALSE(has(central, "normal_tetrahedral"));
+  EXPECT_FALSE(has(central, "normal_forward"));
+  std::string tetra = glsl_of("render { normals tetrahedral }\nsphere { }");
+  EXPECT_TRUE(has(tetra, "vec3 scene_normal(vec3 p, float h) { return normal_tetrahedral(p, h); }"));
+  EXPECT_FALSE(has(tetra, "normal_central"));
+}
+
+TEST(QualityCodegen, SoftShadowsAndOcclusionOnlyWhereChosen) {
+  const std::string lit = "directional_light { shadows on }\nsphere { }";
+  std::string hard = glsl_of(lit);
+  EXPECT_TRUE(has(hard, "hard_shadow(shadow_origin"));
+  EXPECT_FALSE(has(hard, "soft_shadow"));
+  EXPECT_FALSE(has(hard, "ambient_occlusion"));
+  EXPECT_FALSE(has(hard, "kSoftness"));
+  std::string soft = glsl_of("render { shadows soft; softness 5; ambient_occlusion 3 }\n" + lit);
+  EXPECT_TRUE(has(soft, "soft_shadow(shadow_origin"));
+  EXPECT_FALSE(has(soft, "float hard_shadow("));
+  EXPECT_TRUE(has(soft, "const float kSoftness = 5.0;"));
+  EXPECT_TRUE(has(soft, "const uint kAoSamples = 3u;"));
+  EXPECT_TRUE(has(soft, "ambient_occlusion(p, n)"));
+}
+
+TEST(QualityCodegen, KnobsAreBakedConstants) {
+  std::string g = glsl_of("render { omega 1.25; epsilon_pixels 0.75; shadow_steps 33 }\nsphere { }");
+  EXPECT_TRUE(has(g, "const float kOverRelaxation = 1.25;"));
+  EXPECT_TRUE(has(g, "const float kEpsilonPixels = 0.75;"));
+  EXPECT_TRUE(has(g, "const uint kShadowSteps = 33u;"));
+}
+
+}  // namespace
+}  // namespace sdfc
