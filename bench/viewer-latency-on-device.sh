@@ -11,6 +11,10 @@
 # (the tables), as the tool returns at most 8 files.
 set -u
 cd "$(dirname "$0")/.."
+# One tool call runs both this and the sweeps: keep the latency part short.
+LATENCY_TIMEOUT=${LATENCY_TIMEOUT:-85}
+LATENCY_EDITS=${LATENCY_EDITS:-30}
+LATENCY_EDITS_OFF=${LATENCY_EDITS_OFF:-10}
 . tools/device-env.sh
 export __GL_SHADER_DISK_CACHE=0  # every pipeline built afresh, as after an edit
 OUT=${OUT:-/tmp/viewer-latency-out}
@@ -24,16 +28,29 @@ echo "exit status: $?" >> "$RES/smoke.log"
 # Packed after every run: a call stopped at its time limit still returns what was measured.
 pack() {
   tar -C "$RES" -cf "$OUT/results.tar" .
-  { cat "$RES/gpu.txt" "$RES/smoke.log"; for f in "$RES"/preview-*/grid*.txt; do echo "== $f"; cat "$f"; done; } \
+  { cat "$RES/gpu.txt" "$RES/smoke.log"; for f in "$RES"/preview-*/grid*.txt; do echo "== $f"; cat "$f"; done;
+    cat "$RES/sweeps/summary.txt" "$RES/sweeps.log"; } \
     > "$OUT/summary.txt" 2>/dev/null
 }
 pack
+# The quality sweeps first (bench/sweeps.sh; the sdfc-bench beside sdfview in
+# .device/bin), within SWEEP_TIMEOUT seconds: each group's table is written
+# as it finishes, so a stopped run keeps what it measured. SWEEP_TIMEOUT=0 skips.
+if [ "${SWEEP_TIMEOUT:-170}" != 0 ] && [ -x .device/bin/sdfc-bench ]; then
+  SDFC_BENCH=.device/bin/sdfc-bench timeout "${SWEEP_TIMEOUT:-170}" bash bench/sweeps.sh "$RES/sweeps" --device gpu \
+    --size "${SWEEP_SIZE:-1280x720}" --frames 20 --warmup 5 > "$RES/sweeps.log" 2>&1
+  echo "sweeps: exit status $?" >> "$RES/sweeps.log"
+  rm -rf "$RES"/sweeps/*/*/images  # the pictures stay here; the tables and JSON come back
+  pack
+fi
+# Each latency run within LATENCY_TIMEOUT (the whole call has a limit).
+RUN_TIMEOUT=${LATENCY_TIMEOUT:-${RUN_TIMEOUT:-200}}
 for preview in ${PREVIEWS:-on off}; do
   work=/tmp/lat-$preview
   mkdir -p "$work"
   cp -r .device/lat/scenes "$work/"
-  edits=${EDITS:-50}
-  [ "$preview" = off ] && edits=${EDITS_OFF:-$edits}
+  edits=${LATENCY_EDITS:-${EDITS:-50}}
+  [ "$preview" = off ] && edits=${LATENCY_EDITS_OFF:-${EDITS_OFF:-$edits}}
   SDFVIEW=.device/bin/sdfview timeout "${RUN_TIMEOUT:-200}" bash bench/viewer-latency.sh "$work" --edits "$edits" --size "${SIZE:-512x512}" \
     --counts "${COUNTS:-10 100 1000}" --offscreen --device "${DEVICE:-gpu}" --preview "$preview" > "$RES/run-$preview.log" 2>&1
   echo "preview $preview: exit status $?" >> "$RES/run-$preview.log"
