@@ -25,6 +25,7 @@ order="presets march normals steps lighting"
 status=0
 for scene in $scenes; do
   name=$(basename "$scene" .sdf)
+  mkdir -p "$out/$name"
   for group in $order; do
     echo "== $name: $group (${groups[$group]})" >&2
     # shellcheck disable=SC2086
@@ -38,16 +39,19 @@ done
     for scene in $scenes; do
       name=$(basename "$scene" .sdf)
       echo "== $name: $group"
-      sed -n '/^device/p;/^  #/,/^\*/p' "$out/$name/$group.txt"
+      sed -n '/^device/p;/^  #/,/^\*/p' "$out/$name/$group.txt" 2>/dev/null
     done
   done
 } > "$out/summary.txt"
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   for group in $order; do
     jsons=""
-    for scene in $scenes; do jsons="$jsons $out/$(basename "$scene" .sdf)/$group/sweep.json"; done
+    for scene in $scenes; do
+      json="$out/$(basename "$scene" .sdf)/$group/sweep.json"
+      [ -f "$json" ] && jsons="$jsons $json"
+    done
     # shellcheck disable=SC2086
-    /usr/bin/python3 bench/plot-sweep.py $jsons --out "$out/$group.png" || status=1
+    [ -n "$jsons" ] && { /usr/bin/python3 bench/plot-sweep.py $jsons --out "$out/$group.png" || status=1; }
   done
 fi
 exit $status
