@@ -185,6 +185,51 @@ float surface_delta(vec3 p, float t) {
   return kEpsilonPixels > 0.0 ? max(delta, hit_tolerance(reach_of(p), t)) : delta;
 }
 
+// Over-relaxed sphere tracing (kOverRelaxation = omega > 1; Keinert et al.
+// 2014, "Enhanced Sphere Tracing"), shared by the primary march and hard
+// shadow rays. Each step is omega × the safe radius. The step is safe as long
+// as the sphere at the new point overlaps the last one (their radii sum to at
+// least the step); where they do not, a surface may lie in the gap, so the
+// march goes back to the last point's own sphere and continues unrelaxed
+// until the field grows again (the ray has passed what stopped it). A point
+// reached by a failed step is never taken as a hit. With kOverRelaxation = 1
+// every branch here folds away.
+struct Relaxation {
+  float omega;
+  float last_radius;  // the last point's safe step, d * kStepScale
+  float last_step;    // the step that led here
+};
+
+Relaxation start_relaxation() { return Relaxation(kOverRelaxation, 0.0, 0.0); }
+
+// At a new point with safe step `radius`: true when the step that led here
+// was unsafe, and then t is moved back to the last point's safe step.
+bool step_failed(inout Relaxation r, inout float t, float radius) {
+  if (!(kOverRelaxation > 1.0 && r.omega > 1.0 && radius + r.last_radius < r.last_step)) return false;
+  t -= r.last_step - r.last_radius;
+  r.omega = 1.0;
+  r.last_step = 0.0;
+  return true;
+}
+
+// The step to take from a point whose safe step is `radius`.
+float next_step(inout Relaxation r, float radius) {
+  if (kOverRelaxation > 1.0 && radius > r.last_radius) r.omega = kOverRelaxation;
+  r.last_radius = radius;
+  r.last_step = kOverRelaxation > 1.0 ? radius * r.omega : radius;
+  return r.last_step;
+}
+
+// t has passed `limit`: true when that was a relaxed step whose safe part
+// ends before it (a surface may lie between), and then t is moved back.
+bool overshot(inout Relaxation r, inout float t, float limit) {
+  if (!(kOverRelaxation > 1.0 && r.omega > 1.0 && t - (r.last_step - r.last_radius) <= limit)) return false;
+  t -= r.last_step - r.last_radius;
+  r.omega = 1.0;
+  r.last_step = 0.0;
+  return true;
+}
+
 // Phong reflection for one light: diffuse + specular (ambient is added once).
 // n: unit normal, v: unit vector to the eye, l: unit vector to the light.
 vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
@@ -198,14 +243,17 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
 // 0 when a surface lies between `ro` and distance `max_t` along `rd`, else 1.
 // Hit as the primary ray's tolerance at its hit (g_hit_t), so a shadow ray
 // resolves what the picture shows.
+// Over-relaxed as the primary march (relaxation.glsl).
 float hard_shadow(vec3 ro, vec3 rd, float max_t) {
   float t = 0.0;
   float reach = reach_of(ro);
+  Relaxation relax = start_relaxation();
   for (uint i = 0u; i < kShadowSteps; ++i) {
     float d = scene_distance(ro + rd * t);
+    if (step_failed(relax, t, d * kStepScale)) continue;
     if (d < hit_tolerance(reach + t, g_hit_t)) return 0.0;
-    t += d * kStepScale;
-    if (t >= max_t) return 1.0;
+    t += next_step(relax, d * kStepScale);
+    if (t >= max_t && !overshot(relax, t, max_t)) return 1.0;
   }
   // Out of steps without reaching a surface: lit, and counted.
   atomicAdd(out_image.stats[kStatShadowExhausted], 1u);
@@ -294,23 +342,14 @@ struct MarchResult {
 // A camera on a surface decides a few normal steps along the ray. A ray that
 // runs out of steps returns the point where it came closest (the smallest
 // distance seen): it is shaded there and counted, never drawn as background.
-//
-// Over-relaxation (kOverRelaxation = omega > 1; Keinert et al. 2014, "Enhanced
-// Sphere Tracing"): each step is omega × the safe radius. The step is safe as
-// long as the sphere at the new point overlaps the last one (their radii sum
-// to at least the step); where they do not, a surface may lie in the gap, so
-// the march goes back to the last point's own sphere and continues unrelaxed
-// until the field grows again. A point reached by a failed step is never
-// taken as a hit.
+// Steps are over-relaxed by kOverRelaxation (relaxation.glsl).
 MarchResult march(vec3 ro, vec3 rd) {
   MarchResult r = MarchResult(0.0, 1.0, false, 0u);
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
   float reach = reach_of(ro);
-  float omega = kOverRelaxation;
-  float last_radius = 0.0;  // the last point's safe step, d * kStepScale
-  float last_step = 0.0;    // the step that led here
+  Relaxation relax = start_relaxation();
   for (uint i = 0u; i < kMaxSteps; ++i) {
     r.steps = i + 1u;
     float d = r.side * scene_distance(ro + rd * t);
@@ -326,13 +365,7 @@ MarchResult march(vec3 ro, vec3 rd) {
       }
       sided = true;
     }
-    float radius = d * kStepScale;
-    if (kOverRelaxation > 1.0 && omega > 1.0 && radius + last_radius < last_step) {
-      t -= last_step - last_radius;
-      omega = 1.0;
-      last_step = 0.0;
-      continue;
-    }
+    if (step_failed(relax, t, d * kStepScale)) continue;
     if (d < tolerance) {
       r.t = t;
       return r;
@@ -341,21 +374,9 @@ MarchResult march(vec3 ro, vec3 rd) {
       closest = d;
       r.t = t;
     }
-    // Relaxing again once the field grows (the ray has passed what stopped
-    // it): every relaxed step is still checked as above.
-    if (kOverRelaxation > 1.0 && radius > last_radius) omega = kOverRelaxation;
-    last_radius = radius;
-    last_step = kOverRelaxation > 1.0 ? radius * omega : radius;
-    t += last_step;
+    t += next_step(relax, d * kStepScale);
     if (t > kMaxDistance) {
-      // A relaxed step past the end may have skipped a surface before it: back
-      // to the safe step, unless that too is past the end.
-      if (kOverRelaxation > 1.0 && omega > 1.0 && t - (last_step - last_radius) <= kMaxDistance) {
-        t -= last_step - last_radius;
-        omega = 1.0;
-        last_step = 0.0;
-        continue;
-      }
+      if (overshot(relax, t, kMaxDistance)) continue;
       r.t = -1.0;
       return r;
     }

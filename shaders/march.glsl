@@ -44,23 +44,14 @@ struct MarchResult {
 // A camera on a surface decides a few normal steps along the ray. A ray that
 // runs out of steps returns the point where it came closest (the smallest
 // distance seen): it is shaded there and counted, never drawn as background.
-//
-// Over-relaxation (kOverRelaxation = omega > 1; Keinert et al. 2014, "Enhanced
-// Sphere Tracing"): each step is omega × the safe radius. The step is safe as
-// long as the sphere at the new point overlaps the last one (their radii sum
-// to at least the step); where they do not, a surface may lie in the gap, so
-// the march goes back to the last point's own sphere and continues unrelaxed
-// until the field grows again. A point reached by a failed step is never
-// taken as a hit.
+// Steps are over-relaxed by kOverRelaxation (relaxation.glsl).
 MarchResult march(vec3 ro, vec3 rd) {
   MarchResult r = MarchResult(0.0, 1.0, false, 0u);
   float t = 0.0;
   float closest = 3.0e38;
   bool sided = false;
   float reach = reach_of(ro);
-  float omega = kOverRelaxation;
-  float last_radius = 0.0;  // the last point's safe step, d * kStepScale
-  float last_step = 0.0;    // the step that led here
+  Relaxation relax = start_relaxation();
   for (uint i = 0u; i < kMaxSteps; ++i) {
     r.steps = i + 1u;
     float d = r.side * scene_distance(ro + rd * t);
@@ -76,13 +67,7 @@ MarchResult march(vec3 ro, vec3 rd) {
       }
       sided = true;
     }
-    float radius = d * kStepScale;
-    if (kOverRelaxation > 1.0 && omega > 1.0 && radius + last_radius < last_step) {
-      t -= last_step - last_radius;
-      omega = 1.0;
-      last_step = 0.0;
-      continue;
-    }
+    if (step_failed(relax, t, d * kStepScale)) continue;
     if (d < tolerance) {
       r.t = t;
       return r;
@@ -91,21 +76,9 @@ MarchResult march(vec3 ro, vec3 rd) {
       closest = d;
       r.t = t;
     }
-    // Relaxing again once the field grows (the ray has passed what stopped
-    // it): every relaxed step is still checked as above.
-    if (kOverRelaxation > 1.0 && radius > last_radius) omega = kOverRelaxation;
-    last_radius = radius;
-    last_step = kOverRelaxation > 1.0 ? radius * omega : radius;
-    t += last_step;
+    t += next_step(relax, d * kStepScale);
     if (t > kMaxDistance) {
-      // A relaxed step past the end may have skipped a surface before it: back
-      // to the safe step, unless that too is past the end.
-      if (kOverRelaxation > 1.0 && omega > 1.0 && t - (last_step - last_radius) <= kMaxDistance) {
-        t -= last_step - last_radius;
-        omega = 1.0;
-        last_step = 0.0;
-        continue;
-      }
+      if (overshot(relax, t, kMaxDistance)) continue;
       r.t = -1.0;
       return r;
     }

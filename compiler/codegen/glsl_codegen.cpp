@@ -149,6 +149,7 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   else
     out += "// The material at p, evaluated once per shaded point.\n" + sdf.material + "\n";
   out += std::string(embedded::file("tolerances.glsl")) + "\n";
+  out += std::string(embedded::file("relaxation.glsl")) + "\n";
   if (!m.lights.empty()) out += std::string(embedded::file("lighting/phong.glsl")) + "\n";
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
   if (any_shadows)

@@ -8,6 +8,7 @@
 // march steps, the 4-tap normals fewer evaluations.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -162,6 +163,40 @@ TEST(QualityKnobCounts, AmbientOcclusionDarkensTheCrevices) {
   }
   EXPECT_GT(darker, 100u);
   EXPECT_EQ(brighter, 0u);
+}
+
+}  // namespace
+}  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// The interpreter reads the same knobs from its scene buffer and splices the
+// same GLSL (normals/, lighting/, march.glsl): its picture must be the
+// specialized shader's. Tolerance: at most 0.5 % of pixels differ by more
+// than 2/255 in some channel (the two shaders round differently).
+TEST(QualityKnobInterpreter, RendersTheKnobsAsTheSpecializedShaderDoes) {
+  const std::vector<std::pair<std::string, std::string>> knobs = {
+      {"omega", "1.5"}, {"normals", "tetrahedral"}, {"shadows", "soft"}, {"ambient_occlusion", "4"},
+      {"epsilon_pixels", "0.25"}, {"shadow_steps", "100"}};
+  CompileOptions options;
+  for (const auto& [name, value] : knobs) ASSERT_EQ(set_quality_knob(options.quality, name, value), "");
+  CompileOutput specialized = compile_source("scene.sdf", kScene, options);
+  options.backend = Backend::Interpret;
+  CompileOutput interpreted = compile_source("scene.sdf", kScene, options);
+  ASSERT_TRUE(specialized.ok && interpreted.ok) << specialized.diagnostics << interpreted.diagnostics;
+  for (std::uint32_t view : {iface::kViewShaded, iface::kViewNormal}) {
+    const rt::Frame a = test::render(specialized, view, kWidth, kHeight);
+    const rt::Frame b = test::render(interpreted, view, kWidth, kHeight);
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
+      bool differs = false;
+      for (int c = 0; c < 3; ++c) differs |= std::abs(a.pixels[i + c] - b.pixels[i + c]) > 2.0f / 255;
+      differing += differs;
+    }
+    std::printf("view %u: %zu of %zu pixels differ by > 2/255\n", view, differing, a.pixels.size() / 4);
+    EXPECT_LE(differing, a.pixels.size() / 4 / 200);
+  }
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ std::string interpreter_glsl(bool instrumented) {
     out += std::string(embedded::file(snippet)) + "\n";
   for (const ir::OpInfo& info : ir::all_ops())
     if (ir::is_primitive(info.op)) out += std::string(embedded::file(codegen::primitive_snippet(info.op))) + "\n";
-  for (const char* snippet : {"interpreter.glsl", "tolerances.glsl", "normals/central.glsl", "normals/forward.glsl",
+  for (const char* snippet : {"interpreter.glsl", "tolerances.glsl", "relaxation.glsl", "normals/central.glsl", "normals/forward.glsl",
                               "normals/tetrahedral.glsl", "lighting/phong.glsl", "lighting/hard_shadow.glsl",
                               "lighting/soft_shadow.glsl", "lighting/ambient_occlusion.glsl", "march.glsl"})
     out += std::string(embedded::file(snippet)) + "\n";
