@@ -25,6 +25,7 @@
 #include <fmt/format.h>
 
 #include "compute_pipeline.h"
+#include "exit_codes.h"
 #include "image_output.h"
 #include "interface.h"
 #include "plot.h"
@@ -46,11 +47,9 @@ namespace rt = sdfc::rt;
 namespace bench = sdfc::bench;
 namespace iface = sdfc::iface;
 
-// Exit codes (as sdfr's).
-constexpr int kOk = 0;
-constexpr int kUserError = 1;  // also: some scene failed to compile or render
-constexpr int kVulkanError = 2;
-constexpr int kValidationFailed = 3;
+using bench::kOk;
+using bench::kUserError;
+using bench::kValidationFailed;
 
 struct Options {
   std::string device = "auto";
@@ -513,13 +512,5 @@ int main(int argc, char** argv) {
     if (app.count("--scenes") == 0) options.scenes = kQuickScenes;
   }
 
-  try {
-    return run(options);
-  } catch (const rt::VulkanError& e) {
-    fmt::print(stderr, "vulkan error: {}\n", e.what());
-    return kVulkanError;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kVulkanError;
-  }
+  return bench::run_reporting_errors([&] { return run(options); });
 }

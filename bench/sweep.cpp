@@ -15,6 +15,7 @@
 
 #include "cli/quality_flags.h"
 #include "compute_pipeline.h"
+#include "exit_codes.h"
 #include "driver/compile.h"
 #include "driver/parameter_values.h"
 #include "image_output.h"
@@ -34,7 +35,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kOk = 0, kUserError = 1, kVulkanError = 2, kValidationFailed = 3;
 
 struct SweepOptions {
   fs::path scene;
@@ -400,15 +400,7 @@ int sweep_main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kOk : kUserError;
   }
-  try {
-    return run(options);
-  } catch (const rt::VulkanError& e) {
-    fmt::print(stderr, "vulkan error: {}\n", e.what());
-    return kVulkanError;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kVulkanError;
-  }
+  return run_reporting_errors([&] { return run(options); });
 }
 
 }  // namespace sdfc::bench

@@ -34,7 +34,24 @@ for scene in $scenes; do
     tail -n +1 "$out/$name/$group.txt" | sed -n '/^  #/,$p' >&2
   done
 done
+# The presets on every bundled example (the `balanced` target: depth error
+# within half a pixel footprint at p99 and nothing visibly wrong, everywhere).
+if [ "${EXAMPLES:-1}" = 1 ]; then
+  for scene in examples/*.sdf; do
+    name=$(basename "$scene" .sdf)
+    mkdir -p "$out/examples"
+    "$bench" sweep "$scene" --out "$out/examples/$name" ${groups[presets]} "$@" > "$out/examples/$name.txt" \
+      2> "$out/examples/$name.log" || status=1
+  done
+fi
 {
+  if [ "${EXAMPLES:-1}" = 1 ]; then
+    echo "== every example: presets"
+    for f in "$out"/examples/*.txt; do
+      echo "-- $(basename "$f" .txt)"
+      sed -n '/^  [0-9]/p' "$f"
+    done
+  fi
   for group in $order; do
     for scene in $scenes; do
       name=$(basename "$scene" .sdf)

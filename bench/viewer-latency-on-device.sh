@@ -37,7 +37,7 @@ pack
 # .device/bin), within SWEEP_TIMEOUT seconds: each group's table is written
 # as it finishes, so a stopped run keeps what it measured. SWEEP_TIMEOUT=0 skips.
 if [ "${SWEEP_TIMEOUT:-170}" != 0 ] && [ -x .device/bin/sdfc-bench ]; then
-  SDFC_BENCH=.device/bin/sdfc-bench timeout "${SWEEP_TIMEOUT:-170}" bash bench/sweeps.sh "$RES/sweeps" --device gpu \
+  EXAMPLES=${EXAMPLES:-0} SDFC_BENCH=.device/bin/sdfc-bench timeout "${SWEEP_TIMEOUT:-170}" bash bench/sweeps.sh "$RES/sweeps" --device gpu \
     --size "${SWEEP_SIZE:-1280x720}" --frames 20 --warmup 5 > "$RES/sweeps.log" 2>&1
   echo "sweeps: exit status $?" >> "$RES/sweeps.log"
   rm -rf "$RES"/sweeps/*/*/images  # the pictures stay here; the tables and JSON come back
