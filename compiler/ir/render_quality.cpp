@@ -18,7 +18,7 @@ std::optional<Enum> parse_name(const std::array<std::string_view, N>& names, std
 QualityKnobs preset_knobs(Quality q) {
   switch (q) {
     case Quality::Draft:
-      return {1e-3, 0.5, 128, 64, 1.5, NormalEstimator::Tetrahedral};
+      return {1e-3, 0.1, 128, 64, 1.5, NormalEstimator::Tetrahedral};
     case Quality::Balanced:
       return {1e-3, 0.0, 512, 512, 1.0, NormalEstimator::Central};
     case Quality::Exact:
