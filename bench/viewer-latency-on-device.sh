@@ -29,7 +29,7 @@ echo "exit status: $?" >> "$RES/smoke.log"
 pack() {
   tar -C "$RES" -cf "$OUT/results.tar" .
   { cat "$RES/gpu.txt" "$RES/smoke.log"; for f in "$RES"/preview-*/grid*.txt; do echo "== $f"; cat "$f"; done;
-    cat "$RES/sweeps/summary.txt" "$RES/sweeps.log"; } \
+    cat "$RES/grid64-1080p.txt" "$RES/sweeps/summary.txt" "$RES/sweeps.log"; } \
     > "$OUT/summary.txt" 2>/dev/null
 }
 pack
@@ -37,6 +37,11 @@ pack
 # .device/bin), within SWEEP_TIMEOUT seconds: each group's table is written
 # as it finishes, so a stopped run keeps what it measured. SWEEP_TIMEOUT=0 skips.
 if [ "${SWEEP_TIMEOUT:-170}" != 0 ] && [ -x .device/bin/sdfc-bench ]; then
+  # The presets on the 64-object grid at 1080p (the draft preset's target).
+  .device/bin/sdfc-bench --write-scenes --scenes grid64 --out "$RES/grid64-1080p" > /dev/null
+  timeout 60 .device/bin/sdfc-bench sweep "$RES/grid64-1080p/scenes/grid64.sdf" --device gpu --size 1920x1080 \
+    --frames 30 --warmup 5 --quality draft,balanced,exact --out "$RES/grid64-1080p" > "$RES/grid64-1080p.txt" 2>&1
+  rm -rf "$RES/grid64-1080p/images"
   EXAMPLES=${EXAMPLES:-0} SDFC_BENCH=.device/bin/sdfc-bench timeout "${SWEEP_TIMEOUT:-170}" bash bench/sweeps.sh "$RES/sweeps" --device gpu \
     --size "${SWEEP_SIZE:-1280x720}" --frames 20 --warmup 5 > "$RES/sweeps.log" 2>&1
   echo "sweeps: exit status $?" >> "$RES/sweeps.log"
