@@ -33,21 +33,6 @@ pack() {
     > "$OUT/summary.txt" 2>/dev/null
 }
 pack
-# The quality sweeps first (bench/sweeps.sh; the sdfc-bench beside sdfview in
-# .device/bin), within SWEEP_TIMEOUT seconds: each group's table is written
-# as it finishes, so a stopped run keeps what it measured. SWEEP_TIMEOUT=0 skips.
-if [ "${SWEEP_TIMEOUT:-170}" != 0 ] && [ -x .device/bin/sdfc-bench ]; then
-  # The presets on the 64-object grid at 1080p (the draft preset's target).
-  .device/bin/sdfc-bench --write-scenes --scenes grid64 --out "$RES/grid64-1080p" > /dev/null
-  timeout 60 .device/bin/sdfc-bench sweep "$RES/grid64-1080p/scenes/grid64.sdf" --device gpu --size 1920x1080 \
-    --frames 30 --warmup 5 --quality draft,balanced,exact --out "$RES/grid64-1080p" > "$RES/grid64-1080p.txt" 2>&1
-  rm -rf "$RES/grid64-1080p/images"
-  EXAMPLES=${EXAMPLES:-0} SDFC_BENCH=.device/bin/sdfc-bench timeout "${SWEEP_TIMEOUT:-170}" bash bench/sweeps.sh "$RES/sweeps" --device gpu \
-    --size "${SWEEP_SIZE:-1280x720}" --frames 20 --warmup 5 > "$RES/sweeps.log" 2>&1
-  echo "sweeps: exit status $?" >> "$RES/sweeps.log"
-  rm -rf "$RES"/sweeps/*/*/images  # the pictures stay here; the tables and JSON come back
-  pack
-fi
 # Each latency run within LATENCY_TIMEOUT (the whole call has a limit).
 RUN_TIMEOUT=${LATENCY_TIMEOUT:-${RUN_TIMEOUT:-200}}
 for preview in ${PREVIEWS:-on off}; do
@@ -63,4 +48,19 @@ for preview in ${PREVIEWS:-on off}; do
   cp "$work"/grid*.latency.json "$work"/grid*.txt "$RES/preview-$preview/" 2>/dev/null
   pack
 done
+# Then the quality sweeps (bench/sweeps.sh; the sdfc-bench beside sdfview in
+# .device/bin), within SWEEP_TIMEOUT seconds: each group's table is written
+# as it finishes, so a stopped run keeps what it measured. SWEEP_TIMEOUT=0 skips.
+if [ "${SWEEP_TIMEOUT:-170}" != 0 ] && [ -x .device/bin/sdfc-bench ]; then
+  # The presets on the 64-object grid at 1080p (the draft preset's target).
+  .device/bin/sdfc-bench --write-scenes --scenes grid64 --out "$RES/grid64-1080p" > /dev/null
+  timeout 60 .device/bin/sdfc-bench sweep "$RES/grid64-1080p/scenes/grid64.sdf" --device gpu --size 1920x1080 \
+    --frames 30 --warmup 5 --quality draft,balanced,exact --out "$RES/grid64-1080p" > "$RES/grid64-1080p.txt" 2>&1
+  rm -rf "$RES/grid64-1080p/images"
+  EXAMPLES=${EXAMPLES:-0} SDFC_BENCH=.device/bin/sdfc-bench timeout "${SWEEP_TIMEOUT:-170}" bash bench/sweeps.sh "$RES/sweeps" --device gpu \
+    --size "${SWEEP_SIZE:-1280x720}" --frames 20 --warmup 5 > "$RES/sweeps.log" 2>&1
+  echo "sweeps: exit status $?" >> "$RES/sweeps.log"
+  rm -rf "$RES"/sweeps/*/*/images  # the pictures stay here; the tables and JSON come back
+  pack
+fi
 cat "$OUT/summary.txt"
