@@ -113,6 +113,7 @@ std::optional<Shader> load_shader(const Options& options) {
     fmt::print(stderr, "{}", compiled.diagnostics);
     if (!compiled.ok) return std::nullopt;
     fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
+    fmt::print("quality {}\n", sdfc::ir::quality_summary(compiled.module->settings));
     std::vector<float> values = sdfc::parameter_push_values(*compiled.module);
     Shader shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(values)};
     if (options.stats && !compile_options.instrument_evaluations) {

@@ -105,6 +105,7 @@ void Overlay::build(const OverlayFacts& f, OverlayControls& c) {
                    f.timings.total_ms() + f.pipeline_ms, f.timings.frontend_ms, f.timings.passes_ms,
                    f.timings.codegen_ms, f.timings.glslang_ms, f.timings.spirv_opt_ms, f.timings.spirv_val_ms,
                    f.pipeline_ms));
+  if (!f.quality.empty()) text("quality " + f.quality);
   if (f.exhausted_primary > 0)
     ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s",
                        fmt::format("{} primary rays out of steps ({:.2f} %)", f.exhausted_primary,

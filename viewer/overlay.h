@@ -35,6 +35,7 @@ struct OverlayFacts {
   double pipeline_ms = 0;
   std::string error;     // the last failed compile's diagnostics; "" when the file compiles
   std::string warnings;  // the showing version's warnings
+  std::string quality;  // the showing version's knobs (ir::quality_summary)
   std::uint32_t exhausted_primary = 0;
   double exhausted_fraction = 0;
   rt::HeatScale heat;

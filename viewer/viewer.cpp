@@ -350,6 +350,7 @@ void Viewer::render_and_present() {
       facts.pipeline_ms = showing_->scene.pipeline_ms;
       facts.warnings = showing_->scene.diagnostics;
       facts.parameters = &showing_->scene.module->parameters;
+      facts.quality = ir::quality_summary(showing_->scene.module->settings);
     }
     facts.error = error_;
     facts.exhausted_primary = frame_.exhausted_primary;

@@ -1,5 +1,7 @@
 #include "ir/render_quality.h"
 
+#include <fmt/format.h>
+
 #include "ir/ir.h"
 
 namespace sdfc::ir {
@@ -36,6 +38,15 @@ void apply_preset(RenderSettings& s, Quality q) {
   s.shadow_steps = k.shadow_steps;
   s.omega = k.omega;
   s.normals = k.normals;
+}
+
+std::string quality_summary(const RenderSettings& s) {
+  std::string out = fmt::format("{}: epsilon {}", name_of(s.quality), s.epsilon);
+  if (s.epsilon_pixels > 0) out += fmt::format(" or {} px", s.epsilon_pixels);
+  out += fmt::format(", {}/{} steps, omega {}, {} normals, {} shadows", s.max_steps, s.shadow_steps, s.omega,
+                     name_of(s.normals), name_of(s.shadows));
+  if (s.ao_samples > 0) out += fmt::format(", occlusion {}", s.ao_samples);
+  return out;
 }
 
 std::optional<NormalEstimator> parse_normal_estimator(std::string_view name) {

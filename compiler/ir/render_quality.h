@@ -44,6 +44,9 @@ struct QualityKnobs {
 QualityKnobs preset_knobs(Quality q);
 void apply_preset(RenderSettings& s, Quality q);
 
+// One line for people: "balanced: epsilon 0.001, 512/512 steps, omega 1, central normals, hard shadows".
+std::string quality_summary(const RenderSettings& s);
+
 // Name lookups; nullopt for an unknown name.
 std::optional<NormalEstimator> parse_normal_estimator(std::string_view name);
 std::optional<ShadowKind> parse_shadow_kind(std::string_view name);
