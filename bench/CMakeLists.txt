@@ -21,3 +21,12 @@ if(SDFC_BUILD_TESTS)
            COMMAND sdfc-bench --quick --validation --device cpu --scenes seed,grid16 --sizes 64x48
                    --out "${CMAKE_CURRENT_BINARY_DIR}/smoke")
 endif()
+
+if(SDFC_BUILD_TESTS)
+  # The sweep and its plot as a user runs them (two knobs, a tiny image).
+  add_test(NAME sweep_plot_smoke
+           COMMAND sh -c "$<TARGET_FILE:sdfc-bench> sweep '${PROJECT_SOURCE_DIR}/examples/blends.sdf' --device cpu --validation \
+--size 48x36 --frames 1 --warmup 0 --normals central,forward --out '${CMAKE_CURRENT_BINARY_DIR}/sweep-smoke' > /dev/null && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/bench/plot-sweep.py' '${CMAKE_CURRENT_BINARY_DIR}/sweep-smoke/sweep.json' && \
+test -s '${CMAKE_CURRENT_BINARY_DIR}/sweep-smoke/sweep.png'")
+endif()
