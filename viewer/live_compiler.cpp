@@ -59,6 +59,7 @@ CompiledScene finish(const CompiledScene& base, ShaderKind kind, CompileOutput& 
 LiveCompiler::LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview,
                            bool optimize, QualityOverrides quality)
     : context_(context), file_(std::move(file)), preview_(preview), optimize_(optimize), quality_(std::move(quality)) {
+  // (quality_ is guarded by mutex_; the thread starts below, after it is set.)
   wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   if (wake_fd_ < 0) throw std::system_error(errno, std::generic_category(), "eventfd");
   thread_ = std::thread([this] { run(); });
@@ -91,6 +92,17 @@ void LiveCompiler::request(bool instrumented) {
   [[maybe_unused]] const ssize_t n = write(wake_fd_, &one, sizeof one);
 }
 
+void LiveCompiler::set_quality(QualityOverrides quality) {
+  {
+    const std::lock_guard lock(mutex_);
+    quality_ = std::move(quality);
+    requested_ = true;
+    busy_ = true;
+  }
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = write(wake_fd_, &one, sizeof one);
+}
+
 void LiveCompiler::set_parameter_values(std::map<std::string, double> values) {
   const std::lock_guard lock(mutex_);
   parameter_values_ = std::move(values);
@@ -102,10 +114,13 @@ void LiveCompiler::post(CompiledScene result) {
   results_.push_back(std::move(result));
 }
 
+// Events for other files in the directory (a screenshot, a status file, an
+// editor's backup) do not count: a compile dropped for them would never be
+// redone, as no request follows.
 bool LiveCompiler::superseded() {
-  pollfd fds[2] = {{wake_fd_, POLLIN, 0}, {watcher_ ? watcher_->fd() : -1, POLLIN, 0}};
-  if (::poll(fds, 2, 0) > 0) return true;
+  const bool saved = watcher_ && watcher_->poll();
   const std::lock_guard lock(mutex_);
+  if (saved) requested_ = saved_ = true;
   return requested_ || stop_;
 }
 
@@ -130,8 +145,8 @@ void LiveCompiler::run() {
         compile(++generation, Clock::now(), instrumented, std::exchange(saved_, false));
         continue;
       }
+      busy_ = false;  // under the lock: a request made now sets it again, and the poll below sees it
     }
-    busy_ = false;
     pollfd fds[2] = {{wake_fd_, POLLIN, 0}, {watcher_ ? watcher_->fd() : -1, POLLIN, 0}};
     if (::poll(fds, 2, -1) < 0 && errno != EINTR) return;
     std::uint64_t drained = 0;
@@ -149,6 +164,7 @@ void LiveCompiler::run() {
 void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented,
                            bool from_save) {
   std::map<std::string, double> values = parameter_values_;
+  const QualityOverrides quality = quality_;
   mutex_.unlock();
   struct Relock {
     std::mutex& m;
@@ -169,7 +185,7 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
 
   CompileOptions options;
   options.optimize = optimize_;
-  options.quality = quality_;
+  options.quality = quality;
   options.camera_moves = true;
   options.instrument_evaluations = instrumented;
 

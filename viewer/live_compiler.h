@@ -66,6 +66,9 @@ class LiveCompiler {
   std::vector<CompiledScene> take_results();
   // Compile the file again (instrumented or not), as after a save.
   void request(bool instrumented);
+  // The quality knobs over the file's render { } from the next compile on
+  // (the overlay's quality choice); compiles again at once.
+  void set_quality(QualityOverrides quality);
   // The live parameter values the interpreter bakes into its scene buffer (it
   // has no push constants for them); names or values a new version of the
   // file no longer allows are dropped.
@@ -89,9 +92,9 @@ class LiveCompiler {
   std::filesystem::path file_;
   bool preview_;
   bool optimize_;
-  QualityOverrides quality_;
 
   std::mutex mutex_;                  // guards the members below it
+  QualityOverrides quality_;
   std::vector<CompiledScene> results_;
   std::map<std::string, double> parameter_values_;
   bool requested_ = true;             // compile the first version at once

@@ -134,6 +134,14 @@ void Overlay::build(const OverlayFacts& f, OverlayControls& c) {
   c.view = std::uint32_t(view);
   if (rt::is_heat_view(c.view)) colour_bar(f.heat, c.view == iface::kViewSteps ? "march steps" : "evaluations");
   ImGui::SliderFloat("render scale", &c.render_scale, 0.25f, 1.0f, "%.2f");
+  // A preset over the file's knobs: a recompile, as after a save.
+  ImGui::Combo(
+      "quality", &c.quality,
+      [](void*, int i, const char** name) {
+        *name = i == 0 ? "as the file says" : ir::kQualityNames[std::size_t(i - 1)].data();
+        return true;
+      },
+      nullptr, int(ir::kQualityNames.size() + 1));
 
   if (f.parameters && !f.parameters->empty()) {
     ImGui::Separator();

@@ -48,6 +48,8 @@ struct OverlayControls {
   std::uint32_t view = 0;
   float render_scale = 1.0f;      // the render's share of the window's pixels per axis
   std::vector<float> parameters;  // by slot, as pushed
+  // 0: the file's (and the command line's) quality; i > 0: preset ir::kQualityNames[i - 1].
+  int quality = 0;
   bool reset_camera = false, frame_scene = false, screenshot = false;  // buttons, one frame each
 };
 

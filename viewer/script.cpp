@@ -28,6 +28,7 @@ constexpr StepSpec kSteps[] = {
     {"status", StepKind::Status, 1, 1, 1},
     {"set-param", StepKind::SetParam, 2, 2, 1},
     {"view", StepKind::View, 1, 1, 1},
+    {"quality", StepKind::Quality, 1, 1, 1},
     {"orbit", StepKind::Orbit, 2, 2, 0},
     {"pan", StepKind::Pan, 2, 2, 0},
     {"zoom", StepKind::Zoom, 1, 1, 0},

@@ -73,6 +73,7 @@ class Viewer {
   void write_status(const std::filesystem::path& path) const;
   bool screenshot(const std::filesystem::path& path);
   void set_view(std::uint32_t view);
+  void set_quality(int choice);
   void resize(std::uint32_t width, std::uint32_t height);
   void render_size(std::uint32_t& width, std::uint32_t& height) const;
 
@@ -230,6 +231,16 @@ void Viewer::take_compiles() {
   compiler_->set_parameter_values(std::move(values));
 }
 
+// The overlay's quality choice (OverlayControls::quality) over the command line's knobs.
+void Viewer::set_quality(int choice) {
+  controls_.quality = choice;
+  QualityOverrides quality = options_.quality;
+  if (choice > 0) quality.quality = static_cast<ir::Quality>(choice - 1);
+  compiler_->set_quality(std::move(quality));
+  // As after a save: wait-compile waits for the version this starts.
+  generation_at_write_ = std::max(latest_generation_, generation_at_write_.value_or(0));
+}
+
 void Viewer::set_view(std::uint32_t view) {
   if (view >= iface::kViewCount) return;
   const bool was = controls_.view == iface::kViewEvaluations, is = view == iface::kViewEvaluations;
@@ -358,7 +369,9 @@ void Viewer::render_and_present() {
     if (rt::is_heat_view(display_view_)) facts.heat = rt::heat_scale(frame_);
     if (camera_) facts.camera = camera_->camera();
     const std::uint32_t view_before = controls_.view;
+    const int quality_before = controls_.quality;
     overlay_->build(facts, controls_);
+    if (controls_.quality != quality_before) set_quality(controls_.quality);
     if (controls_.view != view_before) {
       const std::uint32_t chosen = controls_.view;
       controls_.view = view_before;
@@ -423,6 +436,11 @@ void Viewer::write_status(const std::filesystem::path& path) const {
   j["picture_ms"] = picture_ms_;
   j["present_ms"] = present_ms_;
   j["exhausted_primary"] = frame_.exhausted_primary;
+  if (showing_ && showing_->scene.module) {
+    const ir::RenderSettings& s = showing_->scene.module->settings;
+    j["quality"] = {{"preset", ir::name_of(s.quality)}, {"summary", ir::quality_summary(s)}, {"max_steps", s.max_steps},
+                    {"omega", s.omega}, {"normals", ir::name_of(s.normals)}};
+  }
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, choice] : parameter_choices_) params[name] = choice.value;
   j["parameters"] = params;
@@ -506,6 +524,14 @@ bool Viewer::step_script() {
         const std::optional<std::uint32_t> view = rt::parse_view_mode(step.args[0]);
         if (!view) return fail(fmt::format("view must be {}", rt::kViewModeNames));
         set_view(*view);
+        break;
+      }
+      case StepKind::Quality: {
+        // "file": the file's (and the command line's) knobs, else a preset, as the overlay's choice.
+        const std::optional<ir::Quality> preset = ir::parse_quality(step.args[0]);
+        if (step.args[0] != "file" && !preset)
+          return fail(fmt::format("quality must be file, {}", ir::choices_text(ir::kQualityNames)));
+        set_quality(preset ? int(*preset) + 1 : 0);
         break;
       }
       case StepKind::Orbit:

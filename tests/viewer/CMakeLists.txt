@@ -14,7 +14,7 @@ gtest_discover_tests(viewer_tests PROPERTIES ENVIRONMENT "SDFC_DEVICE=cpu")
 
 # sdfview itself in a window: under Xvfb (tools/install-deps.sh installs it).
 add_executable(viewer_window_tests viewer_window_test.cpp)
-target_link_libraries(viewer_window_tests PRIVATE GTest::gtest_main fmt::fmt-header-only nlohmann_json::nlohmann_json)
+target_link_libraries(viewer_window_tests PRIVATE GTest::gtest_main fmt::fmt-header-only nlohmann_json::nlohmann_json sdfc_ir)
 target_compile_definitions(viewer_window_tests PRIVATE SDFVIEW_PATH="$<TARGET_FILE:sdfview>"
                                                        SDFR_PATH="$<TARGET_FILE:sdfr>")
 add_dependencies(viewer_window_tests sdfview sdfr)

@@ -101,6 +101,25 @@ TEST_F(LiveCompilerTest, InstrumentedOnRequest) {
   EXPECT_GE(most, 2.0f) << "every pixel that marches counts at least one evaluation per step";
 }
 
+TEST_F(LiveCompilerTest, AQualityChoiceRecompilesAndTheCommandLineKnobsStillWin) {
+  QualityOverrides from_command_line;
+  ASSERT_EQ(set_quality_knob(from_command_line, "omega", "1.2"), "");
+  LiveCompiler compiler(context(), file_, /*preview=*/false, /*optimize=*/true, from_command_line);
+  std::vector<CompiledScene> first = wait_for(compiler, 1, ShaderKind::Specialized);
+  ASSERT_TRUE(first.back().ok) << first.back().diagnostics;
+  EXPECT_EQ(first.back().module->settings.omega, 1.2);
+  EXPECT_EQ(first.back().module->settings.quality, ir::Quality::Balanced);
+  QualityOverrides draft = from_command_line;
+  draft.quality = ir::Quality::Draft;
+  compiler.set_quality(draft);
+  std::vector<CompiledScene> again = wait_for(compiler, 2, ShaderKind::Specialized);
+  ASSERT_TRUE(again.back().ok) << again.back().diagnostics;
+  const ir::RenderSettings& s = again.back().module->settings;
+  EXPECT_EQ(s.quality, ir::Quality::Draft);
+  EXPECT_EQ(s.max_steps, ir::preset_knobs(ir::Quality::Draft).max_steps);
+  EXPECT_EQ(s.omega, 1.2) << "the command line's knob over the preset";
+}
+
 // The viewer's shader with the live camera placed at the scene's camera draws
 // what sdfr's baked shader draws; a turned camera draws something else.
 TEST_F(LiveCompilerTest, LiveCameraAtTheSceneCameraMatchesTheBakedCamera) {

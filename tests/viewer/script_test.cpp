@@ -19,10 +19,12 @@ TEST(Script, ParsesEveryStepWithItsArguments) {
                                      "write-file a.sdf b.sdf   # trailing comment\n"
                                      "write-partial a.sdf b.sdf 40\n"
                                      "wait-compile\nwait-compile 5\n"
-                                     "set-param r 0.5\nview steps\norbit 30 -10\npan 0.1 0\nzoom 2\n"
+                                     "set-param r 0.5\nview steps\nquality draft\norbit 30 -10\npan 0.1 0\nzoom 2\n"
                                      "reset-camera\nframe-scene\nresize 200 100\nscreenshot x.png\nstatus s.json\nquit\n");
   ASSERT_TRUE(s.ok()) << s.error;
-  ASSERT_EQ(s.steps.size(), 16u);
+  ASSERT_EQ(s.steps.size(), 17u);
+  EXPECT_EQ(s.steps[7].kind, StepKind::Quality);
+  EXPECT_EQ(s.steps[7].args, (std::vector<std::string>{"draft"}));
   EXPECT_EQ(s.steps[0].kind, StepKind::WaitFrames);
   EXPECT_EQ(s.steps[0].line, 2u);
   EXPECT_EQ(s.steps[1].kind, StepKind::WriteFile);

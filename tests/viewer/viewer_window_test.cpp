@@ -15,6 +15,7 @@
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
+#include "ir/render_quality.h"
 #include "scratch_dir.h"
 #include "test_scene.h"
 
@@ -160,6 +161,12 @@ status {0}s_kept.json
 write-file {0}scene.sdf {0}v4.sdf
 wait-compile
 status {0}s_new_camera.json
+quality draft
+wait-compile
+status {0}s_draft.json
+quality file
+wait-compile
+status {0}s_file_quality.json
 quit
 )",
                                       d));
@@ -238,6 +245,14 @@ quit
   EXPECT_NE(orbited["camera"]["position"], (nlohmann::json{0.0, 1.5, -4.0}));
   const nlohmann::json moved = read_status(at("s_new_camera.json"));
   EXPECT_EQ(moved["camera"]["position"], (nlohmann::json{1.0, 2.0, -5.0}));
+
+  // The overlay's quality choice recompiles with the preset, and back.
+  const nlohmann::json draft = read_status(at("s_draft.json")), file_quality = read_status(at("s_file_quality.json"));
+  EXPECT_GT(draft["generation"], moved["generation"]);
+  EXPECT_EQ(draft["quality"]["preset"], "draft");
+  EXPECT_EQ(draft["quality"]["max_steps"], sdfc::ir::preset_knobs(sdfc::ir::Quality::Draft).max_steps);
+  EXPECT_EQ(file_quality["quality"]["preset"], "balanced");
+  EXPECT_EQ(draft["camera"], moved["camera"]) << "a quality change keeps the camera";
 }
 
 TEST_F(ViewerWindow, ScreenshotFlagWritesTheViewAndQuits) {
