@@ -27,6 +27,7 @@
 #include "compute_pipeline.h"
 #include "exit_codes.h"
 #include "image_output.h"
+#include "lists.h"
 #include "interface.h"
 #include "plot.h"
 #include "renderer.h"
@@ -80,16 +81,7 @@ struct ImageSize {
   std::string text() const { return fmt::format("{}x{}", width, height); }
 };
 
-std::vector<std::string> split(std::string_view text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find(separator, start), text.size());
-    if (end > start) parts.emplace_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return parts;
-}
+using bench::split;
 
 std::optional<std::uint32_t> parse_positive(std::string_view text) {
   std::uint32_t value = 0;

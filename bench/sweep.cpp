@@ -20,6 +20,7 @@
 #include "driver/parameter_values.h"
 #include "image_output.h"
 #include "interface.h"
+#include "lists.h"
 #include "render_comparison.h"
 #include "render_stats.h"
 #include "renderer.h"
@@ -68,17 +69,6 @@ struct Reference {
   std::size_t exhausted = 0, shadow_exhausted = 0;
   double cpu_ms = 0;
 };
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t end = std::min(text.find(',', start), text.size());
-    if (end > start) out.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
 
 // Every combination of the axes' values, the last axis varying fastest.
 std::vector<QualityOverrides> combinations(const SweepOptions& options, std::string& error) {
@@ -391,7 +381,7 @@ int sweep_main(int argc, char** argv) {
   for (const cli::QualityFlag& flag : cli::kQualityFlags) {
     std::string knob = flag.knob;
     app.add_option_function<std::string>(
-           flag.flag, [&options, knob](const std::string& list) { options.axes[knob] = split_list(list); },
+           flag.flag, [&options, knob](const std::string& list) { options.axes[knob] = split(list, ','); },
            fmt::format("{} (comma-separated values)", flag.help))
         ->group("Knobs to sweep");
   }

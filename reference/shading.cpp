@@ -29,14 +29,14 @@ struct Shader {
 
   // The light reaching p from direction l within max_t: 1 or 0 (hard), the
   // penumbra estimate min softness·d/t (soft); exhausted marches count as lit.
-  double shadow(Vec3 origin, Vec3 l, double max_t, std::size_t& exhausted) const {
+  // As the GPU, the shadow ray hits at the primary ray's tolerance at its hit (hit_t).
+  double shadow(Vec3 origin, Vec3 l, double max_t, double hit_t, std::size_t& exhausted) const {
     const ir::RenderSettings& s = m.settings;
-    const Vec3& camera = m.camera.position;
-    const double reach = std::max({std::abs(origin.x - camera.x), std::abs(origin.y - camera.y), std::abs(origin.z - camera.z)});
+    const double reach = camera_reach(m, origin);
     double t = 0, lit = 1;
     for (std::uint32_t i = 0; i < shadow_steps(); ++i) {
       double d = distance(m, add(origin, scaled(l, t)));
-      if (d < std::max(epsilon(), (reach + t) * ir::kHitSpacings * ir::kFloatSpacing)) return 0;
+      if (d < hit_tolerance(m, reach + t, hit_t, pixel_angle, options)) return 0;
       if (s.shadows == ir::ShadowKind::Soft && t > 0) lit = std::min(lit, s.softness * d / t);
       t += d * s.step_scale;
       if (t >= max_t) return lit;
@@ -82,7 +82,7 @@ struct Shader {
         max_t = length(to_light);
         l = scaled(to_light, 1 / std::max(max_t, 1e-20));
       }
-      double lit = light.shadows && outside ? shadow(shadow_origin, l, max_t, exhausted) : 1;
+      double lit = light.shadows && outside ? shadow(shadow_origin, l, max_t, hit.depth, exhausted) : 1;
       double n_dot_l = dot(n, l);
       if (n_dot_l <= 0 || lit <= 0) continue;
       Vec3 r = sub(scaled(n, 2 * n_dot_l), l);  // reflect(-l, n)
@@ -98,14 +98,9 @@ struct Shader {
 
 ShadedImage shade(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads, TraceOptions options) {
   ShadedImage image;
+  image.trace = TraceImage::blank(width, height);
   TraceImage& trace = image.trace;
-  trace.width = width, trace.height = height;
-  const std::size_t pixels = std::size_t{width} * height;
-  trace.depth.assign(pixels, -1);
-  trace.material.assign(pixels, 0);
-  trace.normal.assign(pixels, {});
-  trace.steps.assign(pixels, 0);
-  image.color.assign(pixels, {});
+  image.color.assign(trace.depth.size(), {});
 
   const ir::CameraBasis basis = ir::camera_basis(module.camera);
   const Shader shader{module, options, pixel_angle(module, height)};
@@ -117,7 +112,7 @@ ShadedImage shade(const ir::Module& module, std::uint32_t width, std::uint32_t h
       TraceResult r = trace_ray(module, basis.position, rd, options, shader.pixel_angle);
       const std::size_t i = trace.index(x, y);
       exhausted += r.exhausted;
-      trace.depth[i] = r.depth, trace.material[i] = r.material, trace.normal[i] = r.normal, trace.steps[i] = r.steps;
+      trace.store(i, r);
       image.color[i] = shader.color(basis.position, rd, r, row_shadow_exhausted);
     }
     shadow_exhausted += row_shadow_exhausted;

@@ -24,6 +24,22 @@ double hit_tolerance(const ir::Module& module, double reach, double t, double pi
   return std::max(user, reach * ir::kHitSpacings * ir::kFloatSpacing);
 }
 
+double camera_reach(const ir::Module& module, ir::Vec3 point) {
+  const ir::Vec3& camera = module.camera.position;
+  return std::max({std::abs(point.x - camera.x), std::abs(point.y - camera.y), std::abs(point.z - camera.z)});
+}
+
+TraceImage TraceImage::blank(std::uint32_t width, std::uint32_t height) {
+  TraceImage image;
+  image.width = width, image.height = height;
+  const std::size_t pixels = std::size_t{width} * height;
+  image.depth.assign(pixels, -1);
+  image.material.assign(pixels, 0);
+  image.normal.assign(pixels, {});
+  image.steps.assign(pixels, 0);
+  return image;
+}
+
 double pixel_angle(const ir::Module& module, std::uint32_t height) {
   return 2 * ir::camera_basis(module.camera).tan_half_fov / height;
 }
@@ -32,8 +48,7 @@ TraceResult trace_ray(const ir::Module& module, ir::Vec3 origin, ir::Vec3 direct
                       double pixel_angle) {
   const ir::RenderSettings& s = module.settings;
   const std::uint32_t max_steps = options.max_steps ? options.max_steps : s.max_steps;
-  const ir::Vec3& camera = module.camera.position;
-  const double reach = std::max({std::abs(origin.x - camera.x), std::abs(origin.y - camera.y), std::abs(origin.z - camera.z)});
+  const double reach = camera_reach(module, origin);
   TraceResult r;
   double t = 0, closest = INFINITY, closest_t = 0;
   bool sided = false;
@@ -85,13 +100,7 @@ void parallel_rows(std::uint32_t height, unsigned threads, const std::function<v
 
 TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t height, unsigned threads,
                  TraceOptions options) {
-  TraceImage image;
-  image.width = width, image.height = height;
-  std::size_t pixels = std::size_t{width} * height;
-  image.depth.assign(pixels, -1);
-  image.material.assign(pixels, 0);
-  image.normal.assign(pixels, {});
-  image.steps.assign(pixels, 0);
+  TraceImage image = TraceImage::blank(width, height);
 
   const ir::CameraBasis basis = ir::camera_basis(module.camera);
   const double angle = pixel_angle(module, height);
@@ -101,7 +110,7 @@ TraceImage trace(const ir::Module& module, std::uint32_t width, std::uint32_t he
       TraceResult r = trace_ray(module, basis.position, ir::camera_ray(basis, x, y, width, height), options, angle);
       std::size_t i = image.index(x, y);
       exhausted += r.exhausted;
-      image.depth[i] = r.depth, image.material[i] = r.material, image.normal[i] = r.normal, image.steps[i] = r.steps;
+      image.store(i, r);
     }
   });
   image.exhausted = exhausted;

@@ -34,6 +34,10 @@ struct TraceOptions {
   static TraceOptions exact(double epsilon) { return {1'000'000, epsilon}; }
 };
 
+// The largest coordinate of `point` relative to the camera: what the GPU's
+// reach_of() sees in its camera-relative coordinates.
+double camera_reach(const ir::Module& module, ir::Vec3 point);
+
 // The shader's tolerance (shaders/tolerances.glsl) in double: a hit is d
 // below epsilon or 16 float spacings of `reach` (the ray origin's largest
 // camera-relative coordinate + t), whatever the precision of the evaluation,
@@ -65,6 +69,12 @@ struct TraceImage {
   std::vector<std::uint32_t> steps;
   std::size_t exhausted = 0;  // rays that ran out of steps
   std::size_t index(std::uint32_t x, std::uint32_t y) const { return std::size_t{y} * width + x; }
+  // width x height pixels, every one a miss.
+  static TraceImage blank(std::uint32_t width, std::uint32_t height);
+  // Pixel i's ray (not its exhausted count, which the caller sums).
+  void store(std::size_t i, const TraceResult& r) {
+    depth[i] = r.depth, material[i] = r.material, normal[i] = r.normal, steps[i] = r.steps;
+  }
 };
 
 // Calls row(y) for every y < height, rows shared out over `threads` threads

@@ -31,9 +31,10 @@ RenderStats render_stats(const Frame& shaded, const Frame* steps, const Frame* e
   s.evaluations_mean = s.evaluations_p99 = NAN;
   if (steps && !steps->pixels.empty()) {
     std::vector<double> v = channel_values(*steps, 0);  // kViewSteps writes the count to r
-    s.steps_mean = summarize(v).mean;
+    const Summary summary = summarize(v);
+    s.steps_mean = summary.mean;
+    s.steps_max = summary.max;
     s.steps_p99 = quantile(v, 0.99);
-    s.steps_max = summarize(v).max;
   }
   if (evaluations && !evaluations->pixels.empty()) {
     std::vector<double> v = channel_values(*evaluations, 0);  // instrumented: r = primitive evaluations

@@ -82,20 +82,17 @@ std::vector<CompiledScene> LiveCompiler::take_results() {
 }
 
 void LiveCompiler::request(bool instrumented) {
-  {
-    const std::lock_guard lock(mutex_);
-    requested_ = true;
-    instrumented_ = instrumented;
-    busy_ = true;
-  }
-  const std::uint64_t one = 1;
-  [[maybe_unused]] const ssize_t n = write(wake_fd_, &one, sizeof one);
+  request_with([&] { instrumented_ = instrumented; });
 }
 
 void LiveCompiler::set_quality(QualityOverrides quality) {
+  request_with([&] { quality_ = std::move(quality); });
+}
+
+void LiveCompiler::request_with(const std::function<void()>& change) {
   {
     const std::lock_guard lock(mutex_);
-    quality_ = std::move(quality);
+    change();
     requested_ = true;
     busy_ = true;
   }

@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -81,6 +82,8 @@ class LiveCompiler {
 
  private:
   void run();
+  // Applies `change` under the lock and wakes the thread for a compile.
+  void request_with(const std::function<void()>& change);
   void compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented, bool from_save);
   // True when a newer save or request is waiting: the current compile is stale.
   bool superseded();
