@@ -38,6 +38,8 @@ add_library(sdfc_compiler STATIC
   passes/pipeline.cpp
   codegen/glsl_literals.cpp
   codegen/primitive_calls.cpp
+  codegen/point_expressions.cpp
+  codegen/gradient_emitter.cpp
   codegen/sdf_emitter.cpp
   codegen/scene_table.cpp
   codegen/glsl_codegen.cpp

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "codegen/glsl_literals.h"
+#include "codegen/gradient_emitter.h"
 #include "codegen/primitive_calls.h"
 #include "codegen/sdf_emitter.h"
 #include "embedded_files.h"
@@ -71,6 +72,27 @@ const char* shadow_function(ir::ShadowKind kind) { return kind == ir::ShadowKind
 std::string normal_function(ir::NormalEstimator e) {
   return fmt::format("{}\nvec3 scene_normal(vec3 p, float h) {{ return normal_{}(p, h); }}\n",
                      embedded::file(fmt::format("normals/{}.glsl", ir::name_of(e))), ir::name_of(e));
+}
+
+// scene_normal() and what it calls. Analytic normals differentiate the
+// straight-line code; a union the distance walks as a scene table has no such
+// code, and gets the tetrahedral estimate, with a note.
+std::string normal_code(const ir::Module& m, const SdfFunctions& sdf, const GlslOptions& options,
+                        const std::function<std::string(ir::NodeId)>& describe, std::string& note) {
+  ir::NormalEstimator e = m.settings.normals;
+  if (e != ir::NormalEstimator::Analytic) return normal_function(e) + "\n";
+  if (!sdf.table.empty()) {
+    note = "analytic normals are not derived for a union of more than 128 objects (a scene table): tetrahedral normals instead";
+    return "// Analytic normals: not derived for a scene table; the tetrahedral estimate.\n" +
+           normal_function(ir::NormalEstimator::Tetrahedral) + "\n";
+  }
+  GradientFunction gradient = emit_gradient_function(m, describe, {options.instrument_evaluations, options.early_outs});
+  // box_field.glsl first: its helpers serve the others.
+  std::string out = std::string(embedded::file("gradients/box_field.glsl")) + "\n";
+  for (const std::string& snippet : gradient.snippets)
+    if (snippet != "gradients/box_field.glsl") out += std::string(embedded::file(snippet)) + "\n";
+  out += "// The distance and its gradient by the chain rule (codegen/gradient_emitter.h).\n" + gradient.text + "\n";
+  return out + normal_function(e) + "\n";
 }
 
 std::string shade_function(const ir::Module& m) {
@@ -148,6 +170,8 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
     out += fmt::format("// The scene's one material.\nMaterial scene_material(vec3 p) {{\n  return {};\n}}\n\n", material_name(0));
   else
     out += "// The material at p, evaluated once per shaded point.\n" + sdf.material + "\n";
+  std::string note;
+  std::string normals = normal_code(m, sdf, options, describe, note);
   out += std::string(embedded::file("tolerances.glsl")) + "\n";
   out += std::string(embedded::file("relaxation.glsl")) + "\n";
   if (!m.lights.empty()) out += std::string(embedded::file("lighting/phong.glsl")) + "\n";
@@ -155,10 +179,10 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   if (any_shadows)
     out += fmt::format("{}\n", embedded::file(fmt::format("lighting/{}.glsl", shadow_function(m.settings.shadows))));
   if (m.settings.ao_samples > 0) out += std::string(embedded::file("lighting/ambient_occlusion.glsl")) + "\n";
-  out += normal_function(m.settings.normals) + "\n";
+  out += normals;
   out += shade_function(m) + "\n";
   out += embedded::file("march.glsl");
-  return {std::move(out), std::move(sdf.table_data)};
+  return {std::move(out), std::move(sdf.table_data), std::move(note)};
 }
 
 }  // namespace sdfc::codegen

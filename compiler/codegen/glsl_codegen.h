@@ -28,6 +28,8 @@ struct GlslShader {
   // Non-empty when large unions became a scene table (scene_table.h): the
   // contents of the storage buffer the shader reads at kSceneBinding.
   std::vector<float> scene_table;
+  // Non-empty when a setting could not be honoured as asked (a warning's text).
+  std::string note;
 };
 
 // Throws std::logic_error when the module fails the verifier: back ends accept

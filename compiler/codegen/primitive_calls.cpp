@@ -49,6 +49,29 @@ std::string primitive_call(const ir::Node& n, std::string_view p) {
   throw std::logic_error(fmt::format("internal compiler error: no GLSL for primitive '{}'", ir::op_name(n.op)));
 }
 
+// sdg_<name> takes sd_<name>'s arguments.
+std::string gradient_call(const ir::Node& n, std::string_view p) {
+  if (!gradient_snippet(n.op))
+    throw std::logic_error(fmt::format("internal compiler error: no gradient for primitive '{}'", ir::op_name(n.op)));
+  return "sdg_" + primitive_call(n, p).substr(3);
+}
+
+const char* gradient_snippet(ir::Op op) {
+  switch (op) {
+    case ir::Op::Sphere: return "gradients/sphere.glsl";
+    case ir::Op::Box: return "gradients/box.glsl";
+    case ir::Op::RoundBox: return "gradients/round_box.glsl";
+    case ir::Op::Torus: return "gradients/torus.glsl";
+    case ir::Op::Link: return "gradients/link.glsl";
+    case ir::Op::InfiniteCylinder: return "gradients/infinite_cylinder.glsl";
+    case ir::Op::Cylinder: return "gradients/cylinder.glsl";
+    case ir::Op::RoundedCylinder: return "gradients/rounded_cylinder.glsl";
+    case ir::Op::Plane: return "gradients/plane.glsl";
+    case ir::Op::Capsule: return "gradients/capsule.glsl";
+    default: return nullptr;
+  }
+}
+
 // Every primitive's function is in sdf/<keyword>.glsl; primitives lead the Op enum, so the op indexes the table.
 const char* primitive_snippet(ir::Op op) {
   static const std::vector<std::string> paths = [] {

@@ -11,6 +11,7 @@
 
 #include "analysis/bounds.h"
 #include "codegen/glsl_literals.h"
+#include "codegen/point_expressions.h"
 #include "codegen/primitive_calls.h"
 #include "codegen/scene_table.h"
 
@@ -117,7 +118,7 @@ class Emitter {
                                              float_literal(k[0]), fmt::arg("f", f), fmt::arg("p", p)));
       }
       case ir::Op::Elongate: {
-        std::string h = vec3_literal(k[0], k[1], k[2]);
+        std::string h = elongation(n);
         return domain_op(n, fmt::format("{p} - clamp({p}, -{h}, {h})", fmt::arg("p", p), fmt::arg("h", h)));
       }
       case ir::Op::Twist: {
@@ -130,12 +131,10 @@ class Emitter {
       case ir::Op::Bend:
         snippets.insert("ops/rotate2.glsl");
         return rotate_plane(n, p, "xy", fmt::format("{} * {}.x", value(n, 0), p));
-      case ir::Op::Repeat: return repeat(n, p);
-      case ir::Op::Mirror: {
-        std::string c[3];
-        for (int i = 0; i < 3; ++i) c[i] = k[i] != 0 ? fmt::format("abs({}.{})", p, "xyz"[i]) : fmt::format("{}.{}", p, "xyz"[i]);
-        return domain_op(n, fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]));
-      }
+      case ir::Op::Repeat:
+        snippets.insert("ops/repeat.glsl");
+        return domain_op(n, repeated_point(n, p));
+      case ir::Op::Mirror: return domain_op(n, mirrored_point(n, p));
       case ir::Op::Transform: return transform(n, p);
       default: break;
     }
@@ -251,9 +250,8 @@ class Emitter {
   }
 
   void open_guard(const analysis::BoundingSphere& s, const std::string& p, const std::string& best) {
-    std::string from_centre = s.center == ir::Vec3{} ? p : fmt::format("{} - {}", p, vec3_literal(s.center));
     if (instrument_ && !track_) line("g_bound_tests += 1u;");
-    line(fmt::format("if (length({}) - {} < {}) {{", from_centre, float_literal(s.radius), best));
+    line(fmt::format("if ({} < {}) {{", sphere_distance(s, p), best));
     saved_memo_.push_back(memo_);  // values made inside the block are not visible after it
     indent_ += "  ";
   }
@@ -327,47 +325,12 @@ class Emitter {
     return v;
   }
 
-  Value repeat(const ir::Node& n, const std::string& p) {
-    snippets.insert("ops/repeat.glsl");
-    const auto& k = n.params;
-    std::string c[3];
-    for (int i = 0; i < 3; ++i) {
-      std::string x = fmt::format("{}.{}", p, "xyz"[i]);
-      if (k[i] == 0) c[i] = x;
-      else if (k[3 + i] == 0) c[i] = fmt::format("repeat_axis({}, {})", x, float_literal(k[i]));
-      else {
-        const std::array<std::string, 2> l{float_literal(k[i]), float_literal(k[3 + i])};  // in order (TableCapture)
-        c[i] = fmt::format("repeat_axis_limited({}, {}, {})", x, l[0], l[1]);
-      }
-    }
-    return domain_op(n, fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]));
-  }
-
   Value transform(const ir::Node& n, const std::string& p) {
-    const auto& k = n.params;
-    bool linear_is_identity = k[0] == 1 && k[1] == 0 && k[2] == 0 && k[3] == 0 && k[4] == 1 && k[5] == 0 && k[6] == 0 &&
-                              k[7] == 0 && k[8] == 1;
     std::string comment = comment_;
-    std::string q;
-    if (linear_is_identity) {
-      const std::array<std::string, 3> o{value(n, 9), value(n, 10), value(n, 11)};  // in order (TableCapture)
-      std::string offset = fmt::format("vec3({}, {}, {})", o[0], o[1], o[2]);
-      q = define("vec3", "p", fmt::format("{} + {}", p, offset), comment);
-    } else {
-      // GLSL's mat3 constructor takes columns; the IR stores rows.
-      // A braced list keeps the capture order (TableCapture).
-      const std::array<std::string, 10> c{float_literal(k[0]), float_literal(k[3]), float_literal(k[6]),
-                                          float_literal(k[1]), float_literal(k[4]), float_literal(k[7]),
-                                          float_literal(k[2]), float_literal(k[5]), float_literal(k[8]),
-                                          vec3_literal(k[9], k[10], k[11])};
-      q = define("vec3", "p",
-                 fmt::format("mat3({}, {}, {}, {}, {}, {}, {}, {}, {}) * {} + {}", c[0], c[1], c[2], c[3], c[4], c[5], c[6],
-                             c[7], c[8], p, c[9]),
-                 comment);
-    }
+    std::string q = define("vec3", "p", transformed_point(n, p), comment);
     Value inner = node(n.operands[0], q);
-    if (k[12] == 1) return inner;
-    return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(k[12]))), inner.material};
+    if (n.params[12] == 1) return inner;
+    return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(n.params[12]))), inner.material};
   }
 
   // params[i] as GLSL: a literal, or the live parameter times its factor.

@@ -135,6 +135,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
       piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
                      !options.camera_moves && camera_certainly_outside(piped.module), options.camera_moves});
   out.glsl = std::move(shader.text);
+  if (!shader.note.empty()) out.diagnostics += fmt::format("{}: warning: {}\n", path, shader.note);
   // A scene table (large unions as data) travels like the interpreter's scene buffer.
   const auto* table_bytes = reinterpret_cast<const std::byte*>(shader.scene_table.data());
   out.scene_buffer.assign(table_bytes, table_bytes + shader.scene_table.size() * sizeof(float));

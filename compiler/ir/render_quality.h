@@ -18,8 +18,12 @@ enum class NormalEstimator : std::uint8_t {
   Central,      // (d(p + h e_i) - d(p - h e_i)): 6 evaluations, the seed's equation 2
   Forward,      // (d(p + h e_i) - d(p)): 4 evaluations, error O(h)
   Tetrahedral,  // sum of k d(p + h k) over the four corners k of a tetrahedron: 4 evaluations, error O(h^2)
+  // The gradient by the chain rule through the scene's operators, one
+  // evaluation (codegen/gradient_emitter.h): exact for the primitives with a
+  // gradient in shaders/gradients/, each other primitive differenced alone.
+  Analytic,
 };
-constexpr std::array<std::string_view, 3> kNormalEstimatorNames = {"central", "forward", "tetrahedral"};
+constexpr std::array<std::string_view, 4> kNormalEstimatorNames = {"central", "forward", "tetrahedral", "analytic"};
 
 enum class ShadowKind : std::uint8_t {
   Hard,  // lit or not: the shadow ray hit a surface or it did not

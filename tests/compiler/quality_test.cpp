@@ -64,7 +64,7 @@ TEST(Quality, ShadowRaysFollowTheScenesStepCapUnlessGivenTheirOwn) {
 TEST(Quality, BadValuesAreErrorsAtTheValue) {
   EXPECT_TRUE(has(errors_of("render { omega 2.5 }\nsphere { }"), "test.sdf:1:16: error: 'omega' must be in [1, 2]"));
   EXPECT_TRUE(has(errors_of("render { normals sobel }\nsphere { }"),
-                  "error: 'normals' expects 'central', 'forward' or 'tetrahedral', found"));
+                  "error: 'normals' expects 'central', 'forward', 'tetrahedral' or 'analytic', found"));
   EXPECT_TRUE(has(errors_of("render { quality ultra }\nsphere { }"), "error: 'quality' expects 'draft', 'balanced' or 'exact'"));
   EXPECT_TRUE(has(errors_of("render { shadows on }\nsphere { }"), "error: 'shadows' expects 'hard' or 'soft'"));
   EXPECT_TRUE(has(errors_of("render { epsilon_pixels -1 }\nsphere { }"), "error:"));
@@ -101,6 +101,40 @@ TEST(QualityCodegen, OnlyTheChosenNormalEstimatorIsInTheShader) {
   std::string tetra = glsl_of("render { normals tetrahedral }\nsphere { }");
   EXPECT_TRUE(has(tetra, "vec3 scene_normal(vec3 p, float h) { return normal_tetrahedral(p, h); }"));
   EXPECT_FALSE(has(tetra, "normal_central"));
+}
+
+// Analytic normals: the scene's gradient function and only the gradients and
+// operators the scene uses; a primitive without a gradient differenced alone.
+TEST(QualityCodegen, AnalyticNormalsDifferentiateOnlyWhatTheSceneUses) {
+  std::string exact = glsl_of("render { normals analytic }\nsphere { }\nbox { position 2 0 0; rotate 0 30 0; blend smooth 0.2 }");
+  EXPECT_TRUE(has(exact, "vec4 scene_gradient(vec3 p, float h) {"));
+  EXPECT_TRUE(has(exact, "vec3 scene_normal(vec3 p, float h) { return normal_analytic(p, h); }"));
+  EXPECT_TRUE(has(exact, "vec4 sdg_sphere("));
+  EXPECT_TRUE(has(exact, "vec4 sdg_box("));
+  EXPECT_TRUE(has(exact, "vec4 smooth_min_gradient("));
+  EXPECT_FALSE(has(exact, "sdg_torus"));
+  EXPECT_FALSE(has(exact, "chamfer_union_gradient"));
+  EXPECT_FALSE(has(exact, "float tap"));  // every primitive has its gradient: no differences
+  EXPECT_FALSE(has(exact, "normal_central"));
+  EXPECT_FALSE(has(exact, "normal_tetrahedral"));
+  std::string differenced = glsl_of("render { normals analytic }\npyramid { }");
+  EXPECT_TRUE(has(differenced, "float tap = h * 0.57735027;"));
+  EXPECT_TRUE(has(differenced, "+ vec3(1.0, 1.0, 1.0) * tap, 1.0, 1.0)"));
+  EXPECT_FALSE(has(glsl_of("sphere { }"), "scene_gradient"));
+}
+
+// A union of more than 128 objects is a scene table, walked as data: no
+// straight-line code to differentiate. Tetrahedral normals, and a warning.
+TEST(QualityCodegen, AnalyticNormalsOverASceneTableFallBackWithAWarning) {
+  std::string source = "render { normals analytic }\n";
+  for (int i = 0; i < 200; ++i) source += "sphere { radius 0.2; position " + std::to_string(i) + " 0 0 }\n";
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("big.sdf", source, options);
+  ASSERT_TRUE(out.ok) << out.diagnostics;
+  EXPECT_TRUE(has(out.diagnostics, "big.sdf: warning: analytic normals are not derived for a union of more than 128 objects"));
+  EXPECT_TRUE(has(out.glsl, "return normal_tetrahedral(p, h); }"));
+  EXPECT_FALSE(has(out.glsl, "scene_gradient"));
 }
 
 TEST(QualityCodegen, SoftShadowsAndOcclusionOnlyWhereChosen) {

@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
     Knobs, QualityKnob,
     testing::Values(Knobs{"defaults", {}}, Knobs{"epsilon_pixels", {{"epsilon", "1e-5"}, {"epsilon_pixels", "0.25"}}, kPixelRelative},
                     Knobs{"omega", {{"omega", "1.5"}}}, Knobs{"forward", {{"normals", "forward"}}},
-                    Knobs{"tetrahedral", {{"normals", "tetrahedral"}}},
+                    Knobs{"tetrahedral", {{"normals", "tetrahedral"}}}, Knobs{"analytic", {{"normals", "analytic"}}},
                     Knobs{"soft_shadows", {{"shadows", "soft"}, {"softness", "8"}}},
                     Knobs{"ambient_occlusion", {{"ambient_occlusion", "5"}, {"ao_distance", "0.4"}}},
                     Knobs{"draft", {{"quality", "draft"}}, kDraft}, Knobs{"exact", {{"quality", "exact"}}},
@@ -139,6 +139,9 @@ TEST(QualityKnobCounts, FourTapNormalsEvaluateLess) {
   // Two taps fewer per hit pixel, each a whole-scene evaluation (5 primitives).
   EXPECT_LT(tetrahedral.stats.evaluations_mean, central.stats.evaluations_mean - 1.0);
   EXPECT_LT(forward.stats.evaluations_mean, central.stats.evaluations_mean - 1.0);
+  // One evaluation of the scene, with its gradient: fewer than four.
+  Measured analytic = measure({"analytic", {{"normals", "analytic"}}});
+  EXPECT_LT(analytic.stats.evaluations_mean, tetrahedral.stats.evaluations_mean - 1.0);
 }
 
 TEST(QualityKnobCounts, PixelRelativeEpsilonStopsSoonerThanATinyAbsoluteOne) {

@@ -307,7 +307,10 @@ EncodedScene encode_scene(const ir::Module& module, const EncodeOptions& options
   header.quality = vec(word(s.epsilon_pixels, s.omega, s.softness, s.ao_distance));
   static_assert(static_cast<uint>(ir::NormalEstimator::Forward) == 1 && static_cast<uint>(ir::NormalEstimator::Tetrahedral) == 2 &&
                 static_cast<uint>(ir::ShadowKind::Soft) == 1);  // interpreter.glsl's numbers
-  header.options = {s.shadow_steps, static_cast<uint>(s.normals), static_cast<uint>(s.shadows), s.ao_samples};
+  // Analytic normals are derived in specialized code (codegen/gradient_emitter.h);
+  // the interpreter's preview shows the tetrahedral estimate, the nearest in cost.
+  ir::NormalEstimator normals = s.normals == ir::NormalEstimator::Analytic ? ir::NormalEstimator::Tetrahedral : s.normals;
+  header.options = {s.shadow_steps, static_cast<uint>(normals), static_cast<uint>(s.shadows), s.ao_samples};
 
   EncodedScene out;
   out.bytes.reserve(sizeof(SceneHeader) + std::size_t{total_words} * sizeof(uvec4));
