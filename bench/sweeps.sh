@@ -5,7 +5,9 @@
 # one plot per group over all scenes (OUT/<group>.png) and OUT/summary.txt.
 #   bench/sweeps.sh OUT [sdfc-bench sweep flags, e.g. --device cpu --size 256x256]
 # Env: SDFC_BENCH (default build/bench/sdfc-bench), SCENES (default: the seed's
-# figure-3 and blend examples, the distortions example and a 64-object grid).
+# figure-3 and blend examples, the distortions example and a 64-object grid),
+# SWEEP_GROUPS (default all: "presets march normals steps lighting") to rerun some;
+# the summary and plots cover every group whose results are in OUT.
 set -u
 cd "$(dirname "$0")/.."
 out=$1
@@ -17,11 +19,12 @@ scenes=${SCENES:-"examples/phong_shadows.sdf examples/blends.sdf examples/distor
 declare -A groups=(
   [march]="--epsilon 1e-2,1e-3,1e-4 --epsilon-pixels 0,0.5,2 --omega 1,1.5"
   [steps]="--max-steps 64,128,256,512"
-  [normals]="--normals central,forward,tetrahedral"
+  [normals]="--normals central,forward,tetrahedral,analytic"
   [lighting]="--shadows hard,soft --ambient-occlusion 0,5"
   [presets]="--quality draft,balanced,exact"
 )
-order="presets march normals steps lighting"
+all_groups="presets march normals steps lighting"
+order=${SWEEP_GROUPS:-$all_groups}
 status=0
 for scene in $scenes; do
   name=$(basename "$scene" .sdf)
@@ -52,16 +55,17 @@ fi
       sed -n '/^  [0-9]/p' "$f"
     done
   fi
-  for group in $order; do
+  for group in $all_groups; do
     for scene in $scenes; do
       name=$(basename "$scene" .sdf)
+      [ -f "$out/$name/$group.txt" ] || continue
       echo "== $name: $group"
       sed -n '/^device/p;/^  #/,/^\*/p' "$out/$name/$group.txt" 2>/dev/null
     done
   done
 } > "$out/summary.txt"
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-  for group in $order; do
+  for group in $all_groups; do
     jsons=""
     for scene in $scenes; do
       json="$out/$(basename "$scene" .sdf)/$group/sweep.json"
