@@ -40,6 +40,7 @@ add_library(sdfc_compiler STATIC
   codegen/primitive_calls.cpp
   codegen/point_expressions.cpp
   codegen/gradient_emitter.cpp
+  codegen/half_precision.cpp
   codegen/sdf_emitter.cpp
   codegen/scene_table.cpp
   codegen/glsl_codegen.cpp

@@ -13,6 +13,7 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
                                  PipelineBindings bindings)
     : bindings_(bindings) {
   if (spirv.empty()) throw std::invalid_argument("empty SPIR-V module");
+  context.check_capabilities(spirv);
   const auto start = std::chrono::steady_clock::now();
   const VkDevice device = context.device();
 

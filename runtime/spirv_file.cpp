@@ -32,4 +32,15 @@ SpirvFile load_spirv_file(const std::filesystem::path& path) {
   return file;
 }
 
+bool declares_capability(std::span<const std::uint32_t> spirv, std::uint32_t capability) {
+  constexpr std::uint32_t kOpCapability = 17;
+  for (std::size_t i = 5; i + 1 < spirv.size();) {  // after the 5-word header
+    std::uint32_t words = spirv[i] >> 16, opcode = spirv[i] & 0xffffu;
+    if (opcode != kOpCapability || words < 2) break;
+    if (spirv[i + 1] == capability) return true;
+    i += words;
+  }
+  return false;
+}
+
 }  // namespace sdfc::rt

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,11 @@ struct SpirvFile {
 // Checks only the container (size a non-zero multiple of 4, the little-endian
 // magic number 0x07230203); the driver judges the module itself.
 SpirvFile load_spirv_file(const std::filesystem::path& path);
+
+// SPIR-V's Float16 capability: the module computes in half precision.
+constexpr std::uint32_t kCapabilityFloat16 = 9;
+// Whether the module declares `capability` (its OpCapability instructions,
+// which lead the instruction stream).
+bool declares_capability(std::span<const std::uint32_t> spirv, std::uint32_t capability);
 
 }  // namespace sdfc::rt

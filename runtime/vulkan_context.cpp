@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "spirv_file.h"
 #include "vulkan_check.h"
 
 namespace sdfc::rt {
@@ -250,14 +251,31 @@ void VulkanContext::create_device() {
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
 
-  const char* swapchain[] = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+  std::vector<const char*> extensions;
+  if (surface_ != VK_NULL_HANDLE) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  // Half precision where the device has it (Vulkan 1.1 needs the extension).
+  std::uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> available(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &count, available.data()));
+  VkPhysicalDeviceShaderFloat16Int8FeaturesKHR float16{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES_KHR};
+  if (std::ranges::any_of(available, [](const VkExtensionProperties& e) {
+        return std::string_view(e.extensionName) == VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME;
+      })) {
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    features.pNext = &float16;
+    vkGetPhysicalDeviceFeatures2(physical_device_, &features);
+    float16_ = float16.shaderFloat16 == VK_TRUE;
+  }
+  VkPhysicalDeviceShaderFloat16Int8FeaturesKHR enabled{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES_KHR};
+  enabled.shaderFloat16 = VK_TRUE;
+  if (float16_) extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.pNext = float16_ ? &enabled : nullptr;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
-  if (surface_ != VK_NULL_HANDLE) {
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = swapchain;
-  }
+  info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
   VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
@@ -265,6 +283,14 @@ void VulkanContext::create_device() {
   pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // re-recorded per render
   pool_info.queueFamilyIndex = queue_family_;
   VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
+}
+
+void VulkanContext::check_capabilities(std::span<const std::uint32_t> spirv) const {
+  if (declares_capability(spirv, kCapabilityFloat16) && !float16_)
+    throw VulkanError(fmt::format("the shader computes in half precision ('precision fp16'), but the device '{}' does not "
+                                  "support shaderFloat16; compile it with 'precision fp32'",
+                                  device_name()),
+                      VK_ERROR_FEATURE_NOT_PRESENT);
 }
 
 CommandBuffer VulkanContext::allocate_command_buffer() const {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,9 @@ class VulkanContext {
 
   std::string device_name() const { return properties_.deviceName; }
   bool is_cpu() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
+  // Half-precision arithmetic in shaders (VK_KHR_shader_float16_int8's
+  // shaderFloat16), enabled when the device has it: `precision fp16` needs it.
+  bool supports_float16() const { return float16_; }
   VkPhysicalDeviceType device_type() const { return properties_.deviceType; }
   // "discrete GPU", "integrated GPU", "virtual GPU", "CPU" or "other".
   std::string device_type_name() const;
@@ -75,6 +79,9 @@ class VulkanContext {
   Fence create_fence(bool signaled = false) const;
 
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
+  // Throws VulkanError naming the device and the missing feature when `spirv`
+  // declares a capability this device did not enable (half precision).
+  void check_capabilities(std::span<const std::uint32_t> spirv) const;
   // Every warning and error the validation layer (or loader) reported so far,
   // from any thread (a viewer creates pipelines on a background thread).
   std::vector<std::string> validation_messages() const;
@@ -108,6 +115,7 @@ class VulkanContext {
   std::uint32_t queue_family_ = 0;
   std::uint32_t timestamp_valid_bits_ = 0;
   VkDevice device_ = VK_NULL_HANDLE;
+  bool float16_ = false;
   VkQueue queue_ = VK_NULL_HANDLE;
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   mutable std::mutex messages_mutex_;

@@ -30,6 +30,8 @@ struct GlslShader {
   std::vector<float> scene_table;
   // Non-empty when a setting could not be honoured as asked (a warning's text).
   std::string note;
+  // Non-empty when the scene cannot be generated as asked (an error's text); the rest is then empty.
+  std::string error;
 };
 
 // Throws std::logic_error when the module fails the verifier: back ends accept

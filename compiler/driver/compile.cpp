@@ -47,6 +47,10 @@ void interpret(std::string_view path, const SourceFile& file, ir::Module module,
   Diagnostics diags;
   interp::EncodedScene scene = interp::encode_scene(module, {.early_outs = options.optimize}, diags);
   out.diagnostics += render_all(diags, file);
+  // Its one generic shader computes in 32 bits and estimates normals by differences.
+  if (module.settings.precision != ir::Precision::Fp32)
+    out.diagnostics += fmt::format("{}: warning: the interpreter backend computes in fp32 ('precision {}' is for the specialized shader)\n",
+                                   path, ir::name_of(module.settings.precision));
   if (!scene.ok()) return;
   out.scene_buffer = std::move(scene.bytes);
   out.glsl = interp::interpreter_glsl(options.instrument_evaluations);
@@ -134,6 +138,10 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   codegen::GlslShader shader = codegen::generate_shader(
       piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
                      !options.camera_moves && camera_certainly_outside(piped.module), options.camera_moves});
+  if (!shader.error.empty()) {
+    out.diagnostics += fmt::format("{}: error: {}\n", path, shader.error);
+    return out;
+  }
   out.glsl = std::move(shader.text);
   if (!shader.note.empty()) out.diagnostics += fmt::format("{}: warning: {}\n", path, shader.note);
   // A scene table (large unions as data) travels like the interpreter's scene buffer.

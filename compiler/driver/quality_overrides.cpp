@@ -38,6 +38,7 @@ std::string QualityOverrides::describe() const {
   if (max_distance) add("max_distance", fmt::format("{}", *max_distance));
   if (omega) add("omega", fmt::format("{}", *omega));
   if (normals) add("normals", std::string(ir::name_of(*normals)));
+  if (precision) add("precision", std::string(ir::name_of(*precision)));
   if (shadows) add("shadows", std::string(ir::name_of(*shadows)));
   if (softness) add("softness", fmt::format("{}", *softness));
   if (ao_samples) add("ambient_occlusion", fmt::format("{}", *ao_samples));
@@ -54,6 +55,10 @@ std::string set_quality_knob(QualityOverrides& o, const std::string& name, const
   if (name == "normals") {
     o.normals = ir::parse_normal_estimator(value);
     return o.normals ? "" : bad(ir::choices_text(ir::kNormalEstimatorNames));
+  }
+  if (name == "precision") {
+    o.precision = ir::parse_precision(value);
+    return o.precision ? "" : bad(ir::choices_text(ir::kPrecisionNames));
   }
   if (name == "shadows") {
     o.shadows = ir::parse_shadow_kind(value);
@@ -93,6 +98,7 @@ std::string apply_quality_overrides(ir::RenderSettings& s, const QualityOverride
   if (o.max_distance) s.max_distance = *o.max_distance;
   if (o.omega) s.omega = *o.omega;
   if (o.normals) s.normals = *o.normals;
+  if (o.precision) s.precision = *o.precision;
   if (o.shadows) s.shadows = *o.shadows;
   if (o.softness) s.softness = *o.softness;
   if (o.ao_samples) s.ao_samples = *o.ao_samples;

@@ -21,6 +21,7 @@ struct QualityOverrides {
   std::optional<double> max_distance;
   std::optional<double> omega;
   std::optional<ir::NormalEstimator> normals;
+  std::optional<ir::Precision> precision;
   std::optional<ir::ShadowKind> shadows;
   std::optional<double> softness;
   std::optional<std::uint32_t> ao_samples;

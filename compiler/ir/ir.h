@@ -176,6 +176,7 @@ struct RenderSettings {
   // overlapping. 1 = plain sphere tracing.
   double omega = 1;
   NormalEstimator normals = NormalEstimator::Central;
+  Precision precision = Precision::Fp32;
   ShadowKind shadows = ShadowKind::Hard;
   double softness = 16;  // soft shadows: larger is sharper (the k of min k·d/t)
   // Ambient occlusion: this many field samples along the normal, up to

@@ -36,9 +36,9 @@ std::string print(const Module& m) {
   out += fmt::format("render max_steps {} epsilon {} max_distance {} step_scale {}{} background {}\n", s.max_steps, s.epsilon,
                      s.max_distance, s.step_scale, s.step_scale_from_user ? " (user)" : "", vec(s.background));
   out += fmt::format("quality {} shadow_steps {} epsilon_pixels {} omega {} normals {} shadows {} softness {} "
-                     "ambient_occlusion {} ao_distance {}\n",
+                     "ambient_occlusion {} ao_distance {} precision {}\n",
                      name_of(s.quality), s.shadow_steps, s.epsilon_pixels, s.omega, name_of(s.normals), name_of(s.shadows),
-                     s.softness, s.ao_samples, s.ao_distance);
+                     s.softness, s.ao_samples, s.ao_distance, name_of(s.precision));
   out += fmt::format("ambient {}\n", vec(m.ambient));
   for (std::size_t i = 0; i < m.materials.size(); ++i) {
     const Material& mat = m.materials[i];

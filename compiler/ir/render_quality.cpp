@@ -46,6 +46,7 @@ std::string quality_summary(const RenderSettings& s) {
   out += fmt::format(", {}/{} steps, omega {}, {} normals, {} shadows", s.max_steps, s.shadow_steps, s.omega,
                      name_of(s.normals), name_of(s.shadows));
   if (s.ao_samples > 0) out += fmt::format(", occlusion {}", s.ao_samples);
+  if (s.precision != Precision::Fp32) out += fmt::format(", {} distances", name_of(s.precision));
   return out;
 }
 
@@ -56,6 +57,8 @@ std::optional<NormalEstimator> parse_normal_estimator(std::string_view name) {
 std::optional<ShadowKind> parse_shadow_kind(std::string_view name) { return parse_name<ShadowKind>(kShadowKindNames, name); }
 std::optional<Quality> parse_quality(std::string_view name) { return parse_name<Quality>(kQualityNames, name); }
 
+std::optional<Precision> parse_precision(std::string_view name) { return parse_name<Precision>(kPrecisionNames, name); }
+std::string_view name_of(Precision p) { return kPrecisionNames[static_cast<std::size_t>(p)]; }
 std::string_view name_of(NormalEstimator e) { return kNormalEstimatorNames[static_cast<std::size_t>(e)]; }
 std::string_view name_of(ShadowKind k) { return kShadowKindNames[static_cast<std::size_t>(k)]; }
 std::string_view name_of(Quality q) { return kQualityNames[static_cast<std::size_t>(q)]; }

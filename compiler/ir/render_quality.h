@@ -31,6 +31,11 @@ enum class ShadowKind : std::uint8_t {
 };
 constexpr std::array<std::string_view, 2> kShadowKindNames = {"hard", "soft"};
 
+// The arithmetic of the scene's distance function (the march, lighting and
+// normals stay 32-bit): half precision needs the device's shaderFloat16.
+enum class Precision : std::uint8_t { Fp32, Fp16 };
+constexpr std::array<std::string_view, 2> kPrecisionNames = {"fp32", "fp16"};
+
 enum class Quality : std::uint8_t { Draft, Balanced, Exact };
 constexpr std::array<std::string_view, 3> kQualityNames = {"draft", "balanced", "exact"};
 
@@ -55,9 +60,11 @@ std::string quality_summary(const RenderSettings& s);
 std::optional<NormalEstimator> parse_normal_estimator(std::string_view name);
 std::optional<ShadowKind> parse_shadow_kind(std::string_view name);
 std::optional<Quality> parse_quality(std::string_view name);
+std::optional<Precision> parse_precision(std::string_view name);
 std::string_view name_of(NormalEstimator e);
 std::string_view name_of(ShadowKind k);
 std::string_view name_of(Quality q);
+std::string_view name_of(Precision p);
 // "central, forward or tetrahedral": for error messages.
 template <std::size_t N>
 std::string choices_text(const std::array<std::string_view, N>& names) {

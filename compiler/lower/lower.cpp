@@ -126,6 +126,7 @@ class Lowering {
     s.omega = r.number_in("omega", s.omega, 1, ir::kMaxOmega, false, false);
     s.normals = static_cast<ir::NormalEstimator>(
         r.choice("normals", static_cast<std::size_t>(s.normals), ir::kNormalEstimatorNames));
+    s.precision = static_cast<ir::Precision>(r.choice("precision", static_cast<std::size_t>(s.precision), ir::kPrecisionNames));
     s.shadows = static_cast<ir::ShadowKind>(r.choice("shadows", static_cast<std::size_t>(s.shadows), ir::kShadowKindNames));
     s.softness = r.number_in("softness", s.softness, 0, 1e6, true, false);
     s.ao_samples = r.integer_in("ambient_occlusion", s.ao_samples, 0, 64);

@@ -4,6 +4,7 @@
 
 #include "driver/compile.h"
 #include "driver/quality_overrides.h"
+#include "codegen/half_precision.h"
 #include "ir/render_quality.h"
 #include "scene_helpers.h"
 
@@ -135,6 +136,45 @@ TEST(QualityCodegen, AnalyticNormalsOverASceneTableFallBackWithAWarning) {
   EXPECT_TRUE(has(out.diagnostics, "big.sdf: warning: analytic normals are not derived for a union of more than 128 objects"));
   EXPECT_TRUE(has(out.glsl, "return normal_tetrahedral(p, h); }"));
   EXPECT_FALSE(has(out.glsl, "scene_gradient"));
+}
+
+TEST(HalfPrecision, RetypesTypesLiteralsAndLiveParametersOnly) {
+  codegen::HalfPrecisionText t = codegen::to_half_precision(
+      "float f(vec3 p0, mat3 m) { return length(p0.xy) * 1.5 + .5 + 2e-3 + pc.params[3] + float(1u); }  // float 2.0");
+  EXPECT_EQ(t.text,
+            "float16_t f(f16vec3 p0, f16mat3 m) { return length(p0.xy) * 1.5hf + .5hf + 2e-3hf + float16_t(pc.params[3]) + "
+            "float16_t(1u); }  // float 2.0");
+  EXPECT_FALSE(t.out_of_range);
+  EXPECT_EQ(codegen::to_half_precision("float d = 65504.0;").out_of_range, std::nullopt);
+  EXPECT_EQ(codegen::to_half_precision("float d = 65520.0 + 1e30;").out_of_range, "65520.0");
+  // Identifiers that contain a type name stay as they are.
+  EXPECT_EQ(codegen::to_half_precision("floaty vec3x myvec3").text, "floaty vec3x myvec3");
+}
+
+// precision fp16: the distance and its snippets in half precision, the
+// 32-bit interface the march calls, everything else (material) in 32 bits.
+TEST(QualityCodegen, HalfPrecisionDistanceBesideA32BitInterface) {
+  std::string half = glsl_of("render { precision fp16 }\nparam r { default 1; min 0.5; max 2 }\nsphere { radius r }\nbox { position 2 0 0; blend smooth 0.3 }");
+  EXPECT_TRUE(has(half, "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require"));
+  EXPECT_TRUE(has(half, "float16_t sd_sphere(f16vec3 p, float16_t r) {"));
+  EXPECT_TRUE(has(half, "float16_t smooth_min(float16_t a, float16_t b, float16_t k) {"));
+  EXPECT_TRUE(has(half, "float16_t scene_distance(f16vec3 p) {"));
+  EXPECT_TRUE(has(half, "float16_t(pc.params[0])"));
+  EXPECT_TRUE(has(half, "float scene_distance(vec3 p) {\n  return float(scene_distance(f16vec3(p)));\n}"));
+  EXPECT_TRUE(has(half, "float sd_sphere(vec3 p, float r) {"));  // 32-bit, for scene_material and the like
+  std::string full = glsl_of("sphere { }");
+  EXPECT_FALSE(has(full, "float16"));
+  EXPECT_FALSE(has(full, "#define SDFC_HALF_DISTANCE"));
+}
+
+TEST(QualityCodegen, HalfPrecisionOutOfRangeIsAnError) {
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("big.sdf", "render { precision fp16; max_distance 1e6 }\nsphere { radius 70000 }", options);
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(has(out.diagnostics, "big.sdf: error: 'precision fp16': the scene needs the value 70000.0, beyond half precision's largest (65504)"))
+      << out.diagnostics;
+  EXPECT_TRUE(out.glsl.empty());
 }
 
 TEST(QualityCodegen, SoftShadowsAndOcclusionOnlyWhereChosen) {

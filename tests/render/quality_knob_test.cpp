@@ -20,6 +20,8 @@
 #include "render_stats.h"
 #include "render_support.h"
 #include "shading.h"
+#include "image_output.h"
+#include "spirv_file.h"
 
 namespace sdfc {
 namespace {
@@ -48,6 +50,10 @@ struct Tolerance {
 // judged by the picture, not the depth.
 constexpr Tolerance kPixelRelative{1.0, 1e9, 2.0, 3.0};
 constexpr Tolerance kDraft{1.5, 1e9, 3.0, 5.0};
+// Half-precision distances resolve about 1/1000 of the distance from the
+// camera (tolerances.glsl's half spacing), and hit within 16 such spacings:
+// silhouettes and shadow edges move by that. Judged by the picture.
+constexpr Tolerance kHalf{3.0, 1e9, 6.0, 15.0};
 
 struct Knobs {
   std::string label;
@@ -122,7 +128,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Knobs{"soft_shadows", {{"shadows", "soft"}, {"softness", "8"}}},
                     Knobs{"ambient_occlusion", {{"ambient_occlusion", "5"}, {"ao_distance", "0.4"}}},
                     Knobs{"draft", {{"quality", "draft"}}, kDraft}, Knobs{"exact", {{"quality", "exact"}}},
-                    Knobs{"shadow_steps", {{"shadow_steps", "64"}}}),
+                    Knobs{"shadow_steps", {{"shadow_steps", "64"}}}, Knobs{"fp16", {{"precision", "fp16"}}, kHalf},
+                    Knobs{"fp16_analytic", {{"precision", "fp16"}, {"normals", "analytic"}}, kHalf}),
     [](const testing::TestParamInfo<Knobs>& info) { return info.param.label; });
 
 TEST(QualityKnobCounts, OverRelaxationTakesFewerStepsAndMissesNothing) {
@@ -142,6 +149,24 @@ TEST(QualityKnobCounts, FourTapNormalsEvaluateLess) {
   // One evaluation of the scene, with its gradient: fewer than four.
   Measured analytic = measure({"analytic", {{"normals", "analytic"}}});
   EXPECT_LT(analytic.stats.evaluations_mean, tetrahedral.stats.evaluations_mean - 1.0);
+}
+
+// The runtime enables shaderFloat16 where the device has it (lavapipe does)
+// and refuses a half-precision shader where it does not: the SPIR-V says
+// which it is.
+TEST(QualityKnobPrecision, HalfPrecisionDeclaresFloat16AndRendersFinitePixels) {
+  CompileOptions options;
+  CompileOutput full = compile_source("scene.sdf", kScene, options);
+  ASSERT_EQ(set_quality_knob(options.quality, "precision", "fp16"), "");
+  CompileOutput half = compile_source("scene.sdf", kScene, options);
+  ASSERT_TRUE(full.ok && half.ok) << full.diagnostics << half.diagnostics;
+  EXPECT_FALSE(rt::declares_capability(full.spirv, rt::kCapabilityFloat16));
+  EXPECT_TRUE(rt::declares_capability(half.spirv, rt::kCapabilityFloat16));
+  if (!test::context().supports_float16()) GTEST_SKIP() << "this device has no shaderFloat16";
+  for (std::uint32_t view : {iface::kViewShaded, iface::kViewNormal}) {
+    const rt::Frame frame = test::render(half, view, kWidth, kHeight);
+    EXPECT_EQ(rt::count_non_finite(frame), 0u);
+  }
 }
 
 TEST(QualityKnobCounts, PixelRelativeEpsilonStopsSoonerThanATinyAbsoluteOne) {

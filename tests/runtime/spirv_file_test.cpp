@@ -63,5 +63,17 @@ TEST_F(SpirvFileTest, RejectsEmptyAndMissingFiles) {
   EXPECT_NE(missing.error.find("cannot open"), std::string::npos) << missing.error;
 }
 
+TEST(SpirvCapabilities, FoundAmongTheLeadingCapabilityInstructions) {
+  // header, OpCapability Shader (1), OpCapability Float16 (9), then OpMemoryModel (opcode 14)
+  const std::vector<std::uint32_t> half = {0x07230203, 0x10300, 0, 1, 0, (2u << 16) | 17, 1, (2u << 16) | 17, 9, (3u << 16) | 14, 0, 1};
+  EXPECT_TRUE(declares_capability(half, kCapabilityFloat16));
+  EXPECT_TRUE(declares_capability(half, 1));
+  EXPECT_FALSE(declares_capability(half, 10));
+  // A 9 past the capabilities is not a capability.
+  const std::vector<std::uint32_t> full = {0x07230203, 0x10300, 0, 1, 0, (2u << 16) | 17, 1, (3u << 16) | 14, 9, 9};
+  EXPECT_FALSE(declares_capability(full, kCapabilityFloat16));
+  EXPECT_FALSE(declares_capability(std::vector<std::uint32_t>{0x07230203}, kCapabilityFloat16));
+}
+
 }  // namespace
 }  // namespace sdfc::rt

@@ -1,0 +1,82 @@
+#include "codegen/half_precision.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+namespace sdfc::codegen {
+
+namespace {
+
+constexpr double kHalfMax = 65504;
+
+bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+std::string_view half_type(std::string_view word) {
+  if (word == "float") return "float16_t";
+  if (word == "vec2") return "f16vec2";
+  if (word == "vec3") return "f16vec3";
+  if (word == "vec4") return "f16vec4";
+  if (word == "mat2") return "f16mat2";
+  if (word == "mat3") return "f16mat3";
+  return {};
+}
+
+}  // namespace
+
+HalfPrecisionText to_half_precision(std::string_view in) {
+  HalfPrecisionText out;
+  out.text.reserve(in.size() + in.size() / 4);
+  std::size_t i = 0;
+  while (i < in.size()) {
+    char c = in[i];
+    if (c == '/' && i + 1 < in.size() && in[i + 1] == '/') {  // a comment, as it is
+      std::size_t end = in.find('\n', i);
+      end = end == std::string_view::npos ? in.size() : end;
+      out.text += in.substr(i, end - i);
+      i = end;
+    } else if (identifier_start(c)) {
+      std::size_t end = i;
+      while (end < in.size() && identifier_char(in[end])) ++end;
+      std::string_view word = in.substr(i, end - i);
+      constexpr std::string_view kParams = ".params[";
+      if (word == "pc" && in.substr(end, kParams.size()) == kParams) {  // a live parameter, 32-bit in the push constants
+        std::size_t close = in.find(']', end);
+        out.text += "float16_t(";
+        out.text += in.substr(i, close + 1 - i);
+        out.text += ")";
+        i = close + 1;
+        continue;
+      }
+      std::string_view half = half_type(word);
+      out.text += half.empty() ? word : half;
+      i = end;
+    } else if (digit(c) || (c == '.' && i + 1 < in.size() && digit(in[i + 1]))) {
+      std::size_t end = i;
+      bool is_float = false;
+      while (end < in.size() && (digit(in[end]) || in[end] == '.')) is_float |= in[end++] == '.';
+      if (end < in.size() && (in[end] == 'e' || in[end] == 'E')) {
+        is_float = true;
+        ++end;
+        if (end < in.size() && (in[end] == '+' || in[end] == '-')) ++end;
+        while (end < in.size() && digit(in[end])) ++end;
+      }
+      std::string_view number = in.substr(i, end - i);
+      out.text += number;
+      if (is_float && (end >= in.size() || !identifier_char(in[end]))) {  // no suffix of its own
+        out.text += "hf";
+        if (!out.out_of_range && std::abs(std::strtod(std::string(number).c_str(), nullptr)) > kHalfMax)
+          out.out_of_range = std::string(number);
+      }
+      i = end;
+    } else {
+      out.text += c;
+      ++i;
+    }
+  }
+  return out;
+}
+
+}  // namespace sdfc::codegen
