@@ -6,7 +6,7 @@
 #   bench/sweeps.sh OUT [sdfc-bench sweep flags, e.g. --device cpu --size 256x256]
 # Env: SDFC_BENCH (default build/bench/sdfc-bench), SCENES (default: the seed's
 # figure-3 and blend examples, the distortions example and a 64-object grid),
-# SWEEP_GROUPS (default all: "presets march normals steps lighting") to rerun some;
+# SWEEP_GROUPS (default all: "presets march normals steps lighting precision") to rerun some;
 # the summary and plots cover every group whose results are in OUT.
 set -u
 cd "$(dirname "$0")/.."
@@ -22,8 +22,9 @@ declare -A groups=(
   [normals]="--normals central,forward,tetrahedral,analytic"
   [lighting]="--shadows hard,soft --ambient-occlusion 0,5"
   [presets]="--quality draft,balanced,exact"
+  [precision]="--precision fp32,fp16 --normals central,analytic"
 )
-all_groups="presets march normals steps lighting"
+all_groups="presets march normals steps lighting precision"
 order=${SWEEP_GROUPS:-$all_groups}
 status=0
 for scene in $scenes; do

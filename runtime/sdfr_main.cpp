@@ -18,6 +18,7 @@
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "backend/spirv_instructions.h"
+#include "cli/error_limit_flag.h"
 #include "cli/quality_flags.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
@@ -52,6 +53,7 @@ struct Options {
   std::string backend = "specialized";
   std::vector<std::string> parameter_values;  // --param NAME=VALUE
   sdfc::QualityOverrides quality;             // --quality, --epsilon, ...
+  std::size_t error_limit = sdfc::kDefaultErrorLimit;  // -ferror-limit=N
   bool stats = false;
 };
 
@@ -104,6 +106,7 @@ std::optional<Shader> load_shader(const Options& options) {
   const bool interpret = options.backend == "interpret";
   if (options.input.extension() == ".sdf") {
     sdfc::CompileOptions compile_options;
+    compile_options.error_limit = options.error_limit;
     compile_options.optimize = options.opt_level > 0;
     if (interpret) compile_options.backend = sdfc::Backend::Interpret;
     compile_options.parameter_values = options.parameter_values;
@@ -268,8 +271,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1));
 
+  app.footer("Also: -ferror-limit=N  stop showing errors after N (default 20; 0: no limit)");
+  sdfc::cli::ErrorLimitFlag limit_flag = sdfc::cli::take_error_limit(argc, argv, options.error_limit);
   try {
-    app.parse(argc, argv);
+    if (!limit_flag.error.empty()) throw CLI::ValidationError(limit_flag.error);
+    app.parse(static_cast<int>(limit_flag.rest.size()), limit_flag.rest.data());
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kOk : kUserError;  // --help is not an error
   }

@@ -9,6 +9,7 @@
 
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
+#include "cli/error_limit_flag.h"
 #include "cli/quality_flags.h"
 #include "driver/compile.h"
 #include "driver/output_file.h"
@@ -47,8 +48,11 @@ int main(int argc, char** argv) {
   app.add_flag("--absolute-coordinates", absolute,
                "keep world coordinates in the shader (no camera-relative shift; to compare precision)");
   app.set_version_flag("--version", "sdfc 0.1.0");
+  app.footer("Also: -ferror-limit=N  stop showing errors after N (default 20; 0: no limit)");
+  sdfc::cli::ErrorLimitFlag limit_flag = sdfc::cli::take_error_limit(argc, argv, options.error_limit);
   try {
-    app.parse(argc, argv);
+    if (!limit_flag.error.empty()) throw CLI::ValidationError(limit_flag.error);
+    app.parse(static_cast<int>(limit_flag.rest.size()), limit_flag.rest.data());
   } catch (const CLI::ParseError& e) {
     // --list-passes needs no input file.
     bool listing = false;

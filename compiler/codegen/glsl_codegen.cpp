@@ -173,7 +173,9 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   out += sdf.table;
   if (half) {
     std::string snippets;
-    for (const std::string& snippet : sdf.snippets) snippets += std::string(embedded::file(snippet)) + "\n";
+    // The primitives and operators the distance calls (not the material's helpers).
+    for (const std::string& snippet : sdf.snippets)
+      if (snippet.starts_with("sdf/") || snippet.starts_with("ops/")) snippets += std::string(embedded::file(snippet)) + "\n";
     HalfPrecisionText retyped = to_half_precision("// In half precision ('precision fp16').\n" + snippets + sdf.distance);
     if (retyped.out_of_range)
       return {"", {}, "", fmt::format("'precision fp16': the scene needs the value {}, beyond half precision's largest (65504); "

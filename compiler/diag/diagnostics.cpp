@@ -7,7 +7,8 @@
 namespace sdfc {
 
 void Diagnostics::add(Severity severity, Span span, std::string message) {
-  if (severity == Severity::Error) ++error_count_;
+  if (severity == Severity::Error && ++error_count_ > kKeptErrors) return;
+  if (error_count_ > kKeptErrors) return;  // nor the warnings and notes among them
   list_.push_back({severity, span, std::move(message)});
 }
 
@@ -24,19 +25,31 @@ std::string render(const Diagnostic& d, const SourceFile& file) {
   LineCol at = file.line_col(d.span.begin);
   std::string out = fmt::format("{}:{}:{}: {}: {}\n", file.path(), at.line, at.column, severity_name(d.severity), d.message);
   std::string_view line = file.line_text(at.line);
-  out += fmt::format("{}\n", line);
-  // Tabs are kept in the caret line so the caret stays aligned with the source.
-  std::string caret;
-  for (std::uint32_t i = 0; i + 1 < at.column && i < line.size(); ++i) caret += line[i] == '\t' ? '\t' : ' ';
   std::uint32_t line_end_offset = d.span.begin - (at.column - 1) + static_cast<std::uint32_t>(line.size());
   std::uint32_t end = std::min(d.span.end, line_end_offset);
+  // A long line is cut to a window that starts a third of it before the caret.
+  std::size_t first = 0, column = at.column - 1;
+  std::string shown_prefix, shown_suffix;
+  if (line.size() > kShownLineWidth) {
+    first = column > kShownLineWidth / 3 ? column - kShownLineWidth / 3 : 0;
+    first = std::min(first, line.size() - kShownLineWidth);
+    if (first > 0) shown_prefix = "...";
+    if (first + kShownLineWidth < line.size()) shown_suffix = "...";
+    line = line.substr(first, kShownLineWidth);
+    column -= first;
+    end = std::min<std::uint32_t>(end, d.span.begin + static_cast<std::uint32_t>(line.size() - column));
+  }
+  out += fmt::format("{}{}{}\n", shown_prefix, line, shown_suffix);
+  // Tabs are kept in the caret line so the caret stays aligned with the source.
+  std::string caret(shown_prefix.size(), ' ');
+  for (std::size_t i = 0; i < column && i < line.size(); ++i) caret += line[i] == '\t' ? '\t' : ' ';
   caret += '^';
   for (std::uint32_t i = d.span.begin + 1; i < end; ++i) caret += '~';
   out += caret + "\n";
   return out;
 }
 
-std::string render_all(const Diagnostics& diagnostics, const SourceFile& file) {
+std::string render_all(const Diagnostics& diagnostics, const SourceFile& file, std::size_t error_limit) {
   // In source order, like a compiler reading top to bottom; a note stays with
   // the diagnostic it explains. Stable, so equal positions keep report order.
   std::vector<std::vector<const Diagnostic*>> groups;
@@ -46,8 +59,15 @@ std::string render_all(const Diagnostics& diagnostics, const SourceFile& file) {
   }
   std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a[0]->span.begin < b[0]->span.begin; });
   std::string out;
-  for (const auto& group : groups)
+  std::size_t shown = 0;
+  for (const auto& group : groups) {
+    if (error_limit > 0 && shown == error_limit && group[0]->severity == Severity::Error) {
+      out += fmt::format("{}: fatal error: too many errors emitted, stopping now [-ferror-limit={}]\n", file.path(), error_limit);
+      break;
+    }
+    shown += group[0]->severity == Severity::Error;
     for (const Diagnostic* d : group) out += render(*d, file);
+  }
   if (diagnostics.error_count() > 0)
     out += fmt::format("{} error{} generated.\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s");
   return out;

@@ -46,7 +46,7 @@ void interpret(std::string_view path, const SourceFile& file, ir::Module module,
   auto start = Clock::now();
   Diagnostics diags;
   interp::EncodedScene scene = interp::encode_scene(module, {.early_outs = options.optimize}, diags);
-  out.diagnostics += render_all(diags, file);
+  out.diagnostics += render_all(diags, file, options.error_limit);
   // Its one generic shader computes in 32 bits and estimates normals by differences.
   if (module.settings.precision != ir::Precision::Fp32)
     out.diagnostics += fmt::format("{}: warning: the interpreter backend computes in fp32 ('precision {}' is for the specialized shader)\n",
@@ -92,7 +92,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   // elsewhere in the file are reported in the same run.
   std::optional<ir::Module> lowered = lower(tree, diags);
   out.timings.frontend_ms = ms_since(start);
-  out.diagnostics = render_all(diags, file);
+  out.diagnostics = render_all(diags, file, options.error_limit);
   if (!lowered) return out;
   if (const std::string error = assign_parameters(*lowered, options.parameter_values); !error.empty()) {
     out.diagnostics += fmt::format("sdfc: error: {}\n", error);
@@ -112,7 +112,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
   out.timings.passes_ms = ms_since(start);
   out.ir_dumps = std::move(piped.dumps);
-  out.diagnostics += render_all(piped.diagnostics, file);
+  out.diagnostics += render_all(piped.diagnostics, file, options.error_limit);
   if (!piped.errors.empty()) {
     for (const std::string& e : piped.errors) out.diagnostics += fmt::format("sdfc: error: {}\n", e);
     return out;
@@ -122,12 +122,12 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   Diagnostics range;
   analysis::check_representable(piped.module, range);
   if (range.has_errors()) {
-    out.diagnostics += render_all(range, file);
+    out.diagnostics += render_all(range, file, options.error_limit);
     return out;
   }
   Diagnostics view;
   check_view(piped.module, view);
-  out.diagnostics += render_all(view, file);
+  out.diagnostics += render_all(view, file, options.error_limit);
   out.ir_text = ir::print(piped.module);
   if (options.backend == Backend::Interpret) {
     interpret(path, file, std::move(piped.module), options, out);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "codegen/scene_table.h"
+#include "diag/diagnostics.h"
 #include "driver/quality_overrides.h"
 #include "ir/ir.h"
 
@@ -46,6 +47,8 @@ struct CompileOptions {
   std::vector<std::string> parameter_values;
   // Quality knobs from the command line, over the scene file's `render { }`.
   QualityOverrides quality;
+  // Errors shown per stage before the rest are only counted (-ferror-limit=N; 0: all).
+  std::size_t error_limit = kDefaultErrorLimit;
 };
 
 struct CompileTimings {

@@ -325,15 +325,18 @@ class Lowering {
     r.finish();
 
     std::vector<const ast::Block*> children;
+    bool refused = false;
     for (const ast::Block& child : b.blocks) {
-      if (is_object(child.keyword)) {
+      if (child.refused) {
+        refused = true;
+      } else if (is_object(child.keyword)) {
         children.push_back(&child);
       } else {
         diags_.error(child.keyword_span, fmt::format("'{}' cannot appear inside an object", child.keyword));
       }
     }
     ir::NodeId shape = combine_in_order(own, children, material, fmt::format("this '{}'", b.keyword));
-    if (b.keyword == "group" && children.empty()) diags_.error(b.keyword_span, "a group needs at least one object inside it");
+    if (b.keyword == "group" && children.empty() && !refused) diags_.error(b.keyword_span, "a group needs at least one object inside it");
     if (!shape.valid()) return {shape, modifiers.blend};
     // Modifiers, like the transform, act on the object together with its children.
     shape = apply_modifiers(module_, shape, modifiers);

@@ -39,6 +39,9 @@ struct Block {
   std::vector<Property> properties;
   std::vector<Block> blocks;  // in source order
   Span span;                  // keyword through closing brace
+  // Refused by the parser (nested too deep; already an error): its contents
+  // are dropped, and nothing is reported about what it lacks.
+  bool refused = false;
 };
 
 struct File {

@@ -91,6 +91,19 @@ class Parser {
     }
     Span open = peek().span;
     ++pos_;
+    // Deeper nesting is refused here, so no later stage (each recursive over
+    // the tree) can run out of stack; the rest of the block is skipped.
+    if (depth_ == kMaxNesting) {
+      diags_.error(b.keyword_span, fmt::format("blocks nest more than {} deep", kMaxNesting));
+      skip_to_closing_brace();
+      b.refused = true;
+      return b;
+    }
+    ++depth_;
+    struct Leave {
+      int& depth;
+      ~Leave() { --depth; }
+    } leave{depth_};
     for (;;) {
       skip_separators();
       if (at(TokenKind::RBrace)) {
@@ -166,8 +179,20 @@ class Parser {
   }
 
   std::vector<Token> tokens_;
+  // After a block's '{': past its matching '}' (or to the end), without recursion.
+  void skip_to_closing_brace() {
+    for (std::size_t open = 1; !at(TokenKind::EndOfFile); ++pos_) {
+      if (at(TokenKind::LBrace)) ++open;
+      if (at(TokenKind::RBrace) && --open == 0) {
+        ++pos_;
+        return;
+      }
+    }
+  }
+
   Diagnostics& diags_;
   std::size_t pos_ = 0;
+  int depth_ = 0;  // blocks open around the current token
 };
 
 }  // namespace

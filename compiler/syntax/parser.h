@@ -5,6 +5,9 @@
 
 namespace sdfc {
 
+// Blocks nest at most this deep (grammar/reference.md's limits).
+inline constexpr int kMaxNesting = 256;
+
 // Parses a whole file. Recovers at line and brace boundaries so one run reports
 // several errors; the tree is partial when diagnostics has errors.
 ast::File parse(const SourceFile& file, Diagnostics& diagnostics);

@@ -167,6 +167,20 @@ TEST(QualityCodegen, HalfPrecisionDistanceBesideA32BitInterface) {
   EXPECT_FALSE(has(full, "#define SDFC_HALF_DISTANCE"));
 }
 
+// Every example through glslang, spirv-opt and spirv-val with the knobs that
+// generate new code: the gradient and the half-precision distance.
+TEST(QualityCodegen, EveryExampleCompilesWithAnalyticNormalsAndHalfPrecision) {
+  for (const std::string& name : test::example_names()) {
+    for (const char* knob : {"normals=analytic", "precision=fp16"}) {
+      std::string k(knob);
+      CompileOptions options;
+      ASSERT_EQ(set_quality_knob(options.quality, k.substr(0, k.find('=')), k.substr(k.find('=') + 1)), "");
+      CompileOutput out = compile_source(name + ".sdf", test::read_file(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf"), options);
+      EXPECT_TRUE(out.ok && !out.spirv.empty()) << name << " " << knob << ":\n" << out.diagnostics;
+    }
+  }
+}
+
 TEST(QualityCodegen, HalfPrecisionOutOfRangeIsAnError) {
   CompileOptions options;
   options.stop_after_glsl = true;

@@ -1,0 +1,87 @@
+// The compiler's limits (grammar/reference.md, "Limits"): inputs beyond them
+// are clear errors, never a crash or a flood of text.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <fmt/format.h>
+
+#include "diag/diagnostics.h"
+#include "driver/compile.h"
+#include "scene_helpers.h"
+#include "syntax/parser.h"
+
+namespace sdfc {
+namespace {
+
+using test::errors_of;
+
+std::string nested_groups(int depth) {
+  std::string s;
+  for (int i = 0; i < depth; ++i) s += "group {\n";
+  s += "sphere { }\n";
+  for (int i = 0; i < depth; ++i) s += "}\n";
+  return s;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// 100 000 levels would overflow the stack of any recursive stage; the parser
+// refuses the block past the limit and skips its contents.
+TEST(Limits, NestingBeyondTheLimitIsOneErrorNotACrash) {
+  std::string errors = errors_of(nested_groups(100000));
+  EXPECT_EQ(count(errors, "error:"), 1u) << errors.substr(0, 2000);
+  EXPECT_NE(errors.find(fmt::format("test.sdf:{}:1: error: blocks nest more than {} deep", kMaxNesting + 1, kMaxNesting)),
+            std::string::npos)
+      << errors.substr(0, 2000);
+}
+
+TEST(Limits, NestingAtTheLimitCompiles) {
+  // kMaxNesting blocks: kMaxNesting - 1 groups and the sphere in them.
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("deep.sdf", nested_groups(kMaxNesting - 1), options);
+  EXPECT_TRUE(out.ok) << out.diagnostics.substr(0, 2000);
+}
+
+// As clang: 20 errors shown by default, then one line, and the true count.
+TEST(Limits, ErrorsStopAfterTheErrorLimit) {
+  std::string source;
+  for (int i = 0; i < 50; ++i) source += "sphere { radius -1 }\n";
+  CompileOptions options;
+  CompileOutput out = compile_source("bad.sdf", source, options);
+  EXPECT_EQ(count(out.diagnostics, ": error: "), kDefaultErrorLimit);
+  EXPECT_NE(out.diagnostics.find("bad.sdf: fatal error: too many errors emitted, stopping now [-ferror-limit=20]\n50 errors generated.\n"),
+            std::string::npos)
+      << out.diagnostics;
+  options.error_limit = 0;
+  EXPECT_EQ(count(compile_source("bad.sdf", source, options).diagnostics, ": error: "), 50u);
+  options.error_limit = 3;
+  EXPECT_EQ(count(compile_source("bad.sdf", source, options).diagnostics, ": error: "), 3u);
+}
+
+// A 100 000-character line is shown as a window around the caret, which
+// still points at the offending text.
+TEST(Limits, LongLinesAreCutAroundTheCaret) {
+  std::string line = "sphere { radius 1 }";
+  while (line.size() < 100000) line += " sphere { radius 1 }";
+  line += " sphere { radus 1 }";
+  std::string errors = errors_of(line);
+  std::size_t first_newline = errors.find('\n');
+  std::size_t second_newline = errors.find('\n', first_newline + 1);
+  std::string shown = errors.substr(first_newline + 1, second_newline - first_newline - 1);
+  std::string caret = errors.substr(second_newline + 1, errors.find('\n', second_newline + 1) - second_newline - 1);
+  EXPECT_LE(shown.size(), kShownLineWidth + 6);
+  EXPECT_TRUE(shown.starts_with("..."));
+  std::size_t at = caret.find('^');
+  ASSERT_NE(at, std::string::npos) << caret;
+  EXPECT_EQ(shown.substr(at, 5), "radus") << shown << "\n" << caret;
+  EXPECT_EQ(caret.substr(at), "^~~~~");
+}
+
+}  // namespace
+}  // namespace sdfc
