@@ -171,6 +171,12 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
 }
 
 CompileOutput compile_file(const std::string& path, const CompileOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    CompileOutput out;
+    out.diagnostics = fmt::format("sdfc: error: '{}' is a directory, not a scene file\n", path);
+    return out;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     CompileOutput out;

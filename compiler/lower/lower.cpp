@@ -57,6 +57,7 @@ class Lowering {
 
  private:
   static constexpr std::uint32_t kNoMaterial = ~0u;
+  std::map<std::string, Span> single_blocks_;  // camera, render: the first of each
 
   struct DeclaredMaterial {
     ir::Material material;
@@ -76,6 +77,14 @@ class Lowering {
     if (b.keyword == "material" || b.keyword == "param") return;  // collected up front
     if (!b.label.empty()) diags_.error(b.label_span, fmt::format("'{}' takes no name", b.keyword));
     reject_children(b);
+    if (b.keyword == "camera" || b.keyword == "render") {
+      auto [first, inserted] = single_blocks_.emplace(b.keyword, b.keyword_span);
+      if (!inserted) {  // a second one would silently win: say so instead
+        diags_.error(b.keyword_span, fmt::format("a second '{}' block; a scene has at most one", b.keyword));
+        diags_.note(first->second, fmt::format("the first '{}' block is here", b.keyword));
+        return;
+      }
+    }
     if (b.keyword == "camera") camera(b);
     else if (b.keyword == "render") render(b);
     else if (b.keyword == "directional_light" || b.keyword == "point_light") light(b);

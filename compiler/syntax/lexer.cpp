@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -33,6 +34,8 @@ class Lexer {
   Lexer(const SourceFile& file, Diagnostics& diags) : src_(file.text()), diags_(diags) {}
 
   std::vector<Token> run() {
+    // A UTF-8 byte-order mark, as some Windows editors write, is not text.
+    if (src_.starts_with("\xEF\xBB\xBF")) pos_ = 3;
     while (pos_ < src_.size()) step();
     emit(TokenKind::EndOfFile, pos_, pos_);
     return std::move(tokens_);
@@ -65,11 +68,26 @@ class Lexer {
       // Report a whole UTF-8 sequence as one character.
       ++pos_;
       while (pos_ < src_.size() && (static_cast<unsigned char>(src_[pos_]) & 0xC0) == 0x80) ++pos_;
-      std::string shown(src_.substr(begin, pos_ - begin));
-      diags_.error(span(begin, pos_), std::isprint(static_cast<unsigned char>(c))
-                                          ? fmt::format("unexpected character '{}'", shown)
-                                          : std::string("unexpected character"));
+      std::string_view sequence = src_.substr(begin, pos_ - begin);
+      std::optional<char32_t> code = decode_utf8(sequence);
+      std::string message;
+      if (!code) message = fmt::format("unexpected byte 0x{:02X} (not UTF-8 text)", static_cast<unsigned char>(c));
+      else if (*code < 0x80 && std::isprint(static_cast<int>(*code))) message = fmt::format("unexpected character '{}'", sequence);
+      else if (*code < 0x80) message = fmt::format("unexpected control character U+{:04X}", static_cast<std::uint32_t>(*code));
+      else message = fmt::format("unexpected character '{}' (U+{:04X}); names and numbers are ASCII", sequence, static_cast<std::uint32_t>(*code));
+      diags_.error(span(begin, pos_), message);
     }
+  }
+
+  // The code point of one UTF-8 sequence; nullopt when it is not one.
+  static std::optional<char32_t> decode_utf8(std::string_view s) {
+    auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+    if (s.size() == 1) return byte(0) < 0x80 ? std::optional<char32_t>(byte(0)) : std::nullopt;
+    int length = byte(0) >= 0xF0 ? 4 : byte(0) >= 0xE0 ? 3 : byte(0) >= 0xC0 ? 2 : 0;
+    if (length == 0 || static_cast<int>(s.size()) != length) return std::nullopt;
+    char32_t code = byte(0) & (0x7F >> length);
+    for (std::size_t i = 1; i < s.size(); ++i) code = (code << 6) | (byte(i) & 0x3F);
+    return code;
   }
 
   bool starts_number(std::size_t at) const {
@@ -93,9 +111,9 @@ class Lexer {
         pos_ = save;  // "2e" is the number 2 followed by the name e
       }
     }
-    // A number glued to letters ("1.5m", "3x") is a typo, not two tokens.
+    // A number glued to letters or another point ("1.5m", "3x", "1.2.3") is a typo, not two tokens.
     std::size_t end = pos_;
-    while (pos_ < src_.size() && is_ident_char(src_[pos_])) ++pos_;
+    while (pos_ < src_.size() && (is_ident_char(src_[pos_]) || src_[pos_] == '.')) ++pos_;
     if (pos_ != end) {
       diags_.error(span(begin, pos_), fmt::format("invalid number '{}'", src_.substr(begin, pos_ - begin)));
       emit(TokenKind::Number, begin, pos_).invalid = true;

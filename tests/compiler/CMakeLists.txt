@@ -14,6 +14,7 @@ add_executable(compiler_tests
   lipschitz_test.cpp
   quality_test.cpp
   limits_test.cpp
+  messages_test.cpp
   spirv_backend_test.cpp
   scene_helpers.cpp)
 target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main)
