@@ -30,6 +30,7 @@ endif()
 
 include(cmake/EmbedFiles.cmake)
 
+add_subdirectory(io)
 add_subdirectory(shaders)
 add_subdirectory(compiler)
 add_subdirectory(reference)

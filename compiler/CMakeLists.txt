@@ -50,7 +50,6 @@ add_library(sdfc_compiler STATIC
   backend/interpreter/scene_encoding.cpp
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp
-  driver/output_file.cpp
   driver/parameter_values.cpp
   driver/quality_overrides.cpp
   driver/view_checks.cpp
@@ -62,4 +61,4 @@ target_link_libraries(sdfc_compiler
           SPIRV-Tools-opt SPIRV-Tools-static)
 
 add_executable(sdfc cli/sdfc_main.cpp)
-target_link_libraries(sdfc PRIVATE sdfc_compiler CLI11::CLI11)
+target_link_libraries(sdfc PRIVATE sdfc_compiler sdfc_io CLI11::CLI11)

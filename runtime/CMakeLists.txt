@@ -13,8 +13,8 @@ target_compile_features(sdfc_runtime PUBLIC cxx_std_20)  # std::span in the publ
 # Header-only fmt: the binaries are carried to machines without libfmt.
 target_link_libraries(sdfc_runtime
   PUBLIC Vulkan::Vulkan
-  PRIVATE fmt::fmt-header-only sdfc_shader_files)
+  PRIVATE fmt::fmt-header-only sdfc_shader_files sdfc_io)
 
 add_executable(sdfr sdfr_main.cpp)
 target_link_libraries(sdfr PRIVATE
-  sdfc_runtime sdfc_compiler sdfc_shader_files fmt::fmt-header-only CLI11::CLI11)
+  sdfc_runtime sdfc_compiler sdfc_io sdfc_shader_files fmt::fmt-header-only CLI11::CLI11)

@@ -1,5 +1,7 @@
 #include "image_output.h"
 
+#include "output_file.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -170,27 +172,16 @@ std::string write_png(const std::filesystem::path& path, const Rgba8Image& image
   if (image.width == 0 || image.height == 0 ||
       image.pixels.size() != std::size_t{image.width} * image.height * 4)
     return fmt::format("cannot write '{}': malformed {}x{} image", path.string(), image.width, image.height);
-
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  errno = 0;
+  // Encoded in memory, then written as every output is (io/output_file.h).
+  std::vector<char> png;
   const int width = static_cast<int>(image.width);
-  const int written = stbi_write_png(tmp.c_str(), width, static_cast<int>(image.height), 4,
-                                     image.pixels.data(), width * 4);
-  std::error_code ignored;
-  if (written == 0) {
-    const int error = errno;  // stb reports no reason; fopen/fwrite leave one in errno
-    std::filesystem::remove(tmp, ignored);
-    return fmt::format("cannot write '{}'{}", path.string(),
-                       error != 0 ? ": " + std::string(std::strerror(error)) : "");
-  }
-  std::error_code renamed;
-  std::filesystem::rename(tmp, path, renamed);
-  if (renamed) {
-    std::filesystem::remove(tmp, ignored);
-    return fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path.string(), renamed.message());
-  }
-  return {};
+  auto append = [](void* context, void* data, int size) {
+    auto* bytes = static_cast<const char*>(data);
+    static_cast<std::vector<char>*>(context)->insert(static_cast<std::vector<char>*>(context)->end(), bytes, bytes + size);
+  };
+  if (stbi_write_png_to_func(append, &png, width, static_cast<int>(image.height), 4, image.pixels.data(), width * 4) == 0)
+    return fmt::format("cannot write '{}': PNG encoding failed", path.string());
+  return write_file_atomically(path, png);
 }
 
 std::size_t count_non_finite(const Frame& frame) {

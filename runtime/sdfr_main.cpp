@@ -24,6 +24,7 @@
 #include "driver/compile.h"
 #include "driver/parameter_values.h"
 #include "image_output.h"
+#include "output_file.h"
 #include "interface.h"
 #include "render_stats.h"
 #include "renderer.h"
@@ -216,6 +217,14 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
 
 int run(const Options& options) {
   const rt::ImageSize size = *rt::parse_image_size(options.size);  // validated by CLI11
+  // Before any work: the picture must not land on the scene, the shader or its sidecar.
+  std::filesystem::path sidecar = options.input;
+  sidecar += ".scene";
+  const std::filesystem::path inputs[] = {options.input, sidecar};
+  if (std::string error = sdfc::check_output_path(options.output, inputs); !error.empty()) {
+    fmt::print(stderr, "error: {}\n", error);
+    return kUserError;
+  }
   const std::optional<Shader> shader = load_shader(options);
   if (!shader) return kUserError;
 

@@ -12,7 +12,7 @@
 #include "cli/error_limit_flag.h"
 #include "cli/quality_flags.h"
 #include "driver/compile.h"
-#include "driver/output_file.h"
+#include "output_file.h"
 #include "passes/pipeline.h"
 
 int main(int argc, char** argv) {
@@ -110,17 +110,21 @@ int main(int argc, char** argv) {
     std::fwrite(bytes.data(), 1, bytes.size(), stdout);
     return 0;
   }
-  if (std::string error = sdfc::write_file_atomically(output, bytes); !error.empty()) {
+  // The shader and, for the interpreter's scene or a specialized shader's
+  // scene table, its sidecar (read by sdfr beside the .spv): both replaced, or neither.
+  const std::filesystem::path inputs[] = {input};
+  const bool sidecar = binary && !result.scene_buffer.empty();
+  std::string error = sdfc::check_output_path(output, inputs);
+  if (error.empty() && sidecar) error = sdfc::check_output_path(output + ".scene", inputs);
+  sdfc::OutputFiles files;
+  if (error.empty()) error = files.add(output, bytes);
+  if (error.empty() && sidecar)
+    error = files.add(output + ".scene", std::span<const char>(reinterpret_cast<const char*>(result.scene_buffer.data()),
+                                                               result.scene_buffer.size()));
+  if (error.empty()) error = files.commit();
+  if (!error.empty()) {
     std::cerr << "sdfc: error: " << error << "\n";
     return 1;
-  }
-  // The interpreter's scene, or a specialized shader's scene table: read by sdfr beside the .spv.
-  if (binary && !result.scene_buffer.empty()) {
-    std::span<const char> scene(reinterpret_cast<const char*>(result.scene_buffer.data()), result.scene_buffer.size());
-    if (std::string error = sdfc::write_file_atomically(output + ".scene", scene); !error.empty()) {
-      std::cerr << "sdfc: error: " << error << "\n";
-      return 1;
-    }
   }
   return 0;
 }

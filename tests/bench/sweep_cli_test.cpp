@@ -85,6 +85,22 @@ TEST(SdfrQualityFlags, ABadValueIsAUsageError) {
   EXPECT_NE(r.output.find("'omega' expects a number in [1, 2], got '9'"), std::string::npos) << r.output;
 }
 
+// sdfr refuses to draw over its input before rendering anything.
+TEST(SdfrOutputs, APictureOverTheSceneIsRefused) {
+  const fs::path scene = fs::temp_directory_path() / "sdfr-output-test.sdf";
+  std::ofstream(scene) << "sphere { radius 1 }\n";
+  Finished r = run(std::string(SDFR) + " " + scene.string() + " -o " + scene.string() + " --device cpu");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("is the input"), std::string::npos) << r.output;
+  std::ifstream in(scene);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "sphere { radius 1 }\n");
+  r = run(std::string(SDFR) + " " + scene.string() + " -o /dev/null --device cpu --size 16x16");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  fs::remove(scene);
+}
+
 TEST(SdfrQualityFlags, ACompiledShaderHasItsSettingsBakedIn) {
   const fs::path spv = fs::temp_directory_path() / "sdfc-quality-flags-test.spv";
   ASSERT_EQ(run(std::string(SDFC) + " " + kScene + " -o " + spv.string()).status, 0);

@@ -49,7 +49,48 @@ TEST_F(Cli, CompilesToValidatedSpirv) {
   ASSERT_GE(bytes.size(), 20u);
   EXPECT_EQ(static_cast<unsigned char>(bytes[0]), 0x03);  // 0x07230203 little-endian
   EXPECT_EQ(static_cast<unsigned char>(bytes[3]), 0x07);
-  EXPECT_FALSE(fs::exists(path("s.spv.tmp")));
+  for (const auto& entry : fs::directory_iterator(dir_))  // no temporary left behind
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+// Output onto the input, by its name or another: refused, the scene intact.
+TEST_F(Cli, AnOutputThatIsTheInputIsRefused) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  fs::create_symlink(path("s.sdf"), path("link.spv"));
+  for (const char* output : {"s.sdf", "link.spv"}) {
+    CliRun r = sdfc(path("s.sdf") + " -o " + path(output));
+    EXPECT_EQ(r.exit_code, 1) << output;
+    EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
+    EXPECT_EQ(test::read_file(path("s.sdf")), "sphere { radius 1 }\n");
+  }
+  fs::create_directories(path("out.spv"));
+  CliRun r = sdfc(path("s.sdf") + " -o " + path("out.spv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+}
+
+// The shader and its sidecar are replaced together: when the sidecar cannot
+// be written, the old shader stays.
+TEST_F(Cli, ShaderAndSidecarAreReplacedTogetherOrNotAtAll) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  write("out.spv", "old shader");
+  fs::create_directories(path("out.spv.scene"));  // where the sidecar must go
+  CliRun r = sdfc(path("s.sdf") + " --backend interpret -o " + path("out.spv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(test::read_file(path("out.spv")), "old shader");
+  fs::remove(path("out.spv.scene"));
+  r = sdfc(path("s.sdf") + " --backend interpret -o " + path("out.spv"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(test::read_file(path("out.spv")), "old shader");
+  EXPECT_TRUE(fs::is_regular_file(path("out.spv.scene")));
+}
+
+// A character device is written in place, never replaced by a rename.
+TEST_F(Cli, ADeviceOutputIsWrittenNotReplaced) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  CliRun r = sdfc(path("s.sdf") + " -o /dev/null");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST_F(Cli, ErrorsExitNonZeroAndWriteNothing) {
