@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,6 +21,11 @@ TableCapture::TableCapture() {
 TableCapture::~TableCapture() { g_capture = nullptr; }
 
 std::string float_literal(double value) {
+  // The last line of defence: the checks before codegen (analysis/representable,
+  // the lowering's range checks) turn such values into errors at their source.
+  if (!std::isfinite(static_cast<float>(value)))
+    throw NonFiniteLiteral(fmt::format("internal compiler error: the constant {} is not a finite 32-bit float; "
+                                       "no shader was written. This is a bug in sdfc's range checks.", value));
   if (g_capture) {
     g_capture->values.push_back(static_cast<float>(value));
     return fmt::format("scene_table[base + {}u]", g_capture->values.size() - 1);

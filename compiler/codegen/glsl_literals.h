@@ -1,6 +1,7 @@
 // Text for GLSL literals and comments. All numbers and every piece of user text
 // that reaches GLSL go through here.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,7 +13,11 @@ namespace sdfc::codegen {
 // Shortest text that reads back as the same 32-bit float, always with a '.' or
 // exponent; while a TableCapture is alive on this thread, a read of the scene
 // table instead (see below).
+// Throws NonFiniteLiteral for a value whose float is infinite or NaN.
 std::string float_literal(double value);
+struct NonFiniteLiteral : std::logic_error {
+  using std::logic_error::logic_error;
+};
 
 // While alive, float_literal(v) appends float(v) to `values` and returns
 // `scene_table[base + n]` for its n-th value: the code of a scene-table leaf

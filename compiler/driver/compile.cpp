@@ -12,6 +12,7 @@
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "codegen/glsl_codegen.h"
+#include "codegen/glsl_literals.h"
 #include "diag/diagnostics.h"
 #include "driver/parameter_values.h"
 #include "driver/view_checks.h"
@@ -135,9 +136,15 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   }
 
   start = Clock::now();
-  codegen::GlslShader shader = codegen::generate_shader(
-      piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
-                     !options.camera_moves && camera_certainly_outside(piped.module), options.camera_moves});
+  codegen::GlslShader shader;
+  try {
+    shader = codegen::generate_shader(piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
+                                                     !options.camera_moves && camera_certainly_outside(piped.module),
+                                                     options.camera_moves});
+  } catch (const codegen::NonFiniteLiteral& e) {
+    out.diagnostics += fmt::format("{}: {}\n", path, e.what());
+    return out;
+  }
   if (!shader.error.empty()) {
     out.diagnostics += fmt::format("{}: error: {}\n", path, shader.error);
     return out;

@@ -48,8 +48,10 @@ class Lowering {
     // After other errors (an unknown block may be a misspelt object) this would only add noise.
     if (objects.empty() && !diags_.has_errors())
       diags_.error(Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
-    for (const auto& [name, decl] : declared_materials_)
+    for (const auto& [name, decl] : declared_materials_) {
       if (!decl.used) diags_.warning(decl.label_span, fmt::format("material '{}' is never used", name));
+      else check_shading_range(name, decl);
+    }
     if (module_.materials.empty()) module_.materials.push_back(default_material_);  // scene had errors
     if (diags_.has_errors()) return std::nullopt;
     return std::move(module_);
@@ -65,6 +67,20 @@ class Lowering {
     bool used = false;
     std::uint32_t index = kNoMaterial;  // in module_.materials once used
   };
+
+  // The shader multiplies a material's colours by the ambient light and each
+  // light's radiance: the products must stay finite 32-bit floats, or the
+  // pixels they shade come out infinite or NaN.
+  void check_shading_range(const std::string& name, const DeclaredMaterial& decl) {
+    const ir::Material& m = decl.material;
+    const double reflect = std::max({m.diffuse.x, m.diffuse.y, m.diffuse.z, m.specular});
+    double light = std::max({module_.ambient.x, module_.ambient.y, module_.ambient.z});
+    for (const ir::Light& l : module_.lights) light = std::max(light, std::max({l.color.x, l.color.y, l.color.z}) * l.intensity);
+    if (reflect * light > ir::kLargestMagnitude)
+      diags_.error(decl.label_span, fmt::format("material '{}' lit by the scene's light shades to {:.3g}, beyond what the GPU's "
+                                                "32-bit floats can hold (keep colours times light <= {:.0e})",
+                                                name, reflect * light, ir::kLargestMagnitude));
+  }
 
   void scene_properties(const std::vector<ast::Property>& props) {
     PropertyReader r(props, "the scene", diags_);

@@ -2,10 +2,12 @@
 // are clear errors, never a crash or a flood of text.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "codegen/glsl_literals.h"
 #include "diag/diagnostics.h"
 #include "driver/compile.h"
 #include "scene_helpers.h"
@@ -81,6 +83,22 @@ TEST(Limits, LongLinesAreCutAroundTheCaret) {
   ASSERT_NE(at, std::string::npos) << caret;
   EXPECT_EQ(shown.substr(at, 5), "radus") << shown << "\n" << caret;
   EXPECT_EQ(caret.substr(at), "^~~~~");
+}
+
+// Colours times light must stay finite in the shader, or pixels come out NaN.
+TEST(Ranges, AMaterialShadedBeyondFloatRangeIsAnErrorAtTheMaterial) {
+  std::string errors = errors_of("ambient 1e30\nmaterial m { diffuse 1e30 }\nsphere { material m }\n");
+  EXPECT_NE(errors.find("test.sdf:2:10: error: material 'm' lit by the scene's light shades to 1e+60"), std::string::npos) << errors;
+  errors = errors_of("point_light { intensity 1e15 }\nmaterial m { specular 1e10 }\nsphere { material m }\n");
+  EXPECT_NE(errors.find("error: material 'm' lit by the scene's light shades to 1e+25"), std::string::npos) << errors;
+  EXPECT_EQ(errors_of("point_light { intensity 1e6 }\nmaterial m { diffuse 1e6 }\nsphere { material m }\n"), "");
+}
+
+// The back end's last line of defence: no infinite or NaN literal is ever written.
+TEST(Ranges, TheBackEndRefusesANonFiniteLiteral) {
+  EXPECT_THROW(codegen::float_literal(1e39), codegen::NonFiniteLiteral);  // finite as a double, infinite as a float
+  EXPECT_THROW(codegen::float_literal(std::nan("")), codegen::NonFiniteLiteral);
+  EXPECT_EQ(codegen::float_literal(3e38), "3e+38");
 }
 
 }  // namespace
