@@ -49,7 +49,8 @@ namespace bench = sdfc::bench;
 namespace iface = sdfc::iface;
 
 using bench::kOk;
-using bench::kUserError;
+using bench::kInputError;
+using bench::kUsageError;
 using bench::kValidationFailed;
 
 struct Options {
@@ -354,7 +355,7 @@ int run(const Options& options) {
     if (!scene) {
       fmt::print(stderr, "error: unknown scene '{}' (known: {}, or gridN for any N)\n", name,
                  join(bench::default_scene_names(), ", "));
-      return kUserError;
+      return kUsageError;
     }
     scenes.push_back(std::move(*scene));
   }
@@ -363,26 +364,26 @@ int run(const Options& options) {
     std::optional<bench::Variant> variant = bench::make_variant(id);
     if (!variant) {
       fmt::print(stderr, "error: unknown variant '{}' (known: {})\n", id, join(bench::known_variant_ids(), ", "));
-      return kUserError;
+      return kUsageError;
     }
     variants.push_back(std::move(*variant));
   }
   if (scenes.empty() || variants.empty()) {
     fmt::print(stderr, "error: no scenes or no variants to run\n");
-    return kUserError;
+    return kUsageError;
   }
 
   std::error_code error;
   fs::create_directories(options.out / "scenes", error);
   if (error) {
     fmt::print(stderr, "error: cannot create '{}': {}\n", (options.out / "scenes").string(), error.message());
-    return kUserError;
+    return kUsageError;
   }
   for (const bench::Scene& scene : scenes)
     if (const std::string message = write_file(options.out / "scenes" / (scene.name + ".sdf"), scene.source);
         !message.empty()) {
       fmt::print(stderr, "error: {}\n", message);
-      return kUserError;
+      return kUsageError;
     }
   if (options.scenes_only) {
     fmt::print("wrote {} scene(s) to {}\n", scenes.size(), (options.out / "scenes").string());
@@ -436,10 +437,10 @@ int run(const Options& options) {
     bench::print_targets(stdout, state.results);
 
     for (const bench::Result& r : state.results)
-      if (!r.ok) status = kUserError;
+      if (!r.ok) status = kInputError;
     const std::vector<std::string> problems = write_outputs(options.out, info, state.results);
     for (const std::string& m : problems) fmt::print(stderr, "error: {}\n", m);
-    if (!problems.empty()) status = kUserError;
+    if (!problems.empty()) status = kInputError;
     fmt::print("\nwrote {0}/results.json, {0}/results.csv, {0}/gpu_time_vs_primitives.png (grid scenes), "
                "{0}/scenes/*.sdf, {0}/scenes/*.png\n",
                options.out.string());
@@ -489,12 +490,12 @@ int main(int argc, char** argv) {
   app.add_flag("--write-scenes", options.scenes_only,
                "only write the scenes' .sdf files to OUT/scenes (for other benchmarks, e.g. bench/viewer-latency.sh)");
   app.add_flag("--validation", options.validation,
-               "enable the Khronos validation layer; any message makes the exit code 3");
+               "enable the Khronos validation layer; any message makes the exit code 4");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUserError;
+    return app.exit(e) == 0 ? kOk : kUsageError;
   }
   if (options.quick) {
     if (app.count("--sizes") == 0) options.sizes = kQuickSizes;

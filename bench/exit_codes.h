@@ -1,4 +1,4 @@
-// sdfc-bench's exit codes (as sdfr's), and the one place that turns an
+// sdfc-bench's exit codes (cli/exit_codes.h), and the one place that turns an
 // escaped exception into one.
 #pragma once
 #include <cstdio>
@@ -6,14 +6,17 @@
 
 #include <fmt/format.h>
 
+#include "cli/exit_codes.h"
 #include "vulkan_check.h"
 
 namespace sdfc::bench {
 
-constexpr int kOk = 0;
-constexpr int kUserError = 1;  // also: some scene or combination failed to compile or render
-constexpr int kVulkanError = 2;
-constexpr int kValidationFailed = 3;
+// cli/exit_codes.h's; kInputError also when some scene or combination failed to compile or render.
+using cli::kInputError;
+using cli::kOk;
+using cli::kUsageError;
+using cli::kValidationFailed;
+using cli::kVulkanError;
 
 // run(), with a Vulkan failure or anything else that escapes it reported as kVulkanError.
 template <typename Run>

@@ -320,7 +320,7 @@ int run(const SweepOptions& options) {
   const std::vector<QualityOverrides> combos = combinations(options, error);
   if (!error.empty()) {
     fmt::print(stderr, "error: {}\n", error);
-    return kUserError;
+    return kUsageError;
   }
   const rt::ImageSize size = *rt::parse_image_size(options.size);
   fs::create_directories(options.out / "images");
@@ -339,7 +339,7 @@ int run(const SweepOptions& options) {
       const Row& r = rows.back();
       if (!r.error.empty()) {
         fmt::print(stderr, "  failed: {}", r.error);
-        status = kUserError;
+        status = kInputError;
       } else {
         fmt::print(stderr, "  {:.3f} ms, {:.1f} evaluations/px, {:.3f} % visibly wrong, depth p99 {:.2f} px\n", r.gpu_ms,
                    r.stats.evaluations_mean, r.accuracy.visible_percent, r.accuracy.depth_p99);
@@ -377,7 +377,7 @@ int sweep_main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--threads", options.threads, "CPU threads for the reference (0: all)")->capture_default_str();
-  app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 3");
+  app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 4");
   for (const cli::QualityFlag& flag : cli::kQualityFlags) {
     std::string knob = flag.knob;
     app.add_option_function<std::string>(
@@ -388,7 +388,7 @@ int sweep_main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUserError;
+    return app.exit(e) == 0 ? kOk : kUsageError;
   }
   return run_reporting_errors([&] { return run(options); });
 }

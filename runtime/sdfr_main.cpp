@@ -19,6 +19,7 @@
 #include "backend/spirv_backend.h"
 #include "backend/spirv_instructions.h"
 #include "cli/error_limit_flag.h"
+#include "cli/exit_codes.h"
 #include "cli/quality_flags.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
@@ -37,10 +38,11 @@ namespace {
 namespace rt = sdfc::rt;
 
 // Exit codes.
-constexpr int kOk = 0;
-constexpr int kUserError = 1;
-constexpr int kVulkanError = 2;
-constexpr int kValidationFailed = 3;
+using sdfc::cli::kInputError;
+using sdfc::cli::kOk;
+using sdfc::cli::kUsageError;
+using sdfc::cli::kValidationFailed;
+using sdfc::cli::kVulkanError;
 
 struct Options {
   std::filesystem::path input;
@@ -209,7 +211,7 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
 
   if (const std::string error = rt::write_png(options.output, rt::to_rgba8(frame, view)); !error.empty()) {
     fmt::print(stderr, "error: {}\n", error);
-    return kUserError;
+    return kUsageError;
   }
   return kOk;
 }
@@ -223,10 +225,10 @@ int run(const Options& options) {
   const std::filesystem::path inputs[] = {options.input, sidecar};
   if (std::string error = sdfc::check_output_path(options.output, inputs); !error.empty()) {
     fmt::print(stderr, "error: {}\n", error);
-    return kUserError;
+    return kUsageError;
   }
   const std::optional<Shader> shader = load_shader(options);
-  if (!shader) return kUserError;
+  if (!shader) return kInputError;
 
   const rt::VulkanContext context(
       {.device = *rt::parse_device_preference(options.device), .validation = options.validation});
@@ -262,7 +264,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(accepted_by(rt::parse_device_preference, "auto, gpu or cpu"));
   app.add_flag("--validation", options.validation,
-               "enable the Khronos validation layer; any message makes the exit code 3");
+               "enable the Khronos validation layer; any message makes the exit code 4");
   app.add_option("--frames", options.frames, "frames to render; > 1 reports the median GPU time")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
@@ -286,7 +288,7 @@ int main(int argc, char** argv) {
     if (!limit_flag.error.empty()) throw CLI::ValidationError(limit_flag.error);
     app.parse(static_cast<int>(limit_flag.rest.size()), limit_flag.rest.data());
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUserError;  // --help is not an error
+    return app.exit(e) == 0 ? kOk : kUsageError;  // --help is not an error
   }
 
   try {
@@ -296,7 +298,7 @@ int main(int argc, char** argv) {
     return kVulkanError;
   } catch (const std::invalid_argument& e) {  // e.g. a size the device cannot hold
     fmt::print(stderr, "error: {}\n", e.what());
-    return kUserError;
+    return kUsageError;
   } catch (const std::exception& e) {  // anything else failed at run time, not in the user's input
     fmt::print(stderr, "error: {}\n", e.what());
     return kVulkanError;

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/exit_codes.h"
 #include "cli/quality_flags.h"
 #include "image_output.h"
 #include "viewer.h"
@@ -32,18 +33,18 @@ int main(int argc, char** argv) {
   app.add_option("--device", device, "auto | gpu | cpu (auto defers to SDFC_DEVICE)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
-  app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 3");
+  app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 4");
   sdfc::cli::add_quality_flags(app, options.quality);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    return app.exit(e) == 0 ? sdfc::cli::kOk : sdfc::cli::kUsageError;
   }
 
   const std::optional<sdfc::rt::ImageSize> parsed = sdfc::rt::parse_image_size(size);
   if (!parsed) {
     fmt::print(stderr, "sdfview: error: --size must be WxH with positive integers (got '{}')\n", size);
-    return 1;
+    return sdfc::cli::kUsageError;
   }
   options.width = parsed->width;
   options.height = parsed->height;

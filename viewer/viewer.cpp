@@ -22,16 +22,18 @@
 #include "renderer.h"
 #include "script.h"
 #include "swapchain.h"
+#include "cli/exit_codes.h"
 #include "vulkan_check.h"
 #include "window.h"
 
 namespace sdfc::view {
 namespace {
 
-constexpr int kOk = 0;
-constexpr int kUserError = 1;
-constexpr int kVulkanError = 2;
-constexpr int kValidationFailed = 3;
+using cli::kInputError;
+using cli::kOk;
+using cli::kUsageError;
+using cli::kValidationFailed;
+using cli::kVulkanError;
 
 constexpr double kDefaultCompileWaitSeconds = 60;
 
@@ -603,7 +605,7 @@ int Viewer::run() {
       out << latency_.json();
     }
   }
-  return failed_ ? kUserError : kOk;
+  return failed_ ? kInputError : kOk;
 }
 
 int Viewer::finish(int status) {
@@ -622,7 +624,7 @@ int run_viewer(const ViewerOptions& options) {
     viewer = std::make_unique<Viewer>(options);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "sdfview: error: {}\n", e.what());
-    return kUserError;
+    return kUsageError;
   } catch (const std::exception& e) {
     fmt::print(stderr, "sdfview: error: {}\n", e.what());
     return kVulkanError;

@@ -10,6 +10,7 @@
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "cli/error_limit_flag.h"
+#include "cli/exit_codes.h"
 #include "cli/quality_flags.h"
 #include "driver/compile.h"
 #include "output_file.h"
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
     // --list-passes needs no input file.
     bool listing = false;
     for (int i = 1; i < argc; ++i) listing |= std::string_view(argv[i]) == "--list-passes";
-    if (!listing) return app.exit(e);
+    if (!listing) return app.exit(e) == 0 ? sdfc::cli::kOk : sdfc::cli::kUsageError;
     list_passes = true;
   }
   if (list_passes) {
@@ -76,17 +77,17 @@ int main(int argc, char** argv) {
   if (interpret) options.backend = sdfc::Backend::Interpret;
   if (emit == "scene" && !interpret) {
     std::cerr << "sdfc: error: --emit scene needs --backend interpret\n";
-    return 1;
+    return sdfc::cli::kUsageError;
   }
   // The interpreter's SPIR-V comes with its scene buffer, which needs a file of its own.
   if (interpret && emit == "spirv" && output == "-") {
     std::cerr << "sdfc: error: --backend interpret writes the scene buffer beside the shader: give -o FILE, not -o -\n";
-    return 1;
+    return sdfc::cli::kUsageError;
   }
 
   sdfc::CompileOutput result = sdfc::compile_file(input, options);
   std::cerr << result.ir_dumps << result.diagnostics;
-  if (!result.ok) return 1;
+  if (!result.ok) return result.unreadable_input ? sdfc::cli::kUsageError : sdfc::cli::kInputError;
 
   std::string text;
   if (emit == "glsl") text = result.glsl;
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
   if (error.empty()) error = files.commit();
   if (!error.empty()) {
     std::cerr << "sdfc: error: " << error << "\n";
-    return 1;
+    return sdfc::cli::kUsageError;
   }
-  return 0;
+  return sdfc::cli::kOk;
 }

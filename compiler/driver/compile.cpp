@@ -182,12 +182,14 @@ CompileOutput compile_file(const std::string& path, const CompileOptions& option
   if (std::filesystem::is_directory(path, ec)) {
     CompileOutput out;
     out.diagnostics = fmt::format("sdfc: error: '{}' is a directory, not a scene file\n", path);
+    out.unreadable_input = true;
     return out;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     CompileOutput out;
     out.diagnostics = fmt::format("sdfc: error: cannot open '{}'\n", path);
+    out.unreadable_input = true;
     return out;
   }
   std::stringstream buffer;

@@ -66,6 +66,7 @@ struct CompileTimings {
 struct CompileOutput {
   bool ok = false;
   std::string diagnostics;            // rendered errors/warnings, clang style
+  bool unreadable_input = false;      // the file could not be read (an I/O error, not the scene's)
   std::optional<ir::Module> module;   // IR after the pass pipeline (what the shader was made from)
   std::string ir_text;                // its text form
   std::string ir_dumps;               // --print-ir-after output

@@ -65,7 +65,7 @@ TEST(SweepCli, WritesARowPerCombinationWithStatisticsAndErrors) {
 TEST(SweepCli, ABadKnobValueIsAnErrorBeforeAnythingRuns) {
   Finished r = run(std::string(SDFC_BENCH) + " sweep " + kScene + " --device cpu --omega 1,7 --out " +
               (fs::temp_directory_path() / "sdfc-sweep-bad").string());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // a usage error
   EXPECT_NE(r.output.find("'omega' expects a number in [1, 2], got '7'"), std::string::npos) << r.output;
 }
 
@@ -81,7 +81,7 @@ TEST(SdfrStats, PrintsThePerPixelCosts) {
 
 TEST(SdfrQualityFlags, ABadValueIsAUsageError) {
   Finished r = run(std::string(SDFR) + " " + kScene + " -o /dev/null --omega 9");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("'omega' expects a number in [1, 2], got '9'"), std::string::npos) << r.output;
 }
 
@@ -90,7 +90,7 @@ TEST(SdfrOutputs, APictureOverTheSceneIsRefused) {
   const fs::path scene = fs::temp_directory_path() / "sdfr-output-test.sdf";
   std::ofstream(scene) << "sphere { radius 1 }\n";
   Finished r = run(std::string(SDFR) + " " + scene.string() + " -o " + scene.string() + " --device cpu");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("is the input"), std::string::npos) << r.output;
   std::ifstream in(scene);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

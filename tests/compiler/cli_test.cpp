@@ -59,13 +59,13 @@ TEST_F(Cli, AnOutputThatIsTheInputIsRefused) {
   fs::create_symlink(path("s.sdf"), path("link.spv"));
   for (const char* output : {"s.sdf", "link.spv"}) {
     CliRun r = sdfc(path("s.sdf") + " -o " + path(output));
-    EXPECT_EQ(r.exit_code, 1) << output;
+    EXPECT_EQ(r.exit_code, 2) << output;  // an I/O error
     EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
     EXPECT_EQ(test::read_file(path("s.sdf")), "sphere { radius 1 }\n");
   }
   fs::create_directories(path("out.spv"));
   CliRun r = sdfc(path("s.sdf") + " -o " + path("out.spv"));
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
 }
 
@@ -76,7 +76,7 @@ TEST_F(Cli, ShaderAndSidecarAreReplacedTogetherOrNotAtAll) {
   write("out.spv", "old shader");
   fs::create_directories(path("out.spv.scene"));  // where the sidecar must go
   CliRun r = sdfc(path("s.sdf") + " --backend interpret -o " + path("out.spv"));
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(test::read_file(path("out.spv")), "old shader");
   fs::remove(path("out.spv.scene"));
   r = sdfc(path("s.sdf") + " --backend interpret -o " + path("out.spv"));
@@ -111,14 +111,18 @@ TEST_F(Cli, FailedCompileLeavesAnExistingOutputUntouched) {
   EXPECT_EQ(test::read_file(path("out.spv")), "previous");
 }
 
+// Exit statuses (cli/exit_codes.h): 1 for the scene's errors, 2 for usage and I/O.
 TEST_F(Cli, MissingInputAndUnwritableOutputAreErrors) {
   CliRun missing = sdfc(path("nope.sdf"));
-  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
   write("s.sdf", "sphere { }");
   CliRun unwritable = sdfc(path("s.sdf") + " -o " + path("no/such/dir/s.spv"));
-  EXPECT_EQ(unwritable.exit_code, 1);
+  EXPECT_EQ(unwritable.exit_code, 2);
   EXPECT_NE(unwritable.err.find("cannot write"), std::string::npos) << unwritable.err;
+  EXPECT_EQ(sdfc(path("s.sdf") + " --no-such-flag").exit_code, 2);
+  EXPECT_EQ(sdfc(path("s.sdf") + " -ferror-limit=x").exit_code, 2);
+  EXPECT_EQ(sdfc(dir_.string()).exit_code, 2);  // a directory
 }
 
 TEST_F(Cli, EmitsTextForms) {

@@ -334,9 +334,9 @@ TEST_F(InterpretCli, SdfcWritesTheGenericShaderAndTheSceneBesideIt) {
   EXPECT_NE(out().find(": torus material #"), std::string::npos) << out();
   EXPECT_NE(out().find(" translated ("), std::string::npos) << out();
 
-  EXPECT_EQ(run(SDFC_BINARY, "--backend interpret " + path("s.sdf") + " -o -"), 1);
+  EXPECT_EQ(run(SDFC_BINARY, "--backend interpret " + path("s.sdf") + " -o -"), 2);  // a usage error
   EXPECT_NE(err().find("give -o FILE"), std::string::npos) << err();
-  EXPECT_EQ(run(SDFC_BINARY, "--emit scene " + path("s.sdf")), 1);
+  EXPECT_EQ(run(SDFC_BINARY, "--emit scene " + path("s.sdf")), 2);
   EXPECT_NE(err().find("--emit scene needs --backend interpret"), std::string::npos) << err();
 }
 

@@ -45,10 +45,10 @@ const Feature kFeatures[] = {
 
 void PrintTo(const Feature& f, std::ostream* os) { *os << f.name; }
 
-std::string with_camera(const char* objects) {
-  return std::string("camera { position 0 1.5 -4; target 0 0 0; fov 55 }\nrender { max_steps 200 }\n"
-                     "directional_light { direction -0.4 -1 0.5; shadows on }\n") +
-         objects + "\n";
+// `render_extra`: more properties for the one render block.
+std::string with_camera(const char* objects, const std::string& render_extra = "") {
+  return "camera { position 0 1.5 -4; target 0 0 0; fov 55 }\nrender { max_steps 200" + render_extra + " }\n" +
+         "directional_light { direction -0.4 -1 0.5; shadows on }\n" + objects + "\n";
 }
 
 class FeatureRender : public ::testing::TestWithParam<Feature> {};
@@ -110,7 +110,7 @@ TEST(FeatureRender, StepReductionIsWhatMakesDistortionsRenderRight) {
   const char* twisted = "box { size 0.6 2.2 0.6; twist 150 }";
   CompileOutput bounded = compile(with_camera(twisted));
   ASSERT_LT(bounded.module->settings.step_scale, 0.5);
-  CompileOutput forced = compile(std::string("render { step_scale 1 }\n") + with_camera(twisted));
+  CompileOutput forced = compile(with_camera(twisted, "; step_scale 1"));
   reference::TraceImage cpu = converged_reference(*bounded.module, kSize, kSize);
   Comparison good = compare(render(bounded, iface::kViewShaded, kSize, kSize), cpu);
   Comparison bad = compare(render(forced, iface::kViewShaded, kSize, kSize), cpu);
