@@ -1,5 +1,6 @@
 #include "driver/parameter_values.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <vector>
@@ -11,11 +12,16 @@
 namespace sdfc {
 
 std::string assign_parameters(ir::Module& module, std::span<const std::string> assignments) {
+  std::vector<std::string> given;
   for (const std::string& assignment : assignments) {
     const std::size_t equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0)
       return fmt::format("--param '{}': expected NAME=VALUE", assignment);
     const std::string name = assignment.substr(0, equals), text = assignment.substr(equals + 1);
+    // The last would silently win: two values for one parameter is a mistake.
+    if (std::find(given.begin(), given.end(), name) != given.end())
+      return fmt::format("--param {} is given more than once", name);
+    given.push_back(name);
     ir::Parameter* parameter = nullptr;
     std::vector<std::string> names;
     for (ir::Parameter& p : module.parameters) {

@@ -381,7 +381,8 @@ TEST_F(InterpretCli, SdfrParamSetsALiveParameterForTheRender) {
   };
   for (const Bad& bad : {Bad{"r=2", "--param r: 2 is outside its declared range [0.2, 1.2]"},
                          Bad{"radius=1", "--param 'radius': no such parameter"}, Bad{"rr=1", "did you mean 'r'?"},
-                         Bad{"r=big", "--param r: 'big' is not a number"}, Bad{"r", "expected NAME=VALUE"}}) {
+                         Bad{"r=big", "--param r: 'big' is not a number"}, Bad{"r", "expected NAME=VALUE"},
+                         Bad{"r=0.5 --param r=0.6", "--param r is given more than once"}}) {
     EXPECT_EQ(run(SDFR_BINARY, "--size 8x8 " + path("p.sdf") + " --param " + bad.assignment + " -o " + path("bad.png")), 1)
         << bad.assignment;
     EXPECT_NE(err().find(bad.message), std::string::npos) << err();
