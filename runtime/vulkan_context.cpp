@@ -204,7 +204,12 @@ void VulkanContext::create_instance(bool validation, const std::vector<std::stri
     info.enabledLayerCount = 1;
     info.ppEnabledLayerNames = layers;
   }
-  VK_CHECK(vkCreateInstance(&info, nullptr, &instance_));
+  if (VkResult created = vkCreateInstance(&info, nullptr, &instance_); created == VK_ERROR_INCOMPATIBLE_DRIVER)
+    throw VulkanError("no Vulkan driver is installed, or none offers Vulkan 1.1 (on Debian: apt install mesa-vulkan-drivers "
+                      "for lavapipe, or the GPU vendor's driver)",
+                      created);
+  else
+    VK_CHECK(created);
 
   if (validation) {
     auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
