@@ -51,6 +51,7 @@ add_library(sdfc_compiler STATIC
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp
   driver/parameter_values.cpp
+  driver/scene_sidecar.cpp
   driver/quality_overrides.cpp
   driver/view_checks.cpp
 )

@@ -23,6 +23,7 @@
 #include "cli/quality_flags.h"
 #include "compute_pipeline.h"
 #include "driver/compile.h"
+#include "driver/scene_sidecar.h"
 #include "driver/parameter_values.h"
 #include "image_output.h"
 #include "output_file.h"
@@ -82,7 +83,8 @@ struct Shader {
 // The scene buffer sdfc wrote beside a compiled shader (<shader>.scene): the
 // interpreter's scene, checked against its layout, or a specialized shader's
 // scene table. Empty after printing why there is none.
-std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader, bool interpreter) {
+std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader, std::span<const std::uint32_t> spirv,
+                                         bool interpreter) {
   const std::filesystem::path path = shader.string() + ".scene";
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -92,15 +94,19 @@ std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader, bo
   }
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   const auto* begin = reinterpret_cast<const std::byte*>(text.data());
-  std::vector<std::byte> bytes(begin, begin + text.size());
-  const std::string error = bytes.empty()                 ? std::string("it is empty")
-                            : interpreter ? sdfc::interp::check_scene_buffer(bytes)
-                                          : std::string();
+  sdfc::SidecarRead read = sdfc::read_sidecar(std::span<const std::byte>(begin, text.size()), spirv, path.string(), shader.string());
+  if (!read.error.empty()) {
+    fmt::print(stderr, "error: {}\n", read.error);
+    return {};
+  }
+  const std::string error = read.payload.empty() ? std::string("it holds no scene")
+                            : interpreter        ? sdfc::interp::check_scene_buffer(read.payload)
+                                                 : std::string();
   if (!error.empty()) {
     fmt::print(stderr, "error: '{}': {}\n", path.string(), error);
     return {};
   }
-  return bytes;
+  return std::move(read.payload);
 }
 
 // The shader (and for the interpreter its scene buffer), or nullopt after
@@ -154,10 +160,15 @@ std::optional<Shader> load_shader(const Options& options) {
     fmt::print(stderr, "error: '{}' is not a valid SPIR-V module:\n{}", options.input.string(), error);
     return std::nullopt;
   }
+  if (!sdfc::backend::has_sdfc_interface(file.words)) {
+    fmt::print(stderr, "error: '{}' is not a shader sdfc wrote: no compute entry point with the output buffer at binding {}\n",
+               options.input.string(), sdfc::iface::kOutputBinding);
+    return std::nullopt;
+  }
   Shader shader{std::move(file.words), {}};
   // The interpreter's shader, or a specialized one with a scene table (large unions as data).
   if (interpret || sdfc::backend::declares_binding(shader.spirv, sdfc::iface::kSceneBinding)) {
-    shader.scene_buffer = load_scene_buffer(options.input, interpret);
+    shader.scene_buffer = load_scene_buffer(options.input, shader.spirv, interpret);
     if (shader.scene_buffer.empty()) return std::nullopt;
   }
   return shader;

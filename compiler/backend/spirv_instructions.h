@@ -3,7 +3,11 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace sdfc::backend {
 
@@ -28,5 +32,17 @@ bool for_each_instruction(std::span<const std::uint32_t> words, Visit visit) {
 // Whether some variable is decorated with Binding `binding` (sdfc's shaders:
 // kSceneBinding means the shader reads a scene buffer, which must be bound).
 bool declares_binding(std::span<const std::uint32_t> words, std::uint32_t binding);
+
+// Whether the module is shaped as sdfc's shaders are: a GLCompute entry point
+// and a buffer at kOutputBinding (interface.h). A foreign shader is refused
+// rather than dispatched over buffers it does not expect.
+bool has_sdfc_interface(std::span<const std::uint32_t> words);
+
+// The module with `OpSourceExtension "text"` added among its debug
+// instructions (it changes nothing the driver runs: a tag, e.g. which scene
+// sidecar belongs to it).
+std::vector<std::uint32_t> with_source_extension(std::span<const std::uint32_t> words, std::string_view text);
+// The text of the first OpSourceExtension starting with `prefix`, without it; nullopt when none.
+std::optional<std::string> source_extension(std::span<const std::uint32_t> words, std::string_view prefix);
 
 }  // namespace sdfc::backend

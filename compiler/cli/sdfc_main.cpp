@@ -13,6 +13,7 @@
 #include "cli/exit_codes.h"
 #include "cli/quality_flags.h"
 #include "driver/compile.h"
+#include "driver/scene_sidecar.h"
 #include "output_file.h"
 #include "passes/pipeline.h"
 
@@ -118,10 +119,16 @@ int main(int argc, char** argv) {
   std::string error = sdfc::check_output_path(output, inputs);
   if (error.empty() && sidecar) error = sdfc::check_output_path(output + ".scene", inputs);
   sdfc::OutputFiles files;
-  if (error.empty()) error = files.add(output, bytes);
-  if (error.empty() && sidecar)
-    error = files.add(output + ".scene", std::span<const char>(reinterpret_cast<const char*>(result.scene_buffer.data()),
-                                                               result.scene_buffer.size()));
+  if (sidecar) {
+    // The sidecar's header and checksum, and the same checksum as a tag in the shader.
+    sdfc::PairedOutputs paired = sdfc::pair_with_sidecar(result.spirv, result.scene_buffer);
+    if (error.empty())
+      error = files.add(output, std::span<const char>(reinterpret_cast<const char*>(paired.spirv.data()),
+                                                      paired.spirv.size() * sizeof(std::uint32_t)));
+    if (error.empty()) error = files.add(output + ".scene", paired.sidecar);
+  } else if (error.empty()) {
+    error = files.add(output, bytes);
+  }
   if (error.empty()) error = files.commit();
   if (!error.empty()) {
     std::cerr << "sdfc: error: " << error << "\n";

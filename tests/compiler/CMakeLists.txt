@@ -15,6 +15,7 @@ add_executable(compiler_tests
   quality_test.cpp
   limits_test.cpp
   messages_test.cpp
+  scene_sidecar_test.cpp
   spirv_backend_test.cpp
   scene_helpers.cpp)
 target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main)

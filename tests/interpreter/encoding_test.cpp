@@ -13,6 +13,7 @@
 
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
+#include "driver/scene_sidecar.h"
 #include "compute_pipeline.h"
 #include "embedded_files.h"
 #include "interface.h"
@@ -324,10 +325,12 @@ TEST_F(InterpretCli, SdfcWritesTheGenericShaderAndTheSceneBesideIt) {
   ASSERT_EQ(run(SDFC_BINARY, "--backend interpret " + path("s.sdf") + " -o " + path("x.spv")), 0) << err();
   CompileOutput expected = compile_interpreted(kSmallScene);
   std::string spv = read(path("x.spv")), scene = read(path("x.spv.scene"));
-  ASSERT_EQ(spv.size(), expected.spirv.size() * 4);
-  EXPECT_EQ(std::memcmp(spv.data(), expected.spirv.data(), spv.size()), 0);
-  ASSERT_EQ(scene.size(), expected.scene_buffer.size());
-  EXPECT_EQ(std::memcmp(scene.data(), expected.scene_buffer.data(), scene.size()), 0);
+  // The files are the compile's shader and scene, paired (driver/scene_sidecar.h): tagged and with a header.
+  PairedOutputs paired = pair_with_sidecar(expected.spirv, expected.scene_buffer);
+  ASSERT_EQ(spv.size(), paired.spirv.size() * 4);
+  EXPECT_EQ(std::memcmp(spv.data(), paired.spirv.data(), spv.size()), 0);
+  ASSERT_EQ(scene.size(), paired.sidecar.size());
+  EXPECT_EQ(std::memcmp(scene.data(), paired.sidecar.data(), scene.size()), 0);
 
   EXPECT_EQ(run(SDFC_BINARY, "--backend interpret --emit scene " + path("s.sdf")), 0) << err();
   EXPECT_EQ(out().rfind("; sdfc scene buffer v2:", 0), 0u) << out();
