@@ -171,16 +171,38 @@ std::string smooth_blobs_source(int count) {
   return s;
 }
 
-std::optional<int> grid_count(std::string_view name) {
-  if (!name.starts_with("grid")) return std::nullopt;
-  const std::string_view digits = name.substr(4);
+// Compile-time scaling (the reliability issue's rows): N small spheres in one
+// list with a smooth blend in its middle, which keeps that list out of a
+// scene table; and the seed scene lit by N point lights.
+std::string blend_list_source(int count) {
+  std::string s = "camera { position 0 6 -12; target 0 0 0 }\ndirectional_light { direction -0.4 -1 0.3 }\n";
+  const int side = static_cast<int>(std::ceil(std::sqrt(count)));
+  for (int i = 0; i < count; ++i)
+    s += fmt::format("sphere {{ radius 0.02; position {:.3f} 0 {:.3f}{} }}\n", -4 + 8.0 * (i % side) / side,
+                     -4 + 8.0 * (i / side) / side, i == count / 2 ? "; blend smooth 0.05" : "");
+  return s;
+}
+
+std::string lights_source(int count) {
+  std::string s = kSeed;
+  for (int i = 0; i < count; ++i)
+    s += fmt::format("point_light {{ position {:.3f} 4 {:.3f}; intensity {:.3g} }}\n", -5 + 10.0 * unit(i, 21),
+                     -5 + 10.0 * unit(i, 22), 2.0 / count);
+  return s;
+}
+
+// N in "<prefix>N", 1..65536.
+std::optional<int> counted(std::string_view name, std::string_view prefix) {
+  if (!name.starts_with(prefix)) return std::nullopt;
+  const std::string_view digits = name.substr(prefix.size());
   int value = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (digits.empty() || error != std::errc() || end != digits.data() + digits.size() || value < 1 ||
-      value > 65536)
+  if (digits.empty() || error != std::errc() || end != digits.data() + digits.size() || value < 1 || value > 65536)
     return std::nullopt;
   return value;
 }
+
+std::optional<int> grid_count(std::string_view name) { return counted(name, "grid"); }
 
 }  // namespace
 
@@ -199,6 +221,12 @@ std::optional<Scene> make_scene(std::string_view name) {
   if (const std::optional<int> count = grid_count(name))
     return Scene{std::string(name), fmt::format("{} mixed primitives in a grid on a plane", *count),
                  grid_source(*count), *count + 1, true};
+  if (const std::optional<int> count = counted(name, "blend"))
+    return Scene{std::string(name), fmt::format("{} spheres in one list, a smooth blend in its middle", *count),
+                 blend_list_source(*count), *count, false};
+  if (const std::optional<int> count = counted(name, "lights"))
+    return Scene{std::string(name), fmt::format("the seed scene lit by {} point lights", *count), lights_source(*count), 9,
+                 false};
   return std::nullopt;
 }
 

@@ -19,8 +19,10 @@ struct Scene {
 // The default set, in report order.
 std::vector<std::string> default_scene_names();
 
-// "seed", "repetition", "smooth_blobs", or "gridN" for any N in 1..65536
-// (N mixed primitives on a floor plane); nullopt for any other name.
+// "seed", "repetition", "smooth_blobs", "gridN" for any N in 1..65536
+// (N mixed primitives on a floor plane), "blendN" (N spheres in one list with
+// a smooth blend in its middle) or "lightsN" (the seed scene lit by N point
+// lights), the last two for compile-time scaling; nullopt for any other name.
 std::optional<Scene> make_scene(std::string_view name);
 
 // A small scene that is none of the above: compiled and turned into a
