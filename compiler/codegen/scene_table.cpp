@@ -17,18 +17,30 @@ constexpr int kWalkStack = 32;
 
 }  // namespace
 
-const SceneTable::Range& SceneTable::add_union(ir::NodeId root, const std::function<LeafCode(ir::NodeId)>& leaf_code) {
+const SceneTable::Range& SceneTable::add_union(ir::NodeId root, const std::function<LeafCode(ir::NodeId)>& leaf_code,
+                                               const std::function<bool(ir::NodeId)>& kept_out) {
   if (auto it = ranges_.find(root.index); it != ranges_.end()) return it->second;
+  if (all_kept_out(root, kept_out)) throw std::logic_error("internal compiler error: a scene table with no operand");
   Range range;
   range.first = static_cast<std::uint32_t>(data_.size());
-  add(root, leaf_code, range, 0);
+  add(root, leaf_code, kept_out, range, 0);
   if (data_.size() > kMaxTableFloats) throw std::length_error("internal compiler error: scene table too large");
   range.end = static_cast<std::uint32_t>(data_.size());
   return ranges_.emplace(root.index, range).first->second;
 }
 
-void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range, int depth) {
+bool SceneTable::all_kept_out(ir::NodeId id, const std::function<bool(ir::NodeId)>& kept_out) const {
   const ir::Node& n = m_.node(id);
+  if (n.op != ir::Op::Union) return kept_out(id);
+  return all_kept_out(n.operands[0], kept_out) && all_kept_out(n.operands[1], kept_out);
+}
+
+void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code,
+                     const std::function<bool(ir::NodeId)>& kept_out, Range& range, int depth) {
+  const ir::Node& n = m_.node(id);
+  // A union with one side kept out is its other side (its own sphere was only looser).
+  if (n.op == ir::Op::Union && all_kept_out(n.operands[0], kept_out)) return add(n.operands[1], leaf_code, kept_out, range, depth);
+  if (n.op == ir::Op::Union && all_kept_out(n.operands[1], kept_out)) return add(n.operands[0], leaf_code, kept_out, range, depth);
   const analysis::BoundingSphere& s = spheres_[id.index];
   const std::size_t at = data_.size();
   data_.resize(at + kTableRecordHeader, 0.0f);
@@ -40,9 +52,9 @@ void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& l
     data_[at + 5] = -1;
     data_[at + 6] = -1;
     max_depth_ = std::max(max_depth_, depth + 1);
-    add(n.operands[0], leaf_code, range, depth + 1);
+    add(n.operands[0], leaf_code, kept_out, range, depth + 1);
     data_[at + 7] = static_cast<float>(data_.size());
-    add(n.operands[1], leaf_code, range, depth + 1);
+    add(n.operands[1], leaf_code, kept_out, range, depth + 1);
   } else {
     LeafCode code = leaf_code(id);
     std::string text = fmt::format("{}  return {};\n", code.body, code.distance);

@@ -60,8 +60,11 @@ class SceneTable {
     bool single_materials = true;      // every leaf has one material: a material walk is possible
   };
 
-  // The records of the union tree at `root` (appended once; later calls return the same range).
-  const Range& add_union(ir::NodeId root, const std::function<LeafCode(ir::NodeId)>& leaf_code);
+  // The records of the union tree at `root` (appended once; later calls
+  // return the same range), without the operands `kept_out` says stay code
+  // (the caller joins those itself); at least one operand must go in.
+  const Range& add_union(ir::NodeId root, const std::function<LeafCode(ir::NodeId)>& leaf_code,
+                         const std::function<bool(ir::NodeId)>& kept_out);
 
   bool empty() const { return data_.empty(); }
   const std::vector<float>& data() const { return data_; }
@@ -73,7 +76,10 @@ class SceneTable {
                    const std::function<std::string(std::uint32_t)>& material_name) const;
 
  private:
-  void add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, Range& range, int depth);
+  void add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, const std::function<bool(ir::NodeId)>& kept_out,
+           Range& range, int depth);
+  // Whether nothing of the union tree at `id` goes in the table.
+  bool all_kept_out(ir::NodeId id, const std::function<bool(ir::NodeId)>& kept_out) const;
   int leaf_material(ir::NodeId id) const;  // -1: several
 
   const ir::Module& m_;

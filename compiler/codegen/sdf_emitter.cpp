@@ -146,19 +146,30 @@ class Emitter {
   // far: the rest of that subtree cannot win, so its code is skipped. With the
   // union-bvh pass the tree is a sphere hierarchy and most of it is skipped.
   Value union_with_early_outs(ir::NodeId root, const std::string& p) {
-    if (table_ && !in_table_ && union_leaves(root) > kTableAbove) {
-      const SceneTable::Range& range = table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); });
+    // Operands that hold a large union of their own stay code, joined after
+    // the table: as a table leaf, that union would be one function of
+    // straight-line code (blend10000: 61 s to compile), as code it gets its own table.
+    auto kept_out = [this](ir::NodeId leaf) { return holds_large_union(leaf); };
+    std::vector<ir::NodeId> kept;
+    if (table_ && !in_table_ && union_leaves(root) > kTableAbove) collect_kept_out(root, kept_out, kept);
+    if (table_ && !in_table_ && union_leaves(root) > kTableAbove && kept.size() < static_cast<std::size_t>(union_leaves(root))) {
+      std::string comment = comment_;
+      const SceneTable::Range& range =
+          table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); }, kept_out);
       if (!track_) {
-        std::string d = define("float", "d", "1e30", comment_);
-        line(fmt::format("table_union({}, {}, {}u, {}u);", p, d, range.first, range.end));
-        return {d, ""};
+        Running acc{define("float", "d", "1e30", comment), ""};
+        line(fmt::format("table_union({}, {}, {}u, {}u);", p, acc.distance, range.first, range.end));
+        for (ir::NodeId leaf : kept) join_union(leaf, p, acc, comment);
+        return {acc.distance, ""};
       }
       if (range.single_materials) {
         material_walk_ = true;
-        std::string d = define("float", "d", "1e30", comment_);
+        std::string d = define("float", "d", "1e30", comment);
         std::string m = define("uint", "m", "0u");
         line(fmt::format("table_union_material({}, {}, {}, {}u, {}u);", p, d, m, range.first, range.end));
-        return {d, define("Material", "m", fmt::format("table_material({})", m))};
+        Running acc{d, define("Material", "m", fmt::format("table_material({})", m))};
+        for (ir::NodeId leaf : kept) join_union(leaf, p, acc, comment);
+        return {acc.distance, acc.material};
       }
       // A leaf of several materials: this union's material stays code (in parts).
     }
@@ -213,6 +224,30 @@ class Emitter {
   // ran 1.58 ms as code, 2.45 ms as a table; grid256's 257, 11.3 ms as code,
   // 4.3 ms as a table.
   static constexpr int kTableAbove = 128;
+
+  // Whether the subtree at `id` holds a union of more than kTableAbove operands.
+  bool holds_large_union(ir::NodeId id) {
+    if (large_union_.empty()) large_union_.assign(m_.nodes().size(), -1);
+    std::int8_t& known = large_union_[id.index];
+    if (known < 0) {
+      const ir::Node& n = m_.node(id);
+      bool large = n.op == ir::Op::Union && union_leaves(id) > kTableAbove;
+      for (ir::NodeId operand : n.operands) large = large || (operand.valid() && holds_large_union(operand));
+      known = large ? 1 : 0;
+    }
+    return known == 1;
+  }
+
+  // The operands of the union tree at `root` that `kept_out` keeps out of its table, in order.
+  void collect_kept_out(ir::NodeId id, const std::function<bool(ir::NodeId)>& kept_out, std::vector<ir::NodeId>& out) {
+    const ir::Node& n = m_.node(id);
+    if (n.op == ir::Op::Union) {
+      collect_kept_out(n.operands[0], kept_out, out);
+      collect_kept_out(n.operands[1], kept_out, out);
+    } else if (kept_out(id)) {
+      out.push_back(id);
+    }
+  }
 
   // Operands of the union tree rooted at `id` (1 for any other node).
   int union_leaves(ir::NodeId id) {
@@ -375,6 +410,7 @@ class Emitter {
   // union_leaves() per node index, 0 = not yet counted; shared with the table
   // leaves' emitters (one per leaf), so counting stays linear in the module.
   std::shared_ptr<std::vector<int>> leaves_;
+  std::vector<std::int8_t> large_union_;  // holds_large_union() per node index, -1 = not yet known
 };
 
 }  // namespace

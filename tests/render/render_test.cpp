@@ -117,6 +117,29 @@ TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
   EXPECT_TRUE(context().validation_messages().empty());
 }
 
+// A smooth blend in the middle of a long list: the objects before it are the
+// blend's operand, a union of its own. That operand stays code beside the
+// outer table and gets a table of its own, rather than becoming one table
+// leaf of straight-line code (which took a minute to compile at 10 000).
+TEST(Render, ABlendInALongListKeepsBothHalvesInTables) {
+  std::string scene = grid_of_objects(300);
+  std::size_t at = 0;
+  for (int line = 0; line < 5 + 150; ++line) at = scene.find('\n', at) + 1;  // the 151st object's line
+  scene.insert(scene.find(" }", at), "; blend smooth 0.3");
+  CompileOutput optimized = compile(scene);
+  ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
+  std::size_t walks = 0;
+  for (std::size_t i = optimized.glsl.find("  table_union_material("); i != std::string::npos;
+       i = optimized.glsl.find("  table_union_material(", i + 1))
+    ++walks;
+  EXPECT_EQ(walks, 2u) << "one walk per table: the outer list and the blended half";
+  EXPECT_LT(optimized.glsl.size(), 200000u);
+  rt::Frame frame = render(optimized, iface::kViewShaded);
+  EXPECT_EQ(rt::count_non_finite(frame), 0u);
+  expect_matches_reference("blend_in_a_long_list", frame, *optimized.module);
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
 TEST(Render, ParentChildOrderChangesTheShape) {
   CompileOutput a = compile(read(std::string(SDFC_SOURCE_DIR) + "/examples/parent_child_a.sdf"));
   CompileOutput b = compile(read(std::string(SDFC_SOURCE_DIR) + "/examples/parent_child_b.sdf"));
