@@ -7,8 +7,8 @@
 namespace sdfc {
 
 void Diagnostics::add(Severity severity, Span span, std::string message) {
-  if (severity == Severity::Error && ++error_count_ > kKeptErrors) return;
-  if (error_count_ > kKeptErrors) return;  // nor the warnings and notes among them
+  if (severity == Severity::Error) ++error_count_;
+  if (error_count_ > kKeptErrors) return;  // past the limit nothing is kept, warnings and notes included
   list_.push_back({severity, span, std::move(message)});
 }
 
