@@ -12,6 +12,11 @@ endif()
 option(SDFC_BUILD_TESTS "Build the test suite" ON)
 # Binaries carried to the GPU machine must not depend on this machine's C++ runtime.
 option(SDFC_STATIC_RUNTIME "Link libstdc++/libgcc statically" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer over everything (tools/test-sanitizers.sh).
+# UBSan's vptr check needs RTTI that Debian's glslang is built without.
+option(SDFC_SANITIZE "Build with ASan and UBSan" OFF)
+# libFuzzer targets (fuzz/); needs clang. The libraries get coverage instrumentation.
+option(SDFC_FUZZ "Build the libFuzzer targets" OFF)
 
 find_package(Threads REQUIRED)          # must precede glslang (Debian's package needs it)
 find_package(glslang CONFIG REQUIRED)
@@ -26,6 +31,19 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(SDFC_STATIC_RUNTIME)
   add_link_options(-static-libstdc++ -static-libgcc)
+endif()
+
+if(SDFC_SANITIZE)
+  set(sdfc_sanitizers -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  add_compile_options(${sdfc_sanitizers})
+  add_link_options(${sdfc_sanitizers})
+endif()
+if(SDFC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SDFC_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(cmake/EmbedFiles.cmake)
@@ -43,3 +61,6 @@ if(SDFC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+if(SDFC_FUZZ)
+  add_subdirectory(fuzz)
+endif()

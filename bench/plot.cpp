@@ -239,8 +239,7 @@ std::string write_plot(const std::filesystem::path& path, const PlotSpec& spec) 
         if (std::isfinite(x) && x > 0 && std::isfinite(y) && y > 0) xs.push_back(x);
   const Range xr = log_range(xs, [](double v) { return std::log2(v); }, 0.08, 2, {3, 11});
   std::ranges::sort(xs);
-  const auto [first, last] = std::ranges::unique(xs);
-  xs.erase(first, last);
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());  // not ranges::unique: clang 14's libstdc++ 12 ranges break
   for (int i = 0; i < static_cast<int>(spec.panels.size()); ++i) {
     std::vector<double> ys;
     for (const PlotSeries& series : spec.panels[i].series)

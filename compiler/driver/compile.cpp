@@ -70,6 +70,7 @@ void interpret(std::string_view path, const SourceFile& file, ir::Module module,
     out.timings.spirv_val_ms = shader.result.validate_ms;
   }
   if (!shader.result.ok()) {
+    out.internal_error = true;
     out.diagnostics += fmt::format(
         "{}: internal compiler error: the interpreter shader was rejected; this is a bug in sdfc.\n"
         "its GLSL written to {}\n{}",
@@ -84,6 +85,11 @@ void interpret(std::string_view path, const SourceFile& file, ir::Module module,
 
 CompileOutput compile_source(std::string_view path, std::string_view source, const CompileOptions& options) {
   CompileOutput out;
+  if (source.size() > kMaxSourceBytes) {
+    out.diagnostics = fmt::format("{}: error: the file is larger than {} MiB, the limit for a scene file\n", path,
+                                  kMaxSourceBytes >> 20);
+    return out;
+  }
   SourceFile file{std::string(path), std::string(source)};
   Diagnostics diags;
 
@@ -142,6 +148,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
                                                      !options.camera_moves && camera_certainly_outside(piped.module),
                                                      options.camera_moves});
   } catch (const codegen::NonFiniteLiteral& e) {
+    out.internal_error = true;
     out.diagnostics += fmt::format("{}: {}\n", path, e.what());
     return out;
   }
@@ -166,6 +173,7 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   out.timings.spirv_opt_ms = spirv.optimize_ms;
   out.timings.spirv_val_ms = spirv.validate_ms;
   if (!spirv.ok()) {
+    out.internal_error = true;
     out.diagnostics += fmt::format(
         "{}: internal compiler error: the generated shader was rejected; this is a bug in sdfc.\n"
         "generated GLSL written to {}\n{}",
@@ -192,9 +200,11 @@ CompileOutput compile_file(const std::string& path, const CompileOptions& option
     out.unreadable_input = true;
     return out;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return compile_source(path, buffer.str(), options);
+  // Read one byte past the limit, never the whole of a huge file or endless pipe.
+  std::string source(kMaxSourceBytes + 1, '\0');
+  in.read(source.data(), static_cast<std::streamsize>(source.size()));
+  source.resize(static_cast<std::size_t>(in.gcount()));
+  return compile_source(path, source, options);
 }
 
 }  // namespace sdfc

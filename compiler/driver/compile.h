@@ -20,6 +20,10 @@ enum class Backend {
   Interpret,    // the generic interpreter shader, and the scene as data (CompileOutput::scene_buffer)
 };
 
+// Larger scene files are refused (grammar/reference.md's limits): a scene of
+// the most objects allowed (ir::kMaxObjects) is a few MiB.
+inline constexpr std::size_t kMaxSourceBytes = std::size_t{16} << 20;
+
 struct CompileOptions {
   Backend backend = Backend::Specialized;
   bool optimize = true;                      // -O (default) / -O0
@@ -67,6 +71,7 @@ struct CompileOutput {
   bool ok = false;
   std::string diagnostics;            // rendered errors/warnings, clang style
   bool unreadable_input = false;      // the file could not be read (an I/O error, not the scene's)
+  bool internal_error = false;        // a bug in sdfc, not the scene's fault (the fuzzers' oracle)
   std::optional<ir::Module> module;   // IR after the pass pipeline (what the shader was made from)
   std::string ir_text;                // its text form
   std::string ir_dumps;               // --print-ir-after output

@@ -129,6 +129,11 @@ struct Parameter {
 };
 
 constexpr std::size_t kMaxParameters = 16;  // floats in the push-constant block (interface.h)
+// Beyond these a scene is refused with an error, before it can take minutes
+// to compile (grammar/reference.md's limits). Objects count every block that
+// is one, groups included, so they bound every list too.
+constexpr std::size_t kMaxObjects = 100'000;
+constexpr std::size_t kMaxLights = 1'024;  // each is straight-line shading code
 
 int operand_count(Op op);
 bool is_primitive(Op op);

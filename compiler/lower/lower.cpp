@@ -168,6 +168,11 @@ class Lowering {
   }
 
   void light(const ast::Block& b) {
+    if (module_.lights.size() == ir::kMaxLights) {
+      if (!lights_refused_) diags_.error(b.keyword_span, fmt::format("a scene can have at most {} lights", ir::kMaxLights));
+      lights_refused_ = true;
+      return;
+    }
     ir::Light l;
     PropertyReader r(b.properties, b.keyword, diags_);
     if (b.keyword == "directional_light") {
@@ -328,6 +333,11 @@ class Lowering {
   };
 
   LoweredObject object(const ast::Block& b, std::uint32_t inherited_material) {
+    if (++object_count_ > ir::kMaxObjects) {
+      if (object_count_ == ir::kMaxObjects + 1)
+        diags_.error(b.keyword_span, fmt::format("a scene can have at most {} objects (groups included)", ir::kMaxObjects));
+      return {};
+    }
     PropertyReader r(b.properties, fmt::format("'{}'", b.keyword), diags_);
     r.use_parameters(&module_.parameters);
     std::array<Scalar, 3> moving = live_position(r);
@@ -453,6 +463,8 @@ class Lowering {
   ir::Material default_material_{"default"};
   std::uint32_t default_index_ = kNoMaterial;
   bool seen_camera_ = false;
+  std::size_t object_count_ = 0;
+  bool lights_refused_ = false;
 };
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -48,6 +50,77 @@ TEST(Limits, NestingAtTheLimitCompiles) {
   options.stop_after_glsl = true;
   CompileOutput out = compile_source("deep.sdf", nested_groups(kMaxNesting - 1), options);
   EXPECT_TRUE(out.ok) << out.diagnostics.substr(0, 2000);
+}
+
+std::string spheres(std::size_t n) {
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) s += fmt::format("sphere {{ position {} 0 0 }}\n", i);
+  return s;
+}
+
+std::string lights(std::size_t n) {
+  std::string s = "sphere { }\n";
+  for (std::size_t i = 0; i < n; ++i) s += fmt::format("point_light {{ position {} 5 0; intensity 0.001 }}\n", i);
+  return s;
+}
+
+// One error, at the first object past the limit, then nothing more about objects.
+TEST(Limits, ObjectsBeyondTheLimitAreOneErrorAtTheFirstTooMany) {
+  const std::string source = spheres(ir::kMaxObjects + 10);
+  std::string errors = errors_of(source);
+  EXPECT_EQ(count(errors, "error:"), 1u) << errors.substr(0, 2000);
+  EXPECT_NE(errors.find(fmt::format("test.sdf:{}:1: error: a scene can have at most {} objects (groups included)",
+                                    ir::kMaxObjects + 1, ir::kMaxObjects)),
+            std::string::npos)
+      << errors.substr(0, 2000);
+}
+
+// Groups count: a group of one sphere is two objects.
+TEST(Limits, GroupsCountAsObjects) {
+  std::string source;
+  for (std::size_t i = 0; i < ir::kMaxObjects / 2 + 1; ++i) source += "group { sphere { } }\n";
+  EXPECT_NE(errors_of(source).find("at most 100000 objects"), std::string::npos);
+}
+
+TEST(Limits, ObjectsAtTheLimitLowerWithoutError) {
+  test::Lowered lowered = test::lower_text(spheres(ir::kMaxObjects));
+  EXPECT_TRUE(lowered.module.has_value()) << lowered.diagnostics.substr(0, 2000);
+}
+
+TEST(Limits, LightsBeyondTheLimitAreOneError) {
+  std::string errors = errors_of(lights(ir::kMaxLights + 5));
+  EXPECT_EQ(count(errors, "error:"), 1u) << errors.substr(0, 2000);
+  EXPECT_NE(errors.find(fmt::format("test.sdf:{}:1: error: a scene can have at most {} lights", ir::kMaxLights + 2,
+                                    ir::kMaxLights)),
+            std::string::npos)
+      << errors.substr(0, 2000);
+  test::Lowered lowered = test::lower_text(lights(ir::kMaxLights));
+  ASSERT_TRUE(lowered.module.has_value()) << lowered.diagnostics.substr(0, 2000);
+  EXPECT_EQ(lowered.module->lights.size(), ir::kMaxLights);
+}
+
+// Refused before lexing, so a huge file costs nothing; a file read from disk
+// is read only up to one byte past the limit.
+TEST(Limits, AFileLargerThanTheLimitIsRefused) {
+  std::string source = "sphere { }\n";
+  source.resize(kMaxSourceBytes + 1, '#');
+  CompileOutput out = compile_source("big.sdf", source, {});
+  EXPECT_FALSE(out.ok);
+  EXPECT_EQ(out.diagnostics, "big.sdf: error: the file is larger than 16 MiB, the limit for a scene file\n");
+
+  const std::string path = ::testing::TempDir() + "big.sdf";
+  { std::ofstream(path, std::ios::binary) << source; }
+  out = compile_file(path, {});
+  EXPECT_EQ(out.diagnostics, path + ": error: the file is larger than 16 MiB, the limit for a scene file\n");
+  std::remove(path.c_str());
+}
+
+TEST(Limits, AFileAtTheLimitIsRead) {
+  std::string source = "sphere { }\n";
+  source.resize(kMaxSourceBytes, '#');  // the rest is one comment line
+  CompileOptions options;
+  options.stop_after_glsl = true;
+  EXPECT_TRUE(compile_source("big.sdf", source, options).ok);
 }
 
 // As clang: 20 errors shown by default, then one line, and the true count.
