@@ -106,7 +106,11 @@ class BvhBuilder {
     std::stable_sort(ids.begin(), ids.end(), [&](ir::NodeId a, ir::NodeId b) { return coordinate(a) < coordinate(b); });
     std::size_t half = ids.size() / 2;
     std::vector<ir::NodeId> left(ids.begin(), ids.begin() + static_cast<long>(half)), right(ids.begin() + static_cast<long>(half), ids.end());
-    return join(build(std::move(left), origin), build(std::move(right), origin), origin);
+    // Sequenced: argument evaluation order is unspecified (gcc and clang
+    // differ), and node ids must be the same whichever compiled us.
+    const ir::NodeId lower = build(std::move(left), origin);
+    const ir::NodeId upper = build(std::move(right), origin);
+    return join(lower, upper, origin);
   }
 
   const ir::Module& in_;

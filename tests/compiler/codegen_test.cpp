@@ -131,7 +131,7 @@ codegen::GlslShader shader_of(const std::string& scene, bool optimize = true) {
   CompileOutput out = compile_source("row.sdf", scene, options);
   EXPECT_TRUE(out.ok) << out.diagnostics;
   std::vector<float> table(out.scene_buffer.size() / sizeof(float));
-  std::memcpy(table.data(), out.scene_buffer.data(), out.scene_buffer.size());
+  if (!table.empty()) std::memcpy(table.data(), out.scene_buffer.data(), out.scene_buffer.size());  // never memcpy(nullptr)
   return {out.glsl, table};
 }
 

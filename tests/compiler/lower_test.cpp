@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "scene_helpers.h"
@@ -86,12 +88,12 @@ TEST(Lower, MaterialsAreInheritedAndOnlyUsedOnesKept) {
   ASSERT_EQ(m.materials.size(), 2u);
   EXPECT_EQ(m.materials[0].name, "red");
   EXPECT_EQ(m.materials[1].name, "blue");
-  std::vector<std::uint32_t> by_op(4, 99);
+  std::map<ir::Op, std::uint32_t> by_op;
   for (const ir::Node& n : m.nodes())
-    if (ir::is_primitive(n.op)) by_op[static_cast<int>(n.op)] = n.material;
-  EXPECT_EQ(by_op[static_cast<int>(ir::Op::Box)], 0u);
-  EXPECT_EQ(by_op[static_cast<int>(ir::Op::Sphere)], 0u);  // inherited from the box
-  EXPECT_EQ(by_op[static_cast<int>(ir::Op::Torus)], 1u);
+    if (ir::is_primitive(n.op)) by_op[n.op] = n.material;
+  EXPECT_EQ(by_op.at(ir::Op::Box), 0u);
+  EXPECT_EQ(by_op.at(ir::Op::Sphere), 0u);  // inherited from the box
+  EXPECT_EQ(by_op.at(ir::Op::Torus), 1u);
 }
 
 TEST(Lower, LightsAndCamera) {
