@@ -168,7 +168,14 @@ void Renderer::submit_and_wait() {
   submit.pCommandBuffers = command_buffer_.address();
   VK_CHECK(vkResetFences(context_.device(), 1, &fence));
   VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
-  VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()));
+  try {
+    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()));
+  } catch (const VulkanError&) {
+    // The error unwinds through destructors: nothing may be destroyed while
+    // the work may still run (on a lost device this returns at once).
+    vkDeviceWaitIdle(context_.device());
+    throw;
+  }
 }
 
 void Renderer::upload_scene(std::span<const std::byte> scene) {

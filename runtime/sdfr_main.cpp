@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <new>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -310,6 +311,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {  // e.g. a size the device cannot hold
     fmt::print(stderr, "error: {}\n", e.what());
     return kUsageError;
+  } catch (const std::bad_alloc&) {  // the host's share of a large picture
+    fmt::print(stderr, "error: out of memory; nothing was written. Try a smaller '--size'\n");
+    return kVulkanError;
   } catch (const std::exception& e) {  // anything else failed at run time, not in the user's input
     fmt::print(stderr, "error: {}\n", e.what());
     return kVulkanError;

@@ -12,6 +12,7 @@ packages=(
   libglfw3-dev libimgui-dev
   xvfb xauth
   python3-matplotlib
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is needed, builds, and runs the whole test suite (ctest).
+# Installs what is needed, builds, and runs the whole test suite (ctest),
+# then again under ASan + UBSan with the fuzz targets (tools/test-sanitizers.sh).
 # GPU tests run on Mesa's lavapipe with the Khronos validation layer on.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,3 +11,8 @@ cmake --build "$build" -j"$(nproc)"
 # Tests pick lavapipe and fail on any validation-layer message.
 export SDFC_DEVICE=${SDFC_DEVICE:-cpu}
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 600
+# Then the same suite under ASan + UBSan, and each fuzz target for a minute
+# (SDFC_SANITIZERS=0 skips both, for a quick local run).
+if [ "${SDFC_SANITIZERS:-1}" != 0 ]; then
+  ./tools/test-sanitizers.sh
+fi

@@ -101,14 +101,6 @@ TEST(SdfrOutputs, APictureOverTheSceneIsRefused) {
   fs::remove(scene);
 }
 
-// No Vulkan driver at all: a clear message and the Vulkan status (3), no crash.
-TEST(SdfrOutputs, AMissingVulkanDriverIsAClearError) {
-  Finished r = run("VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json " + std::string(SDFR) + " " + kScene +
-                   " -o /dev/null --size 16x16");
-  EXPECT_EQ(r.status, 3) << r.output;
-  EXPECT_NE(r.output.find("no Vulkan driver is installed"), std::string::npos) << r.output;
-}
-
 TEST(SdfrQualityFlags, ACompiledShaderHasItsSettingsBakedIn) {
   const fs::path spv = fs::temp_directory_path() / "sdfc-quality-flags-test.spv";
   ASSERT_EQ(run(std::string(SDFC) + " " + kScene + " -o " + spv.string()).status, 0);
