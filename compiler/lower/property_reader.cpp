@@ -35,6 +35,9 @@ std::string suggest(std::string_view word, const std::vector<std::string>& candi
   std::string best;
   std::size_t best_distance = word.size() <= 3 ? 1 : 2;
   for (const std::string& c : candidates) {
+    // Lengths further apart than the distance allowed cannot be that close:
+    // skipped, so a long misspelt word costs no quadratic work.
+    if ((word.size() > c.size() ? word.size() - c.size() : c.size() - word.size()) > best_distance) continue;
     std::size_t d = edit_distance(word, c);
     if (d <= best_distance && (best.empty() || d < best_distance)) best = c, best_distance = d;
   }

@@ -132,6 +132,23 @@ TEST(UnionBvh, BalancesAChainAndKeepsEveryDistance) {
     }
 }
 
+// Node ids are part of the output (IR text, goldens): the hierarchy is built
+// in one fixed order, each union's first operand before its second, whatever
+// order the C++ compiler evaluates arguments in. (Built unsequenced, gcc and
+// clang numbered it differently: found by the clang sanitizer build's goldens.)
+TEST(UnionBvh, BuildsEachFirstOperandBeforeItsSecond) {
+  ir::Module bvh = passes::build_union_bvh(passes::fuse_transforms(module_from(grid_scene(64))));
+  int unions = 0;
+  for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
+    const ir::Node& n = bvh.nodes()[i];
+    if (n.op != ir::Op::Union) continue;
+    ++unions;
+    const ir::Node& second = bvh.node(n.operands[1]);
+    if (second.op == ir::Op::Union) EXPECT_LT(n.operands[0].index, n.operands[1].index) << "union %" << i;
+  }
+  EXPECT_GT(unions, 60);
+}
+
 TEST(UnionBvh, SmallUnionsAndSmoothUnionsAreLeftAlone) {
   ir::Module small = module_from("sphere { }\nbox { position 2 0 0 }\ntorus { position 4 0 0 }");
   ir::Module small_out = passes::build_union_bvh(small);
