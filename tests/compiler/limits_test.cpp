@@ -87,6 +87,17 @@ TEST(Limits, ObjectsAtTheLimitLowerWithoutError) {
   EXPECT_TRUE(lowered.module.has_value()) << lowered.diagnostics.substr(0, 2000);
 }
 
+// At -O0 a list stays one left-deep chain of unions, 5 000 deep: the emitter
+// once recursed down it and crashed.
+TEST(Limits, A5000ObjectListAtO0IsEmittedWithoutRecursion) {
+  CompileOptions options;
+  options.optimize = false;
+  options.stop_after_glsl = true;
+  CompileOutput out = compile_source("long.sdf", spheres(5000), options);
+  EXPECT_TRUE(out.ok) << out.diagnostics.substr(0, 2000);
+  EXPECT_EQ(count(out.glsl, "sd_sphere(p"), 5000u);  // one call per sphere
+}
+
 TEST(Limits, LightsBeyondTheLimitAreOneError) {
   std::string errors = errors_of(lights(ir::kMaxLights + 5));
   EXPECT_EQ(count(errors, "error:"), 1u) << errors.substr(0, 2000);
