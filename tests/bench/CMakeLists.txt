@@ -1,5 +1,6 @@
 # The benchmark's sweep and sdfr's statistics, run as a user runs them.
 add_executable(bench_cli_tests sweep_cli_test.cpp)
+target_include_directories(bench_cli_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 target_link_libraries(bench_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(bench_cli_tests PRIVATE
   SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

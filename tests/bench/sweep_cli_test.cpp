@@ -11,24 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run_command.h"
+
+namespace sdfc {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Finished {
-  int status;
-  std::string output;
-};
-
-Finished run(const std::string& command) {
-  std::string output;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, ""};
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using test::Finished;
+Finished run(const std::string& command) { return test::run_command(command); }
 
 const std::string kScene = std::string(SDFC_SOURCE_DIR) + "/examples/phong_shadows.sdf";
 
@@ -110,3 +101,4 @@ TEST(SdfrQualityFlags, ACompiledShaderHasItsSettingsBakedIn) {
 }
 
 }  // namespace
+}  // namespace sdfc

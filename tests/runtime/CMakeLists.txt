@@ -9,6 +9,7 @@ gtest_discover_tests(runtime_tests PROPERTIES ENVIRONMENT "SDFC_DEVICE=cpu")
 
 # The programs themselves under injected faults (a lost device, no memory).
 add_executable(runtime_fault_tests faults_test.cpp)
+target_include_directories(runtime_fault_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 target_link_libraries(runtime_fault_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(runtime_fault_tests PRIVATE
   SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

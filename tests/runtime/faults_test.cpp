@@ -9,26 +9,16 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
+#include "run_command.h"
+
+namespace sdfc {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Finished {
-  int status;
-  std::string output;
-};
-
-Finished run(const std::string& command) {
-  std::string output;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, ""};
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using test::Finished;
+Finished run(const std::string& command) { return test::run_command(command); }
 
 bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
@@ -113,3 +103,4 @@ TEST_F(Faults, TheViewerReportsALostDevice) {
 }
 
 }  // namespace
+}  // namespace sdfc
