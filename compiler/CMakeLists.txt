@@ -50,6 +50,7 @@ add_library(sdfc_compiler STATIC
   backend/interpreter/scene_encoding.cpp
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp
+  driver/deep_stack.cpp
   driver/parameter_values.cpp
   driver/scene_sidecar.cpp
   driver/quality_overrides.cpp

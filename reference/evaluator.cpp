@@ -1,7 +1,12 @@
 #include "evaluator.h"
 
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "analysis/bounds.h"
 #include "dual.h"
@@ -100,6 +105,82 @@ Value<T> guarded(const ir::Node& n, const Point<T>& p, Value<T> v) {
   return v;
 }
 
+// The binary operators, given both operands' values.
+template <class T>
+Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
+  const auto& k = n.params;
+  switch (n.op) {
+    // Hard CSG picks one operand whole: its distance and its material, with
+    // the GPU's comparisons and tie side.
+    case ir::Op::Union: {
+      return a.distance <= b.distance ? a : b;
+    }
+    case ir::Op::Intersect: {
+      return a.distance >= b.distance ? a : b;
+    }
+    case ir::Op::Subtract: {
+      return a.distance >= -b.distance ? a : negated(b);
+    }
+    // k = 0 is the hard operator, as the code generator emits it.
+    case ir::Op::SmoothUnion: {
+      if (k[0] == 0) return a.distance <= b.distance ? a : b;
+      return smooth_min(a, b, k[0]);
+    }
+    case ir::Op::SmoothIntersect: {  // smax(a, b) = -smin(-a, -b)
+      if (k[0] == 0) return a.distance >= b.distance ? a : b;
+      return negated(smooth_min(negated(a), negated(b), k[0]));
+    }
+    case ir::Op::SmoothSubtract: {  // smax(a, -b) = -smin(-a, b)
+      if (k[0] == 0) return a.distance >= -b.distance ? a : negated(b);
+      return negated(smooth_min(negated(a), b, k[0]));
+    }
+    case ir::Op::ChamferUnion: {  // hg_sdf fOpUnionChamfer
+      Value<T> v = a.distance <= b.distance ? a : b;
+      v.distance = min(v.distance, (a.distance - T(k[0]) + b.distance) * T(std::sqrt(0.5)));
+      return v;
+    }
+    case ir::Op::StairsUnion: {  // hg_sdf fOpUnionStairs
+      Value<T> v = a.distance <= b.distance ? a : b;
+      double s = k[0] / k[1];
+      T u = b.distance - T(k[0]);
+      v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
+      return v;
+    }
+    default:
+      throw std::logic_error(fmt::format("reference: '{}' is not a binary operator", ir::op_name(n.op)));
+  }
+}
+
+bool is_binary(ir::Op op) { return ir::operand_count(op) == 2; }
+
+template <class T>
+Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p);
+
+// A list is a left-deep chain of binary operators as long as the list (-O0
+// keeps it so; 100 000 objects are allowed): walked down and folded back up
+// in a loop, never with recursion as deep as the list.
+template <class T>
+Value<T> eval_chain(const ir::Module& m, ir::NodeId top, const Point<T>& p) {
+  std::size_t length = 0;
+  ir::NodeId bottom = top;
+  for (; is_binary(m.node(bottom).op); ++length) bottom = m.node(bottom).operands[0];
+  std::array<ir::NodeId, 64> short_spine;  // the usual chains stay off the heap
+  std::vector<ir::NodeId> long_spine;
+  ir::NodeId* spine = short_spine.data();
+  if (length > short_spine.size()) {
+    long_spine.resize(length);
+    spine = long_spine.data();
+  }
+  ir::NodeId at = top;
+  for (std::size_t i = 0; i < length; ++i, at = m.node(at).operands[0]) spine[i] = at;
+  Value<T> acc = eval(m, bottom, p);
+  for (std::size_t i = length; i-- > 0;) {
+    const ir::Node& n = m.node(spine[i]);
+    acc = combine(n, acc, eval(m, n.operands[1], p));
+  }
+  return acc;
+}
+
 // One evaluation, written once for double and Dual. Each call carries its own
 // point, so a hash-consed subtree reached under two transforms is evaluated at
 // both points; nothing is cached by node. The DAG is walked as a tree, which is
@@ -109,53 +190,9 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
   const ir::Node& n = m.node(id);
   const auto& k = n.params;
   if (ir::is_primitive(n.op)) return {primitive_distance(n, p), n.material, MaterialMix::of(m.materials[n.material])};
+  if (is_binary(n.op)) return eval_chain(m, id, p);
   auto child = [&](const Point<T>& q) { return eval(m, n.operands[0], q); };
-  auto both = [&] { return std::make_pair(eval(m, n.operands[0], p), eval(m, n.operands[1], p)); };
   switch (n.op) {
-    // Hard CSG picks one operand whole: its distance and its material, with
-    // the GPU's comparisons and tie side.
-    case ir::Op::Union: {
-      auto [a, b] = both();
-      return a.distance <= b.distance ? a : b;
-    }
-    case ir::Op::Intersect: {
-      auto [a, b] = both();
-      return a.distance >= b.distance ? a : b;
-    }
-    case ir::Op::Subtract: {
-      auto [a, b] = both();
-      return a.distance >= -b.distance ? a : negated(b);
-    }
-    // k = 0 is the hard operator, as the code generator emits it.
-    case ir::Op::SmoothUnion: {
-      auto [a, b] = both();
-      if (k[0] == 0) return a.distance <= b.distance ? a : b;
-      return smooth_min(a, b, k[0]);
-    }
-    case ir::Op::SmoothIntersect: {  // smax(a, b) = -smin(-a, -b)
-      auto [a, b] = both();
-      if (k[0] == 0) return a.distance >= b.distance ? a : b;
-      return negated(smooth_min(negated(a), negated(b), k[0]));
-    }
-    case ir::Op::SmoothSubtract: {  // smax(a, -b) = -smin(-a, b)
-      auto [a, b] = both();
-      if (k[0] == 0) return a.distance >= -b.distance ? a : negated(b);
-      return negated(smooth_min(negated(a), b, k[0]));
-    }
-    case ir::Op::ChamferUnion: {  // hg_sdf fOpUnionChamfer
-      auto [a, b] = both();
-      Value<T> v = a.distance <= b.distance ? a : b;
-      v.distance = min(v.distance, (a.distance - T(k[0]) + b.distance) * T(std::sqrt(0.5)));
-      return v;
-    }
-    case ir::Op::StairsUnion: {  // hg_sdf fOpUnionStairs
-      auto [a, b] = both();
-      Value<T> v = a.distance <= b.distance ? a : b;
-      double s = k[0] / k[1];
-      T u = b.distance - T(k[0]);
-      v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
-      return v;
-    }
     case ir::Op::Round: {
       Value<T> v = child(p);
       v.distance = v.distance - T(k[0]);

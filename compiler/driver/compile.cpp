@@ -15,6 +15,7 @@
 #include "codegen/glsl_literals.h"
 #include "diag/diagnostics.h"
 #include "driver/parameter_values.h"
+#include "driver/deep_stack.h"
 #include "driver/view_checks.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
@@ -83,7 +84,7 @@ void interpret(std::string_view path, const SourceFile& file, ir::Module module,
 
 }  // namespace
 
-CompileOutput compile_source(std::string_view path, std::string_view source, const CompileOptions& options) {
+static CompileOutput compile_on_this_thread(std::string_view path, std::string_view source, const CompileOptions& options) {
   CompileOutput out;
   if (source.size() > kMaxSourceBytes) {
     out.diagnostics = fmt::format("{}: error: the file is larger than {} MiB, the limit for a scene file\n", path,
@@ -182,6 +183,12 @@ CompileOutput compile_source(std::string_view path, std::string_view source, con
   }
   out.spirv = std::move(spirv.words);
   out.ok = true;
+  return out;
+}
+
+CompileOutput compile_source(std::string_view path, std::string_view source, const CompileOptions& options) {
+  CompileOutput out;
+  run_with_deep_stack([&] { out = compile_on_this_thread(path, source, options); });
   return out;
 }
 
