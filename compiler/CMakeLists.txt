@@ -5,6 +5,7 @@ add_library(sdfc_ir STATIC
   diag/source.cpp
   diag/diagnostics.cpp
   ir/ir.cpp
+  ir/live_expr.cpp
   ir/op_info.cpp
   ir/primitives.cpp
   ir/affine.cpp
@@ -22,6 +23,8 @@ target_link_libraries(sdfc_ir PUBLIC fmt::fmt-header-only)
 add_library(sdfc_compiler STATIC
   syntax/lexer.cpp
   syntax/parser.cpp
+  syntax/includes.cpp
+  lower/expressions.cpp
   lower/property_reader.cpp
   lower/primitives.cpp
   lower/modifiers.cpp

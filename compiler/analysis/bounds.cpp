@@ -126,16 +126,15 @@ static BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& 
   ir::Node fixed = n;
   double travel2 = 0;
   for (int i = 0; i < ir::kMaxParams; ++i) {
-    std::int8_t slot = n.parameter[i];
-    if (slot == ir::kNoParameter) continue;
-    const ir::Parameter& p = m.parameters[static_cast<std::size_t>(slot)];
-    fixed.parameter[i] = ir::kNoParameter;
+    if (n.live[i] == ir::kNotLive) continue;
+    const ir::Interval r = ir::field_range(m, n, i);
+    fixed.live[i] = ir::kNotLive;
     if (n.op == ir::Op::Transform && i >= 9 && i <= 11) {
-      fixed.params[i] = n.params[i] * (p.min + p.max) / 2;
-      double half = std::abs(n.params[i]) * (p.max - p.min) / 2;
+      fixed.params[i] = (r.low + r.high) / 2;
+      double half = (r.high - r.low) / 2;
       travel2 += half * half;
     } else {
-      fixed.params[i] = n.params[i] * (std::abs(p.max) >= std::abs(p.min) ? p.max : p.min);
+      fixed.params[i] = std::abs(r.high) >= std::abs(r.low) ? r.high : r.low;
     }
   }
   return grow(node_bounding_sphere(fixed, computed), std::sqrt(travel2));

@@ -51,7 +51,7 @@ NodeLipschitz node_lipschitz(const ir::Node& n, double a, double b, double child
 }
 
 LipschitzBounds lipschitz_bounds(const ir::Module& m) {
-  if (!m.parameters.empty()) return lipschitz_bounds(ir::bind_parameters(m, ir::extreme_parameter_values(m)));
+  if (!m.parameters.empty()) return lipschitz_bounds(ir::bind_at_extremes(m));
   std::vector<double> radii = bounding_radii(m);
   LipschitzBounds out;
   out.bound.assign(m.nodes().size(), 1);

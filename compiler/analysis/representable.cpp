@@ -68,9 +68,9 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
     if (spoiled[i]) continue;
     for (int k = 0; k < field_count(n.op); ++k) {
       double v = n.params[k];
-      if (n.parameter[k] != ir::kNoParameter) {
-        const ir::Parameter& p = m.parameters[static_cast<std::size_t>(n.parameter[k])];
-        v *= std::max(std::abs(p.min), std::abs(p.max));
+      if (n.live[k] != ir::kNotLive) {
+        const ir::Interval r = ir::field_range(m, n, k);
+        v = std::max(std::abs(r.low), std::abs(r.high));
       }
       if (std::string why = problem(v); !why.empty()) {
         report(i, fmt::format("'{}'", field_name(n.op, k)), why);

@@ -148,6 +148,7 @@ std::string generate_glsl(const ir::Module& m, const GlslOptions& options) { ret
 GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   if (auto errors = ir::verify(m); !errors.empty())
     throw std::logic_error("internal compiler error: GLSL back end given unverified IR: " + errors.front());
+  const LiveValuesInScope live_values(m.exprs);
 
   auto describe = [&](ir::NodeId id) -> std::string {
     if (!options.source) return "";

@@ -47,12 +47,40 @@ std::string vec3_literal(double x, double y, double z) {
 
 std::string vec3_literal(const ir::Vec3& v) { return vec3_literal(v.x, v.y, v.z); }
 
+namespace {
+thread_local const ir::LiveExprs* live_values_in_scope = nullptr;
+}
+
+LiveValuesInScope::LiveValuesInScope(const ir::LiveExprs& exprs) { live_values_in_scope = &exprs; }
+LiveValuesInScope::~LiveValuesInScope() { live_values_in_scope = nullptr; }
+
+std::string live_expr_text(const ir::LiveExprs& exprs, ir::ExprId id) {
+  const ir::Expr& e = exprs.at(id);
+  auto arg = [&](int k) { return live_expr_text(exprs, e.args[k]); };
+  switch (e.op) {
+    case ir::ExprOp::Constant: return float_literal(e.value);
+    case ir::ExprOp::Parameter: return fmt::format("pc.params[{}]", e.slot);
+    case ir::ExprOp::Add: return fmt::format("({} + {})", arg(0), arg(1));
+    case ir::ExprOp::Sub: return fmt::format("({} - {})", arg(0), arg(1));
+    case ir::ExprOp::Mul: return fmt::format("({} * {})", arg(0), arg(1));
+    case ir::ExprOp::Div: return fmt::format("({} / {})", arg(0), arg(1));
+    case ir::ExprOp::Neg: return fmt::format("(-{})", arg(0));
+    default: break;
+  }
+  // The functions have GLSL's names and argument order.
+  std::string out = fmt::format("{}(", ir::expr_function_name(e.op));
+  for (int k = 0; k < ir::expr_arity(e.op); ++k) out += (k ? ", " : "") + arg(k);
+  return out + ")";
+}
+
 std::string param_text(const ir::Node& node, int i) {
-  std::int8_t slot = node.parameter[i];
-  if (slot == ir::kNoParameter) return float_literal(node.params[i]);
+  ir::ExprId live = node.live[i];
+  if (live == ir::kNotLive) return float_literal(node.params[i]);
+  if (!live_values_in_scope) throw std::logic_error("param_text: a live field outside LiveValuesInScope");
+  std::string value = live_expr_text(*live_values_in_scope, live);
   double factor = node.params[i];
-  if (factor == 1) return fmt::format("pc.params[{}]", slot);
-  return fmt::format("(pc.params[{}] * {})", slot, float_literal(factor));
+  if (factor == 1) return value;
+  return fmt::format("({} * {})", value, float_literal(factor));
 }
 
 std::string comment_safe(std::string_view text) {

@@ -33,9 +33,21 @@ class TableCapture {
 };
 std::string vec3_literal(const ir::Vec3& v);
 std::string vec3_literal(double x, double y, double z);
-// node.params[i] as GLSL: a literal, or `pc.params[slot]` times its factor
-// when a live parameter drives it (see ir::Node::parameter).
+// node.params[i] as GLSL: a literal, or its live expression of `pc.params[...]`
+// times its factor (see ir::Node::live), read from the LiveValuesInScope.
 std::string param_text(const ir::Node& node, int i);
+// A live expression as GLSL over the push constants.
+std::string live_expr_text(const ir::LiveExprs& exprs, ir::ExprId id);
+
+// While alive, param_text reads live fields' expressions from `exprs`: the
+// code generator holds one around emitting a module. Not nestable.
+class LiveValuesInScope {
+ public:
+  explicit LiveValuesInScope(const ir::LiveExprs& exprs);
+  ~LiveValuesInScope();
+  LiveValuesInScope(const LiveValuesInScope&) = delete;
+  LiveValuesInScope& operator=(const LiveValuesInScope&) = delete;
+};
 // Keeps [A-Za-z0-9_] only, so DSL names can never end a comment or inject code.
 std::string comment_safe(std::string_view text);
 

@@ -21,7 +21,9 @@ static const char* severity_name(Severity s) {
   return "error";
 }
 
-std::string render(const Diagnostic& d, const SourceFile& file) {
+namespace {
+
+std::string render_in(const Diagnostic& d, const SourceFile& file) {
   LineCol at = file.line_col(d.span.begin);
   std::string out = fmt::format("{}:{}:{}: {}: {}\n", file.path(), at.line, at.column, severity_name(d.severity), d.message);
   std::string_view line = file.line_text(at.line);
@@ -49,7 +51,32 @@ std::string render(const Diagnostic& d, const SourceFile& file) {
   return out;
 }
 
+// A copy with one file: the single-file overloads' set.
+SourceSet single(const SourceFile& file) { return SourceSet(SourceFile(file.path(), std::string(file.text()))); }
+
+}  // namespace
+
+std::string render(const Diagnostic& d, const SourceSet& sources) {
+  std::size_t i = sources.file_at(d.span.begin);
+  std::string chain;
+  for (std::size_t f = i; sources.included_at(f);) {
+    Span at = *sources.included_at(f);
+    f = sources.file_at(at.begin);
+    chain.insert(0, fmt::format("In file included from {}:{}:\n", sources.file(f).path(),
+                                sources.file(f).line_col(at.begin - sources.base(f)).line));
+  }
+  Diagnostic local = d;
+  local.span = {d.span.begin - sources.base(i), std::max(d.span.end, d.span.begin) - sources.base(i)};
+  return chain + render_in(local, sources.file(i));
+}
+
+std::string render(const Diagnostic& d, const SourceFile& file) { return render_in(d, file); }
+
 std::string render_all(const Diagnostics& diagnostics, const SourceFile& file, std::size_t error_limit) {
+  return render_all(diagnostics, single(file), error_limit);
+}
+
+std::string render_all(const Diagnostics& diagnostics, const SourceSet& sources, std::size_t error_limit) {
   // In source order, like a compiler reading top to bottom; a note stays with
   // the diagnostic it explains. Stable, so equal positions keep report order.
   std::vector<std::vector<const Diagnostic*>> groups;
@@ -57,16 +84,18 @@ std::string render_all(const Diagnostics& diagnostics, const SourceFile& file, s
     if (d.severity == Severity::Note && !groups.empty()) groups.back().push_back(&d);
     else groups.push_back({&d});
   }
-  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a[0]->span.begin < b[0]->span.begin; });
+  std::stable_sort(groups.begin(), groups.end(), [&](const auto& a, const auto& b) {
+    return sources.order_key(a[0]->span.begin) < sources.order_key(b[0]->span.begin);
+  });
   std::string out;
   std::size_t shown = 0;
   for (const auto& group : groups) {
     if (error_limit > 0 && shown == error_limit && group[0]->severity == Severity::Error) {
-      out += fmt::format("{}: fatal error: too many errors emitted, stopping now [-ferror-limit={}]\n", file.path(), error_limit);
+      out += fmt::format("{}: fatal error: too many errors emitted, stopping now [-ferror-limit={}]\n", sources.file(0).path(), error_limit);
       break;
     }
     shown += group[0]->severity == Severity::Error;
-    for (const Diagnostic* d : group) out += render(*d, file);
+    for (const Diagnostic* d : group) out += render(*d, sources);
   }
   if (diagnostics.error_count() > 0)
     out += fmt::format("{} error{} generated.\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s");

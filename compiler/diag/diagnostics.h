@@ -41,9 +41,13 @@ inline constexpr std::size_t kDefaultErrorLimit = 20;
 // Source lines longer than this are shown as a window around the caret.
 inline constexpr std::size_t kShownLineWidth = 160;
 
-// "file:line:col: error: message", the source line, and a caret under the span.
-std::string render(const Diagnostic& diagnostic, const SourceFile& file);
+// "file:line:col: error: message", the source line, and a caret under the
+// span; in an included file, clang's "In file included from" lines before it.
+std::string render(const Diagnostic& diagnostic, const SourceSet& sources);
 // In source order; after `error_limit` errors (0: no limit) the rest are only counted.
+std::string render_all(const Diagnostics& diagnostics, const SourceSet& sources, std::size_t error_limit = kDefaultErrorLimit);
+// The same for a compilation of one file.
+std::string render(const Diagnostic& diagnostic, const SourceFile& file);
 std::string render_all(const Diagnostics& diagnostics, const SourceFile& file, std::size_t error_limit = kDefaultErrorLimit);
 
 }  // namespace sdfc

@@ -28,4 +28,27 @@ std::string_view SourceFile::line_text(std::uint32_t line) const {
   return s;
 }
 
+SourceSet::SourceSet(SourceFile main) { add(std::move(main)); }
+
+std::size_t SourceSet::add(SourceFile file, std::optional<Span> included_at) {
+  // One past the previous file's end, so its end-of-file position stays its own.
+  std::uint32_t base = files_.empty() ? 0 : bases_.back() + static_cast<std::uint32_t>(files_.back()->text().size()) + 1;
+  files_.push_back(std::make_unique<SourceFile>(std::move(file)));
+  bases_.push_back(base);
+  included_at_.push_back(included_at);
+  return files_.size() - 1;
+}
+
+std::size_t SourceSet::file_at(std::uint32_t offset) const {
+  auto it = std::upper_bound(bases_.begin(), bases_.end(), offset);
+  return it == bases_.begin() ? 0 : static_cast<std::size_t>(it - bases_.begin()) - 1;
+}
+
+std::vector<std::uint32_t> SourceSet::order_key(std::uint32_t offset) const {
+  std::vector<std::uint32_t> key{offset};
+  for (std::size_t i = file_at(offset); i < included_at_.size() && included_at_[i]; i = file_at(included_at_[i]->begin))
+    key.insert(key.begin(), included_at_[i]->begin);
+  return key;
+}
+
 }  // namespace sdfc

@@ -109,7 +109,7 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
       int at = 0;
       for (const ir::ParamField& field : ir::op_info(n.op).params) {
         for (int i = 0; i < field.width; ++i, ++at)
-          if (field.positive && n.parameter[at] == ir::kNoParameter && n.params[at] * scale < smallest)
+          if (field.positive && n.live[at] == ir::kNotLive && n.params[at] * scale < smallest)
             smallest = n.params[at] * scale, name = field.name;
       }
       if (smallest < 10 * m.settings.epsilon)

@@ -1,5 +1,6 @@
 #include "ir/ir.h"
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 
@@ -21,7 +22,7 @@ std::size_t Module::NodeHash::operator()(const Node& n) const {
   mix(n.material);
   for (double p : n.params) mix(std::bit_cast<std::uint64_t>(p));
   for (NodeId o : n.operands) mix(o.index);
-  for (std::int8_t p : n.parameter) mix(static_cast<std::uint64_t>(p + 1));
+  for (ExprId e : n.live) mix(static_cast<std::uint64_t>(e + 1));
   return static_cast<std::size_t>(h);
 }
 
@@ -44,6 +45,7 @@ Module copy_without_nodes(const Module& m) {
   Module out;
   out.materials = m.materials;
   out.parameters = m.parameters;
+  out.exprs = m.exprs;
   out.lights = m.lights;
   out.camera = m.camera;
   out.settings = m.settings;
@@ -57,18 +59,33 @@ Module bind_parameters(const Module& m, const std::vector<double>& values) {
   out.parameters.clear();  // nothing is live any more
   out.rebind_nodes([&](Node& n) {
     for (int i = 0; i < kMaxParams; ++i)
-      if (n.parameter[i] != kNoParameter) {
-        n.params[i] *= values[static_cast<std::size_t>(n.parameter[i])];
-        n.parameter[i] = kNoParameter;
+      if (n.live[i] != kNotLive) {
+        n.params[i] *= evaluate(m.exprs, n.live[i], values);
+        n.live[i] = kNotLive;
       }
   });
   return out;
 }
 
-std::vector<double> extreme_parameter_values(const Module& m) {
-  std::vector<double> v;
-  for (const Parameter& p : m.parameters) v.push_back(std::abs(p.max) >= std::abs(p.min) ? p.max : p.min);
-  return v;
+Interval field_range(const Module& m, const Node& n, int i) {
+  if (n.live[i] == kNotLive) return {n.params[i], n.params[i]};
+  Interval r = range(m.exprs, n.live[i], m.parameters);
+  double a = r.low * n.params[i], b = r.high * n.params[i];
+  return {std::min(a, b), std::max(a, b)};
+}
+
+Module bind_at_extremes(const Module& m) {
+  Module out = m;
+  out.parameters.clear();
+  out.rebind_nodes([&](Node& n) {
+    for (int i = 0; i < kMaxParams; ++i)
+      if (n.live[i] != kNotLive) {
+        Interval r = field_range(m, n, i);
+        n.params[i] = std::abs(r.high) >= std::abs(r.low) ? r.high : r.low;
+        n.live[i] = kNotLive;
+      }
+  });
+  return out;
 }
 
 std::vector<bool> reachable_nodes(const Module& m) {
@@ -87,7 +104,7 @@ bool is_cheap_placed_primitive(const Module& m, NodeId id) {
   while (m.node(id).op == Op::Transform) {
     const Node& t = m.node(id);
     for (int i = 0; i < 9; ++i)
-      if (t.params[i] != (i % 4 == 0 ? 1 : 0) || t.parameter[i] != kNoParameter) return false;
+      if (t.params[i] != (i % 4 == 0 ? 1 : 0) || t.live[i] != kNotLive) return false;
     if (t.params[12] != 1) return false;
     id = t.operands[0];
   }

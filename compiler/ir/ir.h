@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "diag/source.h"
+#include "ir/live_expr.h"
 #include "ir/render_quality.h"
 
 namespace sdfc::ir {
@@ -92,29 +93,27 @@ constexpr double kHitSpacings = 16;
 // three squares and more. Checked where values combine (analysis/representable.h).
 constexpr double kLargestMagnitude = 1e18;
 
-constexpr std::int8_t kNoParameter = -1;
-
 struct Node {
   Op op = Op::Sphere;
   std::uint32_t material = 0;  // primitives only: index into Module::materials
   std::array<double, kMaxParams> params{};
-  // A live parameter drives params[i] when parameter[i] >= 0: its value is then
-  // (the parameter's value) × params[i], so the lowering's unit conversions
-  // (full size → half size, degrees → radians) stay factors.
-  std::array<std::int8_t, kMaxParams> parameter = filled_no_parameter();
+  // A live value drives params[i] when live[i] != kNotLive: its value is then
+  // (the expression Module::exprs[live[i]]) × params[i], so the lowering's unit
+  // conversions (full size → half size, degrees → radians) stay factors.
+  std::array<ExprId, kMaxParams> live = filled_not_live();
   std::array<NodeId, 2> operands{};
   friend bool operator==(const Node&, const Node&) = default;
 
   bool has_parameters() const {
-    for (std::int8_t p : parameter)
-      if (p != kNoParameter) return true;
+    for (ExprId e : live)
+      if (e != kNotLive) return true;
     return false;
   }
 
  private:
-  static constexpr std::array<std::int8_t, kMaxParams> filled_no_parameter() {
-    std::array<std::int8_t, kMaxParams> a{};
-    for (auto& p : a) p = kNoParameter;
+  static constexpr std::array<ExprId, kMaxParams> filled_not_live() {
+    std::array<ExprId, kMaxParams> a{};
+    for (auto& e : a) e = kNotLive;
     return a;
   }
 };
@@ -213,6 +212,7 @@ class Module {
   NodeId root;
   std::vector<Material> materials;
   std::vector<Parameter> parameters;  // slot i is the push constant params[i]
+  LiveExprs exprs;                    // what the nodes' live fields compute from the parameters
   std::vector<Light> lights;
   Camera camera;
   RenderSettings settings;
@@ -238,9 +238,12 @@ Module copy_without_nodes(const Module& m);
 // parameter's value from `values` (by slot) times the node's factor. Node ids
 // are kept, so per-node analyses of the result index the original.
 Module bind_parameters(const Module& m, const std::vector<double>& values);
-// Each parameter at whichever end of its range has the larger magnitude: the
-// conservative values for bounds and Lipschitz analyses.
-std::vector<double> extreme_parameter_values(const Module& m);
+// Every value node field i can take over the parameters' ranges (a
+// constant's interval is the constant).
+Interval field_range(const Module& m, const Node& n, int i);
+// Every live field at whichever end of its range has the larger magnitude:
+// the conservative values for the Lipschitz analyses.
+Module bind_at_extremes(const Module& m);
 
 // Which nodes the root reaches, by NodeId::index (all false without a root).
 // Operands precede users in the arena, so one backward sweep finds them.

@@ -12,14 +12,14 @@ namespace {
 std::string vec(const Vec3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
 
 // "name v" or "name x y z" for each parameter field, from the op table.
-std::string node_params(const Node& n) {
+std::string node_params(const Module& m, const Node& n) {
   std::string out;
   int at = 0;
   for (const ParamField& field : op_info(n.op).params) {
     out += fmt::format(" {}", field.name);
     for (int i = 0; i < field.width; ++i, ++at) {
-      if (n.parameter[at] == kNoParameter) out += fmt::format(" {}", n.params[at]);
-      else out += fmt::format(" param#{}*{}", n.parameter[at], n.params[at]);
+      if (n.live[at] == kNotLive) out += fmt::format(" {}", n.params[at]);
+      else out += fmt::format(" live({})*{}", describe(m.exprs, n.live[at], m.parameters), n.params[at]);
     }
   }
   return out;
@@ -60,7 +60,7 @@ std::string print(const Module& m) {
     const Node& n = m.nodes()[i];
     out += fmt::format("%{} = {}", i, op_name(n.op));
     for (int k = 0; k < operand_count(n.op); ++k) out += fmt::format(" %{}", n.operands[k].index);
-    out += node_params(n);
+    out += node_params(m, n);
     if (is_primitive(n.op)) out += fmt::format(" material #{}", n.material);
     out += '\n';
   }

@@ -23,6 +23,7 @@ class Verifier {
     settings();
     for (std::size_t i = 0; i < m_.materials.size(); ++i) material(i);
     for (std::size_t i = 0; i < m_.lights.size(); ++i) light(i);
+    live_expressions();
     for (std::uint32_t i = 0; i < m_.nodes().size(); ++i) node(i);
     if (!m_.root.valid() || m_.root.index >= m_.nodes().size()) fail("root is not a node");
     if (m_.materials.empty()) fail("no materials (the default material must exist)");
@@ -30,6 +31,20 @@ class Verifier {
   }
 
  private:
+  // Arguments precede users; a parameter exists; nothing constant is left unfolded
+  // at the root of an expression (a field would then hold the number itself).
+  void live_expressions() {
+    for (ExprId i = 0; i < static_cast<ExprId>(m_.exprs.size()); ++i) {
+      const Expr& e = m_.exprs.at(i);
+      for (int k = 0; k < expr_arity(e.op); ++k)
+        if (e.args[k] < 0 || e.args[k] >= i) fail(fmt::format("live#{}: argument {} does not precede it", i, k));
+      if (e.op == ExprOp::Parameter && (e.slot < 0 || static_cast<std::size_t>(e.slot) >= m_.parameters.size()))
+        fail(fmt::format("live#{}: parameter #{} does not exist", i, e.slot));
+    }
+  }
+  bool live_expression_valid(ExprId id) const {
+    return id >= 0 && static_cast<std::size_t>(id) < m_.exprs.size() && m_.exprs.at(id).op != ExprOp::Constant;
+  }
   void settings() {
     const RenderSettings& s = m_.settings;
     if (s.max_steps == 0) fail("max_steps is 0");
@@ -64,18 +79,17 @@ class Verifier {
     int at = 0;
     for (const ParamField& field : op_info(n.op).params)
       for (int c = 0; c < field.width; ++c, ++at) {
-        std::int8_t slot = n.parameter[at];
-        if (slot != kNoParameter && static_cast<std::size_t>(slot) >= m_.parameters.size()) {
-          fail(fmt::format("%{}: parameter #{} does not exist", i, slot));
+        ExprId live = n.live[at];
+        if (live != kNotLive && !live_expression_valid(live)) {
+          fail(fmt::format("%{}: live value #{} is not a valid expression of the parameters", i, live));
           continue;
         }
-        // A live value must be valid over the parameter's whole range.
-        double lo = slot == kNoParameter ? n.params[at] : n.params[at] * m_.parameters[slot].min;
-        double hi = slot == kNoParameter ? n.params[at] : n.params[at] * m_.parameters[slot].max;
-        if (field.positive && !(std::min(lo, hi) > 0)) fail(fmt::format("%{}: {} {} is not positive", i, field.name, n.params[at]));
+        // A live value must be valid over the parameters' whole ranges.
+        Interval r = field_range(m_, n, at);
+        if (field.positive && !(r.low > 0)) fail(fmt::format("%{}: {} {} is not positive", i, field.name, n.params[at]));
       }
     for (; at < kMaxParams; ++at)
-      if (n.params[at] != 0 || n.parameter[at] != kNoParameter) fail(fmt::format("%{}: parameter {} is unused but not 0", i, at));
+      if (n.params[at] != 0 || n.live[at] != kNotLive) fail(fmt::format("%{}: parameter {} is unused but not 0", i, at));
     const auto& p = n.params;
     switch (n.op) {
       case Op::Plane:

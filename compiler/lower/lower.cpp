@@ -16,6 +16,8 @@ namespace sdfc {
 namespace {
 
 const std::vector<std::string> kSceneKeywords = {"camera", "render", "material", "param", "directional_light", "point_light"};
+// Words that start something else: no shape, let or param may take them.
+const std::vector<std::string> kReservedWords = {"union", "intersect", "subtract", "shape", "let", "include", "group"};
 
 const std::vector<std::string>& object_keywords() {
   static const std::vector<std::string> keywords = [] {
@@ -26,7 +28,7 @@ const std::vector<std::string>& object_keywords() {
   return keywords;
 }
 
-bool is_object(const std::string& keyword) {
+bool is_built_in_object(const std::string& keyword) {
   const auto& k = object_keywords();
   return std::find(k.begin(), k.end(), keyword) != k.end();
 }
@@ -36,15 +38,17 @@ class Lowering {
   explicit Lowering(Diagnostics& diags) : diags_(diags) {}
 
   std::optional<ir::Module> run(const ast::File& file) {
-    scene_properties(file.properties);
     collect_parameters(file.blocks);
+    collect_lets(file.lets);
+    collect_shapes(file.shapes);
     collect_materials(file.blocks);
+    scene_properties(file.properties);
     std::vector<const ast::Block*> objects;
     for (const ast::Block& b : file.blocks) {
       if (is_object(b.keyword)) objects.push_back(&b);
       else scene_block(b);
     }
-    module_.root = combine_in_order(ir::NodeId{}, objects, kNoMaterial, "the scene");
+    module_.root = combine_in_order(ir::NodeId{}, objects, kNoMaterial, "the scene", scene_scope_);
     // After other errors (an unknown block may be a misspelt object) this would only add noise.
     if (objects.empty() && !diags_.has_errors())
       diags_.error(Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
@@ -82,8 +86,74 @@ class Lowering {
                                                 name, reflect * light, ir::kLargestMagnitude));
   }
 
+  bool is_object(const std::string& keyword) const { return is_built_in_object(keyword) || shapes_.count(keyword); }
+
+  // A reader of `props` whose expressions see `scope`.
+  PropertyReader reader(const std::vector<ast::Property>& props, std::string context, const Scope& scope) {
+    return PropertyReader(props, std::move(context), diags_, &scope, &evaluator_);
+  }
+
+  // A name for a let, a param or a shape: not a built-in word, not taken.
+  bool check_new_name(const std::string& name, Span at, std::string_view what) {
+    if (is_builtin_name(name) || std::find(kReservedWords.begin(), kReservedWords.end(), name) != kReservedWords.end()) {
+      diags_.error(at, fmt::format("'{}' is a built-in name; choose another name for this {}", name, what));
+      return false;
+    }
+    if (std::optional<Span> first = scene_scope_.defined_here(name)) {
+      diags_.error(at, fmt::format("'{}' is already defined", name));
+      diags_.note(*first, "first defined here");
+      return false;
+    }
+    return true;
+  }
+
+  // `let NAME = value`: in source order, each seeing the params and the lets before it.
+  void collect_lets(const std::vector<ast::Let>& lets) {
+    for (const ast::Let& l : lets) {
+      if (!check_new_name(l.name, l.name_span, "let")) continue;
+      Components value;
+      bool ok = !l.values.empty();
+      for (const ast::Value& v : l.values) {
+        std::optional<Components> c = evaluator_.evaluate(v, scene_scope_);
+        if (c) value.insert(value.end(), c->begin(), c->end());
+        ok = ok && c;
+      }
+      if (ok && value.size() != 1 && value.size() != 3) {
+        diags_.error(l.span, fmt::format("'let {}' is {} numbers; a let is one number or a vector of three", l.name, value.size()));
+        ok = false;
+      }
+      // A let that failed is still bound (to 0), so its uses do not add "unknown name" errors.
+      if (!ok) value.assign(value.size() == 3 ? 3 : 1, ir::LiveValue{});
+      scene_scope_.bind(l.name, value, l.name_span);
+    }
+  }
+
+  void collect_shapes(const std::vector<ast::Shape>& shapes) {
+    for (const ast::Shape& sh : shapes) {
+      if (is_built_in_object(sh.name) || std::find(kSceneKeywords.begin(), kSceneKeywords.end(), sh.name) != kSceneKeywords.end()) {
+        diags_.error(sh.name_span, fmt::format("'{}' is a built-in block; choose another name for this shape", sh.name));
+        continue;
+      }
+      if (!check_new_name(sh.name, sh.name_span, "shape")) continue;
+      if (auto it = shapes_.find(sh.name); it != shapes_.end()) {
+        diags_.error(sh.name_span, fmt::format("shape '{}' is defined more than once", sh.name));
+        diags_.note(it->second->name_span, "first defined here");
+        continue;
+      }
+      for (std::size_t i = 0; i < sh.arguments.size(); ++i) {
+        const ast::ShapeArgument& a = sh.arguments[i];
+        if (is_builtin_name(a.name) || is_object_property(a.name))
+          diags_.error(a.name_span, fmt::format("'{}' cannot name an argument: it is {} of every object", a.name,
+                                                is_builtin_name(a.name) ? "a built-in name" : "a property"));
+        for (std::size_t j = 0; j < i; ++j)
+          if (sh.arguments[j].name == a.name) diags_.error(a.name_span, fmt::format("shape '{}' has two arguments named '{}'", sh.name, a.name));
+      }
+      shapes_[sh.name] = &sh;
+    }
+  }
+
   void scene_properties(const std::vector<ast::Property>& props) {
-    PropertyReader r(props, "the scene", diags_);
+    PropertyReader r = reader(props, "the scene", scene_scope_);
     module_.ambient = r.vec3("ambient", module_.ambient, Constraint::NonNegative, true);
     r.finish();
   }
@@ -119,7 +189,7 @@ class Lowering {
   void camera(const ast::Block& b) {
     if (seen_camera_) diags_.error(b.keyword_span, "the scene has more than one camera");
     seen_camera_ = true;
-    PropertyReader r(b.properties, "camera", diags_);
+    PropertyReader r = reader(b.properties, "camera", scene_scope_);
     ir::Camera& c = module_.camera;
     c.position = r.vec3("position", c.position);
     c.target = r.vec3("target", c.target);
@@ -138,7 +208,7 @@ class Lowering {
   }
 
   void render(const ast::Block& b) {
-    PropertyReader r(b.properties, "render", diags_);
+    PropertyReader r = reader(b.properties, "render", scene_scope_);
     ir::RenderSettings& s = module_.settings;
     // The preset first: the knobs set beside it override its values.
     ir::apply_preset(s, static_cast<ir::Quality>(r.choice("quality", static_cast<std::size_t>(s.quality), ir::kQualityNames)));
@@ -174,7 +244,7 @@ class Lowering {
       return;
     }
     ir::Light l;
-    PropertyReader r(b.properties, b.keyword, diags_);
+    PropertyReader r = reader(b.properties, b.keyword, scene_scope_);
     if (b.keyword == "directional_light") {
       l.kind = ir::LightKind::Directional;
       l.direction = normalize(r.vec3("direction", {-0.5, -1, 0.5}, Constraint::NonZero));
@@ -211,11 +281,14 @@ class Lowering {
         diags_.error(b.label_span, fmt::format("parameter '{}' is declared more than once", b.label));
         continue;
       }
+      if (!check_new_name(b.label, b.label_span, "parameter")) continue;
       if (module_.parameters.size() == ir::kMaxParameters) {
         diags_.error(b.label_span, fmt::format("a scene can have at most {} parameters", ir::kMaxParameters));
         continue;
       }
-      PropertyReader r(b.properties, fmt::format("parameter '{}'", b.label), diags_);
+      // Its range is constant: expressions of numbers and pi, nothing live.
+      const Scope no_names;
+      PropertyReader r = reader(b.properties, fmt::format("parameter '{}'", b.label), no_names);
       ir::Parameter p;
       p.name = b.label;
       p.value = r.number("default", 0);
@@ -227,6 +300,8 @@ class Lowering {
       else if (!(p.min <= p.value && p.value <= p.max))
         diags_.error(b.keyword_span, fmt::format("parameter '{}': default {} is outside [{}, {}]", b.label, p.value, p.min, p.max));
       module_.parameters.push_back(p);
+      const auto slot = static_cast<std::int32_t>(module_.parameters.size() - 1);
+      scene_scope_.bind(p.name, {ir::parameter_value(module_.exprs, slot)}, b.label_span);
     }
   }
 
@@ -243,7 +318,7 @@ class Lowering {
         diags_.note(it->second.label_span, "first defined here");
         continue;
       }
-      PropertyReader r(b.properties, fmt::format("material '{}'", b.label), diags_);
+      PropertyReader r = reader(b.properties, fmt::format("material '{}'", b.label), scene_scope_);
       ir::Material m;
       m.name = b.label;
       m.diffuse = r.vec3("diffuse", m.diffuse, Constraint::NonNegative, true);
@@ -276,9 +351,9 @@ class Lowering {
   // Left fold in source order: acc = op_i(acc, object_i). This is the seed's
   // parent–child rule: a node's children join it first, then the result joins its siblings.
   ir::NodeId combine_in_order(ir::NodeId acc, const std::vector<const ast::Block*>& objects, std::uint32_t material,
-                              std::string_view where) {
+                              std::string_view where, const Scope& scope) {
     for (const ast::Block* child : objects) {
-      auto [shape, blend] = object(*child, material);
+      auto [shape, blend] = object(*child, material, scope);
       ast::Combine how = child->combine.value_or(ast::Combine::Union);
       if (!acc.valid()) {
         if (how != ast::Combine::Union)
@@ -332,17 +407,22 @@ class Lowering {
     Blend blend;  // how it joins the shape before it
   };
 
-  LoweredObject object(const ast::Block& b, std::uint32_t inherited_material) {
+  // An object: a primitive, a group, a shape's body or an instance of a
+  // shape, with its transform, modifiers and material, and its children.
+  LoweredObject object(const ast::Block& b, std::uint32_t inherited_material, const Scope& scope) {
     if (++object_count_ > ir::kMaxObjects) {
       if (object_count_ == ir::kMaxObjects + 1)
         diags_.error(b.keyword_span, fmt::format("a scene can have at most {} objects (groups included)", ir::kMaxObjects));
       return {};
     }
-    PropertyReader r(b.properties, fmt::format("'{}'", b.keyword), diags_);
-    r.use_parameters(&module_.parameters);
-    std::array<Scalar, 3> moving = live_position(r);
-    bool live = std::any_of(moving.begin(), moving.end(), [](const Scalar& s) { return s.parameter != ir::kNoParameter; });
-    ir::Vec3 position = live ? ir::Vec3{} : r.vec3("position", {});
+    const bool body = b.keyword == "shape";  // a shape's own block, lowered for one instance
+    auto shape_it = body ? shapes_.end() : shapes_.find(b.keyword);
+    const ast::Shape* instance_of = shape_it == shapes_.end() ? nullptr : shape_it->second;
+    PropertyReader r = reader(b.properties, body ? fmt::format("shape '{}'", b.label) : fmt::format("'{}'", b.keyword), scope);
+    // A shape's body sees the scene's names and its arguments, never the caller's.
+    Scope arguments(&scene_scope_);
+    if (instance_of && !bind_arguments(*instance_of, r, scope, arguments, b.keyword_span)) return {};
+    std::array<Scalar, 3> position = r.live_vec3("position", {});
     ir::Vec3 rotate = r.vec3("rotate", {});
     ir::Vec3 scale = r.vec3("scale", {1, 1, 1}, Constraint::Positive, true);
     Modifiers modifiers = read_modifiers(r, diags_);
@@ -356,7 +436,7 @@ class Lowering {
         diags_.error(m->span, fmt::format("unknown material '{}'{}", m->name, did_you_mean(m->name, names)));
       }
     }
-    ir::NodeId own = primitive(b, r, material);
+    ir::NodeId own = instance_of ? instance(*instance_of, b, arguments, material) : primitive(b, r, material);
     r.finish();
 
     std::vector<const ast::Block*> children;
@@ -370,62 +450,71 @@ class Lowering {
         diags_.error(child.keyword_span, fmt::format("'{}' cannot appear inside an object", child.keyword));
       }
     }
-    ir::NodeId shape = combine_in_order(own, children, material, fmt::format("this '{}'", b.keyword));
-    if (b.keyword == "group" && children.empty() && !refused) diags_.error(b.keyword_span, "a group needs at least one object inside it");
+    ir::NodeId shape = combine_in_order(own, children, material, fmt::format("this '{}'", b.keyword), scope);
+    if ((b.keyword == "group" || body) && children.empty() && !refused)
+      diags_.error(b.keyword_span, body ? fmt::format("shape '{}' needs at least one object inside it", b.label)
+                                        : std::string("a group needs at least one object inside it"));
     if (!shape.valid()) return {shape, modifiers.blend};
     // Modifiers, like the transform, act on the object together with its children.
     shape = apply_modifiers(module_, shape, modifiers);
-    if (live) {
-      if (rotate != ir::Vec3{} || scale != ir::Vec3{1, 1, 1}) {
-        diags_.error(r.find("position")->span, "a position driven by a parameter needs an object without 'rotate' or 'scale' "
-                                                "(put the object in a group that moves)");
-        return {shape, modifiers.blend};
-      }
-      return {translated(shape, moving, b.span), modifiers.blend};
-    }
     return {transformed(shape, position, rotate, scale, b.span), modifiers.blend};
   }
 
-  // `position x y z` where any of the three may name a parameter; empty
-  // (all constants) otherwise, and then the plain vec3 reader takes over.
-  std::array<Scalar, 3> live_position(PropertyReader& r) {
-    const ast::Property* p = r.find("position");
-    std::array<Scalar, 3> out{};
-    if (!p || p->values.size() != 3) return out;
-    bool any_name = false;
-    for (const ast::Value& v : p->values) any_name |= v.kind == ast::Value::Kind::Name;
-    if (!any_name) return out;
-    r.take_raw("position");
-    for (int i = 0; i < 3; ++i) {
-      const ast::Value& v = p->values[i];
-      if (v.kind == ast::Value::Kind::Number) {
-        out[i] = {v.number};
+  // The instance's values for the shape's arguments (each a property of the
+  // instance, evaluated where the instance is written), else their defaults.
+  bool bind_arguments(const ast::Shape& sh, PropertyReader& r, const Scope& caller, Scope& arguments, Span use) {
+    bool ok = true;
+    for (const ast::ShapeArgument& a : sh.arguments) {
+      const ast::Property* given = r.take_raw(a.name);
+      const std::vector<ast::Value>* values = given ? &given->values : a.default_values.empty() ? nullptr : &a.default_values;
+      if (!values) {
+        diags_.error(use,
+                     fmt::format("shape '{}' needs a value for '{}' (it has no default)", sh.name, a.name));
+        diags_.note(a.name_span, fmt::format("'{}' is declared here", a.name));
+        ok = false;
         continue;
       }
-      auto it = std::find_if(module_.parameters.begin(), module_.parameters.end(), [&](const ir::Parameter& q) { return q.name == v.name; });
-      if (it == module_.parameters.end()) {
-        diags_.error(v.span, fmt::format("'position' expects numbers or parameters, found the name '{}'", v.name));
-        return {};
+      // Defaults see the scene and the arguments before them.
+      const Scope& where = given ? caller : arguments;
+      Components value;
+      bool good = !values->empty();
+      for (const ast::Value& v : *values) {
+        std::optional<Components> c = evaluator_.evaluate(v, where);
+        if (c) value.insert(value.end(), c->begin(), c->end());
+        good = good && c;
       }
-      out[i] = {it->value, static_cast<std::int8_t>(it - module_.parameters.begin())};
+      if (good && value.size() != 1 && value.size() != 3) {
+        diags_.error(given ? given->span : a.name_span, fmt::format("'{}' is {} numbers; an argument is one number or a vector of three",
+                                                                   a.name, value.size()));
+        good = false;
+      }
+      if (!good) {
+        ok = false;
+        continue;
+      }
+      arguments.bind(a.name, value, a.name_span);
     }
-    return out;
+    return ok;
   }
 
-  // A translation whose components may be live: local = p - position.
-  ir::NodeId translated(ir::NodeId child, const std::array<Scalar, 3>& position, Span span) {
-    ir::Node n;
-    n.op = ir::Op::Transform;
-    n.params[0] = n.params[4] = n.params[8] = 1;
-    for (int i = 0; i < 3; ++i) set_param(n, 9 + i, position[i], -1);
-    n.params[12] = 1;
-    n.operands[0] = child;
-    return module_.add(n, span);
+  // The shape's body for this instance; recursion is an error with the chain of uses.
+  ir::NodeId instance(const ast::Shape& sh, const ast::Block& use, const Scope& arguments, std::uint32_t material) {
+    if (std::find(active_shapes_.begin(), active_shapes_.end(), &sh) != active_shapes_.end()) {
+      diags_.error(use.keyword_span, fmt::format("shape '{}' uses itself (shapes cannot be recursive)", sh.name));
+      for (auto it = active_shapes_.rbegin(); it != active_shapes_.rend(); ++it)
+        diags_.note((*it)->name_span, fmt::format("inside shape '{}'", (*it)->name));
+      return {};
+    }
+    active_shapes_.push_back(&sh);
+    --object_count_;  // the body is the instance itself, not one more object
+    ir::NodeId shape = object(sh.body, material, arguments).shape;
+    active_shapes_.pop_back();
+    return shape;
   }
 
   ir::NodeId primitive(const ast::Block& b, PropertyReader& r, std::uint32_t& material) {
     ir::Node n;
-    if (!lower_primitive(b.keyword, r, n)) return {};  // a group
+    if (!lower_primitive(b.keyword, r, n)) return {};  // a group or a shape's body
     if (material == kNoMaterial) material = default_material_index();
     n.material = material;
     return module_.add(n, b.keyword_span);
@@ -433,20 +522,30 @@ class Lowering {
 
   // world = position + R (S local), so local = S⁻¹ Rᵀ (p - position). The
   // distance is scaled by the smallest scale: exact for a uniform scale, a
-  // conservative bound for a non-uniform one.
-  ir::NodeId transformed(ir::NodeId child, const ir::Vec3& position, const ir::Vec3& rotate_degrees, const ir::Vec3& scale,
-                         Span span) {
-    if (position == ir::Vec3{} && rotate_degrees == ir::Vec3{} && scale == ir::Vec3{1, 1, 1}) return child;
+  // conservative bound for a non-uniform one. A live position stays an
+  // expression: each offset component is linear in it.
+  ir::NodeId transformed(ir::NodeId child, const std::array<Scalar, 3>& position, const ir::Vec3& rotate_degrees,
+                         const ir::Vec3& scale, Span span) {
+    const bool live = std::any_of(position.begin(), position.end(), [](const Scalar& s) { return s.is_live(); });
+    const ir::Vec3 fixed{position[0].value, position[1].value, position[2].value};
+    if (!live && fixed == ir::Vec3{} && rotate_degrees == ir::Vec3{} && scale == ir::Vec3{1, 1, 1}) return child;
     Mat3 rt = transpose(rotation_xyz_degrees(rotate_degrees));
     const double inv[3] = {1 / scale.x, 1 / scale.y, 1 / scale.z};
     Mat3 linear = rt;
     for (int row = 0; row < 3; ++row)
       for (int col = 0; col < 3; ++col) linear[row * 3 + col] *= inv[row];
-    ir::Vec3 offset = mat_vec(linear, position);
     ir::Node n;
     n.op = ir::Op::Transform;
     for (int i = 0; i < 9; ++i) n.params[i] = linear[i];
-    n.params[9] = -offset.x, n.params[10] = -offset.y, n.params[11] = -offset.z;
+    for (int row = 0; row < 3; ++row) {
+      ir::LiveValue offset{0};
+      for (int col = 0; col < 3; ++col) {
+        const ir::LiveValue term[2] = {{-linear[row * 3 + col]}, position[col].as_live_value()};
+        const ir::LiveValue sum[2] = {offset, ir::fold(module_.exprs, ir::ExprOp::Mul, term)};
+        offset = ir::fold(module_.exprs, ir::ExprOp::Add, sum);
+      }
+      set_param(n, 9 + row, offset.live() ? Scalar{0, offset.expr} : Scalar{offset.constant});
+    }
     n.params[12] = std::min({scale.x, scale.y, scale.z});
     for (double p : n.params)
       if (!std::isfinite(p)) {
@@ -464,6 +563,10 @@ class Lowering {
   std::uint32_t default_index_ = kNoMaterial;
   bool seen_camera_ = false;
   std::size_t object_count_ = 0;
+  ExpressionEvaluator evaluator_{module_, diags_};
+  Scope scene_scope_;  // params, then lets, in source order
+  std::map<std::string, const ast::Shape*> shapes_;  // ordered: deterministic output
+  std::vector<const ast::Shape*> active_shapes_;     // the instances being lowered, outermost first
   bool lights_refused_ = false;
 };
 

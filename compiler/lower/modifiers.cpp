@@ -1,5 +1,6 @@
 #include "lower/modifiers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -76,11 +77,11 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
   // it, displace its surface, then repeat and mirror the result.
   if (ir::Vec3 h = r.vec3("elongate", {}, Constraint::NonNegative); h != ir::Vec3{})
     push(m, ir::Op::Elongate, {h.x, h.y, h.z}, property_span(r, "elongate"));
-  if (Scalar radius = r.scalar("round", 0, Constraint::NonNegative); radius.value > 0 || radius.parameter != ir::kNoParameter)
+  if (Scalar radius = r.scalar("round", 0, Constraint::NonNegative); radius.value > 0 || radius.is_live())
     push_live(m, ir::Op::Round, radius, property_span(r, "round"));
   // Each thickness hollows the previous result again: 'onion 0.2 0.05' nests.
   for (double t : r.positive_numbers("onion")) push(m, ir::Op::Onion, {t}, property_span(r, "onion"));
-  if (Scalar degrees = r.scalar("bend", 0); degrees.value != 0 || degrees.parameter != ir::kNoParameter)
+  if (Scalar degrees = r.scalar("bend", 0); degrees.value != 0 || degrees.is_live())
     push_live(m, ir::Op::Bend, degrees, property_span(r, "bend"), kRadiansPerDegree);
   if (auto twist = r.number_and_axis("twist", 1); twist && twist->number != 0)
     push(m, ir::Op::Twist, {twist->number * kRadiansPerDegree, static_cast<double>(twist->axis)}, property_span(r, "twist"));
@@ -107,6 +108,12 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
   if (auto axes = r.axes("mirror"); axes != ir::Vec3{})
     push(m, ir::Op::Mirror, {axes.x, axes.y, axes.z}, property_span(r, "mirror"));
   return m;
+}
+
+bool is_object_property(std::string_view name) {
+  static constexpr std::string_view kNames[] = {"position", "rotate", "scale", "material", "blend", "elongate", "round", "onion",
+                                                "bend", "twist", "displace", "repeat", "repeat_count", "mirror"};
+  return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
 }
 
 ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers) {

@@ -31,6 +31,10 @@ struct Modifiers {
 // repeat_count and mirror. Reports bad values through the reader.
 Modifiers read_modifiers(PropertyReader& reader, Diagnostics& diagnostics);
 
+// A property every object has (its transform, material, blend and the
+// modifiers above), which a shape's argument therefore cannot be named.
+bool is_object_property(std::string_view name);
+
 // Wraps `shape` in the modifiers, innermost first.
 ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers);
 

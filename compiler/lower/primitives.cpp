@@ -1,6 +1,7 @@
 #include "lower/primitives.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -18,8 +19,17 @@ struct PrimitiveSyntax {
   Reader read;
 };
 
-// Sphere and torus sizes may be live parameters: their formulas use them as given.
+// A size that is the only one of its primitive, or that bounds no other
+// property, may be live (an expression of params): its formula takes it as
+// given, or by a factor. Sizes that bound another property (a rounding by the
+// size it rounds) stay constants, so that bound holds.
 void sphere(PropertyReader& r, ir::Node& n) { set_param(n, 0, r.scalar("radius", 1, Constraint::Positive)); }
+
+// `size` as half extents, each component possibly live.
+void live_half_size(PropertyReader& r, ir::Node& n, ir::Vec3 fallback) {
+  std::array<Scalar, 3> size = r.live_vec3("size", fallback, Constraint::Positive, true);
+  for (int i = 0; i < 3; ++i) set_param(n, i, size[i], 0.5);
+}
 
 // `size` is the full extent along each axis; the IR holds half extents. Returns `size`.
 ir::Vec3 half_size(PropertyReader& r, ir::Node& n, ir::Vec3 fallback = {1, 1, 1}) {
@@ -28,7 +38,7 @@ ir::Vec3 half_size(PropertyReader& r, ir::Node& n, ir::Vec3 fallback = {1, 1, 1}
   return size;
 }
 
-void box(PropertyReader& r, ir::Node& n) { half_size(r, n); }
+void box(PropertyReader& r, ir::Node& n) { live_half_size(r, n, {1, 1, 1}); }
 
 void torus(PropertyReader& r, ir::Node& n) {
   set_param(n, 0, r.scalar("radius", 1, Constraint::Positive));
@@ -78,11 +88,11 @@ void link(PropertyReader& r, ir::Node& n) {
   n.params[2] = tube(r, radius);
 }
 
-void infinite_cylinder(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("radius", 0.5, Constraint::Positive); }
+void infinite_cylinder(PropertyReader& r, ir::Node& n) { set_param(n, 0, r.scalar("radius", 0.5, Constraint::Positive)); }
 
 void cylinder(PropertyReader& r, ir::Node& n) {
-  n.params[0] = r.number("radius", 0.5, Constraint::Positive);
-  n.params[1] = r.number("height", 1, Constraint::Positive) / 2;
+  set_param(n, 0, r.scalar("radius", 0.5, Constraint::Positive));
+  set_param(n, 1, r.scalar("height", 1, Constraint::Positive), 0.5);
 }
 
 void rounded_cylinder(PropertyReader& r, ir::Node& n) {
@@ -94,8 +104,8 @@ void rounded_cylinder(PropertyReader& r, ir::Node& n) {
 }
 
 void cone(PropertyReader& r, ir::Node& n) {
-  n.params[0] = r.number("radius", 0.5, Constraint::Positive);
-  n.params[1] = r.number("height", 1, Constraint::Positive);
+  set_param(n, 0, r.scalar("radius", 0.5, Constraint::Positive));
+  set_param(n, 1, r.scalar("height", 1, Constraint::Positive));
 }
 
 // Either end may be a point, not both (that is a line, with no inside).
@@ -119,8 +129,8 @@ void round_cone(PropertyReader& r, ir::Node& n) {
 
 // `radius` is from the axis to a corner; the formulas want the apothem (to a side's middle).
 void prism(PropertyReader& r, ir::Node& n, double apothem_per_radius) {
-  n.params[0] = r.number("radius", 0.5, Constraint::Positive) * apothem_per_radius;
-  n.params[1] = r.number("height", 1, Constraint::Positive) / 2;
+  set_param(n, 0, r.scalar("radius", 0.5, Constraint::Positive), apothem_per_radius);
+  set_param(n, 1, r.scalar("height", 1, Constraint::Positive), 0.5);
 }
 void hex_prism(PropertyReader& r, ir::Node& n) { prism(r, n, std::sqrt(3.0) / 2); }
 void tri_prism(PropertyReader& r, ir::Node& n) { prism(r, n, 0.5); }
@@ -132,9 +142,9 @@ void capsule(PropertyReader& r, ir::Node& n) {
   n.params[0] = height / 2 - radius, n.params[1] = radius;
 }
 
-void ellipsoid(PropertyReader& r, ir::Node& n) { half_size(r, n, {1, 0.5, 0.75}); }
+void ellipsoid(PropertyReader& r, ir::Node& n) { live_half_size(r, n, {1, 0.5, 0.75}); }
 
-void octahedron(PropertyReader& r, ir::Node& n) { n.params[0] = r.number("size", 1, Constraint::Positive) / 2; }
+void octahedron(PropertyReader& r, ir::Node& n) { set_param(n, 0, r.scalar("size", 1, Constraint::Positive), 0.5); }
 
 void pyramid(PropertyReader& r, ir::Node& n) {
   double base = r.number("size", 1, Constraint::Positive);

@@ -26,7 +26,11 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string describe_value(const ast::Value& v) {
-  return v.kind == ast::Value::Kind::Number ? fmt::format("the number {}", v.number) : fmt::format("the name '{}'", v.name);
+  switch (v.kind) {
+    case ast::Value::Kind::Number: return fmt::format("the number {}", v.number);
+    case ast::Value::Kind::Name: return fmt::format("the name '{}'", v.name);
+    default: return "an expression";
+  }
 }
 
 }  // namespace
@@ -49,8 +53,9 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   return s.empty() ? "" : fmt::format("; did you mean '{}'?", s);
 }
 
-PropertyReader::PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics)
-    : props_(properties), context_(std::move(context)), diags_(diagnostics) {}
+PropertyReader::PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics,
+                               const Scope* scope, ExpressionEvaluator* evaluator)
+    : props_(properties), context_(std::move(context)), diags_(diagnostics), scope_(scope), evaluator_(evaluator) {}
 
 const ast::Property* PropertyReader::find(std::string_view name) const {
   for (const ast::Property& p : props_)
@@ -80,127 +85,234 @@ bool PropertyReader::arity(const ast::Property& p, std::size_t want, std::string
 }
 
 void set_param(ir::Node& node, int i, const Scalar& s, double factor) {
-  node.parameter[i] = s.parameter;
-  node.params[i] = s.parameter == ir::kNoParameter ? s.value * factor : factor;
+  node.live[i] = s.live;
+  node.params[i] = s.is_live() ? factor : s.value * factor;
 }
 
-Scalar PropertyReader::scalar(std::string_view name, double fallback, Constraint constraint) {
-  const ast::Property* p = find(name);
-  if (p && parameters_ && p->values.size() == 1 && p->values[0].kind == ast::Value::Kind::Name) {
-    take(name);
-    const ast::Value& v = p->values[0];
-    for (std::size_t slot = 0; slot < parameters_->size(); ++slot) {
-      const ir::Parameter& param = (*parameters_)[slot];
-      if (param.name != v.name) continue;
-      bool ok = true;
-      for (double end : {param.min, param.max}) {
-        if (constraint == Constraint::Positive && !(end > 0)) ok = false;
-        if (constraint == Constraint::NonNegative && !(end >= 0)) ok = false;
-        if (constraint == Constraint::NonZero && end == 0) ok = false;
-      }
-      if (!ok) {
-        diags_.error(v.span, fmt::format("parameter '{}' can take values in [{}, {}], which '{}' does not allow", param.name,
-                                         param.min, param.max, name));
-        return {fallback};
-      }
-      return {param.value, static_cast<std::int8_t>(slot)};
+std::optional<std::vector<PropertyReader::Component>> PropertyReader::components(const ast::Property& p) {
+  std::vector<Component> out;
+  bool ok = true;
+  for (const ast::Value& v : p.values) {
+    if (v.kind == ast::Value::Kind::Number) {
+      out.push_back({{v.number}, v.span});
+      continue;
     }
-    diags_.error(v.span, fmt::format("'{}' expects a number or a parameter, found the name '{}'", name, v.name));
-    return {fallback};
+    if (!evaluator_ || !scope_) {
+      diags_.error(v.span, fmt::format("'{}' expects a number, found {}", p.name, describe_value(v)));
+      ok = false;
+      continue;
+    }
+    if (v.kind == ast::Value::Kind::Name && !scope_->find(v.name) && !is_builtin_name(v.name)) {
+      diags_.error(v.span, fmt::format("'{}' expects a number, found the unknown name '{}'{}", p.name, v.name,
+                                       did_you_mean(v.name, scope_->names())));
+      ok = false;
+      continue;
+    }
+    std::optional<Components> c = evaluator_->evaluate(v, *scope_);
+    if (!c) {
+      ok = false;
+      continue;
+    }
+    for (const ir::LiveValue& x : *c) out.push_back({x, v.span});
   }
-  return {number(name, fallback, constraint)};
+  if (!ok) return std::nullopt;
+  return out;
 }
 
-bool PropertyReader::check_number(const ast::Value& v, std::string_view property, Constraint c) {
-  if (v.kind == ast::Value::Kind::Name && parameters_) {
-    for (const ir::Parameter& param : *parameters_)
-      if (param.name == v.name) {
-        diags_.error(v.span, fmt::format("parameter '{}' cannot drive '{}': this value is baked into the shader", v.name, property));
-        return false;
-      }
+std::optional<std::vector<PropertyReader::Component>> PropertyReader::exactly(const ast::Property& p, std::size_t want,
+                                                                               std::string_view what) {
+  // Each value is at least one number: too many values are too many numbers,
+  // and most likely the next property on the same line (said by arity()).
+  if (p.values.size() > want) {
+    arity(p, want, what);
+    return std::nullopt;
   }
-  if (v.kind != ast::Value::Kind::Number) {
-    diags_.error(v.span, fmt::format("'{}' expects a number, found {}", property, describe_value(v)));
-    return false;
+  std::optional<std::vector<Component>> c = components(p);
+  if (!c) return std::nullopt;
+  if (c->size() == want) return c;
+  if (p.values.size() == 1 && c->size() == 3) {
+    diags_.error(p.values[0].span, fmt::format("'{}' takes {}, but this is a vector", p.name, what));
+    return std::nullopt;
   }
+  if (p.values.size() == want) {  // the count is right, but some value was a vector
+    diags_.error(Span::cover(p.values.front().span, p.values.back().span),
+                 fmt::format("'{}' takes {}, but {} numbers were given (a vector counts as three)", p.name, what, c->size()));
+    return std::nullopt;
+  }
+  arity(p, want, what);
+  return std::nullopt;
+}
+
+bool PropertyReader::check_constant(double v, Span at, std::string_view property, Constraint c) {
   // Every value ends up in a 32-bit float on the GPU: keep far from its limits.
-  if (std::abs(v.number) > 1e30) {
-    diags_.error(v.span, fmt::format("'{}' value {} is too large (the GPU computes in 32-bit floats; keep |value| <= 1e30)", property, v.number));
+  if (std::abs(v) > 1e30) {
+    diags_.error(at, fmt::format("'{}' value {} is too large (the GPU computes in 32-bit floats; keep |value| <= 1e30)", property, v));
     return false;
   }
   const char* problem = nullptr;
   switch (c) {
     case Constraint::Any: break;
     case Constraint::Positive:
-      if (!(v.number > 0)) problem = "must be greater than 0";
-      else if (v.number < 1e-30) problem = "is too small for the GPU's 32-bit floats (keep it >= 1e-30)";
+      if (!(v > 0)) problem = "must be greater than 0";
+      else if (v < 1e-30) problem = "is too small for the GPU's 32-bit floats (keep it >= 1e-30)";
       break;
-    case Constraint::NonNegative: if (!(v.number >= 0)) problem = "must not be negative"; break;
-    case Constraint::NonZero: if (v.number == 0) problem = "must not be 0"; break;
+    case Constraint::NonNegative: if (!(v >= 0)) problem = "must not be negative"; break;
+    case Constraint::NonZero: if (v == 0) problem = "must not be 0"; break;
   }
   if (problem) {
-    diags_.error(v.span, fmt::format("'{}' {} (got {})", property, problem, v.number));
+    diags_.error(at, fmt::format("'{}' {} (got {})", property, problem, v));
     return false;
   }
   return true;
 }
 
+std::optional<double> PropertyReader::constant(const Component& c, std::string_view property, Constraint constraint) {
+  if (c.value.live()) {
+    diags_.error(c.span, fmt::format("parameter '{}' cannot drive '{}': this value is baked into the shader",
+                                     evaluator_->parameter_name(c.value), property));
+    return std::nullopt;
+  }
+  if (!check_constant(c.value.constant, c.span, property, constraint)) return std::nullopt;
+  return c.value.constant;
+}
+
+std::optional<Scalar> PropertyReader::live(const Component& c, std::string_view property, Constraint constraint) {
+  if (!c.value.live()) {
+    if (!check_constant(c.value.constant, c.span, property, constraint)) return std::nullopt;
+    return Scalar{c.value.constant};
+  }
+  // Valid for every value in range, so the shader never sees a bad one.
+  const ir::Interval r = evaluator_->range(c.value);
+  bool ok = std::abs(r.low) <= 1e30 && std::abs(r.high) <= 1e30;
+  for (double end : {r.low, r.high}) {
+    if (constraint == Constraint::Positive && !(end > 0)) ok = false;
+    if (constraint == Constraint::NonNegative && !(end >= 0)) ok = false;
+    if (constraint == Constraint::NonZero && r.contains(0)) ok = false;
+  }
+  if (!ok) {
+    std::string name = evaluator_->parameter_name(c.value);
+    std::string what = evaluator_->describe(c.value);
+    diags_.error(c.span, what == name ? fmt::format("parameter '{}' can take values in [{}, {}], which '{}' does not allow", name,
+                                                    r.low, r.high, property)
+                                      : fmt::format("'{}' can take values in [{}, {}] as parameter '{}' varies, which '{}' does not allow",
+                                                    what, r.low, r.high, name, property));
+    return std::nullopt;
+  }
+  return Scalar{evaluator_->default_value(c.value), c.value.expr};
+}
+
+Scalar PropertyReader::scalar(std::string_view name, double fallback, Constraint constraint) {
+  const ast::Property* p = take(name);
+  if (!p) return {fallback};
+  auto c = exactly(*p, 1, "one number");
+  if (!c) return {fallback};
+  return live((*c)[0], name, constraint).value_or(Scalar{fallback});
+}
+
+std::array<Scalar, 3> PropertyReader::live_vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint, bool allow_single) {
+  const std::array<Scalar, 3> fallback3{Scalar{fallback.x}, Scalar{fallback.y}, Scalar{fallback.z}};
+  const ast::Property* p = take(name);
+  if (!p) return fallback3;
+  if (p->values.size() > 3) {
+    arity(*p, 3, allow_single ? "one or three numbers" : "three numbers (x y z)");
+    return fallback3;
+  }
+  std::optional<std::vector<Component>> c = components(*p);
+  if (!c) return fallback3;
+  if (allow_single && c->size() == 1) c->push_back((*c)[0]), c->push_back((*c)[0]);
+  if (c->size() != 3) {
+    exactly(*p, 3, allow_single ? "one or three numbers" : "three numbers (x y z)");
+    return fallback3;
+  }
+  std::array<Scalar, 3> out = fallback3;
+  bool ok = true;
+  for (int i = 0; i < 3; ++i) {
+    std::optional<Scalar> s = live((*c)[i], name, constraint == Constraint::NonZero ? Constraint::Any : constraint);
+    if (s) out[i] = *s;
+    ok = ok && s;
+  }
+  return ok ? out : fallback3;
+}
+
 double PropertyReader::number(std::string_view name, double fallback, Constraint constraint) {
   const ast::Property* p = take(name);
-  if (!p || !arity(*p, 1, "one number") || !check_number(p->values[0], name, constraint)) return fallback;
-  return p->values[0].number;
+  if (!p) return fallback;
+  auto c = exactly(*p, 1, "one number");
+  if (!c) return fallback;
+  return constant((*c)[0], name, constraint).value_or(fallback);
 }
 
 double PropertyReader::number_in(std::string_view name, double fallback, double low, double high, bool low_open,
                                  bool high_open) {
   const ast::Property* p = take(name);
-  if (!p || !arity(*p, 1, "one number") || !check_number(p->values[0], name, Constraint::Any)) return fallback;
-  double v = p->values[0].number;
-  bool ok = (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+  if (!p) return fallback;
+  auto c = exactly(*p, 1, "one number");
+  if (!c) return fallback;
+  std::optional<double> v = constant((*c)[0], name, Constraint::Any);
+  if (!v) return fallback;
+  bool ok = (low_open ? *v > low : *v >= low) && (high_open ? *v < high : *v <= high);
   if (!ok) {
-    diags_.error(p->values[0].span, fmt::format("'{}' must be in {}{}, {}{} (got {})", name, low_open ? "(" : "[", low, high,
-                                                high_open ? ")" : "]", v));
+    diags_.error((*c)[0].span, fmt::format("'{}' must be in {}{}, {}{} (got {})", name, low_open ? "(" : "[", low, high,
+                                           high_open ? ")" : "]", *v));
     return fallback;
   }
-  return v;
+  return *v;
 }
 
 std::uint32_t PropertyReader::integer_in(std::string_view name, std::uint32_t fallback, std::uint32_t low, std::uint32_t high) {
   const ast::Property* p = take(name);
-  if (!p || !arity(*p, 1, "one whole number") || !check_number(p->values[0], name, Constraint::Any)) return fallback;
-  double v = p->values[0].number;
-  if (v != std::floor(v) || v < low || v > high) {
-    diags_.error(p->values[0].span, fmt::format("'{}' must be a whole number from {} to {} (got {})", name, low, high, v));
+  if (!p) return fallback;
+  auto c = exactly(*p, 1, "one whole number");
+  if (!c) return fallback;
+  std::optional<double> v = constant((*c)[0], name, Constraint::Any);
+  if (!v) return fallback;
+  if (*v != std::floor(*v) || *v < low || *v > high) {
+    diags_.error((*c)[0].span, fmt::format("'{}' must be a whole number from {} to {} (got {})", name, low, high, *v));
     return fallback;
   }
-  return static_cast<std::uint32_t>(v);
+  return static_cast<std::uint32_t>(*v);
 }
 
 ir::Vec3 PropertyReader::vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint, bool allow_single) {
   const ast::Property* p = take(name);
   if (!p) return fallback;
-  if (allow_single && p->values.size() == 1) {
-    if (!check_number(p->values[0], name, constraint == Constraint::NonZero ? Constraint::Any : constraint)) return fallback;
-    double v = p->values[0].number;
-    if (constraint == Constraint::NonZero && v == 0) {
-      diags_.error(p->values[0].span, fmt::format("'{}' must not be zero", name));
+  if (p->values.size() > 3) {
+    arity(*p, 3, allow_single ? "one or three numbers" : "three numbers (x y z)");
+    return fallback;
+  }
+  std::optional<std::vector<Component>> c = components(*p);
+  if (!c) return fallback;
+  Constraint per_component = constraint == Constraint::NonZero ? Constraint::Any : constraint;
+  if (allow_single && c->size() == 1) {
+    std::optional<double> v = constant((*c)[0], name, per_component);
+    if (!v) return fallback;
+    if (constraint == Constraint::NonZero && *v == 0) {
+      diags_.error((*c)[0].span, fmt::format("'{}' must not be zero", name));
       return fallback;
     }
-    return {v, v, v};
+    return {*v, *v, *v};
   }
-  if (!arity(*p, 3, allow_single ? "one or three numbers" : "three numbers (x y z)")) return fallback;
-  Constraint per_component = constraint == Constraint::NonZero ? Constraint::Any : constraint;
+  if (c->size() != 3) {
+    exactly(*p, 3, allow_single ? "one or three numbers" : "three numbers (x y z)");
+    return fallback;
+  }
+  double xyz[3] = {};
   bool ok = true;
-  for (const ast::Value& v : p->values) ok = check_number(v, name, per_component) && ok;
+  for (int i = 0; i < 3; ++i) {
+    std::optional<double> v = constant((*c)[i], name, per_component);
+    if (v) xyz[i] = *v;
+    ok = ok && v;
+  }
   if (!ok) return fallback;
-  ir::Vec3 out{p->values[0].number, p->values[1].number, p->values[2].number};
+  ir::Vec3 out{xyz[0], xyz[1], xyz[2]};
+  Span whole = Span::cover(p->values.front().span, p->values.back().span);
   if (constraint == Constraint::NonZero && out.x == 0 && out.y == 0 && out.z == 0) {
-    diags_.error(Span::cover(p->values.front().span, p->values.back().span), fmt::format("'{}' must not be the zero vector", name));
+    diags_.error(whole, fmt::format("'{}' must not be the zero vector", name));
     return fallback;
   }
   // Components are finite, but their length may still overflow (1e200 1e200 1e200).
   if (!std::isfinite(out.x * out.x + out.y * out.y + out.z * out.z)) {
-    diags_.error(Span::cover(p->values.front().span, p->values.back().span), fmt::format("'{}' is too large", name));
+    diags_.error(whole, fmt::format("'{}' is too large", name));
     return fallback;
   }
   return out;
@@ -213,21 +325,27 @@ std::vector<double> PropertyReader::positive_numbers(std::string_view name) {
     diags_.error(p->name_span, fmt::format("'{}' takes one or more numbers", name));
     return {};
   }
+  std::optional<std::vector<Component>> c = components(*p);
+  if (!c) return {};
   std::vector<double> out;
-  for (const ast::Value& v : p->values) {
-    if (!check_number(v, name, Constraint::Positive)) return {};
-    out.push_back(v.number);
+  for (const Component& x : *c) {
+    std::optional<double> v = constant(x, name, Constraint::Positive);
+    if (!v) return {};
+    out.push_back(*v);
   }
   return out;
 }
 
 std::vector<double> PropertyReader::numbers(std::string_view name, std::size_t count, std::string_view what) {
   const ast::Property* p = take(name);
-  if (!p || !arity(*p, count, what)) return {};
+  if (!p) return {};
+  auto c = exactly(*p, count, what);
+  if (!c) return {};
   std::vector<double> out;
-  for (const ast::Value& v : p->values) {
-    if (!check_number(v, name, Constraint::Any)) return {};
-    out.push_back(v.number);
+  for (const Component& x : *c) {
+    std::optional<double> v = constant(x, name, Constraint::Any);
+    if (!v) return {};
+    out.push_back(*v);
   }
   return out;
 }
@@ -241,7 +359,6 @@ std::optional<PropertyReader::NumberAndAxis> PropertyReader::number_and_axis(std
     diags_.error(p->span, fmt::format("'{}' takes a number and optionally an axis (x, y or z)", name));
     return std::nullopt;
   }
-  if (!check_number(p->values[0], name, Constraint::Any)) return std::nullopt;
   int axis = default_axis;
   if (p->values.size() == 2) {
     const ast::Value& a = p->values[1];
@@ -251,7 +368,13 @@ std::optional<PropertyReader::NumberAndAxis> PropertyReader::number_and_axis(std
       return std::nullopt;
     }
   }
-  return NumberAndAxis{p->values[0].number, axis};
+  ast::Property first = *p;
+  first.values.resize(1);
+  auto c = exactly(first, 1, "one number");
+  if (!c) return std::nullopt;
+  std::optional<double> v = constant((*c)[0], name, Constraint::Any);
+  if (!v) return std::nullopt;
+  return NumberAndAxis{*v, axis};
 }
 
 ir::Vec3 PropertyReader::axes(std::string_view name) {

@@ -1,6 +1,7 @@
 // Typed, checked access to the properties of one block. Every lookup declares
 // a property as known; finish() reports the rest as unknown, with a suggestion.
 #pragma once
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -9,32 +10,41 @@
 
 #include "diag/diagnostics.h"
 #include "ir/ir.h"
+#include "lower/expressions.h"
 #include "syntax/ast.h"
 
 namespace sdfc {
 
 enum class Constraint { Any, Positive, NonNegative, NonZero };
 
-// A number that is either a constant or a live parameter (by slot).
+// A number that is either a constant or a live expression of parameters.
 struct Scalar {
-  double value = 0;  // the constant, or the parameter's default
-  std::int8_t parameter = ir::kNoParameter;
+  double value = 0;  // the constant, or the live value at the parameters' defaults
+  ir::ExprId live = ir::kNotLive;
+  bool is_live() const { return live != ir::kNotLive; }
+  ir::LiveValue as_live_value() const { return is_live() ? ir::LiveValue{0, live} : ir::LiveValue{value}; }
 };
 
-// Writes s into node.params[i] as value × factor, or as a parameter reference
+// Writes s into node.params[i] as value × factor, or as a live expression
 // with that factor (the factor carries unit conversions such as full → half size).
 void set_param(ir::Node& node, int i, const Scalar& s, double factor = 1);
 
 class PropertyReader {
  public:
-  PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics);
+  // Values are expressions over `scope`'s names, evaluated by `evaluator`;
+  // without them only plain numbers are accepted.
+  PropertyReader(const std::vector<ast::Property>& properties, std::string context, Diagnostics& diagnostics,
+                 const Scope* scope = nullptr, ExpressionEvaluator* evaluator = nullptr);
 
-  // Makes `scalar` accept the names of these declared parameters.
-  void use_parameters(const std::vector<ir::Parameter>* parameters) { parameters_ = parameters; }
+  // The readers below that return Scalar accept a live value (an expression
+  // of `param`s) whose whole range satisfies the constraint; every other
+  // reader wants a constant, and names the parameter that cannot drive it.
 
-  // One number, or the name of a live parameter whose whole range satisfies
-  // the constraint. `fallback` when absent or wrong (after reporting).
+  // One number. `fallback` when absent or wrong (after reporting).
   Scalar scalar(std::string_view name, double fallback, Constraint constraint = Constraint::Any);
+  // Three numbers (or, with `allow_single`, one for all three), each may be live.
+  std::array<Scalar, 3> live_vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint = Constraint::Any,
+                                  bool allow_single = false);
 
   // Each returns `fallback` when the property is absent or wrong (after reporting).
   double number(std::string_view name, double fallback, Constraint constraint = Constraint::Any);
@@ -70,15 +80,29 @@ class PropertyReader {
   void finish();
 
  private:
+  // One component of a property's values, and where it was written.
+  struct Component {
+    ir::LiveValue value;
+    Span span;
+  };
   const ast::Property* take(std::string_view name);
-  bool check_number(const ast::Value& v, std::string_view property, Constraint c);
+  // Every value of p evaluated, vectors flattened; nullopt after reporting.
+  std::optional<std::vector<Component>> components(const ast::Property& p);
+  // p's components when there are `want` of them (1 or 3); else reports (`what`: "one number", ...).
+  std::optional<std::vector<Component>> exactly(const ast::Property& p, std::size_t want, std::string_view what);
+  // A constant satisfying c; reports a live value (baked properties) or a bad one.
+  std::optional<double> constant(const Component& c, std::string_view property, Constraint constraint);
+  // A constant or live value satisfying c over its whole range.
+  std::optional<Scalar> live(const Component& c, std::string_view property, Constraint constraint);
+  bool check_constant(double v, Span at, std::string_view property, Constraint c);
   bool arity(const ast::Property& p, std::size_t want, std::string_view what);
 
   const std::vector<ast::Property>& props_;
   std::string context_;
   Diagnostics& diags_;
   std::vector<std::string> known_;
-  const std::vector<ir::Parameter>* parameters_ = nullptr;
+  const Scope* scope_;
+  ExpressionEvaluator* evaluator_;
 };
 
 // The closest candidate within a small edit distance, or empty.

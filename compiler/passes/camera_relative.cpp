@@ -41,10 +41,10 @@ AxisShift axis_shift(const ir::Node& n, int axis) {
   switch (n.op) {
     case ir::Op::Repeat:
       if (k[axis] == 0) return AxisShift::Through;
-      return k[3 + axis] == 0 && n.parameter[axis] == ir::kNoParameter ? AxisShift::AboveModulo : AxisShift::Above;
+      return k[3 + axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::AboveModulo : AxisShift::Above;
     case ir::Op::Mirror: return k[axis] == 0 ? AxisShift::Through : AxisShift::Above;
     case ir::Op::Elongate:
-      return k[axis] == 0 && n.parameter[axis] == ir::kNoParameter ? AxisShift::Through : AxisShift::Above;
+      return k[axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::Through : AxisShift::Above;
     default: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters
   }
 }

@@ -46,7 +46,7 @@ ir::Module reduce_steps_locally(const ir::Module& module) {
   // The bound each node has once the hard operators below it are reduced:
   // those are 1, everything else follows the analysis' rule from its
   // (reduced) operands. Parameters at their extremes, as the analysis does.
-  const ir::Module bound = module.parameters.empty() ? module : ir::bind_parameters(module, ir::extreme_parameter_values(module));
+  const ir::Module bound = module.parameters.empty() ? module : ir::bind_at_extremes(module);
   const std::vector<double> radii = analysis::bounding_radii(bound);
   // A hard operator may divide its operands only if every path from it to
   // the root keeps zero sets (nodes are shared: all their users must agree).

@@ -7,7 +7,7 @@ namespace sdfc::passes {
 ir::Module lower_zero_blends(const ir::Module& module) {
   return rewrite(module, [](ir::Module& out, const ir::Node& node, Span origin) {
     ir::Node n = node;
-    bool zero = n.params[0] == 0 && n.parameter[0] == ir::kNoParameter;
+    bool zero = n.params[0] == 0 && n.live[0] == ir::kNotLive;
     if (zero && n.op == ir::Op::SmoothUnion) n.op = ir::Op::Union;
     else if (zero && n.op == ir::Op::SmoothIntersect) n.op = ir::Op::Intersect;
     else if (zero && n.op == ir::Op::SmoothSubtract) n.op = ir::Op::Subtract;

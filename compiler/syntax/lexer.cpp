@@ -14,6 +14,15 @@ const char* token_kind_name(TokenKind kind) {
   switch (kind) {
     case TokenKind::Identifier: return "a name";
     case TokenKind::Number: return "a number";
+    case TokenKind::String: return "a string";
+    case TokenKind::Plus: return "'+'";
+    case TokenKind::Minus: return "'-'";
+    case TokenKind::Star: return "'*'";
+    case TokenKind::Slash: return "'/'";
+    case TokenKind::LParen: return "'('";
+    case TokenKind::RParen: return "')'";
+    case TokenKind::Comma: return "','";
+    case TokenKind::Equals: return "'='";
     case TokenKind::LBrace: return "'{'";
     case TokenKind::RBrace: return "'}'";
     case TokenKind::Semicolon: return "';'";
@@ -31,7 +40,7 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 class Lexer {
  public:
-  Lexer(const SourceFile& file, Diagnostics& diags) : src_(file.text()), diags_(diags) {}
+  Lexer(const SourceFile& file, std::uint32_t base, Diagnostics& diags) : src_(file.text()), base_(base), diags_(diags) {}
 
   std::vector<Token> run() {
     // A UTF-8 byte-order mark, as some Windows editors write, is not text.
@@ -61,8 +70,12 @@ class Lexer {
       std::size_t begin = pos_;
       while (pos_ < src_.size() && is_ident_char(src_[pos_])) ++pos_;
       emit(TokenKind::Identifier, begin, pos_);
-    } else if (is_digit(c) || c == '.' || ((c == '-' || c == '+') && starts_number(pos_ + 1))) {
+    } else if (is_digit(c) || c == '.' || ((c == '-' || c == '+') && starts_number(pos_ + 1) && !glued_to_value())) {
       number();
+    } else if (const TokenKind* op = operator_kind(c)) {
+      emit(*op, pos_, pos_ + 1), ++pos_;
+    } else if (c == '"') {
+      string();
     } else {
       std::size_t begin = pos_;
       // Report a whole UTF-8 sequence as one character.
@@ -88,6 +101,36 @@ class Lexer {
     char32_t code = byte(0) & (0x7F >> length);
     for (std::size_t i = 1; i < s.size(); ++i) code = (code << 6) | (byte(i) & 0x3F);
     return code;
+  }
+
+  static const TokenKind* operator_kind(char c) {
+    static constexpr std::pair<char, TokenKind> kOperators[] = {
+        {'+', TokenKind::Plus},   {'-', TokenKind::Minus},  {'*', TokenKind::Star},  {'/', TokenKind::Slash},
+        {'(', TokenKind::LParen}, {')', TokenKind::RParen}, {',', TokenKind::Comma}, {'=', TokenKind::Equals}};
+    for (const auto& [ch, kind] : kOperators)
+      if (ch == c) return &kind;
+    return nullptr;
+  }
+
+  // `a-1` is a subtraction, not `a` and `-1`: a sign directly after a value is an operator.
+  bool glued_to_value() const {
+    if (tokens_.empty() || pos_ == 0) return false;
+    const Token& last = tokens_.back();
+    bool value_end = last.kind == TokenKind::Identifier || last.kind == TokenKind::Number || last.kind == TokenKind::RParen;
+    return value_end && last.span.end == pos_ + base_;
+  }
+
+  // "text": no escapes, on one line (include paths).
+  void string() {
+    std::size_t begin = pos_++;
+    while (pos_ < src_.size() && src_[pos_] != '"' && src_[pos_] != '\n') ++pos_;
+    if (pos_ >= src_.size() || src_[pos_] != '"') {
+      diags_.error(span(begin, pos_), "this string is never closed (a '\"' before the end of the line)");
+      emit(TokenKind::String, begin, pos_).invalid = true;
+      return;
+    }
+    ++pos_;
+    emit(TokenKind::String, begin, pos_);
   }
 
   bool starts_number(std::size_t at) const {
@@ -147,12 +190,17 @@ class Lexer {
   }
 
   Token& emit(TokenKind kind, std::size_t begin, std::size_t end) {
-    tokens_.push_back({kind, span(begin, end), src_.substr(begin, end - begin), 0});
+    Token t{kind, span(begin, end), src_.substr(begin, end - begin), 0};
+    t.space_before = tokens_.empty() || tokens_.back().kind == TokenKind::Newline || tokens_.back().span.end != begin + base_;
+    tokens_.push_back(t);
     return tokens_.back();
   }
-  static Span span(std::size_t b, std::size_t e) { return {static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e)}; }
+  Span span(std::size_t b, std::size_t e) const {
+    return {static_cast<std::uint32_t>(b + base_), static_cast<std::uint32_t>(e + base_)};
+  }
 
   std::string_view src_;
+  std::uint32_t base_;  // spans are offsets in the whole compilation (diag/source.h's SourceSet)
   Diagnostics& diags_;
   std::size_t pos_ = 0;
   std::vector<Token> tokens_;
@@ -160,6 +208,8 @@ class Lexer {
 
 }  // namespace
 
-std::vector<Token> lex(const SourceFile& file, Diagnostics& diagnostics) { return Lexer(file, diagnostics).run(); }
+std::vector<Token> lex(const SourceFile& file, Diagnostics& diagnostics, std::uint32_t base) {
+  return Lexer(file, base, diagnostics).run();
+}
 
 }  // namespace sdfc

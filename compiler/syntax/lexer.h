@@ -8,6 +8,7 @@
 namespace sdfc {
 
 // Always ends with EndOfFile. Bad characters and numbers are reported and skipped.
-std::vector<Token> lex(const SourceFile& file, Diagnostics& diagnostics);
+// Spans are `base` + the offset in `file` (its place in a SourceSet).
+std::vector<Token> lex(const SourceFile& file, Diagnostics& diagnostics, std::uint32_t base = 0);
 
 }  // namespace sdfc

@@ -83,7 +83,7 @@ TEST(Diagnostics, InvalidValuesAreCompileErrors) {
       {"sphere { radius 1e-35 }", "'radius' is too small"},
       {"plane { normal 0 0 0 }", "'normal' must not be the zero vector"},
       {"sphere { radius 1e999 }", "number '1e999' is out of range"},
-      {"sphere { radius inf }", "'radius' expects a number or a parameter, found the name 'inf'"},
+      {"sphere { radius inf }", "'radius' expects a number, found the unknown name 'inf'"},
       {"camera { fov 180 }\nsphere { }", "'fov' must be in (0, 180)"},
       {"camera { position 0 0 0; target 0 0 0 }\nsphere { }", "camera 'position' and 'target' are the same point"},
       {"camera { up 0 1 0; position 0 5 0; target 0 0 0 }\nsphere { }", "camera 'up' is parallel to the view direction"},

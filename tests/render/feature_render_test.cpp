@@ -194,9 +194,9 @@ TEST(ParameterRender, PushedValuesDriveTheShapeWithoutRecompiling) {
 TEST(ParameterRender, ParametersAreRejectedWhereTheyWouldBeBakedIn) {
   CompileOptions options;
   options.stop_after_glsl = true;
-  CompileOutput out = compile_source("t.sdf", "param k { default 1; min 0; max 2 }\nbox { size k }\n", options);
+  CompileOutput out = compile_source("t.sdf", "param k { default 1; min 0; max 2 }\nbox { rotate 0 k 0 }\n", options);
   EXPECT_FALSE(out.ok);
-  EXPECT_NE(out.diagnostics.find("parameter 'k' cannot drive 'size': this value is baked into the shader"), std::string::npos)
+  EXPECT_NE(out.diagnostics.find("parameter 'k' cannot drive 'rotate': this value is baked into the shader"), std::string::npos)
       << out.diagnostics;
 }
 

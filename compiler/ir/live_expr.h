@@ -1,0 +1,84 @@
+// Live values: expressions over the scene's `param`s that stay in the shader.
+// Constant subexpressions are folded when built, so an expression here always
+// reads at least one parameter. Hash-consed like the SDF nodes: the same
+// expression written twice is one id.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace sdfc::ir {
+
+struct Parameter;
+
+enum class ExprOp : std::uint8_t {
+  Constant,   // value
+  Parameter,  // the push constant at `slot`
+  Add, Sub, Mul, Div, Neg,
+  Min, Max, Abs, Clamp, Sqrt, Sin, Cos, Mix,
+};
+
+// -1 where no expression stands: the value is a plain constant.
+using ExprId = std::int32_t;
+constexpr ExprId kNotLive = -1;
+
+struct Expr {
+  ExprOp op = ExprOp::Constant;
+  double value = 0;
+  std::int32_t slot = -1;
+  std::array<ExprId, 3> args{kNotLive, kNotLive, kNotLive};
+  friend bool operator==(const Expr&, const Expr&) = default;
+};
+
+int expr_arity(ExprOp op);
+// The DSL and GLSL name of a function (min, sqrt, ...); "" for operators.
+const char* expr_function_name(ExprOp op);
+
+struct Interval {
+  double low = 0, high = 0;
+  bool contains(double v) const { return low <= v && v <= high; }
+};
+
+class LiveExprs {
+ public:
+  ExprId add(const Expr& e);
+  const Expr& at(ExprId id) const { return exprs_[static_cast<std::size_t>(id)]; }
+  std::size_t size() const { return exprs_.size(); }
+  friend bool operator==(const LiveExprs& a, const LiveExprs& b) { return a.exprs_ == b.exprs_; }
+
+ private:
+  struct Hash {
+    std::size_t operator()(const Expr& e) const;
+  };
+  std::vector<Expr> exprs_;  // arguments precede users
+  std::unordered_map<Expr, ExprId, Hash> interned_;  // lookup only, never iterated
+};
+
+// The value with the parameters at `values` (by slot), in double precision.
+double evaluate(const LiveExprs& exprs, ExprId id, std::span<const double> values);
+// Every value it can take while each parameter stays in its [min, max]
+// (interval arithmetic: sound, possibly wider than the true range).
+Interval range(const LiveExprs& exprs, ExprId id, std::span<const Parameter> parameters);
+// Readable text, parameters by name: "0.5 * height".
+std::string describe(const LiveExprs& exprs, ExprId id, std::span<const Parameter> parameters);
+// The first parameter slot the expression reads (for diagnostics naming it).
+std::int32_t first_parameter(const LiveExprs& exprs, ExprId id);
+
+// A number during folding: a constant, or an expression of live parameters.
+struct LiveValue {
+  double constant = 0;
+  ExprId expr = kNotLive;
+  bool live() const { return expr != kNotLive; }
+};
+
+// Builds `op(args)`, folding it to a constant when every argument is one (and
+// x + 0, x * 1 to x). The arguments' count must be expr_arity(op).
+LiveValue fold(LiveExprs& exprs, ExprOp op, std::span<const LiveValue> args);
+LiveValue parameter_value(LiveExprs& exprs, std::int32_t slot);
+// factor × v, as a node field stores it (ir::Node::live).
+LiveValue scaled(LiveExprs& exprs, const LiveValue& v, double factor);
+
+}  // namespace sdfc::ir
