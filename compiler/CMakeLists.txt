@@ -54,6 +54,7 @@ add_library(sdfc_compiler STATIC
   backend/interpreter/interpreter_shader.cpp
   driver/compile.cpp
   driver/deep_stack.cpp
+  driver/depfile.cpp
   driver/parameter_values.cpp
   driver/scene_sidecar.cpp
   driver/quality_overrides.cpp

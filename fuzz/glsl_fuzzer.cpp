@@ -15,6 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     CompileOptions options;
     options.backend = backend;
     options.stop_after_glsl = true;
+    options.includes = false;  // never read the machine's files
     const CompileOutput out = compile_source("fuzz.sdf", source, options);
     if (out.internal_error) fuzz::fail("bad input is the user's error, never an internal compiler error", out.diagnostics);
     fuzz::check_diagnostics(out.diagnostics, out.ok);

@@ -10,7 +10,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sdfc;
-  const CompileOutput out = compile_source("fuzz.sdf", std::string_view(reinterpret_cast<const char*>(data), size), {});
+  CompileOptions options;
+  options.includes = false;  // never read the machine's files
+  const CompileOutput out = compile_source("fuzz.sdf", std::string_view(reinterpret_cast<const char*>(data), size), options);
   if (out.internal_error) fuzz::fail("bad input is the user's error, never an internal compiler error", out.diagnostics);
   fuzz::check_diagnostics(out.diagnostics, out.ok);
   if (out.ok && out.spirv.empty()) sdfc::fuzz::fail("a successful compile has SPIR-V");

@@ -9,10 +9,12 @@
 
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
+#include "cli/depfile_flags.h"
 #include "cli/error_limit_flag.h"
 #include "cli/exit_codes.h"
 #include "cli/quality_flags.h"
 #include "driver/compile.h"
+#include "driver/depfile.h"
 #include "driver/scene_sidecar.h"
 #include "output_file.h"
 #include "passes/pipeline.h"
@@ -50,11 +52,16 @@ int main(int argc, char** argv) {
   app.add_flag("--absolute-coordinates", absolute,
                "keep world coordinates in the shader (no camera-relative shift; to compare precision)");
   app.set_version_flag("--version", "sdfc 0.1.0");
-  app.footer("Also: -ferror-limit=N  stop showing errors after N (default 20; 0: no limit)");
+  app.footer("Also: -ferror-limit=N  stop showing errors after N (default 20; 0: no limit)\n"
+             "      -M  write the Make rule of the scene's dependencies (itself and its includes) and nothing else\n"
+             "      -MD  compile and write that rule too;  -MF FILE  where (default: stdout for -M, <output>.d for -MD)\n"
+             "      -MT TARGET  the rule's target (default: the output file)");
   sdfc::cli::ErrorLimitFlag limit_flag = sdfc::cli::take_error_limit(argc, argv, options.error_limit);
+  sdfc::cli::DepfileFlags depfile = sdfc::cli::take_depfile_flags(limit_flag.rest);
   try {
     if (!limit_flag.error.empty()) throw CLI::ValidationError(limit_flag.error);
-    app.parse(static_cast<int>(limit_flag.rest.size()), limit_flag.rest.data());
+    if (!depfile.error.empty()) throw CLI::ValidationError(depfile.error);
+    app.parse(static_cast<int>(depfile.rest.size()), depfile.rest.data());
   } catch (const CLI::ParseError& e) {
     // --list-passes needs no input file.
     bool listing = false;
@@ -73,7 +80,7 @@ int main(int argc, char** argv) {
   options.passes = only_passes;
   options.camera_relative = !absolute;
   if (print_after_all) options.print_ir_after.push_back("all");
-  options.stop_after_glsl = emit == "glsl" || emit == "ir" || emit == "scene";
+  options.stop_after_glsl = emit == "glsl" || emit == "ir" || emit == "scene" || depfile.only_rule;
   bool interpret = backend == "interpret";
   if (interpret) options.backend = sdfc::Backend::Interpret;
   if (emit == "scene" && !interpret) {
@@ -105,20 +112,60 @@ int main(int argc, char** argv) {
 
   bool binary = emit == "spirv";
   if (output.empty()) output = binary ? std::filesystem::path(input).stem().string() + ".spv" : "-";
+  const std::filesystem::path inputs[] = {input};
+  std::string rule;
+  if (depfile.wanted()) {
+    std::string target = !depfile.target.empty() ? depfile.target : output == "-" ? std::filesystem::path(input).stem().string() + ".spv" : output;
+    rule = sdfc::make_depfile(target, input, result.dependencies);
+  }
+  if (depfile.only_rule) {  // -M: the rule is the output
+    if (depfile.file.empty() || depfile.file == "-") {
+      std::fwrite(rule.data(), 1, rule.size(), stdout);
+      return sdfc::cli::kOk;
+    }
+    sdfc::OutputFiles files;
+    std::string error = sdfc::check_output_path(depfile.file, inputs);
+    if (error.empty()) error = files.add(depfile.file, rule);
+    if (error.empty()) error = files.commit();
+    if (!error.empty()) {
+      std::cerr << "sdfc: error: " << error << "\n";
+      return sdfc::cli::kUsageError;
+    }
+    return sdfc::cli::kOk;
+  }
+  const std::string depfile_path = !depfile.with_compile ? "" : !depfile.file.empty() ? depfile.file : output == "-" ? "" : output + ".d";
+  if (depfile.with_compile && depfile_path.empty()) {
+    std::cerr << "sdfc: error: -MD with -o - needs -MF FILE for the depfile\n";
+    return sdfc::cli::kUsageError;
+  }
   std::span<const char> bytes = binary ? std::span<const char>(reinterpret_cast<const char*>(result.spirv.data()),
                                                                result.spirv.size() * sizeof(std::uint32_t))
                                        : std::span<const char>(text.data(), text.size());
-  if (output == "-") {
+  if (output == "-" && depfile_path.empty()) {
     std::fwrite(bytes.data(), 1, bytes.size(), stdout);
     return 0;
   }
   // The shader and, for the interpreter's scene or a specialized shader's
-  // scene table, its sidecar (read by sdfr beside the .spv): both replaced, or neither.
-  const std::filesystem::path inputs[] = {input};
+  // scene table, its sidecar (read by sdfr beside the .spv), and the depfile:
+  // all replaced, or none.
   const bool sidecar = binary && !result.scene_buffer.empty();
-  std::string error = sdfc::check_output_path(output, inputs);
-  if (error.empty() && sidecar) error = sdfc::check_output_path(output + ".scene", inputs);
   sdfc::OutputFiles files;
+  std::string error;
+  if (!depfile_path.empty()) {
+    error = sdfc::check_output_path(depfile_path, inputs);
+    if (error.empty()) error = files.add(depfile_path, rule);
+  }
+  if (output == "-") {
+    if (error.empty()) error = files.commit();
+    if (!error.empty()) {
+      std::cerr << "sdfc: error: " << error << "\n";
+      return sdfc::cli::kUsageError;
+    }
+    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+    return 0;
+  }
+  if (error.empty()) error = sdfc::check_output_path(output, inputs);
+  if (error.empty() && sidecar) error = sdfc::check_output_path(output + ".scene", inputs);
   if (sidecar) {
     // The sidecar's header and checksum, and the same checksum as a tag in the shader.
     sdfc::PairedOutputs paired = sdfc::pair_with_sidecar(result.spirv, result.scene_buffer);

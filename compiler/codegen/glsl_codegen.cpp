@@ -152,8 +152,14 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
 
   auto describe = [&](ir::NodeId id) -> std::string {
     if (!options.source) return "";
-    LineCol at = options.source->line_col(m.origin(id).begin);
-    return fmt::format("line {}", at.line);
+    const std::uint32_t offset = m.origin(id).begin;
+    const std::size_t file = options.source->file_at(offset);
+    LineCol at = options.source->file(file).line_col(offset - options.source->base(file));
+    if (file == 0) return fmt::format("line {}", at.line);
+    // An included file's name, reduced to what can stand in a comment.
+    std::string name = options.source->file(file).path();
+    name = name.substr(name.find_last_of('/') + 1);
+    return fmt::format("{} line {}", comment_safe(name), at.line);
   };
   const bool half = m.settings.precision == ir::Precision::Fp16;
   // A scene table's walk reads 32-bit records: half precision retypes straight-line code only.

@@ -10,7 +10,7 @@
 namespace sdfc::codegen {
 
 struct GlslOptions {
-  const SourceFile* source = nullptr;  // for "line N" comments; optional
+  const SourceSet* source = nullptr;  // for "line N" comments; optional
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
   bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
   TableWalk scene_tables = TableWalk::Preorder;  // with early_outs: large unions as a scene table

@@ -43,7 +43,7 @@ std::string save_failed_glsl(std::string_view path, const std::string& glsl) {
 
 // The interpreter back end: the scene encoded as data for the generic shader,
 // which is compiled once per process (interp::interpreter_spirv).
-void interpret(std::string_view path, const SourceFile& file, ir::Module module, const CompileOptions& options,
+void interpret(std::string_view path, const SourceSet& file, ir::Module module, const CompileOptions& options,
                CompileOutput& out) {
   auto start = Clock::now();
   Diagnostics diags;
@@ -91,11 +91,13 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
                                   kMaxSourceBytes >> 20);
     return out;
   }
-  SourceFile file{std::string(path), std::string(source)};
+  SourceSet file(SourceFile{std::string(path), std::string(source)});
   Diagnostics diags;
 
   auto start = Clock::now();
-  ast::File tree = parse(file, diags);
+  Includes includes(file, kMaxSourceBytes, options.includes);
+  ast::File tree = parse(file, diags, &includes);
+  out.dependencies = includes.dependencies();
   // Lower even after syntax errors: the parser recovers, so meaning errors
   // elsewhere in the file are reported in the same run.
   std::optional<ir::Module> lowered = lower(tree, diags);

@@ -51,6 +51,9 @@ struct CompileOptions {
   std::vector<std::string> parameter_values;
   // Quality knobs from the command line, over the scene file's `render { }`.
   QualityOverrides quality;
+  // `include` reads files relative to the scene's path; off, every include is
+  // an error (a scene from memory with no directory, as the fuzzers compile).
+  bool includes = true;
   // Errors shown per stage before the rest are only counted (-ferror-limit=N; 0: all).
   std::size_t error_limit = kDefaultErrorLimit;
 };
@@ -84,6 +87,9 @@ struct CompileOutput {
   // table of a scene with large unions (codegen/scene_table.h), 32-bit floats.
   std::vector<std::byte> scene_buffer;
   CompileTimings timings;
+  // Every file the scene included, directly or not, as opened (for depfiles
+  // and the viewer's watches); not the scene itself.
+  std::vector<std::string> dependencies;
 };
 
 // `path` is used for diagnostics only.

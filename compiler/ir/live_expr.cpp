@@ -204,6 +204,13 @@ LiveValue fold(LiveExprs& exprs, ExprOp op, std::span<const LiveValue> args) {
       (op == ExprOp::Div && is(1, 1)))
     return args[0];
   if ((op == ExprOp::Add && is(0, 0)) || (op == ExprOp::Mul && is(0, 1))) return args[1];
+  // Live values are finite over their ranges (the lowering checks divisions
+  // and roots), so a product with 0 is 0.
+  if (op == ExprOp::Mul && (is(0, 0) || is(1, 0))) return {0};
+  if (op == ExprOp::Sub && is(0, 0)) {
+    const LiveValue negated[1] = {args[1]};
+    return fold(exprs, ExprOp::Neg, negated);
+  }
   Expr e;
   e.op = op;
   for (std::size_t k = 0; k < args.size(); ++k)
