@@ -177,6 +177,7 @@ class Lowering {
     else {
       std::vector<std::string> all = kSceneKeywords;
       all.insert(all.end(), object_keywords().begin(), object_keywords().end());
+      for (const auto& [name, shape] : shapes_) all.push_back(name);
       diags_.error(b.keyword_span, fmt::format("unknown block '{}'{}", b.keyword, did_you_mean(b.keyword, all)));
     }
   }

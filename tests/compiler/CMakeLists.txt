@@ -14,6 +14,9 @@ add_executable(compiler_tests
   lipschitz_test.cpp
   quality_test.cpp
   limits_test.cpp
+  expressions_test.cpp
+  shapes_test.cpp
+  includes_test.cpp
   messages_test.cpp
   scene_sidecar_test.cpp
   spirv_backend_test.cpp
