@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "evaluator.h"
@@ -219,6 +220,35 @@ TEST(StepsView, CountsTheMarchStepsTheReferenceCounts) {
   EXPECT_GT(rim, 2 * centre);
   const rt::HeatScale scale = rt::heat_scale(gpu);
   EXPECT_NEAR(scale.max, double(*std::max_element(cpu.steps.begin(), cpu.steps.end())), 2.0);
+}
+
+}  // namespace
+}  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// Live expressions (a size, a rotated group's live position, sin and mix of
+// params) drive the shader over their whole range: at each end and the
+// default the GPU matches the reference with the values bound on the CPU.
+TEST(ParameterRender, LiveExpressionsMatchTheReferenceOverTheirRange) {
+  CompileOutput out = compile(
+      "camera { position 0 1.5 -5; target 0 0 0 }\nparam h { default 1; min 0.5; max 1.6 }\nparam a { default 0; min -1.5; max 1.5 }\n"
+      "let base = 0.25\n"
+      "sphere { radius base + 0.2 * h; position sin(a) h / 2 0 }\n"
+      "group { rotate 0 30 0; scale 0.8\n box { size 2 * base mix(0.2, 1.2, h / 1.6) 0.5; position 1.2 + a / 3 0 0 } }\n");
+  ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
+  ASSERT_EQ(out.module->parameters.size(), 2u);
+  rt::ComputePipeline pipeline(context(), out.spirv);
+  rt::Renderer renderer(context(), pipeline);
+  const std::vector<std::vector<double>> settings = {{0.5, -1.5}, {1, 0}, {1.6, 1.5}};
+  for (const std::vector<double>& s : settings) {
+    renderer.set_parameters(std::vector<float>(s.begin(), s.end()));
+    rt::Frame f = renderer.render(kSize, kSize, iface::kViewShaded);
+    EXPECT_EQ(rt::count_non_finite(f), 0u);
+    expect_matches_reference(fmt::format("h={} a={}", s[0], s[1]), f, ir::bind_parameters(*out.module, s));
+  }
+  EXPECT_TRUE(context().validation_messages().empty());
 }
 
 }  // namespace
