@@ -25,7 +25,8 @@ CompileOutput compile_interpreted(const std::string& source, bool optimize, bool
   options.backend = Backend::Interpret;
   options.optimize = optimize;
   options.instrument_evaluations = instrumented;
-  CompileOutput out = compile_source("scene.sdf", source, options);
+  // As if in examples/: an example's includes resolve there.
+  CompileOutput out = compile_source(std::string(SDFC_SOURCE_DIR) + "/examples/scene.sdf", source, options);
   EXPECT_TRUE(out.ok) << out.diagnostics;
   EXPECT_FALSE(out.scene_buffer.empty());
   return out;

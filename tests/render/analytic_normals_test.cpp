@@ -30,7 +30,8 @@ struct NormalError {
 NormalError normal_error(const std::string& source, const char* estimator) {
   CompileOptions options;
   EXPECT_EQ(set_quality_knob(options.quality, "normals", estimator), "");
-  CompileOutput out = compile_source("scene.sdf", source, options);
+  // As if in examples/: an example's includes resolve there.
+  CompileOutput out = compile_source(std::string(SDFC_SOURCE_DIR) + "/examples/scene.sdf", source, options);
   if (!out.ok) {
     ADD_FAILURE() << out.diagnostics;
     return {};

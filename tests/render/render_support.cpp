@@ -39,7 +39,8 @@ rt::VulkanContext& context() {
 CompileOutput compile(const std::string& source, bool optimize) {
   CompileOptions options;
   options.optimize = optimize;
-  CompileOutput out = compile_source("scene.sdf", source, options);
+  // As if in examples/: an example's includes resolve there.
+  CompileOutput out = compile_source(std::string(SDFC_SOURCE_DIR) + "/examples/scene.sdf", source, options);
   EXPECT_TRUE(out.ok) << out.diagnostics;
   return out;
 }
