@@ -67,13 +67,13 @@ class GradientEmitter {
       case ir::Op::Intersect: return binary(n, at, "{a}.x < {b}.x ? {b} : {a}");
       case ir::Op::Subtract: return binary(n, at, "{a}.x < -{b}.x ? -{b} : {a}");
       case ir::Op::SmoothUnion:
-        if (k[0] == 0) return binary(n, at, "{b}.x < {a}.x ? {b} : {a}");
+        if (k[0] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{b}.x < {a}.x ? {b} : {a}");
         return smooth(n, at, "smooth_min_gradient({a}, {b}, {k})");
       case ir::Op::SmoothIntersect:
-        if (k[0] == 0) return binary(n, at, "{a}.x < {b}.x ? {b} : {a}");
+        if (k[0] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{a}.x < {b}.x ? {b} : {a}");
         return smooth(n, at, "-smooth_min_gradient(-{a}, -{b}, {k})");
       case ir::Op::SmoothSubtract:
-        if (k[0] == 0) return binary(n, at, "{a}.x < -{b}.x ? -{b} : {a}");
+        if (k[0] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{a}.x < -{b}.x ? -{b} : {a}");
         return smooth(n, at, "-smooth_min_gradient(-{a}, {b}, {k})");
       case ir::Op::ChamferUnion:
         snippets_.insert("gradients/chamfer.glsl");
@@ -178,7 +178,7 @@ class GradientEmitter {
 
   std::string smooth(const ir::Node& n, const Point& at, std::string_view pattern) {
     snippets_.insert("gradients/smooth.glsl");
-    std::string comment = comment_, k = float_literal(n.params[0]);
+    std::string comment = comment_, k = param_text(n, 0);
     std::string a = node(n.operands[0], at), b = node(n.operands[1], at);
     return define("vec4", "g", fmt::format(fmt::runtime(pattern), fmt::arg("a", a), fmt::arg("b", b), fmt::arg("k", k)), comment);
   }

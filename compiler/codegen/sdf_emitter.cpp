@@ -93,13 +93,13 @@ class Emitter {
       case ir::Op::Subtract: return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
       // k = 0 is the hard operator exactly: the blend would divide by k.
       case ir::Op::SmoothUnion:
-        if (k[0] == 0) return select(n, p, "min({a}, {b})", "{a} <= {b}");
+        if (k[0] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "min({a}, {b})", "{a} <= {b}");
         return smooth(n, p, "smooth_min({a}, {b}, {k})", "smooth_weight({a}, {b}, {k})");
       case ir::Op::SmoothIntersect:
-        if (k[0] == 0) return select(n, p, "max({a}, {b})", "{a} >= {b}");
+        if (k[0] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "max({a}, {b})", "{a} >= {b}");
         return smooth(n, p, "-smooth_min(-{a}, -{b}, {k})", "smooth_weight(-{a}, -{b}, {k})");
       case ir::Op::SmoothSubtract:
-        if (k[0] == 0) return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
+        if (k[0] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
         return smooth(n, p, "-smooth_min(-{a}, {b}, {k})", "smooth_weight(-{a}, {b}, {k})");
       case ir::Op::ChamferUnion:
         snippets.insert("ops/chamfer.glsl");
@@ -316,7 +316,7 @@ class Emitter {
   // A smooth binary op: materials mix with the same weight as the distances.
   Value smooth(const ir::Node& n, const std::string& p, std::string_view combine, std::string_view weight_of_a) {
     snippets.insert("ops/smooth.glsl");
-    std::string comment = comment_, k = float_literal(n.params[0]);
+    std::string comment = comment_, k = param_text(n, 0);
     Value a = node(n.operands[0], p), b = node(n.operands[1], p);
     auto with_k = [&](std::string_view pattern) {
       return fmt::format(fmt::runtime(pattern), fmt::arg("a", a.distance), fmt::arg("b", b.distance), fmt::arg("k", k));

@@ -387,7 +387,7 @@ class Lowering {
         n.op = how == ast::Combine::Union       ? ir::Op::SmoothUnion
                : how == ast::Combine::Intersect ? ir::Op::SmoothIntersect
                                                 : ir::Op::SmoothSubtract;
-        n.params[0] = blend.radius;
+        set_param(n, 0, blend.radius);
         return n;
       case K::Chamfer:
       case K::Stairs:
@@ -396,7 +396,7 @@ class Lowering {
           return std::nullopt;
         }
         n.op = blend.kind == K::Chamfer ? ir::Op::ChamferUnion : ir::Op::StairsUnion;
-        n.params[0] = blend.radius;
+        n.params[0] = blend.radius.value;
         n.params[1] = blend.steps;
         return n;
     }

@@ -37,15 +37,21 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
     return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, {"smooth", "chamfer", "stairs"})));
   if (p->values.size() != want)
     return fail(p->span, fmt::format("'blend {}' takes {}", style, style == "stairs" ? "a radius and a number of steps" : "one radius"));
-  for (std::size_t i = 1; i < want; ++i)
-    if (p->values[i].kind != ast::Value::Kind::Number) return fail(p->values[i].span, fmt::format("'blend {}' expects numbers", style));
-  blend.radius = p->values[1].number;
-  if (!(blend.radius >= 0) || blend.radius > 1e30)
-    return fail(p->values[1].span, fmt::format("blend radius must not be negative (got {})", blend.radius));
-  if (blend.kind != Blend::Kind::Smooth && blend.radius == 0)
-    return fail(p->values[1].span, fmt::format("'blend {}' needs a radius greater than 0", style));
+  // A smooth blend's radius may be live; the others shape the code (chamfer's
+  // and stairs' formulas), so they stay constants.
+  const bool smooth = blend.kind == Blend::Kind::Smooth;
+  std::optional<Scalar> radius =
+      r.value_of(p->values[1], "blend " + style, smooth ? Constraint::NonNegative : Constraint::Positive, /*may_be_live=*/smooth);
+  if (!radius) return Blend{};
+  // 0 is the hard operator, chosen when the shader is made: a live radius must stay above it.
+  if (radius->is_live() && !(r.range_of(*radius).low > 0))
+    return fail(p->values[1].span, fmt::format("a live blend radius must be greater than 0 over its whole range (it can be {})",
+                                               r.range_of(*radius).low));
+  blend.radius = *radius;
   if (blend.kind == Blend::Kind::Stairs) {
-    blend.steps = p->values[2].number;
+    std::optional<Scalar> steps = r.value_of(p->values[2], "blend stairs", Constraint::Any, false);
+    if (!steps) return Blend{};
+    blend.steps = steps->value;
     if (blend.steps != std::floor(blend.steps) || blend.steps < 1 || blend.steps > 100)
       return fail(p->values[2].span, fmt::format("stairs need a whole number of steps from 1 to 100 (got {})", blend.steps));
   }

@@ -11,7 +11,7 @@ namespace sdfc {
 
 struct Blend {
   enum class Kind { None, Smooth, Chamfer, Stairs } kind = Kind::None;
-  double radius = 0;
+  Scalar radius;      // smooth: may be live (k >= 0 over its range); chamfer, stairs: a constant
   double steps = 0;  // stairs only
   Span span;
 };

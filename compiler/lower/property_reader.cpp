@@ -201,6 +201,20 @@ std::optional<Scalar> PropertyReader::live(const Component& c, std::string_view 
   return Scalar{evaluator_->default_value(c.value), c.value.expr};
 }
 
+std::optional<Scalar> PropertyReader::value_of(const ast::Value& v, std::string_view property, Constraint constraint,
+                                               bool may_be_live) {
+  ast::Property one;
+  one.name = std::string(property);
+  one.name_span = v.span;
+  one.values = {v};
+  std::optional<std::vector<Component>> c = exactly(one, 1, "one number");
+  if (!c) return std::nullopt;
+  if (may_be_live) return live((*c)[0], property, constraint);
+  std::optional<double> k = constant((*c)[0], property, constraint);
+  if (!k) return std::nullopt;
+  return Scalar{*k};
+}
+
 Scalar PropertyReader::scalar(std::string_view name, double fallback, Constraint constraint) {
   const ast::Property* p = take(name);
   if (!p) return {fallback};

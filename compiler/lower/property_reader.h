@@ -70,6 +70,11 @@ class PropertyReader {
   std::optional<NumberAndAxis> number_and_axis(std::string_view name, int default_axis);
   // `name x z`: flags (1 or 0) for the axes named; zero vector when absent.
   ir::Vec3 axes(std::string_view name);
+  // One value of a property the caller parses (`blend smooth 0.5`): a
+  // constant satisfying the constraint, or a live value where `may_be_live`.
+  std::optional<Scalar> value_of(const ast::Value& v, std::string_view property, Constraint constraint, bool may_be_live);
+  // Every value a live Scalar can take.
+  ir::Interval range_of(const Scalar& s) const { return evaluator_->range(s.as_live_value()); }
   // The property itself, for values parsed by the caller; marks it known.
   const ast::Property* take_raw(std::string_view name) { return take(name); }
 

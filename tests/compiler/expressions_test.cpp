@@ -195,3 +195,19 @@ TEST(ExpressionDiagnostics, AllErrorsOfARunInSourceOrder) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+TEST(Expressions, ASmoothBlendRadiusMayBeLiveAboveZero) {
+  const std::string glsl = test::glsl_of("param k { default 0.3; min 0.1; max 0.6 }\nsphere { }\nbox { position 1 0 0; blend smooth k * 0.5 }\n");
+  EXPECT_TRUE(test::has(glsl, "smooth_min(")) << glsl;
+  EXPECT_TRUE(test::has(glsl, "(pc.params[0] * 0.5)")) << glsl;
+  EXPECT_TRUE(test::has(test::errors_of("param k { default 0.3; min 0; max 0.6 }\nsphere { }\nbox { blend smooth k }\n"),
+                        "a live blend radius must be greater than 0 over its whole range (it can be 0)"));
+  EXPECT_TRUE(test::has(test::errors_of("param k { default 0.3; min 0.1; max 0.6 }\nsphere { }\nbox { blend chamfer k }\n"),
+                        "parameter 'k' cannot drive 'blend chamfer'"));
+}
+
+}  // namespace
+}  // namespace sdfc

@@ -236,7 +236,7 @@ TEST(ParameterRender, LiveExpressionsMatchTheReferenceOverTheirRange) {
       "camera { position 0 1.5 -5; target 0 0 0 }\nparam h { default 1; min 0.5; max 1.6 }\nparam a { default 0; min -1.5; max 1.5 }\n"
       "let base = 0.25\n"
       "sphere { radius base + 0.2 * h; position sin(a) h / 2 0 }\n"
-      "group { rotate 0 30 0; scale 0.8\n box { size 2 * base mix(0.2, 1.2, h / 1.6) 0.5; position 1.2 + a / 3 0 0 } }\n");
+      "group { rotate 0 30 0; scale 0.8; blend smooth 0.05 + 0.1 * h\n box { size 2 * base mix(0.2, 1.2, h / 1.6) 0.5; position 1.2 + a / 3 0 0 } }\n");
   ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
   ASSERT_EQ(out.module->parameters.size(), 2u);
   rt::ComputePipeline pipeline(context(), out.spirv);
