@@ -5,6 +5,8 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sdfc::view {
 
@@ -12,6 +14,9 @@ class FileWatcher {
  public:
   // Throws std::system_error when the directory cannot be watched.
   explicit FileWatcher(const std::filesystem::path& file);
+  // Also tells of `file` (a file the scene includes): its directory is
+  // watched too, once. Throws std::system_error as the constructor does.
+  void watch(const std::filesystem::path& file);
   ~FileWatcher();
   FileWatcher(const FileWatcher&) = delete;
   FileWatcher& operator=(const FileWatcher&) = delete;
@@ -26,7 +31,7 @@ class FileWatcher {
 
  private:
   int fd_ = -1;
-  std::string name_;
+  std::vector<std::pair<int, std::string>> files_;  // (directory's watch descriptor, file name), in order added
 };
 
 }  // namespace sdfc::view

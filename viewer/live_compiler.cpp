@@ -111,6 +111,17 @@ void LiveCompiler::post(CompiledScene result) {
   results_.push_back(std::move(result));
 }
 
+void LiveCompiler::watch_included(const std::vector<std::string>& files) {
+  if (!watcher_) return;
+  for (const std::string& f : files) {
+    try {
+      watcher_->watch(f);
+    } catch (const std::system_error& e) {
+      watch_warning_ += fmt::format("sdfview: warning: edits of '{}' will not be seen: {}\n", f, e.what());
+    }
+  }
+}
+
 // Events for other files in the directory (a screenshot, a status file, an
 // editor's backup) do not count: a compile dropped for them would never be
 // redone, as no request follows.
@@ -192,6 +203,7 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
     interpret.backend = Backend::Interpret;
     for (const auto& [name, value] : values) interpret.parameter_values.push_back(fmt::format("{}={}", name, value));
     CompileOutput out = compile_source(file_.string(), *source, interpret);
+    watch_included(out.dependencies);
     if (!out.ok && !interpret.parameter_values.empty()) {
       // The edit renamed a parameter or narrowed its range: its defaults, then.
       interpret.parameter_values.clear();
@@ -208,6 +220,7 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
 
   ++compiles_started_;
   CompileOutput out = compile_source(file_.string(), *source, options);
+  watch_included(out.dependencies);
   if (out.ok && superseded()) return;  // a newer version is waiting: skip the pipeline
   CompiledScene specialized = finish(base, ShaderKind::Specialized, out, [&](const CompileOutput& o, double& ms) {
     const auto start = Clock::now();

@@ -90,6 +90,8 @@ class LiveCompiler {
   std::shared_ptr<const rt::ComputePipeline> interpreter_pipeline(const std::vector<std::uint32_t>& spirv,
                                                                   bool instrumented, double& created_ms);
   void post(CompiledScene result);
+  // Edits of the files the scene includes recompile it too.
+  void watch_included(const std::vector<std::string>& files);
 
   const rt::VulkanContext& context_;
   std::filesystem::path file_;

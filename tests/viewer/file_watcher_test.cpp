@@ -53,6 +53,21 @@ TEST_F(FileWatcherTest, IgnoresOtherFilesInTheDirectory) {
   EXPECT_FALSE(watcher.poll());
 }
 
+TEST_F(FileWatcherTest, SeesAnIncludedFileInAnotherDirectory) {
+  std::filesystem::create_directories(dir_ / "lib");
+  const std::filesystem::path library = dir_ / "lib" / "materials.sdf";
+  std::ofstream(library) << "material red { }\n";
+  FileWatcher watcher(file_);
+  watcher.watch(library);
+  watcher.watch(library);  // twice is once
+  std::ofstream(dir_ / "lib" / "other.sdf") << "box { }\n";
+  ASSERT_EQ(save_like_an_editor(library, "material red { diffuse 1 0 0 }\n"), "");
+  EXPECT_TRUE(changed_within_a_second(watcher));
+  EXPECT_FALSE(watcher.poll());
+  ASSERT_EQ(save_like_an_editor(file_, "box { }\n"), "");
+  EXPECT_TRUE(changed_within_a_second(watcher)) << "the scene itself still counts";
+}
+
 TEST_F(FileWatcherTest, AMissingDirectoryIsAnError) {
   EXPECT_THROW(FileWatcher(dir_ / "no-such-dir" / "scene.sdf"), std::system_error);
 }

@@ -79,6 +79,23 @@ TEST_F(LiveCompilerTest, PreviewThenSpecializedThenErrorsThenRecovery) {
   EXPECT_NE(half.back().diagnostics.find("error:"), std::string::npos);
 }
 
+// Saving a file the scene includes recompiles the scene, like saving the scene.
+TEST_F(LiveCompilerTest, AnEditOfAnIncludedFileRecompiles) {
+  std::filesystem::create_directories(dir_ / "lib");
+  std::ofstream(dir_ / "lib" / "sizes.sdf") << "let r = 0.5\n";
+  std::ofstream(file_) << "include \"lib/sizes.sdf\"\nsphere { radius r }\n";
+  LiveCompiler compiler(context(), file_, /*preview=*/false);
+  std::vector<CompiledScene> first = wait_for(compiler, 1, ShaderKind::Specialized);
+  ASSERT_TRUE(first.back().ok) << first.back().diagnostics;
+  ASSERT_EQ(save_like_an_editor(dir_ / "lib" / "sizes.sdf", "let r = -1\n"), "");
+  std::vector<CompiledScene> broken = wait_for(compiler, 2, ShaderKind::Specialized);
+  ASSERT_FALSE(broken.empty());
+  EXPECT_FALSE(broken.back().ok);
+  EXPECT_NE(broken.back().diagnostics.find("'radius' must be greater than 0"), std::string::npos) << broken.back().diagnostics;
+  ASSERT_EQ(save_like_an_editor(dir_ / "lib" / "sizes.sdf", "let r = 0.7\n"), "");
+  EXPECT_TRUE(wait_for(compiler, 3, ShaderKind::Specialized).back().ok);
+}
+
 TEST_F(LiveCompilerTest, WithoutPreviewOnlyTheSpecializedShader) {
   LiveCompiler compiler(context(), file_, /*preview=*/false);
   std::vector<CompiledScene> first = wait_for(compiler, 1, ShaderKind::Specialized);
