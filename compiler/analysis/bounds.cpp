@@ -137,7 +137,15 @@ static BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& 
       fixed.params[i] = std::abs(r.high) >= std::abs(r.low) ? r.high : r.low;
     }
   }
-  return grow(node_bounding_sphere(fixed, computed), std::sqrt(travel2));
+  double travel = std::sqrt(travel2);
+  // The offset moves the shape in local coordinates; here that is L⁻¹ of it,
+  // at most 1/σmin(L) as far (a scale below 1 moves it further).
+  if (n.op == ir::Op::Transform && travel > 0) {
+    Mat3 l;
+    for (int j = 0; j < 9; ++j) l[j] = n.params[j];
+    travel /= singular_values(l).smallest;
+  }
+  return grow(node_bounding_sphere(fixed, computed), travel);
 }
 
 std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {

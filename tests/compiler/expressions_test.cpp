@@ -211,3 +211,30 @@ TEST(Expressions, ASmoothBlendRadiusMayBeLiveAboveZero) {
 
 }  // namespace
 }  // namespace sdfc
+
+#include "analysis/bounds.h"
+
+namespace sdfc {
+namespace {
+
+// The bounding sphere of a live, scaled translation holds the shape at every
+// value in range: sampled positions of the sphere lie inside it.
+TEST(LiveBounds, HoldForEveryValueInRange) {
+  const ir::Module m = test::module_from(
+      "param x { default 0; min -2; max 3 }\nparam r { default 0.5; min 0.2; max 0.9 }\n"
+      "sphere { radius r / 2; scale 2; rotate 0 40 0; position x 1 -x / 2 }\n");
+  const std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
+  const analysis::BoundingSphere& root = spheres[m.root.index];
+  ASSERT_TRUE(root.bounded());
+  for (double x = -2; x <= 3; x += 0.25)
+    for (double r : {0.2, 0.9}) {
+      const ir::Module bound = ir::bind_parameters(m, {x, r});
+      const analysis::BoundingSphere exact = analysis::bounding_spheres(bound)[bound.root.index];
+      const double gap = std::sqrt(std::pow(exact.center.x - root.center.x, 2) + std::pow(exact.center.y - root.center.y, 2) +
+                                   std::pow(exact.center.z - root.center.z, 2));
+      EXPECT_LE(gap + exact.radius, root.radius * (1 + 1e-12)) << "x=" << x << " r=" << r;
+    }
+}
+
+}  // namespace
+}  // namespace sdfc
