@@ -274,6 +274,7 @@ class Parser {
 
   std::optional<ast::Value> value() {
     invalid_ = false;
+    operators_ = 0;
     std::optional<ast::Expr> e = sum(/*in_list=*/true, 0);
     if (!e) {
       recover_line();
@@ -286,6 +287,12 @@ class Parser {
     else if (e->kind == ast::Expr::Kind::Name) v.kind = ast::Value::Kind::Name, v.name = e->name;
     else v.kind = ast::Value::Kind::Expression, v.expr = std::make_shared<const ast::Expr>(std::move(*e));
     return v;
+  }
+
+  bool one_more_operator() {
+    if (++operators_ <= kMaxExpressionOperators) return true;
+    diags_.error(peek().span, fmt::format("an expression has more than {} operators", kMaxExpressionOperators));
+    return false;
   }
 
   static ast::Expr binary(char op, ast::Expr a, ast::Expr b) {
@@ -303,6 +310,7 @@ class Parser {
     std::optional<ast::Expr> left = product(in_list, depth);
     while (left && (at(TokenKind::Plus) || at(TokenKind::Minus)) && !(in_list && at_prefix_sign())) {
       char op = at(TokenKind::Plus) ? '+' : '-';
+      if (!one_more_operator()) return std::nullopt;
       ++pos_;
       std::optional<ast::Expr> right = product(in_list, depth);
       if (!right) return std::nullopt;
@@ -316,6 +324,7 @@ class Parser {
     std::optional<ast::Expr> left = unary(in_list, depth);
     while (left && (at(TokenKind::Star) || at(TokenKind::Slash))) {
       char op = at(TokenKind::Star) ? '*' : '/';
+      if (!one_more_operator()) return std::nullopt;
       ++pos_;
       std::optional<ast::Expr> right = unary(in_list, depth);
       if (!right) return std::nullopt;
@@ -468,6 +477,7 @@ class Parser {
   std::size_t pos_ = 0;
   int depth_ = 0;         // blocks open around the current token
   bool invalid_ = false;  // the value being parsed holds a malformed number
+  int operators_ = 0;     // binary operators in the value being parsed
 };
 
 }  // namespace

@@ -10,6 +10,9 @@ namespace sdfc {
 inline constexpr int kMaxNesting = 256;
 // Parentheses and operators nest at most this deep in one expression.
 inline constexpr int kMaxExpressionDepth = 64;
+// Operators in one value: every later stage recurses over an expression's
+// tree, and a chain `1 + 1 + ...` is as deep as it is long.
+inline constexpr int kMaxExpressionOperators = 1024;
 
 // Parses sources.file(0), splicing in what it includes (read through
 // `includes`; without it, an include is an error). Recovers at line and brace

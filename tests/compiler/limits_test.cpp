@@ -187,3 +187,23 @@ TEST(Ranges, TheBackEndRefusesANonFiniteLiteral) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+TEST(Limits, ExpressionsNestAndChainOnlySoFar) {
+  std::string deep = "sphere { radius ";
+  for (int i = 0; i < 100; ++i) deep += "(";
+  deep += "1";
+  for (int i = 0; i < 100; ++i) deep += ")";
+  EXPECT_NE(test::errors_of(deep + " }\n").find("an expression nests more than 64 deep"), std::string::npos);
+  std::string chain = "sphere { radius 1";
+  for (int i = 0; i < 2000; ++i) chain += " + 1";
+  EXPECT_NE(test::errors_of(chain + " }\n").find("an expression has more than 1024 operators"), std::string::npos);
+  std::string fine = "sphere { radius 1";
+  for (int i = 0; i < 1000; ++i) fine += " + 0.001";
+  EXPECT_EQ(test::errors_of(fine + " }\n").find("error"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sdfc
