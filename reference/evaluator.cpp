@@ -3,6 +3,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -91,6 +92,21 @@ T repeat_axis(const T& x, double c, double count) {
 template <class T>
 T& axis_of(Point<T>& p, int axis) {
   return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+}
+
+// The plane across an axis, as twist and polar repetition turn it: x: (y, z), y: (x, z), z: (x, y).
+constexpr int plane_u(int axis) { return axis == 0 ? 1 : 0; }
+constexpr int plane_v(int axis) { return axis == 2 ? 1 : 2; }
+
+// hg_sdf's pModPolar in its rotation form: (u, v) turned by the whole number
+// of sectors that brings its angle into (-sector/2, sector/2], ties to the
+// counter-clockwise sector; the origin (atan2 undefined in GLSL) stays.
+template <class T>
+void polar_fold(T& u, T& v, double sectors) {
+  double x = value_of(u), y = value_of(v);
+  double angle = x != 0 || y != 0 ? std::atan2(y, x) : 0;
+  double sector = 2 * std::numbers::pi / sectors;
+  rotate2(u, v, T(-sector * std::floor(angle / sector + 0.5)));
 }
 
 // Twist and bend beyond their guard radius answer with the distance to the
@@ -215,8 +231,7 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
     case ir::Op::Twist: {  // rotate the plane across `axis` by rate × (coordinate along it)
       int axis = static_cast<int>(k[1]);
       Point<T> q = p;
-      int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;  // x: (y, z), y: (x, z), z: (x, y)
-      rotate2(axis_of(q, u), axis_of(q, v), T(k[0]) * axis_of(q, axis));
+      rotate2(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), T(k[0]) * axis_of(q, axis));
       return guarded(n, p, child(q));
     }
     case ir::Op::Bend: {  // rotate the XY plane by rate × x
@@ -228,6 +243,12 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
       return child({repeat_axis(p.x, k[0], k[3]), repeat_axis(p.y, k[1], k[4]), repeat_axis(p.z, k[2], k[5])});
     case ir::Op::Mirror:
       return child({k[0] != 0 ? abs(p.x) : p.x, k[1] != 0 ? abs(p.y) : p.y, k[2] != 0 ? abs(p.z) : p.z});
+    case ir::Op::RepeatPolar: {
+      int axis = static_cast<int>(k[1]);
+      Point<T> q = p;
+      polar_fold(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), k[0]);
+      return child(q);
+    }
     case ir::Op::Transform: {
       Point<T> q{k[0] * p.x + k[1] * p.y + k[2] * p.z + k[9], k[3] * p.x + k[4] * p.y + k[5] * p.z + k[10],
                  k[6] * p.x + k[7] * p.y + k[8] * p.z + k[11]};

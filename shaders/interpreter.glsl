@@ -141,6 +141,11 @@ vec3 interp_move_point(uvec4 head, uint at, vec3 p) {
       break;
     }
     case kOpPushMirror: q = vec3(a.x != 0.0 ? abs(p.x) : p.x, a.y != 0.0 ? abs(p.y) : p.y, a.z != 0.0 ? abs(p.z) : p.z); break;
+    case kOpPushPolar:
+      if (head.z == 0u) q.yz = rotate2(p.yz, polar_turn(p.yz, a.x));
+      else if (head.z == 1u) q.xz = rotate2(p.xz, polar_turn(p.xz, a.x));
+      else q.xy = rotate2(p.xy, polar_turn(p.xy, a.x));
+      break;
   }
   return q;
 }
@@ -208,6 +213,7 @@ float scene_distance(vec3 p) {
       case kOpPushBend:
       case kOpPushRepeat:
       case kOpPushMirror:
+      case kOpPushPolar:
         points[saved++] = p;
         p = interp_move_point(head, at, p);
         break;
@@ -284,6 +290,7 @@ Material scene_material(vec3 p) {
       case kOpPushBend:
       case kOpPushRepeat:
       case kOpPushMirror:
+      case kOpPushPolar:
         points[saved++] = p;
         p = interp_move_point(head, at, p);
         break;

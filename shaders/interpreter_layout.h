@@ -32,7 +32,7 @@ struct uvec4 {
 #endif
 
 const uint kSceneMagic = 0x49464453u;  // "SDFI" in little-endian bytes
-const uint kSceneVersion = 2u;
+const uint kSceneVersion = 3u;
 
 // Fixed-size stacks of the shader's evaluation loop. The encoder rejects, as a
 // compile error, a scene whose program would need deeper ones.
@@ -123,21 +123,22 @@ const uint kOpPushTwist = 34u;      // vec4(rate, 0, 0, 0); aux = axis (0 x, 1 y
 const uint kOpPushBend = 35u;       // vec4(rate, 0, 0, 0)
 const uint kOpPushRepeat = 36u;     // vec4(period, 0), vec4(count, 0); 0 = not repeated / unlimited
 const uint kOpPushMirror = 37u;     // vec4(flags, 0): 1 = that axis mirrored
+const uint kOpPushPolar = 38u;      // vec4(sectors, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
 
 // Restore the saved p.
-const uint kOpPop = 38u;
-const uint kOpPopScale = 39u;  // and multiply the top value by s: vec4(s, 0, 0, 0)
+const uint kOpPop = 39u;
+const uint kOpPopScale = 40u;  // and multiply the top value by s: vec4(s, 0, 0, 0)
 // Twist and bend's bounding-sphere guard (analysis/bounds.h): with the
 // restored p, b = |p| - radius; the top value becomes b where b > threshold.
 // vec4(radius, threshold, 0, 0).
-const uint kOpPopGuard = 40u;
+const uint kOpPopGuard = 41u;
 
 // Union early-out (-O): when the bounding sphere (vec4(centre, radius)) of
 // the operands up to word aux cannot beat the running minimum on top of the
 // value stack, |p - centre| - radius >= top, continue at word aux instead.
-const uint kOpSkipUnlessCloser = 41u;
+const uint kOpSkipUnlessCloser = 42u;
 
-const uint kOpCount = 42u;
+const uint kOpCount = 43u;
 
 #ifdef __cplusplus
 static_assert(sizeof(SceneHeader) == 12 * sizeof(uvec4));

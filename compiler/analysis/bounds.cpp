@@ -107,6 +107,15 @@ BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingS
       // Each copy is the child's cell content, within |c| + r of its cell centre.
       return infinite || !a.bounded() ? kUnbounded : BoundingSphere{{}, std::sqrt(span2) + length(a.center) + a.radius};
     }
+    // Every copy is the child's sphere turned about the axis: within
+    // (distance of its centre from the axis) + r of the axis point level with it.
+    case ir::Op::RepeatPolar: {
+      if (!a.bounded()) return kUnbounded;
+      const double c[3] = {a.center.x, a.center.y, a.center.z};
+      const int axis = static_cast<int>(k[1]);
+      ir::Vec3 on_axis{axis == 0 ? c[0] : 0, axis == 1 ? c[1] : 0, axis == 2 ? c[2] : 0};
+      return {on_axis, length(sub(a.center, on_axis)) + a.radius};
+    }
     case ir::Op::Transform: {
       if (!a.bounded()) return kUnbounded;
       // q = L p + o, so the child's centre c is at L⁻¹(c - o) here; L⁻¹ stretches by at most 1/σmin(L).

@@ -29,6 +29,11 @@ NodeLipschitz node_lipschitz(const ir::Node& n, double a, double b, double child
     }
     case ir::Op::Round: case ir::Op::Onion: case ir::Op::Elongate: case ir::Op::Repeat: case ir::Op::Mirror:
       return {a, 1};
+    // A rotation in each sector. Like repetition, this assumes the child fits
+    // in its sector: the field jumps where sectors meet unless it is the same
+    // (the nearest copy's distance) on both sides.
+    case ir::Op::RepeatPolar:
+      return {a, 1};
     case ir::Op::Displace: {  // |∇ sin(fx)sin(fy)sin(fz)| ≤ f
       double bound = a + std::abs(k[0]) * k[1];
       return {bound, bound / a};

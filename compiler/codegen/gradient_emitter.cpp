@@ -113,6 +113,7 @@ class GradientEmitter {
         return rotate_plane(n, at, kPlane[axis][0], kPlane[axis][1], axis, float_literal(k[0]), k[2]);
       }
       case ir::Op::Bend: return rotate_plane(n, at, 0, 1, 0, param_text(n, 0), k[1]);
+      case ir::Op::RepeatPolar: return repeat_polar(n, at);
       case ir::Op::Transform: return transform(n, at);
       default: break;
     }
@@ -207,19 +208,29 @@ class GradientEmitter {
     std::string q = define("vec3", "p", at.p);
     line(fmt::format("{q}.{u}{v} = vec2({c} * {p}.{u} - {s} * {p}.{v}, {s} * {p}.{u} + {c} * {p}.{v});", fmt::arg("q", q),
                      fmt::arg("p", at.p), fmt::arg("u", kAxis[u]), fmt::arg("v", kAxis[v]), fmt::arg("c", c), fmt::arg("s", s)));
-    std::array<std::array<std::string, 3>, 3> l{{{"1.0", "0.0", "0.0"}, {"0.0", "1.0", "0.0"}, {"0.0", "0.0", "1.0"}}};  // [row][column]
-    l[u][u] = c, l[u][v] = "-" + s, l[v][u] = s, l[v][v] = c;
+    Rows l = plane_rotation(u, v, c, s);
     l[u][w] = fmt::format("{} - {} * {}.{}", l[u][w], rate, q, kAxis[v]);
     l[v][w] = fmt::format("{} + {} * {}.{}", l[v][w], rate, q, kAxis[u]);
-    std::string local = fmt::format("mat3({}, {}, {}, {}, {}, {}, {}, {}, {})", l[0][0], l[1][0], l[2][0], l[0][1], l[1][1], l[2][1],
-                                    l[0][2], l[1][2], l[2][2]);
-    std::string value = node(n.operands[0], {q, compose(local, at.jacobian)});
+    std::string value = node(n.operands[0], {q, compose(mat3_text(l), at.jacobian)});
     if (guard == 0) return value;
     double radius = guard / analysis::distortion_guard_radius(1.0);
     std::string outside =
         define("vec4", "g", fmt::format("vec4(length({0}) - {1}, {2})", at.p, float_literal(radius),
                                         to_world(fmt::format("unit_or_zero({})", at.p), at.jacobian)));
     return define("vec4", "g", fmt::format("{0}.x > {1} ? {0} : {2}", outside, float_literal(guard - radius), value));
+  }
+
+  // Polar repetition turns p by whole sectors (ops/polar.glsl, spliced with
+  // the distance function): d q / d p is that rotation, constant in a sector.
+  std::string repeat_polar(const ir::Node& n, const Point& at) {
+    const char* plane = polar_plane(n);
+    std::string angle = define("float", "a", polar_turn(n, at.p), comment_);
+    std::string c = define("float", "c", fmt::format("cos({})", angle));
+    std::string s = define("float", "s", fmt::format("sin({})", angle));
+    std::string q = define("vec3", "p", at.p);
+    line(fmt::format("{q}.{s} = rotate2({p}.{s}, {a});", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", at.p), fmt::arg("a", angle)));
+    std::string local = mat3_text(plane_rotation(plane[0] - 'x', plane[1] - 'x', c, s));
+    return node(n.operands[0], {q, compose(local, at.jacobian)});
   }
 
   std::string transform(const ir::Node& n, const Point& at) {
@@ -229,6 +240,19 @@ class GradientEmitter {
     std::string inner = node(n.operands[0], {q, jacobian});
     if (n.params[12] == 1) return inner;
     return define("vec4", "g", fmt::format("{} * {}", inner, float_literal(n.params[12])));
+  }
+
+  using Rows = std::array<std::array<std::string, 3>, 3>;  // a matrix's entries, [row][column]
+  // The rotation of the plane (u, v) by the angle whose cosine and sine these are.
+  static Rows plane_rotation(int u, int v, const std::string& c, const std::string& s) {
+    Rows l{{{"1.0", "0.0", "0.0"}, {"0.0", "1.0", "0.0"}, {"0.0", "0.0", "1.0"}}};
+    l[u][u] = c, l[u][v] = "-" + s, l[v][u] = s, l[v][v] = c;
+    return l;
+  }
+  // GLSL takes a mat3's columns.
+  static std::string mat3_text(const Rows& l) {
+    return fmt::format("mat3({}, {}, {}, {}, {}, {}, {}, {}, {})", l[0][0], l[1][0], l[2][0], l[0][1], l[1][1], l[2][1], l[0][2],
+                       l[1][2], l[2][2]);
   }
 
   // L J, as a local: the Jacobian after a step whose own Jacobian is L.

@@ -54,6 +54,15 @@ std::string mirrored_point(const ir::Node& n, const std::string& p) {
   return fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]);
 }
 
+const char* polar_plane(const ir::Node& n) {
+  static constexpr const char* kPlane[3] = {"yz", "xz", "xy"};  // as twist's
+  return kPlane[static_cast<int>(n.params[1])];
+}
+
+std::string polar_turn(const ir::Node& n, const std::string& p) {
+  return fmt::format("polar_turn({}.{}, {})", p, polar_plane(n), float_literal(n.params[0]));
+}
+
 std::string elongation(const ir::Node& n) { return vec3_literal(n.params[0], n.params[1], n.params[2]); }
 
 std::string sphere_distance(const analysis::BoundingSphere& s, const std::string& p) {

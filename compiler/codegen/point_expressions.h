@@ -20,6 +20,10 @@ std::string transformed_point(const ir::Node& transform, const std::string& p);
 std::string repeated_point(const ir::Node& repeat, const std::string& p);
 // Mirror: the child's point, each mirrored axis folded to its positive side.
 std::string mirrored_point(const ir::Node& mirror, const std::string& p);
+// RepeatPolar: the swizzle of the plane it turns ("yz", "xz" or "xy"), and the
+// angle that turns p's projection there into sector 0 (ops/polar.glsl).
+const char* polar_plane(const ir::Node& repeat_polar);
+std::string polar_turn(const ir::Node& repeat_polar, const std::string& p);
 // Elongate: the half extents the point is pulled in by, as a vec3 literal.
 std::string elongation(const ir::Node& elongate);
 // `length(p - centre) - radius`: the distance from p to the sphere (a lower bound of what it holds).

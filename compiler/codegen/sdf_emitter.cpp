@@ -135,6 +135,14 @@ class Emitter {
         snippets.insert("ops/repeat.glsl");
         return domain_op(n, repeated_point(n, p));
       case ir::Op::Mirror: return domain_op(n, mirrored_point(n, p));
+      case ir::Op::RepeatPolar: {
+        snippets.insert("ops/polar.glsl");
+        snippets.insert("ops/rotate2.glsl");
+        std::string q = define("vec3", "p", p);
+        line(fmt::format("{q}.{s} = rotate2({p}.{s}, {a});", fmt::arg("q", q), fmt::arg("s", polar_plane(n)), fmt::arg("p", p),
+                         fmt::arg("a", polar_turn(n, p))));
+        return node(n.operands[0], q);
+      }
       case ir::Op::Transform: return transform(n, p);
       default: break;
     }

@@ -71,6 +71,10 @@ enum class Op : std::uint8_t {
   Bend,       // rotate the XY plane by rate·x; params: rate (radians per unit), guard_radius
   Repeat,     // params: period.xyz (0 = axis not repeated), count.xyz (0 = infinite)
   Mirror,     // p.axis = |p.axis| where flagged; params: flags.xyz (0 or 1)
+  // hg_sdf's pModPolar: the plane across `axis` ((y, z) for x, (x, z) for y,
+  // (x, y) for z) cut into `count` equal sectors, the point turned into the
+  // one centred on the plane's first axis (angle 0).
+  RepeatPolar,  // params: count (a whole number >= 2), axis (0 x, 1 y, 2 z)
   // operands[0] evaluated at q = L p + o, its distance multiplied by s.
   // params: L row-major [0..8], o [9..11], s [12]. A non-uniform scale keeps s
   // conservative (the smallest scale), so the result is a distance bound.
@@ -134,6 +138,9 @@ constexpr std::size_t kMaxParameters = 16;  // floats in the push-constant block
 // is one, groups included, so they bound every list too.
 constexpr std::size_t kMaxObjects = 100'000;
 constexpr std::size_t kMaxLights = 1'024;  // each is straight-line shading code
+// The most sectors of one polar repetition (grammar/reference.md's limit): at
+// 1 024 a sector is 0.006 radians, past what a ring of objects needs.
+constexpr double kMaxPolarCount = 1'024;
 
 int operand_count(Op op);
 bool is_primitive(Op op);

@@ -48,6 +48,7 @@ constexpr F kTwist[] = {{"rate"}, {"axis"}, {"guard_radius"}};
 constexpr F kBend[] = {{"rate"}, {"guard_radius"}};
 constexpr F kRepeat[] = {{"period", 3}, {"count", 3}};
 constexpr F kMirror[] = {{"axes", 3}};
+constexpr F kRepeatPolar[] = {{"count", 1, true}, {"axis"}};
 constexpr F kTransform[] = {{"linear", 9}, {"offset", 3}, {"distance_scale", 1, true}};
 
 // Every Op must appear exactly once, in enum order.
@@ -88,6 +89,7 @@ constexpr OpInfo kOps[] = {
     {Op::Bend, "bend", 1, kBend},
     {Op::Repeat, "repeat", 1, kRepeat},
     {Op::Mirror, "mirror", 1, kMirror},
+    {Op::RepeatPolar, "repeat_polar", 1, kRepeatPolar},
     {Op::Transform, "transform", 1, kTransform},
 };
 

@@ -98,6 +98,12 @@ class Verifier {
         for (int c = 0; c < 3; ++c)
           if (p[c] != 0 && p[c] != 1) fail(fmt::format("%{}: mirror flags must be 0 or 1", i));
         break;
+      case Op::RepeatPolar:
+        if (p[0] != std::floor(p[0]) || p[0] < 2 || p[0] > kMaxPolarCount)
+          fail(fmt::format("%{}: polar repetition needs a whole number of sectors from 2 to {}", i, kMaxPolarCount));
+        if (n.parameter[0] != kNoParameter) fail(fmt::format("%{}: the number of sectors cannot be a live parameter", i));
+        if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: polar repetition axis must be 0, 1 or 2", i));
+        break;
       default: break;
     }
     if (is_primitive(n.op) && n.material >= m_.materials.size()) fail(fmt::format("%{}: material #{} does not exist", i, n.material));

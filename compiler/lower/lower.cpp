@@ -381,9 +381,9 @@ class Lowering {
                                                 "(put the object in a group that moves)");
         return {shape, modifiers.blend};
       }
-      return {translated(shape, moving, b.span), modifiers.blend};
+      return {apply_surrounding_modifiers(module_, translated(shape, moving, b.span), modifiers), modifiers.blend};
     }
-    return {transformed(shape, position, rotate, scale, b.span), modifiers.blend};
+    return {apply_surrounding_modifiers(module_, transformed(shape, position, rotate, scale, b.span), modifiers), modifiers.blend};
   }
 
   // `position x y z` where any of the three may name a parameter; empty

@@ -66,6 +66,28 @@ void push(Modifiers& m, ir::Op op, const std::vector<double>& params, Span span)
   push_live(m, op, Scalar{params[0]}, span, 1, std::vector<double>(params.begin() + 1, params.end()));
 }
 
+// `repeat_polar N [axis]`: N sectors about the axis through the parent's
+// origin, so the object's own position places the copy in sector 0 (hg_sdf's
+// pModPolar, then the translation). One sector leaves the object as it is.
+void read_polar_repetition(PropertyReader& r, Modifiers& m, Diagnostics& diags) {
+  const ast::Property* p = r.find("repeat_polar");
+  auto polar = r.number_and_axis("repeat_polar", 1);
+  if (!polar) return;
+  double n = polar->number;
+  if (n != std::floor(n) || n < 1 || n > ir::kMaxPolarCount) {
+    diags.error(p->values[0].span,
+                fmt::format("'repeat_polar' takes a whole number of sectors from 1 to {} (got {})", ir::kMaxPolarCount, n));
+    return;
+  }
+  if (n == 1) return;
+  Modifier mod;
+  mod.node.op = ir::Op::RepeatPolar;
+  mod.node.params[0] = n;
+  mod.node.params[1] = polar->axis;
+  mod.span = p->span;
+  m.around.push_back(mod);
+}
+
 }  // namespace
 
 Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
@@ -106,16 +128,29 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
     push(m, ir::Op::Repeat, {period.x, period.y, period.z, count.x, count.y, count.z}, property_span(r, "repeat"));
   if (auto axes = r.axes("mirror"); axes != ir::Vec3{})
     push(m, ir::Op::Mirror, {axes.x, axes.y, axes.z}, property_span(r, "mirror"));
+  read_polar_repetition(r, m, diags);
   return m;
 }
 
-ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers) {
-  for (const Modifier& mod : modifiers.wrap) {
+namespace {
+
+ir::NodeId wrap_in(ir::Module& module, ir::NodeId shape, const std::vector<Modifier>& modifiers) {
+  for (const Modifier& mod : modifiers) {
     ir::Node n = mod.node;
     n.operands[0] = shape;
     shape = module.add(n, mod.span);
   }
   return shape;
+}
+
+}  // namespace
+
+ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers) {
+  return wrap_in(module, shape, modifiers.wrap);
+}
+
+ir::NodeId apply_surrounding_modifiers(ir::Module& module, ir::NodeId placed, const Modifiers& modifiers) {
+  return wrap_in(module, placed, modifiers.around);
 }
 
 }  // namespace sdfc

@@ -24,14 +24,17 @@ struct Modifier {
 
 struct Modifiers {
   Blend blend;
-  std::vector<Modifier> wrap;  // innermost first
+  std::vector<Modifier> wrap;    // innermost first, inside the object's transform
+  std::vector<Modifier> around;  // outside it, in the parent's frame: repeat_polar
 };
 
 // Reads blend, elongate, round, onion, bend, twist, displace, repeat,
-// repeat_count and mirror. Reports bad values through the reader.
+// repeat_count, mirror and repeat_polar. Reports bad values through the reader.
 Modifiers read_modifiers(PropertyReader& reader, Diagnostics& diagnostics);
 
-// Wraps `shape` in the modifiers, innermost first.
+// Wraps `shape` in the modifiers that act in the object's own frame, innermost first.
 ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers);
+// Wraps the placed object in those that act in its parent's frame.
+ir::NodeId apply_surrounding_modifiers(ir::Module& module, ir::NodeId placed, const Modifiers& modifiers);
 
 }  // namespace sdfc

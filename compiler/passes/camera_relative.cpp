@@ -43,6 +43,8 @@ AxisShift axis_shift(const ir::Node& n, int axis) {
       if (k[axis] == 0) return AxisShift::Through;
       return k[3 + axis] == 0 && n.parameter[axis] == ir::kNoParameter ? AxisShift::AboveModulo : AxisShift::Above;
     case ir::Op::Mirror: return k[axis] == 0 ? AxisShift::Through : AxisShift::Above;
+    // A turn about the axis: a shift along it commutes, one across it does not.
+    case ir::Op::RepeatPolar: return axis == static_cast<int>(k[1]) ? AxisShift::Through : AxisShift::Above;
     case ir::Op::Elongate:
       return k[axis] == 0 && n.parameter[axis] == ir::kNoParameter ? AxisShift::Through : AxisShift::Above;
     default: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters

@@ -20,7 +20,7 @@ bool is_hard_csg(ir::Op op) { return op == ir::Op::Union || op == ir::Op::Inters
 bool keeps_zero_set(ir::Op op) {
   switch (op) {
     case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
-    case ir::Op::Transform: case ir::Op::Repeat: case ir::Op::Mirror: case ir::Op::Elongate:
+    case ir::Op::Transform: case ir::Op::Repeat: case ir::Op::RepeatPolar: case ir::Op::Mirror: case ir::Op::Elongate:
     case ir::Op::Twist: case ir::Op::Bend:
       return true;
     default: return false;

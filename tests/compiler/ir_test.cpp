@@ -81,6 +81,43 @@ TEST(Ir, VerifierRejectsBrokenInvariants) {
   EXPECT_FALSE(ir::verify(bad_light).empty());
 }
 
+ir::Module polar(double count, double axis) {
+  ir::Module m = two_spheres();
+  ir::Node n;
+  n.op = ir::Op::RepeatPolar;
+  n.params[0] = count;
+  n.params[1] = axis;
+  n.operands[0] = m.root;
+  m.root = m.add(n);
+  return m;
+}
+
+TEST(Ir, VerifierChecksPolarRepetition) {
+  EXPECT_TRUE(ir::verify(polar(2, 0)).empty());
+  EXPECT_TRUE(ir::verify(polar(1024, 2)).empty());
+  for (double count : {0.0, 1.0, 2.5, -3.0, 1025.0}) {
+    auto errors = ir::verify(polar(count, 1));
+    ASSERT_FALSE(errors.empty()) << count;
+    EXPECT_NE(errors.back().find("whole number of sectors"), std::string::npos) << errors.back();
+  }
+  for (double axis : {-1.0, 3.0, 0.5}) {
+    auto errors = ir::verify(polar(4, axis));
+    ASSERT_FALSE(errors.empty()) << axis;
+    EXPECT_NE(errors.back().find("polar repetition axis"), std::string::npos) << errors.back();
+  }
+  ir::Module live = polar(4, 1);
+  live.parameters.push_back({"n", 4, 2, 8});
+  live.rebind_nodes([](ir::Node& n) {
+    if (n.op == ir::Op::RepeatPolar) n.parameter[0] = 0;
+  });
+  EXPECT_FALSE(ir::verify(live).empty());
+}
+
+TEST(Ir, PolarRepetitionPrintsItsFields) {
+  std::string text = ir::print(polar(6, 2));
+  EXPECT_NE(text.find("%2 = repeat_polar %1 count 6 axis 2\n"), std::string::npos) << text;
+}
+
 TEST(Ir, TextFormIsStable) {
   std::string text = ir::print(two_spheres());
   EXPECT_EQ(text, ir::print(two_spheres()));

@@ -25,6 +25,13 @@ TEST(Lipschitz, ExactFieldsAndCsgHaveBoundOne) {
   EXPECT_EQ(root_bound("sphere { scale 3; rotate 10 20 30; position 1 2 3; round 0.1; onion 0.1; repeat 3 0 3; mirror x }"), 1.0);
 }
 
+// Polar repetition turns each sector rigidly; the bound assumes the object
+// fits in its sector, as for repeat (grammar/reference.md).
+TEST(Lipschitz, PolarRepetitionKeepsTheObjectsBound) {
+  EXPECT_EQ(root_bound("sphere { position 2 0 0; repeat_polar 6 }"), 1.0);
+  EXPECT_NEAR(root_bound("sphere { position 2 0 0; displace 0.1 5; repeat_polar 6 z }"), 1.5, 1e-12);
+}
+
 TEST(Lipschitz, NonUniformScaleStaysAtOne) {
   EXPECT_NEAR(root_bound("sphere { scale 4 1 0.25 }"), 1.0, 1e-12);
 }
@@ -46,6 +53,28 @@ TEST(Bounds, RadiiEncloseTransformedAndModifiedShapes) {
   ir::Module limited = module_from("sphere { repeat 2 0 0; repeat_count 3 0 0 }");
   EXPECT_NEAR(analysis::bounding_radii(limited)[limited.root.index], 3.0, 1e-12);
   EXPECT_TRUE(std::isinf(analysis::bounding_radii(module_from("plane { }"))[0]));
+}
+
+// The copies of a polar repetition lie on a circle about the axis: the
+// sphere is centred on the axis, level with the object's, and reaches past
+// the object's far side from the axis.
+TEST(Bounds, PolarRepetitionSweepsTheObjectAroundTheAxis) {
+  struct Case { const char* source; analysis::BoundingSphere want; };
+  const Case cases[] = {
+      {"sphere { radius 0.5; position 2 0.3 0; repeat_polar 6 }", {{0, 0.3, 0}, 2.5}},
+      {"sphere { radius 0.5; position 3 1 4; repeat_polar 5 x }", {{3, 0, 0}, std::sqrt(17.0) + 0.5}},
+      {"sphere { radius 0.25; position 3 4 1; repeat_polar 7 z }", {{0, 0, 1}, 5.25}},
+  };
+  for (const Case& c : cases) {
+    ir::Module m = module_from(c.source);
+    analysis::BoundingSphere s = analysis::bounding_spheres(m)[m.root.index];
+    EXPECT_NEAR(s.center.x, c.want.center.x, 1e-12) << c.source;
+    EXPECT_NEAR(s.center.y, c.want.center.y, 1e-12) << c.source;
+    EXPECT_NEAR(s.center.z, c.want.center.z, 1e-12) << c.source;
+    EXPECT_NEAR(s.radius, c.want.radius, 1e-12) << c.source;
+  }
+  ir::Module unbounded = module_from("plane { repeat_polar 4 }");
+  EXPECT_TRUE(std::isinf(analysis::bounding_radii(unbounded)[unbounded.root.index]));
 }
 
 CompileOutput compile(const std::string& source, bool optimize = true) {

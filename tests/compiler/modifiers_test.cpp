@@ -87,11 +87,48 @@ TEST(Modifiers, BadModifierValuesAreCompileErrors) {
       {"box { elongate 1 -1 0 }", "'elongate' must not be negative"},
       {"box { scale 1 0 1 }", "'scale' must be greater than 0"},
       {"render { step_scale 0 }\nbox { }", "'step_scale' must be in (0, 1]"},
+      {"box { repeat_polar 2.5 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 2.5)"},
+      {"box { repeat_polar 0 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 0)"},
+      {"box { repeat_polar -4 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got -4)"},
+      {"box { repeat_polar 1025 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 1025)"},
+      {"box { repeat_polar 4 w }", "'repeat_polar' axis must be x, y or z, found the name 'w'"},
+      {"box { repeat_polar 4 2 }", "'repeat_polar' axis must be x, y or z, found the number 2"},
+      {"box { repeat_polar }", "'repeat_polar' takes a number and optionally an axis"},
+      {"box { repeat_polar 4 y z }", "'repeat_polar' takes a number and optionally an axis"},
+      {"box { repeat_polar y }", "'repeat_polar'"},
   };
   for (const Case& c : cases) {
     std::string text = errors_of(c.source);
     EXPECT_TRUE(has(text, c.message)) << "source: " << c.source << "\ngot:\n" << text;
   }
+}
+
+TEST(Modifiers, BadPolarRepetitionIsReportedAtTheValue) {
+  EXPECT_TRUE(has(errors_of("box {\n  repeat_polar 2.5 z\n}"), "test.sdf:2:16: error: 'repeat_polar' takes a whole number"));
+  EXPECT_TRUE(has(errors_of("box {\n  repeat_polar 6 up\n}"), "test.sdf:2:18: error: 'repeat_polar' axis must be x, y or z"));
+}
+
+// Polar repetition acts in the parent's frame, so the object's position
+// places the copy in sector 0: it wraps the transform, not the other way.
+TEST(Modifiers, PolarRepetitionWrapsTheObjectsTransform) {
+  ir::Module m = module_from("sphere { position 2 0 0; repeat_polar 6; mirror x }");
+  const ir::Node& r = m.node(m.root);
+  ASSERT_EQ(r.op, ir::Op::RepeatPolar);
+  EXPECT_EQ(r.params[0], 6.0);
+  EXPECT_EQ(r.params[1], 1.0);  // y by default
+  EXPECT_EQ(m.node(r.operands[0]).op, ir::Op::Transform);
+  EXPECT_EQ(m.node(m.node(r.operands[0]).operands[0]).op, ir::Op::Mirror);
+  for (auto [axis, index] : {std::pair{"x", 0.0}, {"y", 1.0}, {"z", 2.0}}) {
+    ir::Module a = module_from(std::string("box { repeat_polar 3 ") + axis + " }");
+    EXPECT_EQ(a.node(a.root).params[1], index) << axis;
+    EXPECT_TRUE(ir::verify(a).empty());
+  }
+  // A live position is placed inside it too.
+  ir::Module live = module_from("param x { default 2; min 1; max 3 }\nsphere { position x 0 0; repeat_polar 5 }");
+  EXPECT_EQ(live.node(live.root).op, ir::Op::RepeatPolar);
+  // One sector is the object itself.
+  ir::Module one = module_from("sphere { position 2 0 0; repeat_polar 1 }");
+  EXPECT_EQ(one.node(one.root).op, ir::Op::Transform);
 }
 
 TEST(ZeroBlends, SmoothWithZeroRadiusBecomesTheHardOperator) {
@@ -119,6 +156,12 @@ TEST(Modifiers, OnlyTheHelpersAModifierNeedsAreEmitted) {
   EXPECT_TRUE(has(rep, "repeat_axis(p.x, 2.0)"));
   EXPECT_TRUE(has(glsl_of("box { repeat 2 0 0; repeat_count 5 0 0 }"), "repeat_axis_limited(p.x, 2.0, 5.0)"));
   EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend chamfer 0.1 }"), "float chamfer_union("));
+  EXPECT_FALSE(has(plain, "polar_turn"));
+  std::string polar = glsl_of("box { position 2 0 0; repeat_polar 4 }\nsphere { position 0 2 0; repeat_polar 3 x }");
+  EXPECT_TRUE(has(polar, "float polar_turn("));
+  EXPECT_TRUE(has(polar, ".xz = rotate2(p")) << polar;
+  EXPECT_TRUE(has(polar, ".xz, 4.0)")) << polar;
+  EXPECT_TRUE(has(polar, ".yz, 3.0)")) << polar;
 }
 
 }  // namespace

@@ -333,7 +333,7 @@ TEST_F(InterpretCli, SdfcWritesTheGenericShaderAndTheSceneBesideIt) {
   EXPECT_EQ(std::memcmp(scene.data(), paired.sidecar.data(), scene.size()), 0);
 
   EXPECT_EQ(run(SDFC_BINARY, "--backend interpret --emit scene " + path("s.sdf")), 0) << err();
-  EXPECT_EQ(out().rfind("; sdfc scene buffer v2:", 0), 0u) << out();
+  EXPECT_EQ(out().rfind("; sdfc scene buffer v3:", 0), 0u) << out();
   EXPECT_NE(out().find(": torus material #"), std::string::npos) << out();
   EXPECT_NE(out().find(" translated ("), std::string::npos) << out();
 

@@ -75,7 +75,10 @@ const Scene kOperators[] = {
     {"repeat_infinite", "sphere { radius 0.3; repeat 1 0 1 }"},
     {"repeat_limited", "box { size 0.3; repeat 0.6 0.6 0; repeat_count 3 3 0; material blue }"},
     {"mirror", "group { mirror x\n sphere { radius 0.5; position 0.8 0 0; material blue } }\nbox { size 0.5; material red }"},
-    {"non_uniform_scale", "sphere { scale 1.6 0.8 0.5; rotate 0 30 20 }"},
+    {"repeat_polar",
+     "group { repeat_polar 5\n box { size 0.4; position 1 0 0; rotate 0 20 0; material blue }\n sphere { radius 0.25; position 1 "
+     "0.4 0; material red } }"},
+    {"repeat_polar_z", "torus { radius 0.3; tube 0.08; position 1 0 0; rotate 90 0 0; repeat_polar 7 z }"},
     {"transformed_group",
      "group { rotate 10 30 0; scale 1.2 0.8 1\n box { size 1 0.6 1; material red }\n sphere { radius 0.4; position 0 0.4 0; "
      "material blue } }"},

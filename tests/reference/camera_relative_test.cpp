@@ -57,8 +57,8 @@ TEST(CameraRelative, EveryExampleIsTheSameFieldShifted) {
 }
 
 // Operators that look at the point keep the shift above them (mirror, limited
-// repetition, twist, elongate, displacement, a live position); infinite
-// repetition takes it modulo its period.
+// repetition, twist, elongate, displacement, polar repetition across its axis,
+// a live position); infinite repetition takes it modulo its period.
 TEST(CameraRelative, OperatorsThatSeeThePointAreShiftedAboveThem) {
   const char* camera = "camera { position 7.3 2.1 -5.4; target 0 0 0 }\n";
   for (const char* objects : {
@@ -68,6 +68,9 @@ TEST(CameraRelative, OperatorsThatSeeThePointAreShiftedAboveThem) {
            "box { size 0.4 2 0.4; twist 40 }",
            "torus { elongate 0.5 0 0.2 }",
            "sphere { displace 0.1 5 }",
+           "box { size 0.4; position 2 0.5 0.3; repeat_polar 5 }",
+           "torus { radius 0.4; tube 0.1; position 0 1.5 0.2; repeat_polar 7 x }",
+           "group { repeat_polar 3 z; position 1 1 1\n sphere { radius 0.3; position 1.5 0 0 } }",
            "param x { default 1; min -2; max 2 }\nsphere { position x 0 0 }",
            "plane { normal 0.3 1 0.2 }",
            "infinite_cylinder { radius 0.4 }",

@@ -188,6 +188,64 @@ TEST(Repetition, MirrorReflectsAcrossTheChosenAxes) {
   }
 }
 
+// The copies of polar repetition written out here: sector k's copy is the
+// object turned by k·360°/N, from the plane's first axis towards its second.
+ir::Vec3 turned(const ir::Vec3& p, int axis, double degrees) {
+  double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
+  if (axis == 0) return {p.x, c * p.y - s * p.z, s * p.y + c * p.z};
+  if (axis == 1) return {c * p.x - s * p.z, p.y, s * p.x + c * p.z};
+  return {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+}
+
+TEST(Repetition, PolarRepetitionIsTheNearestOfTheCopiesWrittenOut) {
+  struct Case { const char* source; ir::Vec3 centre; double radius; int axis, count; };
+  const Case cases[] = {
+      {"sphere { radius 0.5; position 2 0 0; repeat_polar 4 y }", {2, 0, 0}, 0.5, 1, 4},
+      {"sphere { radius 0.5; position 2 0.3 0; repeat_polar 6 }", {2, 0.3, 0}, 0.5, 1, 6},
+      {"sphere { radius 0.4; position 0.2 1.5 0; repeat_polar 5 x }", {0.2, 1.5, 0}, 0.4, 0, 5},
+      {"sphere { radius 0.3; position 1 0 -0.4; repeat_polar 7 z }", {1, 0, -0.4}, 0.3, 2, 7},
+  };
+  for (const Case& c : cases) {
+    ir::Module m = scene(c.source);
+    std::vector<ir::Vec3> copies;
+    for (int k = 0; k < c.count; ++k) copies.push_back(turned(c.centre, c.axis, k * 360.0 / c.count));
+    // Centred copies: each sector's own copy is the nearest, so the field is
+    // exact, and its gradient points away from that copy's centre.
+    for (const ir::Vec3& p : samples(400, 3)) {
+      double best = 1e9;
+      ir::Vec3 nearest;
+      for (const ir::Vec3& q : copies)
+        if (double d = len(p.x - q.x, p.y - q.y, p.z - q.z); d < best) best = d, nearest = q;
+      Sample s = evaluate(m, p);
+      EXPECT_NEAR(s.distance, best - c.radius, 1e-12) << c.source;
+      EXPECT_NEAR(s.gradient.x, (p.x - nearest.x) / best, 1e-9) << c.source;
+      EXPECT_NEAR(s.gradient.y, (p.y - nearest.y) / best, 1e-9) << c.source;
+      EXPECT_NEAR(s.gradient.z, (p.z - nearest.z) / best, 1e-9) << c.source;
+    }
+  }
+}
+
+// Off-centre in its sector, the copy shows which way the sectors turn: copy k
+// is the object turned by +k·72° (y: from +x towards +z), not by -k·72°.
+TEST(Repetition, PolarRepetitionTurnsFromTheFirstAxisTowardsTheSecond) {
+  ir::Module m = scene("sphere { radius 0.2; position 2 0 0.5; repeat_polar 5 }");
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(distance(m, turned({2, 0, 0.5}, 1, k * 72.0)), -0.2, 1e-12) << k;
+    EXPECT_GT(distance(m, turned({2, 0, -0.5}, 1, k * 72.0)), 0.5) << k;
+  }
+}
+
+// atan2 at the axis: the field there and along the whole axis is finite, the
+// distance to the copies (all equally far).
+TEST(Repetition, PolarRepetitionIsFiniteOnItsAxis) {
+  ir::Module m = scene("sphere { radius 0.5; position 2 0 0; repeat_polar 6 }");
+  for (double y : {0.0, -1.0, 3.5}) {
+    Sample s = evaluate(m, {0, y, 0});
+    EXPECT_NEAR(s.distance, len(2, y, 0) - 0.5, 1e-12) << y;
+    EXPECT_TRUE(std::isfinite(s.gradient.x) && std::isfinite(s.gradient.y) && std::isfinite(s.gradient.z)) << y;
+  }
+}
+
 TEST(Scale, NonUniformScaleIsAConservativeBound) {
   ir::Module m = scene("sphere { scale 2 1 0.5 }");  // an ellipsoid with radii 2, 1, 0.5
   // True distance to the ellipsoid by dense sampling of its surface.

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "driver/compile.h"
 #include "driver/quality_overrides.h"
 #include "interface.h"
@@ -56,6 +58,23 @@ TEST_P(AnalyticNormals, MatchTheReferenceGradient) {
   ASSERT_GT(analytic.compared, 0u);
   EXPECT_LE(analytic.mean, 0.5);
   EXPECT_LE(analytic.p99, central.p99 + 1.0);
+}
+
+// The polar fold's Jacobian (a rotation by whole sectors) about each axis;
+// the example scene covers only y.
+TEST(AnalyticNormalsOfPolarRepetition, MatchTheReferenceGradientAboutEveryAxis) {
+  // Each box in sector 0: on the plane's first axis (y for x, x for y and z).
+  for (auto [axis, position] : {std::pair{"x", "0.2 1.1 0.1"}, {"y", "1.1 0.2 0.1"}, {"z", "1.1 0.1 0.2"}}) {
+    std::string source = fmt::format(
+        "camera {{ position 1.5 2 -3; target 0 0 0; fov 55 }}\ndirectional_light {{ direction -0.4 -1 0.5 }}\n"
+        "box {{ size 0.6 0.5 0.7; rotate 10 20 30; position {}; repeat_polar 5 {} }}\n",
+        position, axis);
+    NormalError analytic = normal_error(source, "analytic");
+    std::printf("repeat_polar about %s: analytic mean %.4f p99 %.3f deg (%zu pixels)\n", axis, analytic.mean, analytic.p99,
+                analytic.compared);
+    EXPECT_GT(analytic.compared, 100u) << axis;
+    EXPECT_LE(analytic.mean, 0.5) << axis;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, AnalyticNormals, testing::ValuesIn(test::examples()),

@@ -3,6 +3,9 @@
 // feature must do to the picture.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +42,8 @@ const Feature kFeatures[] = {
     {"repeat_infinite", "sphere { radius 0.3; repeat 1 0 1 }"},
     {"repeat_limited", "box { size 0.3; repeat 0.6 0.6 0; repeat_count 3 3 0 }"},
     {"mirror", "group { mirror x\n sphere { radius 0.5; position 0.8 0 0 } }"},
+    {"repeat_polar", "box { size 0.3 0.8 0.5; position 1.1 0 0; rotate 0 0 20; repeat_polar 6 }"},
+    {"repeat_polar_x", "torus { radius 0.35; tube 0.12; position 0 1 0; rotate 0 0 30; repeat_polar 5 x }"},
     {"non_uniform_scale", "sphere { scale 1.6 0.8 0.5; rotate 0 30 20 }"},
     {"nested_modifiers", "group { twist 30\n box { size 0.8 1.6 0.8; round 0.1\n subtract sphere { radius 0.55; blend smooth 0.1 } } }"},
 };
@@ -102,6 +107,38 @@ TEST(FeatureRender, SmoothUnionBlendsMaterialsLikeTheReference) {
   EXPECT_GT(checked, 500u);
   EXPECT_GT(mixed, 20u) << "the seam should show blended colours";
   EXPECT_LT(worst, 0.02) << "GPU colour vs the reference's blended material";
+}
+
+// Polar repetition against the copies written out by hand at k·360°/N (cos
+// and sin here, no formula shared with the compiler): the GPU's polar scene
+// must match the CPU reference of the written-out scene (render_support.h's
+// tolerances), and the GPU's two pictures must agree on all but 0.5 % of
+// pixels (a channel off by more than 2/255).
+TEST(FeatureRender, PolarRepetitionRendersLikeTheCopiesWrittenOut) {
+  const std::string view = "camera { position 0 5 -6; target 0 0 0; fov 50 }\nrender { max_steps 200 }\n"
+                           "directional_light { direction -0.4 -1 0.5; shadows on }\nplane { position 0 -0.8 0 }\n";
+  for (int count : {4, 6}) {
+    std::string written;
+    for (int k = 0; k < count; ++k) {
+      double a = 2 * M_PI * k / count;
+      written += fmt::format("sphere {{ radius 0.5; position {:.17g} 0 {:.17g} }}\n", 2 * std::cos(a), 2 * std::sin(a));
+    }
+    CompileOutput polar = compile(view + fmt::format("sphere {{ position 2 0 0; radius 0.5; repeat_polar {} y }}\n", count));
+    CompileOutput copies = compile(view + written);
+    ASSERT_TRUE(polar.ok && copies.ok) << polar.diagnostics << copies.diagnostics;
+    rt::Frame a = render(polar, iface::kViewShaded, kSize, kSize);
+    rt::Frame b = render(copies, iface::kViewShaded, kSize, kSize);
+    expect_matches_reference(fmt::format("repeat_polar {} vs the reference of {} spheres", count, count), a, *copies.module);
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
+      bool differs = (a.pixels[i + 3] < 0) != (b.pixels[i + 3] < 0);
+      for (int c = 0; c < 3; ++c) differs |= std::abs(a.pixels[i + c] - b.pixels[i + c]) > 2.0f / 255;
+      differing += differs;
+    }
+    std::printf("repeat_polar %d: %zu of %zu pixels differ from the written-out spheres by > 2/255\n", count, differing,
+                a.pixels.size() / 4);
+    EXPECT_LE(differing, a.pixels.size() / 4 / 200);
+  }
 }
 
 // Without the compiler's step reduction a strong twist overshoots and tears;

@@ -143,6 +143,7 @@ class ProgramEncoder {
       case ir::Op::Repeat: return domain(n, id, kOpPushRepeat, 0, {word(k[0], k[1], k[2]), word(k[3], k[4], k[5])});
       case ir::Op::Mirror:
         return domain(n, id, kOpPushMirror, 0, {word(k[0] != 0 ? 1 : 0, k[1] != 0 ? 1 : 0, k[2] != 0 ? 1 : 0)});
+      case ir::Op::RepeatPolar: return domain(n, id, kOpPushPolar, static_cast<uint>(k[1]), {word(k[0])});
       case ir::Op::Transform: return transform(id, n);
       default: break;
     }
@@ -372,7 +373,7 @@ const char* opcode_name(uint op) {
       "union",       "intersect",      "subtract",       "smooth_union", "smooth_intersect", "smooth_subtract",
       "chamfer_union", "stairs_union", "round",          "onion",        "displace",         "push_translate",
       "push_affine", "push_elongate",  "push_twist",     "push_bend",    "push_repeat",      "push_mirror",
-      "pop",         "pop_scale",      "pop_guard",      "skip_unless_closer",
+      "push_polar",  "pop",            "pop_scale",      "pop_guard",    "skip_unless_closer",
   };
   static_assert(std::size(kOperatorNames) == kOpCount - kOpLastPrimitive - 1);
   if (op <= kOpLastPrimitive) return ir::op_name(static_cast<ir::Op>(op));
@@ -418,7 +419,7 @@ std::string disassemble_scene(std::span<const std::byte> bytes) {
       line += fmt::format(" material #{}", head.z);
       if (head.w == kTransformTranslate) line += " translated";
       if (head.w == kTransformAffine) line += " affine";
-    } else if (head.x == kOpPushTwist) {
+    } else if (head.x == kOpPushTwist || head.x == kOpPushPolar) {
       line += fmt::format(" axis {}", "xyz"[std::min<uint>(head.z, 2)]);
     } else if (head.x == kOpSkipUnlessCloser) {
       line += fmt::format(" to {}", head.z);
