@@ -162,6 +162,29 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
       v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
       return v;
     }
+    case ir::Op::ColumnsUnion: {  // hg_sdf fOpUnionColumns
+      Value<T> v = a.distance <= b.distance ? a : b;
+      if (!(a.distance < T(k[0]) && b.distance < T(k[0]))) return v;
+      double r = k[0], count = k[1];
+      double column = r * std::sqrt(2.0) / ((count - 1) * 2 + std::sqrt(2.0));
+      // (a, b) turned by 45°, moved onto the seam's diagonal, repeated along it.
+      T x = (a.distance + b.distance) * T(std::sqrt(0.5)) + T(column * std::sqrt(2.0) - std::sqrt(0.5) * r);
+      T y = (b.distance - a.distance) * T(std::sqrt(0.5));
+      if (std::fmod(count, 2) == 1) y = y + T(column);
+      y = y - T(2 * column) * floor(y / T(2 * column) + T(0.5));
+      v.distance = min(min(min(sqrt(x * x + y * y) - T(column), x), a.distance), b.distance);
+      return v;
+    }
+    case ir::Op::GrooveSubtract: {  // hg_sdf fOpGroove: b only shapes a, whose material stays
+      Value<T> v = a;
+      v.distance = max(a.distance, min(a.distance + T(k[0]), T(k[1]) - abs(b.distance)));
+      return v;
+    }
+    case ir::Op::TongueUnion: {  // hg_sdf fOpTongue
+      Value<T> v = a;
+      v.distance = min(a.distance, max(a.distance - T(k[0]), abs(b.distance) - T(k[1])));
+      return v;
+    }
     default:
       throw std::logic_error(fmt::format("reference: '{}' is not a binary operator", ir::op_name(n.op)));
   }

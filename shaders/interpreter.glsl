@@ -95,17 +95,22 @@ float interp_combine(uint op, float a, float b, vec4 k) {
     case kOpSmoothSubtract: return -smooth_min(-a, b, k.x);
     case kOpChamferUnion: return chamfer_union(a, b, k.x);
     case kOpStairsUnion: return stairs_union(a, b, k.x, k.y);
+    case kOpColumnsUnion: return columns_union(a, b, k.x, k.y);
+    case kOpGrooveSubtract: return groove_subtract(a, b, k.x, k.y);
+    case kOpTongueUnion: return tongue_union(a, b, k.x, k.y);
   }
   return a;
 }
 
 // The material of op(a, b): the hard operators pick an operand's, the smooth
-// ones blend with the distances' weight (as sdf_emitter.cpp).
+// ones blend with the distances' weight, groove and tongue keep a's (as
+// sdf_emitter.cpp).
 Material interp_combine_material(uint op, float a, float b, vec4 k, Material ma, Material mb) {
   switch (op) {
     case kOpUnion:
     case kOpChamferUnion:
-    case kOpStairsUnion: return a <= b ? ma : mb;
+    case kOpStairsUnion:
+    case kOpColumnsUnion: return a <= b ? ma : mb;
     case kOpIntersect: return a >= b ? ma : mb;
     case kOpSubtract: return a >= -b ? ma : mb;
     case kOpSmoothUnion: return mix_material(mb, ma, smooth_weight(a, b, k.x));
@@ -199,6 +204,9 @@ float scene_distance(vec3 p) {
       case kOpSmoothSubtract:
       case kOpChamferUnion:
       case kOpStairsUnion:
+      case kOpColumnsUnion:
+      case kOpGrooveSubtract:
+      case kOpTongueUnion:
         top = interp_combine(op, values[--depth], top, head.y > 0u ? scene_vec4(at) : vec4(0.0));
         break;
       case kOpRound:
@@ -270,7 +278,10 @@ Material scene_material(vec3 p) {
       case kOpSmoothIntersect:
       case kOpSmoothSubtract:
       case kOpChamferUnion:
-      case kOpStairsUnion: {
+      case kOpStairsUnion:
+      case kOpColumnsUnion:
+      case kOpGrooveSubtract:
+      case kOpTongueUnion: {
         --depth;
         float a = values[depth];
         vec4 k = head.y > 0u ? scene_vec4(at) : vec4(0.0);

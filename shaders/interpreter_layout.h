@@ -99,7 +99,8 @@ const uint kTransformTranslate = 1u;  // 1 word: vec4(offset, distance scale): q
 const uint kTransformAffine = 2u;     // 4 words: vec4(row i of L, offset i) for i = 0..2, vec4(distance scale, 0, 0, 0)
 
 // Binary: pop b, pop a, push op(a, b). Words: none, or vec4(k) / vec4(r) /
-// vec4(r, steps). A smooth operator with k = 0 is encoded as the hard one.
+// vec4(r, steps) / vec4 of the two sizes. A smooth operator with k = 0 is
+// encoded as the hard one.
 const uint kOpUnion = 20u;
 const uint kOpIntersect = 21u;
 const uint kOpSubtract = 22u;
@@ -108,37 +109,40 @@ const uint kOpSmoothIntersect = 24u;  // k
 const uint kOpSmoothSubtract = 25u;   // k
 const uint kOpChamferUnion = 26u;     // r
 const uint kOpStairsUnion = 27u;      // r, steps
-const uint kOpLastBinary = 27u;
+const uint kOpColumnsUnion = 28u;     // r, columns
+const uint kOpGrooveSubtract = 29u;   // depth, half width
+const uint kOpTongueUnion = 30u;      // height, half width
+const uint kOpLastBinary = 30u;
 
 // Unary on the top value. Words: vec4 of the parameters.
-const uint kOpRound = 28u;     // d - r
-const uint kOpOnion = 29u;     // |d| - t
-const uint kOpDisplace = 30u;  // d + a sin(f p.x) sin(f p.y) sin(f p.z): (a, f)
+const uint kOpRound = 31u;     // d - r
+const uint kOpOnion = 32u;     // |d| - t
+const uint kOpDisplace = 33u;  // d + a sin(f p.x) sin(f p.y) sin(f p.z): (a, f)
 
 // Save p and move it into a child's frame. Words: vec4s of the parameters.
-const uint kOpPushTranslate = 31u;  // vec4(offset, 0): p + offset
-const uint kOpPushAffine = 32u;     // 3 words: vec4(row i of L, offset i)
-const uint kOpPushElongate = 33u;   // vec4(h, 0)
-const uint kOpPushTwist = 34u;      // vec4(rate, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
-const uint kOpPushBend = 35u;       // vec4(rate, 0, 0, 0)
-const uint kOpPushRepeat = 36u;     // vec4(period, 0), vec4(count, 0); 0 = not repeated / unlimited
-const uint kOpPushMirror = 37u;     // vec4(flags, 0): 1 = that axis mirrored
-const uint kOpPushPolar = 38u;      // vec4(sectors, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
+const uint kOpPushTranslate = 34u;  // vec4(offset, 0): p + offset
+const uint kOpPushAffine = 35u;     // 3 words: vec4(row i of L, offset i)
+const uint kOpPushElongate = 36u;   // vec4(h, 0)
+const uint kOpPushTwist = 37u;      // vec4(rate, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
+const uint kOpPushBend = 38u;       // vec4(rate, 0, 0, 0)
+const uint kOpPushRepeat = 39u;     // vec4(period, 0), vec4(count, 0); 0 = not repeated / unlimited
+const uint kOpPushMirror = 40u;     // vec4(flags, 0): 1 = that axis mirrored
+const uint kOpPushPolar = 41u;      // vec4(sectors, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
 
 // Restore the saved p.
-const uint kOpPop = 39u;
-const uint kOpPopScale = 40u;  // and multiply the top value by s: vec4(s, 0, 0, 0)
+const uint kOpPop = 42u;
+const uint kOpPopScale = 43u;  // and multiply the top value by s: vec4(s, 0, 0, 0)
 // Twist and bend's bounding-sphere guard (analysis/bounds.h): with the
 // restored p, b = |p| - radius; the top value becomes b where b > threshold.
 // vec4(radius, threshold, 0, 0).
-const uint kOpPopGuard = 41u;
+const uint kOpPopGuard = 44u;
 
 // Union early-out (-O): when the bounding sphere (vec4(centre, radius)) of
 // the operands up to word aux cannot beat the running minimum on top of the
 // value stack, |p - centre| - radius >= top, continue at word aux instead.
-const uint kOpSkipUnlessCloser = 42u;
+const uint kOpSkipUnlessCloser = 45u;
 
-const uint kOpCount = 43u;
+const uint kOpCount = 46u;
 
 #ifdef __cplusplus
 static_assert(sizeof(SceneHeader) == 12 * sizeof(uvec4));

@@ -81,6 +81,11 @@ BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingS
     case ir::Op::SmoothUnion: return grow(enclose(a, b), k[0] / 4);
     case ir::Op::ChamferUnion: return grow(enclose(a, b), k[0] / 2);
     case ir::Op::StairsUnion: return grow(enclose(a, b), k[0]);
+    // The columns stand where both operands are nearer than r.
+    case ir::Op::ColumnsUnion: return grow(enclose(a, b), k[0]);
+    // A groove only removes from the first operand; a tongue adds at most its height to it.
+    case ir::Op::GrooveSubtract: return a;
+    case ir::Op::TongueUnion: return grow(a, k[0]);
     // The result lies inside both operands: either sphere encloses it.
     case ir::Op::Intersect:
     case ir::Op::SmoothIntersect: return smaller(a, b);

@@ -22,7 +22,17 @@ NodeLipschitz node_lipschitz(const ir::Node& n, double a, double b, double child
     case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
     case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
     case ir::Op::StairsUnion:
+    // Groove and tongue are min and max of the operands shifted, and of |b|.
+    case ir::Op::GrooveSubtract: case ir::Op::TongueUnion:
       return {std::max(a, b), 1};
+    // A column's distance is |q| - c, q the point (a, b) turned by 45° (and
+    // repeated along the seam): for a unit q/|q| its gradient is at most
+    // √(La² + Lb²) long. Like hg_sdf's, the field is min(a, b) outside
+    // a, b < r, and it jumps there; the bound covers each piece, not the jump.
+    case ir::Op::ColumnsUnion: {
+      double bound = std::max({a, b, std::hypot(a, b)});
+      return {bound, bound / std::max(a, b)};
+    }
     case ir::Op::ChamferUnion: {  // the chamfer plane (a + b - r)/√2
       double bound = std::max({a, b, (a + b) / std::sqrt(2.0)});
       return {bound, bound / std::max(a, b)};

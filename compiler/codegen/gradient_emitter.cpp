@@ -81,6 +81,15 @@ class GradientEmitter {
       case ir::Op::StairsUnion:
         snippets_.insert("gradients/stairs.glsl");
         return binary(n, at, fmt::format("stairs_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+      case ir::Op::ColumnsUnion:
+        snippets_.insert("gradients/columns.glsl");
+        return binary(n, at, fmt::format("columns_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+      case ir::Op::GrooveSubtract:
+        snippets_.insert("gradients/groove.glsl");
+        return binary(n, at, fmt::format("groove_subtract_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+      case ir::Op::TongueUnion:
+        snippets_.insert("gradients/tongue.glsl");
+        return binary(n, at, fmt::format("tongue_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
       case ir::Op::Round: {
         std::string c = node(n.operands[0], at);
         return define("vec4", "g", fmt::format("{} - vec4({}, 0.0, 0.0, 0.0)", c, param_text(n, 0)));

@@ -110,6 +110,24 @@ class Emitter {
         const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
         return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
       }
+      case ir::Op::ColumnsUnion:
+        snippets.insert("ops/columns.glsl");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
+        return select(n, p, fmt::format("columns_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
+      }
+      case ir::Op::GrooveSubtract:
+        snippets.insert("ops/groove.glsl");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};
+        return shaped_by_second(n, p, fmt::format("groove_subtract({{a}}, {{b}}, {}, {})", c[0], c[1]));
+      }
+      case ir::Op::TongueUnion:
+        snippets.insert("ops/tongue.glsl");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};
+        return shaped_by_second(n, p, fmt::format("tongue_union({{a}}, {{b}}, {}, {})", c[0], c[1]));
+      }
       case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", value(n, 0)));
       case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[0])));
       case ir::Op::Displace: {
@@ -319,6 +337,13 @@ class Emitter {
                                                      fmt::format("{} ? {} : {}", substitute(choose_a, a.distance, b.distance),
                                                                  a.material, b.material));
     return v;
+  }
+
+  // Groove and tongue: the second operand only shapes the first, whose material stays.
+  Value shaped_by_second(const ir::Node& n, const std::string& p, std::string_view combine) {
+    std::string comment = comment_;
+    Value a = node(n.operands[0], p), b = node(n.operands[1], p);
+    return {define("float", "d", substitute(combine, a.distance, b.distance), comment), a.material};
   }
 
   // A smooth binary op: materials mix with the same weight as the distances.

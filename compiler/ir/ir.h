@@ -59,6 +59,11 @@ enum class Op : std::uint8_t {
   SmoothSubtract,   // params: k
   ChamferUnion,     // params: r
   StairsUnion,      // params: r, n (number of steps)
+  // hg_sdf's fOpUnionColumns, fOpGroove and fOpTongue. Groove and tongue
+  // follow operands[1]'s surface across operands[0], which alone stays.
+  ColumnsUnion,     // params: r, n (number of columns)
+  GrooveSubtract,   // params: depth, half_width
+  TongueUnion,      // params: height, half_width
   // ---- Unary: operands[0] is the shape being altered.
   Round,      // d - r; params: r
   Onion,      // |d| - t; params: t

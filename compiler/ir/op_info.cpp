@@ -41,6 +41,9 @@ constexpr F kBlend[] = {{"k"}};  // k = 0 is allowed: the hard operator (checked
 constexpr F kRadius[] = {{"r", 1, true}};
 constexpr F kRounding[] = {{"r"}};  // r = 0 (a live parameter at its minimum) leaves the shape as is
 constexpr F kStairs[] = {{"r", 1, true}, {"steps", 1, true}};
+constexpr F kColumns[] = {{"r", 1, true}, {"columns", 1, true}};
+constexpr F kGroove[] = {{"depth", 1, true}, {"half_width", 1, true}};
+constexpr F kTongue[] = {{"height", 1, true}, {"half_width", 1, true}};
 constexpr F kThickness[] = {{"t", 1, true}};
 constexpr F kElongate[] = {{"h", 3}};
 constexpr F kDisplace[] = {{"amplitude"}, {"frequency", 1, true}};
@@ -81,6 +84,9 @@ constexpr OpInfo kOps[] = {
     {Op::SmoothSubtract, "smooth_subtract", 2, kBlend},
     {Op::ChamferUnion, "chamfer_union", 2, kRadius},
     {Op::StairsUnion, "stairs_union", 2, kStairs},
+    {Op::ColumnsUnion, "columns_union", 2, kColumns},
+    {Op::GrooveSubtract, "groove_subtract", 2, kGroove},
+    {Op::TongueUnion, "tongue_union", 2, kTongue},
     {Op::Round, "round", 1, kRounding},
     {Op::Onion, "onion", 1, kThickness},
     {Op::Elongate, "elongate", 1, kElongate},

@@ -86,6 +86,9 @@ class Verifier {
       case Op::SmoothSubtract:
         if (!(p[0] >= 0)) fail(fmt::format("%{}: blend radius k must not be negative", i));
         break;
+      case Op::ColumnsUnion:  // the formula places the columns by n's parity
+        if (p[1] != std::floor(p[1])) fail(fmt::format("%{}: the number of columns must be whole", i));
+        break;
       case Op::Twist:
         if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: twist axis must be 0, 1 or 2", i));
         break;

@@ -297,7 +297,8 @@ class Lowering {
     return acc;
   }
 
-  // The IR op for `how` with `blend`; chamfer and stairs exist for union only.
+  // The IR op for `how` with `blend`; chamfer, stairs, columns and tongue
+  // exist for union only, groove for subtract only.
   std::optional<ir::Node> combine_node(ast::Combine how, const Blend& blend) {
     ir::Node n;
     using K = Blend::Kind;
@@ -323,6 +324,20 @@ class Lowering {
         n.params[0] = blend.radius;
         n.params[1] = blend.steps;
         return n;
+      case K::Columns:
+      case K::Tongue:
+      case K::Groove: {
+        const ast::Combine wants = blend.kind == K::Groove ? ast::Combine::Subtract : ast::Combine::Union;
+        if (how != wants) {
+          diags_.error(blend.span, fmt::format("'blend {}' works with {} only", blend_name(blend.kind),
+                                               wants == ast::Combine::Union ? "union" : "subtract"));
+          return std::nullopt;
+        }
+        n.op = blend.kind == K::Columns ? ir::Op::ColumnsUnion : blend.kind == K::Groove ? ir::Op::GrooveSubtract : ir::Op::TongueUnion;
+        n.params[0] = blend.radius;
+        n.params[1] = blend.kind == K::Columns ? blend.steps : blend.width / 2;  // the formulas take the half width
+        return n;
+      }
     }
     return std::nullopt;
   }

@@ -16,6 +16,23 @@ Span property_span(const PropertyReader& r, std::string_view name) {
   return p ? p->span : Span{};
 }
 
+}  // namespace
+
+const char* blend_name(Blend::Kind kind) {
+  switch (kind) {
+    case Blend::Kind::Smooth: return "smooth";
+    case Blend::Kind::Chamfer: return "chamfer";
+    case Blend::Kind::Stairs: return "stairs";
+    case Blend::Kind::Columns: return "columns";
+    case Blend::Kind::Groove: return "groove";
+    case Blend::Kind::Tongue: return "tongue";
+    case Blend::Kind::None: break;
+  }
+  return "none";
+}
+
+namespace {
+
 Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   Blend blend;
   const ast::Property* p = r.take_raw("blend");  // mixed names and numbers: parsed here
@@ -28,25 +45,41 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   if (p->values.empty() || p->values[0].kind != ast::Value::Kind::Name)
     return fail(p->name_span, "'blend' takes a style and a radius: 'blend smooth 0.5', 'blend chamfer 0.2' or 'blend stairs 0.3 4'");
   const std::string& style = p->values[0].name;
-  std::size_t want = style == "stairs" ? 3 : 2;
-  if (style == "smooth") blend.kind = Blend::Kind::Smooth;
-  else if (style == "chamfer") blend.kind = Blend::Kind::Chamfer;
-  else if (style == "stairs") blend.kind = Blend::Kind::Stairs;
-  else
-    return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, {"smooth", "chamfer", "stairs"})));
+  using K = Blend::Kind;
+  static constexpr K kStyles[] = {K::Smooth, K::Chamfer, K::Stairs, K::Columns, K::Groove, K::Tongue};
+  for (K kind : kStyles)
+    if (style == blend_name(kind)) blend.kind = kind;
+  if (blend.kind == K::None) {
+    std::vector<std::string> names;
+    for (K kind : kStyles) names.push_back(blend_name(kind));
+    return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, names)));
+  }
+  const bool counted = blend.kind == K::Stairs || blend.kind == K::Columns;
+  const bool two_sizes = blend.kind == K::Groove || blend.kind == K::Tongue;
+  std::size_t want = counted || two_sizes ? 3 : 2;
   if (p->values.size() != want)
-    return fail(p->span, fmt::format("'blend {}' takes {}", style, style == "stairs" ? "a radius and a number of steps" : "one radius"));
+    return fail(p->span, fmt::format("'blend {}' takes {}", style,
+                                     counted     ? fmt::format("a radius and a number of {}", blend.kind == K::Stairs ? "steps" : "columns")
+                                     : two_sizes ? fmt::format("a {} and a width", blend.kind == K::Groove ? "depth" : "height")
+                                                 : std::string("one radius")));
   for (std::size_t i = 1; i < want; ++i)
     if (p->values[i].kind != ast::Value::Kind::Number) return fail(p->values[i].span, fmt::format("'blend {}' expects numbers", style));
   blend.radius = p->values[1].number;
   if (!(blend.radius >= 0) || blend.radius > 1e30)
     return fail(p->values[1].span, fmt::format("blend radius must not be negative (got {})", blend.radius));
-  if (blend.kind != Blend::Kind::Smooth && blend.radius == 0)
-    return fail(p->values[1].span, fmt::format("'blend {}' needs a radius greater than 0", style));
-  if (blend.kind == Blend::Kind::Stairs) {
+  if (blend.kind != K::Smooth && blend.radius == 0)
+    return fail(p->values[1].span, fmt::format("'blend {}' needs a {} greater than 0", style,
+                                               blend.kind == K::Groove ? "depth" : blend.kind == K::Tongue ? "height" : "radius"));
+  if (counted) {
     blend.steps = p->values[2].number;
     if (blend.steps != std::floor(blend.steps) || blend.steps < 1 || blend.steps > 100)
-      return fail(p->values[2].span, fmt::format("stairs need a whole number of steps from 1 to 100 (got {})", blend.steps));
+      return fail(p->values[2].span, fmt::format("{} need a whole number of {} from 1 to 100 (got {})", style,
+                                                 blend.kind == K::Stairs ? "steps" : "columns", blend.steps));
+  }
+  if (two_sizes) {
+    blend.width = p->values[2].number;
+    if (!(blend.width > 0) || blend.width > 1e30)
+      return fail(p->values[2].span, fmt::format("'blend {}' needs a width greater than 0 (got {})", style, blend.width));
   }
   return blend;
 }

@@ -10,11 +10,15 @@
 namespace sdfc {
 
 struct Blend {
-  enum class Kind { None, Smooth, Chamfer, Stairs } kind = Kind::None;
-  double radius = 0;
-  double steps = 0;  // stairs only
+  enum class Kind { None, Smooth, Chamfer, Stairs, Columns, Groove, Tongue } kind = Kind::None;
+  double radius = 0;  // groove and tongue: the depth and height
+  double steps = 0;   // stairs and columns: how many
+  double width = 0;   // groove and tongue: the full width
   Span span;
 };
+
+// The blend's DSL name, for messages.
+const char* blend_name(Blend::Kind kind);
 
 // A unary IR node waiting for its operand, and where it was written.
 struct Modifier {

@@ -27,6 +27,7 @@ bool is_distance_op(ir::Op op) {
     case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
     case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
     case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
+    case ir::Op::ColumnsUnion: case ir::Op::GrooveSubtract: case ir::Op::TongueUnion:
     case ir::Op::Round: case ir::Op::Onion:
       return true;
     default: return false;

@@ -39,6 +39,12 @@ TEST(Lipschitz, NonUniformScaleStaysAtOne) {
 TEST(Lipschitz, DistortionsRaiseTheBoundByTheirFormula) {
   EXPECT_NEAR(root_bound("sphere { displace 0.1 5 }"), 1.5, 1e-12);
   EXPECT_NEAR(root_bound("sphere { }\nbox { blend chamfer 0.2 }"), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(root_bound("sphere { }\nbox { blend columns 0.2 3 }"), std::sqrt(2.0), 1e-12);
+  // Columns of a displaced operand (1.5) and a plain one: √(1.5² + 1).
+  EXPECT_NEAR(root_bound("sphere { displace 0.1 5 }\nbox { blend columns 0.2 3 }"), std::sqrt(3.25), 1e-12);
+  EXPECT_EQ(root_bound("sphere { }\nsubtract box { blend groove 0.2 0.1 }"), 1.0);
+  EXPECT_EQ(root_bound("sphere { }\nbox { blend tongue 0.2 0.1 }"), 1.0);
+  EXPECT_NEAR(root_bound("sphere { displace 0.1 5 }\nbox { blend tongue 0.2 0.1 }"), 1.5, 1e-12);
   // A unit box twisted 90 degrees per unit: guard radius 2·(√3/2), stretch h + √(1 + h²), h = rate·r/2.
   double rate = M_PI / 2, r = 2 * std::sqrt(3.0) / 2, h = rate * r / 2;
   EXPECT_NEAR(root_bound("box { twist 90 }"), h + std::sqrt(1 + h * h), 1e-9);

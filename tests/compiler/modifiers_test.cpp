@@ -26,6 +26,9 @@ TEST(Modifiers, BlendsLowerToTheirOperators) {
       {"sphere { }\nsubtract box { blend smooth 0.125 }", ir::Op::SmoothSubtract, 0.125},
       {"sphere { }\nbox { blend chamfer 0.2 }", ir::Op::ChamferUnion, 0.2},
       {"sphere { }\nbox { blend stairs 0.3 4 }", ir::Op::StairsUnion, 0.3},
+      {"sphere { }\nbox { blend columns 0.4 3 }", ir::Op::ColumnsUnion, 0.4},
+      {"sphere { }\nsubtract box { blend groove 0.1 0.3 }", ir::Op::GrooveSubtract, 0.1},
+      {"sphere { }\nbox { blend tongue 0.2 0.3 }", ir::Op::TongueUnion, 0.2},
   };
   for (const Case& c : cases) {
     ir::Module m = module_from(c.source);
@@ -34,6 +37,10 @@ TEST(Modifiers, BlendsLowerToTheirOperators) {
     EXPECT_EQ(m.node(m.root).params[0], c.p0) << c.source;
   }
   EXPECT_EQ(module_from("sphere { }\nbox { blend stairs 0.3 4 }").node(ir::NodeId{2}).params[1], 4.0);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend columns 0.4 3 }").node(ir::NodeId{2}).params[1], 3.0);
+  // Groove and tongue widths are full widths; the IR keeps the half the formula takes.
+  EXPECT_EQ(module_from("sphere { }\nsubtract box { blend groove 0.1 0.3 }").node(ir::NodeId{2}).params[1], 0.15);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend tongue 0.2 0.5 }").node(ir::NodeId{2}).params[1], 0.25);
 }
 
 TEST(Modifiers, ModifiersWrapInsideTheTransformInTheDocumentedOrder) {
@@ -87,6 +94,20 @@ TEST(Modifiers, BadModifierValuesAreCompileErrors) {
       {"box { elongate 1 -1 0 }", "'elongate' must not be negative"},
       {"box { scale 1 0 1 }", "'scale' must be greater than 0"},
       {"render { step_scale 0 }\nbox { }", "'step_scale' must be in (0, 1]"},
+      {"sphere { }\nsubtract box { blend columns 0.1 2 }", "'blend columns' works with union only"},
+      {"sphere { }\nbox { blend groove 0.1 0.2 }", "'blend groove' works with subtract only"},
+      {"sphere { }\nintersect box { blend tongue 0.1 0.2 }", "'blend tongue' works with union only"},
+      {"sphere { }\nbox { blend colums 0.1 2 }", "unknown blend style 'colums'; did you mean 'columns'?"},
+      {"sphere { }\nbox { blend columns 0.2 2.5 }", "columns need a whole number of columns from 1 to 100 (got 2.5)"},
+      {"sphere { }\nbox { blend columns 0.2 101 }", "columns need a whole number of columns from 1 to 100"},
+      {"sphere { }\nbox { blend columns 0.2 }", "'blend columns' takes a radius and a number of columns"},
+      {"sphere { }\nbox { blend columns 0 3 }", "'blend columns' needs a radius greater than 0"},
+      {"sphere { }\nsubtract box { blend groove 0.1 }", "'blend groove' takes a depth and a width"},
+      {"sphere { }\nsubtract box { blend groove 0 0.2 }", "'blend groove' needs a depth greater than 0"},
+      {"sphere { }\nsubtract box { blend groove 0.1 0 }", "'blend groove' needs a width greater than 0 (got 0)"},
+      {"sphere { }\nbox { blend tongue 0.1 -1 }", "'blend tongue' needs a width greater than 0 (got -1)"},
+      {"sphere { }\nbox { blend tongue 0.1 0.2 0.3 }", "'blend tongue' takes a height and a width"},
+      {"sphere { }\nbox { blend tongue x 0.2 }", "'blend tongue' expects numbers"},
       {"box { repeat_polar 2.5 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 2.5)"},
       {"box { repeat_polar 0 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 0)"},
       {"box { repeat_polar -4 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got -4)"},
@@ -157,6 +178,11 @@ TEST(Modifiers, OnlyTheHelpersAModifierNeedsAreEmitted) {
   EXPECT_TRUE(has(glsl_of("box { repeat 2 0 0; repeat_count 5 0 0 }"), "repeat_axis_limited(p.x, 2.0, 5.0)"));
   EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend chamfer 0.1 }"), "float chamfer_union("));
   EXPECT_FALSE(has(plain, "polar_turn"));
+  for (const char* helper : {"columns_union", "groove_subtract", "tongue_union"}) EXPECT_FALSE(has(plain, helper)) << helper;
+  std::string columns = glsl_of("sphere { }\nbox { blend columns 0.3 4 }");
+  EXPECT_TRUE(has(columns, "float columns_union(") && has(columns, ", 0.3, 4.0)")) << columns;
+  EXPECT_TRUE(has(glsl_of("sphere { }\nsubtract box { blend groove 0.1 0.3 }"), "float groove_subtract("));
+  EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend tongue 0.1 0.3 }"), "float tongue_union("));
   std::string polar = glsl_of("box { position 2 0 0; repeat_polar 4 }\nsphere { position 0 2 0; repeat_polar 3 x }");
   EXPECT_TRUE(has(polar, "float polar_turn("));
   EXPECT_TRUE(has(polar, ".xz = rotate2(p")) << polar;

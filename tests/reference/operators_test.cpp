@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "analysis/lipschitz.h"
@@ -90,6 +91,69 @@ TEST(Operators, ChamferAndStairsFollowHgSdf) {
     if (m < 0) m += 2 * st;
     EXPECT_NEAR(distance(s, p), std::min(std::min(a, b), 0.5 * (u + a + std::abs(m - st))), 1e-9);
   }
+}
+
+// Two half-spaces meeting at a right angle along the z axis: a = y (solid
+// below y = 0), b = x (solid left of x = 0), so (a, b) is the point itself.
+constexpr const char* kFloorAndWall = "plane { }\nplane { normal 1 0 0; ";
+
+TEST(Operators, ColumnsOnlyAddNearTheSeamAndStandNOfThemAlongIt) {
+  const double r = 1;
+  for (int n = 1; n <= 6; ++n) {
+    ir::Module m = scene(std::string(kFloorAndWall) + fmt::format("blend columns {} {} }}", r, n));
+    for (const ir::Vec3& p : samples(300, 3)) {
+      double d = distance(m, p), hard = std::min(p.x, p.y);
+      EXPECT_LE(d, hard + 1e-12);
+      if (p.x >= r || p.y >= r) EXPECT_EQ(d, hard);
+    }
+    // Along a line parallel to the seam's chamfer, at the columns' outer
+    // edge, the empty stretches between solid ones are the gaps between the
+    // n columns and the two faces: n of them.
+    double column = r * std::sqrt(2.0) / ((n - 1) * 2 + std::sqrt(2.0));
+    double sum = std::sqrt(2.0) * (0.9 * column - column * std::sqrt(2.0) + std::sqrt(0.5) * r);  // x + y on that line
+    int gaps = 0;
+    bool was_solid = true;
+    for (int i = 0; i <= 6000; ++i) {
+      double t = -3 + 6.0 * i / 6000;  // x - y
+      bool solid = distance(m, {(sum + t) / 2, (sum - t) / 2, 0.3}) < 0;
+      gaps += was_solid && !solid;
+      was_solid = solid;
+    }
+    EXPECT_EQ(gaps, n) << n << " columns";
+  }
+}
+
+// A groove 0.3 deep and 0.4 wide where the wall's surface (x = 0) crosses the
+// floor: empty inside |x| < 0.2, -0.3 < y < 0; the floor elsewhere.
+TEST(Operators, GrooveCutsItsDepthAndWidthIntoTheFirstShape) {
+  ir::Module m = scene("plane { }\nsubtract plane { normal 1 0 0; blend groove 0.3 0.4 }");
+  for (double x : {-0.15, 0.0, 0.1, 0.19}) {
+    EXPECT_GT(distance(m, {x, -0.01, 0.5}), 0) << x;  // in the groove
+    EXPECT_GT(distance(m, {x, -0.29, 0.5}), 0) << x;
+    EXPECT_LT(distance(m, {x, -0.31, 0.5}), 0) << x;  // below its bottom
+  }
+  for (double x : {-0.5, 0.35, 2.0}) EXPECT_NEAR(distance(m, {x, -0.1, 0}), -0.1, 1e-12) << x;  // beside it: the floor
+  for (const ir::Vec3& p : samples(300, 3)) {
+    EXPECT_GE(distance(m, p), p.y - 1e-12);  // only removes from the floor
+    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) EXPECT_EQ(distance(m, p), p.y);  // farther from the groove than the floor
+  }
+  EXPECT_EQ(m.node(m.root).op, ir::Op::GrooveSubtract);
+}
+
+// A tongue 0.3 high and 0.4 wide on the floor along x = 0.
+TEST(Operators, TongueAddsItsHeightAndWidthToTheFirstShape) {
+  ir::Module m = scene("plane { }\nplane { normal 1 0 0; blend tongue 0.3 0.4 }");
+  for (double x : {-0.15, 0.0, 0.1, 0.19}) {
+    EXPECT_LT(distance(m, {x, 0.01, 0.5}), 0) << x;  // in the tongue
+    EXPECT_LT(distance(m, {x, 0.29, 0.5}), 0) << x;
+    EXPECT_GT(distance(m, {x, 0.31, 0.5}), 0) << x;  // above it
+  }
+  for (double x : {-0.5, 0.35, 2.0}) EXPECT_NEAR(distance(m, {x, 0.1, 0}), 0.1, 1e-12) << x;
+  for (const ir::Vec3& p : samples(300, 3)) {
+    EXPECT_LE(distance(m, p), p.y + 1e-12);  // only adds to the floor
+    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) EXPECT_EQ(distance(m, p), p.y);  // farther from the tongue than the floor
+  }
+  EXPECT_EQ(m.node(m.root).op, ir::Op::TongueUnion);
 }
 
 TEST(Alterations, ElongatedSphereIsACapsule) {

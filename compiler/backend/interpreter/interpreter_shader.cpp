@@ -20,7 +20,8 @@ std::string interpreter_glsl(bool instrumented) {
     out += "// Instrumented build: every primitive evaluation and bounding-sphere test is counted.\n"
            "#define SDFC_INSTRUMENTED 1\nuint g_primitive_evaluations = 0u;\nuint g_bound_tests = 0u;\n\n";
   for (const char* snippet : {"material.glsl", "material_mix.glsl", "ops/smooth.glsl", "ops/chamfer.glsl", "ops/stairs.glsl",
-                              "ops/repeat.glsl", "ops/rotate2.glsl", "ops/polar.glsl"})
+                              "ops/columns.glsl", "ops/groove.glsl", "ops/tongue.glsl", "ops/repeat.glsl", "ops/rotate2.glsl",
+                              "ops/polar.glsl"})
     out += std::string(embedded::file(snippet)) + "\n";
   for (const ir::OpInfo& info : ir::all_ops())
     if (ir::is_primitive(info.op)) out += std::string(embedded::file(codegen::primitive_snippet(info.op))) + "\n";

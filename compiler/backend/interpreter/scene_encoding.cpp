@@ -134,6 +134,9 @@ class ProgramEncoder {
         return k[0] == 0 ? binary(n, kOpSubtract, {}) : binary(n, kOpSmoothSubtract, {word(k[0])});
       case ir::Op::ChamferUnion: return binary(n, kOpChamferUnion, {word(k[0])});
       case ir::Op::StairsUnion: return binary(n, kOpStairsUnion, {word(k[0], k[1])});
+      case ir::Op::ColumnsUnion: return binary(n, kOpColumnsUnion, {word(k[0], k[1])});
+      case ir::Op::GrooveSubtract: return binary(n, kOpGrooveSubtract, {word(k[0], k[1])});
+      case ir::Op::TongueUnion: return binary(n, kOpTongueUnion, {word(k[0], k[1])});
       case ir::Op::Round: return unary(n, kOpRound, word(k[0]));
       case ir::Op::Onion: return unary(n, kOpOnion, word(k[0]));
       case ir::Op::Displace: return unary(n, kOpDisplace, word(k[0], k[1]));
@@ -370,10 +373,11 @@ std::string check_scene_buffer(std::span<const std::byte> bytes) {
 
 const char* opcode_name(uint op) {
   static constexpr const char* kOperatorNames[] = {
-      "union",       "intersect",      "subtract",       "smooth_union", "smooth_intersect", "smooth_subtract",
-      "chamfer_union", "stairs_union", "round",          "onion",        "displace",         "push_translate",
-      "push_affine", "push_elongate",  "push_twist",     "push_bend",    "push_repeat",      "push_mirror",
-      "push_polar",  "pop",            "pop_scale",      "pop_guard",    "skip_unless_closer",
+      "union",          "intersect",     "subtract",      "smooth_union",  "smooth_intersect", "smooth_subtract",
+      "chamfer_union",  "stairs_union",  "columns_union", "groove_subtract", "tongue_union",   "round",
+      "onion",          "displace",      "push_translate", "push_affine",  "push_elongate",    "push_twist",
+      "push_bend",      "push_repeat",   "push_mirror",   "push_polar",    "pop",              "pop_scale",
+      "pop_guard",      "skip_unless_closer",
   };
   static_assert(std::size(kOperatorNames) == kOpCount - kOpLastPrimitive - 1);
   if (op <= kOpLastPrimitive) return ir::op_name(static_cast<ir::Op>(op));
