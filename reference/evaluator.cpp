@@ -3,6 +3,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -93,6 +94,21 @@ T& axis_of(Point<T>& p, int axis) {
   return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
 }
 
+// The plane across an axis, as twist and polar repetition turn it: x: (y, z), y: (x, z), z: (x, y).
+constexpr int plane_u(int axis) { return axis == 0 ? 1 : 0; }
+constexpr int plane_v(int axis) { return axis == 2 ? 1 : 2; }
+
+// hg_sdf's pModPolar in its rotation form: (u, v) turned by the whole number
+// of sectors that brings its angle into (-sector/2, sector/2], ties to the
+// counter-clockwise sector; the origin (atan2 undefined in GLSL) stays.
+template <class T>
+void polar_fold(T& u, T& v, double sectors) {
+  double x = value_of(u), y = value_of(v);
+  double angle = x != 0 || y != 0 ? std::atan2(y, x) : 0;
+  double sector = 2 * std::numbers::pi / sectors;
+  rotate2(u, v, T(-sector * std::floor(angle / sector + 0.5)));
+}
+
 // Twist and bend beyond their guard radius answer with the distance to the
 // child's bounding sphere (analysis::distortion_guard_radius), as the GPU does.
 template <class T>
@@ -144,6 +160,29 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
       double s = k[0] / k[1];
       T u = b.distance - T(k[0]);
       v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
+      return v;
+    }
+    case ir::Op::ColumnsUnion: {  // hg_sdf fOpUnionColumns
+      Value<T> v = a.distance <= b.distance ? a : b;
+      if (!(a.distance < T(k[0]) && b.distance < T(k[0]))) return v;
+      double r = k[0], count = k[1];
+      double column = r * std::sqrt(2.0) / ((count - 1) * 2 + std::sqrt(2.0));
+      // (a, b) turned by 45°, moved onto the seam's diagonal, repeated along it.
+      T x = (a.distance + b.distance) * T(std::sqrt(0.5)) + T(column * std::sqrt(2.0) - std::sqrt(0.5) * r);
+      T y = (b.distance - a.distance) * T(std::sqrt(0.5));
+      if (std::fmod(count, 2) == 1) y = y + T(column);
+      y = y - T(2 * column) * floor(y / T(2 * column) + T(0.5));
+      v.distance = min(min(min(sqrt(x * x + y * y) - T(column), x), a.distance), b.distance);
+      return v;
+    }
+    case ir::Op::GrooveSubtract: {  // hg_sdf fOpGroove: b only shapes a, whose material stays
+      Value<T> v = a;
+      v.distance = max(a.distance, min(a.distance + T(k[0]), T(k[1]) - abs(b.distance)));
+      return v;
+    }
+    case ir::Op::TongueUnion: {  // hg_sdf fOpTongue
+      Value<T> v = a;
+      v.distance = min(a.distance, max(a.distance - T(k[0]), abs(b.distance) - T(k[1])));
       return v;
     }
     default:
@@ -215,8 +254,7 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
     case ir::Op::Twist: {  // rotate the plane across `axis` by rate × (coordinate along it)
       int axis = static_cast<int>(k[1]);
       Point<T> q = p;
-      int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;  // x: (y, z), y: (x, z), z: (x, y)
-      rotate2(axis_of(q, u), axis_of(q, v), T(k[0]) * axis_of(q, axis));
+      rotate2(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), T(k[0]) * axis_of(q, axis));
       return guarded(n, p, child(q));
     }
     case ir::Op::Bend: {  // rotate the XY plane by rate × x
@@ -228,6 +266,12 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
       return child({repeat_axis(p.x, k[0], k[3]), repeat_axis(p.y, k[1], k[4]), repeat_axis(p.z, k[2], k[5])});
     case ir::Op::Mirror:
       return child({k[0] != 0 ? abs(p.x) : p.x, k[1] != 0 ? abs(p.y) : p.y, k[2] != 0 ? abs(p.z) : p.z});
+    case ir::Op::RepeatPolar: {
+      int axis = static_cast<int>(k[1]);
+      Point<T> q = p;
+      polar_fold(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), k[0]);
+      return child(q);
+    }
     case ir::Op::Transform: {
       Point<T> q{k[0] * p.x + k[1] * p.y + k[2] * p.z + k[9], k[3] * p.x + k[4] * p.y + k[5] * p.z + k[10],
                  k[6] * p.x + k[7] * p.y + k[8] * p.z + k[11]};

@@ -110,6 +110,24 @@ class Emitter {
         const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
         return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
       }
+      case ir::Op::ColumnsUnion:
+        snippets.insert("ops/columns.glsl");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
+        return select(n, p, fmt::format("columns_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
+      }
+      case ir::Op::GrooveSubtract:
+        snippets.insert("ops/groove.glsl");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};
+        return shaped_by_second(n, p, fmt::format("groove_subtract({{a}}, {{b}}, {}, {})", c[0], c[1]));
+      }
+      case ir::Op::TongueUnion:
+        snippets.insert("ops/tongue.glsl");
+      {
+        const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};
+        return shaped_by_second(n, p, fmt::format("tongue_union({{a}}, {{b}}, {}, {})", c[0], c[1]));
+      }
       case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", value(n, 0)));
       case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[0])));
       case ir::Op::Displace: {
@@ -135,6 +153,14 @@ class Emitter {
         snippets.insert("ops/repeat.glsl");
         return domain_op(n, repeated_point(n, p));
       case ir::Op::Mirror: return domain_op(n, mirrored_point(n, p));
+      case ir::Op::RepeatPolar: {
+        snippets.insert("ops/polar.glsl");
+        snippets.insert("ops/rotate2.glsl");
+        std::string q = define("vec3", "p", p);
+        line(fmt::format("{q}.{s} = rotate2({p}.{s}, {a});", fmt::arg("q", q), fmt::arg("s", polar_plane(n)), fmt::arg("p", p),
+                         fmt::arg("a", polar_turn(n, p))));
+        return node(n.operands[0], q);
+      }
       case ir::Op::Transform: return transform(n, p);
       default: break;
     }
@@ -311,6 +337,13 @@ class Emitter {
                                                      fmt::format("{} ? {} : {}", substitute(choose_a, a.distance, b.distance),
                                                                  a.material, b.material));
     return v;
+  }
+
+  // Groove and tongue: the second operand only shapes the first, whose material stays.
+  Value shaped_by_second(const ir::Node& n, const std::string& p, std::string_view combine) {
+    std::string comment = comment_;
+    Value a = node(n.operands[0], p), b = node(n.operands[1], p);
+    return {define("float", "d", substitute(combine, a.distance, b.distance), comment), a.material};
   }
 
   // A smooth binary op: materials mix with the same weight as the distances.

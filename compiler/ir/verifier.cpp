@@ -100,6 +100,9 @@ class Verifier {
       case Op::SmoothSubtract:
         if (!(p[0] >= 0)) fail(fmt::format("%{}: blend radius k must not be negative", i));
         break;
+      case Op::ColumnsUnion:  // the formula places the columns by n's parity
+        if (p[1] != std::floor(p[1])) fail(fmt::format("%{}: the number of columns must be whole", i));
+        break;
       case Op::Twist:
         if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: twist axis must be 0, 1 or 2", i));
         break;
@@ -111,6 +114,12 @@ class Verifier {
       case Op::Mirror:
         for (int c = 0; c < 3; ++c)
           if (p[c] != 0 && p[c] != 1) fail(fmt::format("%{}: mirror flags must be 0 or 1", i));
+        break;
+      case Op::RepeatPolar:
+        if (p[0] != std::floor(p[0]) || p[0] < 2 || p[0] > kMaxPolarCount)
+          fail(fmt::format("%{}: polar repetition needs a whole number of sectors from 2 to {}", i, kMaxPolarCount));
+        if (n.live[0] != kNotLive) fail(fmt::format("%{}: the number of sectors cannot be a live parameter", i));
+        if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: polar repetition axis must be 0, 1 or 2", i));
         break;
       default: break;
     }

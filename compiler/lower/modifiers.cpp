@@ -17,6 +17,23 @@ Span property_span(const PropertyReader& r, std::string_view name) {
   return p ? p->span : Span{};
 }
 
+}  // namespace
+
+const char* blend_name(Blend::Kind kind) {
+  switch (kind) {
+    case Blend::Kind::Smooth: return "smooth";
+    case Blend::Kind::Chamfer: return "chamfer";
+    case Blend::Kind::Stairs: return "stairs";
+    case Blend::Kind::Columns: return "columns";
+    case Blend::Kind::Groove: return "groove";
+    case Blend::Kind::Tongue: return "tongue";
+    case Blend::Kind::None: break;
+  }
+  return "none";
+}
+
+namespace {
+
 Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   Blend blend;
   const ast::Property* p = r.take_raw("blend");  // mixed names and numbers: parsed here
@@ -29,31 +46,48 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   if (p->values.empty() || p->values[0].kind != ast::Value::Kind::Name)
     return fail(p->name_span, "'blend' takes a style and a radius: 'blend smooth 0.5', 'blend chamfer 0.2' or 'blend stairs 0.3 4'");
   const std::string& style = p->values[0].name;
-  std::size_t want = style == "stairs" ? 3 : 2;
-  if (style == "smooth") blend.kind = Blend::Kind::Smooth;
-  else if (style == "chamfer") blend.kind = Blend::Kind::Chamfer;
-  else if (style == "stairs") blend.kind = Blend::Kind::Stairs;
-  else
-    return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, {"smooth", "chamfer", "stairs"})));
+  using K = Blend::Kind;
+  static constexpr K kStyles[] = {K::Smooth, K::Chamfer, K::Stairs, K::Columns, K::Groove, K::Tongue};
+  for (K kind : kStyles)
+    if (style == blend_name(kind)) blend.kind = kind;
+  if (blend.kind == K::None) {
+    std::vector<std::string> names;
+    for (K kind : kStyles) names.push_back(blend_name(kind));
+    return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, names)));
+  }
+  const bool counted = blend.kind == K::Stairs || blend.kind == K::Columns;
+  const bool two_sizes = blend.kind == K::Groove || blend.kind == K::Tongue;
+  std::size_t want = counted || two_sizes ? 3 : 2;
   if (p->values.size() != want)
-    return fail(p->span, fmt::format("'blend {}' takes {}", style, style == "stairs" ? "a radius and a number of steps" : "one radius"));
-  // A smooth blend's radius may be live; the others shape the code (chamfer's
-  // and stairs' formulas), so they stay constants.
-  const bool smooth = blend.kind == Blend::Kind::Smooth;
+    return fail(p->span, fmt::format("'blend {}' takes {}", style,
+                                     counted     ? fmt::format("a radius and a number of {}", blend.kind == K::Stairs ? "steps" : "columns")
+                                     : two_sizes ? fmt::format("a {} and a width", blend.kind == K::Groove ? "depth" : "height")
+                                                 : std::string("one radius")));
+  // A smooth blend's radius may be live; the others shape the code (their
+  // formulas branch on it), so they stay constants.
+  const bool smooth = blend.kind == K::Smooth;
   std::optional<Scalar> radius =
-      r.value_of(p->values[1], "blend " + style, smooth ? Constraint::NonNegative : Constraint::Positive, /*may_be_live=*/smooth);
+      r.value_of(p->values[1], fmt::format("blend {} {}", style, blend.kind == K::Groove ? "depth" : blend.kind == K::Tongue ? "height" : "radius"),
+                 smooth ? Constraint::NonNegative : Constraint::Positive, /*may_be_live=*/smooth);
   if (!radius) return Blend{};
   // 0 is the hard operator, chosen when the shader is made: a live radius must stay above it.
   if (radius->is_live() && !(r.range_of(*radius).low > 0))
     return fail(p->values[1].span, fmt::format("a live blend radius must be greater than 0 over its whole range (it can be {})",
                                                r.range_of(*radius).low));
   blend.radius = *radius;
-  if (blend.kind == Blend::Kind::Stairs) {
-    std::optional<Scalar> steps = r.value_of(p->values[2], "blend stairs", Constraint::Any, false);
+  if (counted) {
+    std::optional<Scalar> steps = r.value_of(p->values[2], fmt::format("blend {} {}", style, blend.kind == K::Stairs ? "steps" : "columns"),
+                                             Constraint::Any, false);
     if (!steps) return Blend{};
     blend.steps = steps->value;
     if (blend.steps != std::floor(blend.steps) || blend.steps < 1 || blend.steps > 100)
-      return fail(p->values[2].span, fmt::format("stairs need a whole number of steps from 1 to 100 (got {})", blend.steps));
+      return fail(p->values[2].span, fmt::format("{} need a whole number of {} from 1 to 100 (got {})", style,
+                                                 blend.kind == K::Stairs ? "steps" : "columns", blend.steps));
+  }
+  if (two_sizes) {
+    std::optional<Scalar> width = r.value_of(p->values[2], fmt::format("blend {} width", style), Constraint::Positive, false);
+    if (!width) return Blend{};
+    blend.width = width->value;
   }
   return blend;
 }
@@ -71,6 +105,28 @@ void push_live(Modifiers& m, ir::Op op, Scalar first, Span span, double factor =
 
 void push(Modifiers& m, ir::Op op, const std::vector<double>& params, Span span) {
   push_live(m, op, Scalar{params[0]}, span, 1, std::vector<double>(params.begin() + 1, params.end()));
+}
+
+// `repeat_polar N [axis]`: N sectors about the axis through the parent's
+// origin, so the object's own position places the copy in sector 0 (hg_sdf's
+// pModPolar, then the translation). One sector leaves the object as it is.
+void read_polar_repetition(PropertyReader& r, Modifiers& m, Diagnostics& diags) {
+  const ast::Property* p = r.find("repeat_polar");
+  auto polar = r.number_and_axis("repeat_polar", 1);
+  if (!polar) return;
+  double n = polar->number;
+  if (n != std::floor(n) || n < 1 || n > ir::kMaxPolarCount) {
+    diags.error(p->values[0].span,
+                fmt::format("'repeat_polar' takes a whole number of sectors from 1 to {} (got {})", ir::kMaxPolarCount, n));
+    return;
+  }
+  if (n == 1) return;
+  Modifier mod;
+  mod.node.op = ir::Op::RepeatPolar;
+  mod.node.params[0] = n;
+  mod.node.params[1] = polar->axis;
+  mod.span = p->span;
+  m.around.push_back(mod);
 }
 
 }  // namespace
@@ -113,22 +169,35 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
     push(m, ir::Op::Repeat, {period.x, period.y, period.z, count.x, count.y, count.z}, property_span(r, "repeat"));
   if (auto axes = r.axes("mirror"); axes != ir::Vec3{})
     push(m, ir::Op::Mirror, {axes.x, axes.y, axes.z}, property_span(r, "mirror"));
+  read_polar_repetition(r, m, diags);
   return m;
 }
 
 bool is_object_property(std::string_view name) {
   static constexpr std::string_view kNames[] = {"position", "rotate", "scale", "material", "blend", "elongate", "round", "onion",
-                                                "bend", "twist", "displace", "repeat", "repeat_count", "mirror"};
+                                                "bend", "twist", "displace", "repeat", "repeat_count", "mirror", "repeat_polar"};
   return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
 }
 
-ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers) {
-  for (const Modifier& mod : modifiers.wrap) {
+namespace {
+
+ir::NodeId wrap_in(ir::Module& module, ir::NodeId shape, const std::vector<Modifier>& modifiers) {
+  for (const Modifier& mod : modifiers) {
     ir::Node n = mod.node;
     n.operands[0] = shape;
     shape = module.add(n, mod.span);
   }
   return shape;
+}
+
+}  // namespace
+
+ir::NodeId apply_modifiers(ir::Module& module, ir::NodeId shape, const Modifiers& modifiers) {
+  return wrap_in(module, shape, modifiers.wrap);
+}
+
+ir::NodeId apply_surrounding_modifiers(ir::Module& module, ir::NodeId placed, const Modifiers& modifiers) {
+  return wrap_in(module, placed, modifiers.around);
 }
 
 }  // namespace sdfc

@@ -27,6 +27,7 @@ bool is_distance_op(ir::Op op) {
     case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
     case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
     case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
+    case ir::Op::ColumnsUnion: case ir::Op::GrooveSubtract: case ir::Op::TongueUnion:
     case ir::Op::Round: case ir::Op::Onion:
       return true;
     default: return false;
@@ -43,6 +44,8 @@ AxisShift axis_shift(const ir::Node& n, int axis) {
       if (k[axis] == 0) return AxisShift::Through;
       return k[3 + axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::AboveModulo : AxisShift::Above;
     case ir::Op::Mirror: return k[axis] == 0 ? AxisShift::Through : AxisShift::Above;
+    // A turn about the axis: a shift along it commutes, one across it does not.
+    case ir::Op::RepeatPolar: return axis == static_cast<int>(k[1]) ? AxisShift::Through : AxisShift::Above;
     case ir::Op::Elongate:
       return k[axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::Through : AxisShift::Above;
     default: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters

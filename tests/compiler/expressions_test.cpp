@@ -206,7 +206,7 @@ TEST(Expressions, ASmoothBlendRadiusMayBeLiveAboveZero) {
   EXPECT_TRUE(test::has(test::errors_of("param k { default 0.3; min 0; max 0.6 }\nsphere { }\nbox { blend smooth k }\n"),
                         "a live blend radius must be greater than 0 over its whole range (it can be 0)"));
   EXPECT_TRUE(test::has(test::errors_of("param k { default 0.3; min 0.1; max 0.6 }\nsphere { }\nbox { blend chamfer k }\n"),
-                        "parameter 'k' cannot drive 'blend chamfer'"));
+                        "parameter 'k' cannot drive 'blend chamfer radius'"));
 }
 
 }  // namespace

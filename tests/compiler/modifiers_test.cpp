@@ -26,6 +26,9 @@ TEST(Modifiers, BlendsLowerToTheirOperators) {
       {"sphere { }\nsubtract box { blend smooth 0.125 }", ir::Op::SmoothSubtract, 0.125},
       {"sphere { }\nbox { blend chamfer 0.2 }", ir::Op::ChamferUnion, 0.2},
       {"sphere { }\nbox { blend stairs 0.3 4 }", ir::Op::StairsUnion, 0.3},
+      {"sphere { }\nbox { blend columns 0.4 3 }", ir::Op::ColumnsUnion, 0.4},
+      {"sphere { }\nsubtract box { blend groove 0.1 0.3 }", ir::Op::GrooveSubtract, 0.1},
+      {"sphere { }\nbox { blend tongue 0.2 0.3 }", ir::Op::TongueUnion, 0.2},
   };
   for (const Case& c : cases) {
     ir::Module m = module_from(c.source);
@@ -34,6 +37,10 @@ TEST(Modifiers, BlendsLowerToTheirOperators) {
     EXPECT_EQ(m.node(m.root).params[0], c.p0) << c.source;
   }
   EXPECT_EQ(module_from("sphere { }\nbox { blend stairs 0.3 4 }").node(ir::NodeId{2}).params[1], 4.0);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend columns 0.4 3 }").node(ir::NodeId{2}).params[1], 3.0);
+  // Groove and tongue widths are full widths; the IR keeps the half the formula takes.
+  EXPECT_EQ(module_from("sphere { }\nsubtract box { blend groove 0.1 0.3 }").node(ir::NodeId{2}).params[1], 0.15);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend tongue 0.2 0.5 }").node(ir::NodeId{2}).params[1], 0.25);
 }
 
 TEST(Modifiers, ModifiersWrapInsideTheTransformInTheDocumentedOrder) {
@@ -70,9 +77,9 @@ TEST(Modifiers, BadModifierValuesAreCompileErrors) {
       {"sphere { blend smooth 1 }", "'blend' has nothing before it in the scene to blend with"},
       {"sphere { }\nsubtract box { blend chamfer 0.1 }", "'blend chamfer' works with union only"},
       {"sphere { }\nbox { blend smoth 1 }", "unknown blend style 'smoth'; did you mean 'smooth'?"},
-      {"sphere { }\nbox { blend smooth -1 }", "'blend smooth' must not be negative (got -1)"},
+      {"sphere { }\nbox { blend smooth -1 }", "'blend smooth radius' must not be negative (got -1)"},
       {"sphere { }\nbox { blend stairs 0.2 2.5 }", "stairs need a whole number of steps"},
-      {"sphere { }\nbox { blend chamfer 0 }", "'blend chamfer' must be greater than 0 (got 0)"},
+      {"sphere { }\nbox { blend chamfer 0 }", "'blend chamfer radius' must be greater than 0 (got 0)"},
       {"sphere { }\nbox { blend 0.5 }", "'blend' takes a style and a radius"},
       {"box { twist 30 w }", "'twist' axis must be x, y or z"},
       {"box { mirror x x }", "'mirror' names the x axis twice"},
@@ -87,11 +94,62 @@ TEST(Modifiers, BadModifierValuesAreCompileErrors) {
       {"box { elongate 1 -1 0 }", "'elongate' must not be negative"},
       {"box { scale 1 0 1 }", "'scale' must be greater than 0"},
       {"render { step_scale 0 }\nbox { }", "'step_scale' must be in (0, 1]"},
+      {"sphere { }\nsubtract box { blend columns 0.1 2 }", "'blend columns' works with union only"},
+      {"sphere { }\nbox { blend groove 0.1 0.2 }", "'blend groove' works with subtract only"},
+      {"sphere { }\nintersect box { blend tongue 0.1 0.2 }", "'blend tongue' works with union only"},
+      {"sphere { }\nbox { blend colums 0.1 2 }", "unknown blend style 'colums'; did you mean 'columns'?"},
+      {"sphere { }\nbox { blend columns 0.2 2.5 }", "columns need a whole number of columns from 1 to 100 (got 2.5)"},
+      {"sphere { }\nbox { blend columns 0.2 101 }", "columns need a whole number of columns from 1 to 100"},
+      {"sphere { }\nbox { blend columns 0.2 }", "'blend columns' takes a radius and a number of columns"},
+      {"sphere { }\nbox { blend columns 0 3 }", "'blend columns radius' must be greater than 0 (got 0)"},
+      {"sphere { }\nsubtract box { blend groove 0.1 }", "'blend groove' takes a depth and a width"},
+      {"sphere { }\nsubtract box { blend groove 0 0.2 }", "'blend groove depth' must be greater than 0 (got 0)"},
+      {"sphere { }\nsubtract box { blend groove 0.1 0 }", "'blend groove width' must be greater than 0 (got 0)"},
+      {"sphere { }\nbox { blend tongue 0.1 -1 }", "'blend tongue width' must be greater than 0 (got -1)"},
+      {"sphere { }\nbox { blend tongue 0.1 0.2 0.3 }", "'blend tongue' takes a height and a width"},
+      {"sphere { }\nbox { blend tongue x 0.2 }", "'blend tongue height' expects a number, found the unknown name 'x'"},
+      {"box { repeat_polar 2.5 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 2.5)"},
+      {"box { repeat_polar 0 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 0)"},
+      {"box { repeat_polar -4 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got -4)"},
+      {"box { repeat_polar 1025 }", "'repeat_polar' takes a whole number of sectors from 1 to 1024 (got 1025)"},
+      {"box { repeat_polar 4 w }", "'repeat_polar' axis must be x, y or z, found the name 'w'"},
+      {"box { repeat_polar 4 2 }", "'repeat_polar' axis must be x, y or z, found the number 2"},
+      {"box { repeat_polar }", "'repeat_polar' takes a number and optionally an axis"},
+      {"box { repeat_polar 4 y z }", "'repeat_polar' takes a number and optionally an axis"},
+      {"box { repeat_polar y }", "'repeat_polar'"},
   };
   for (const Case& c : cases) {
     std::string text = errors_of(c.source);
     EXPECT_TRUE(has(text, c.message)) << "source: " << c.source << "\ngot:\n" << text;
   }
+}
+
+TEST(Modifiers, BadPolarRepetitionIsReportedAtTheValue) {
+  EXPECT_TRUE(has(errors_of("box {\n  repeat_polar 2.5 z\n}"), "test.sdf:2:16: error: 'repeat_polar' takes a whole number"));
+  EXPECT_TRUE(has(errors_of("box {\n  repeat_polar 6 up\n}"), "test.sdf:2:18: error: 'repeat_polar' axis must be x, y or z"));
+}
+
+// Polar repetition acts in the parent's frame, so the object's position
+// places the copy in sector 0: it wraps the transform, not the other way.
+TEST(Modifiers, PolarRepetitionWrapsTheObjectsTransform) {
+  ir::Module m = module_from("sphere { position 2 0 0; repeat_polar 6; mirror x }");
+  const ir::Node& r = m.node(m.root);
+  ASSERT_EQ(r.op, ir::Op::RepeatPolar);
+  EXPECT_EQ(r.params[0], 6.0);
+  EXPECT_EQ(r.params[1], 1.0);  // y by default
+  EXPECT_EQ(m.node(r.operands[0]).op, ir::Op::Transform);
+  EXPECT_EQ(m.node(m.node(r.operands[0]).operands[0]).op, ir::Op::Mirror);
+  for (auto [axis, index] : {std::pair{"x", 0.0}, {"y", 1.0}, {"z", 2.0}}) {
+    ir::Module a = module_from(std::string("box { repeat_polar 3 ") + axis + " }");
+    EXPECT_EQ(a.node(a.root).params[1], index) << axis;
+    EXPECT_TRUE(ir::verify(a).empty());
+  }
+  // A live position is placed inside it too.
+  ir::Module live = module_from("param x { default 2; min 1; max 3 }\nsphere { position x 0 0; repeat_polar 5 }");
+  EXPECT_EQ(live.node(live.root).op, ir::Op::RepeatPolar);
+  // One sector is the object itself.
+  ir::Module one = module_from("sphere { position 2 0 0; repeat_polar 1 }");
+  EXPECT_EQ(one.node(one.root).op, ir::Op::Transform);
 }
 
 TEST(ZeroBlends, SmoothWithZeroRadiusBecomesTheHardOperator) {
@@ -119,6 +177,17 @@ TEST(Modifiers, OnlyTheHelpersAModifierNeedsAreEmitted) {
   EXPECT_TRUE(has(rep, "repeat_axis(p.x, 2.0)"));
   EXPECT_TRUE(has(glsl_of("box { repeat 2 0 0; repeat_count 5 0 0 }"), "repeat_axis_limited(p.x, 2.0, 5.0)"));
   EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend chamfer 0.1 }"), "float chamfer_union("));
+  EXPECT_FALSE(has(plain, "polar_turn"));
+  for (const char* helper : {"columns_union", "groove_subtract", "tongue_union"}) EXPECT_FALSE(has(plain, helper)) << helper;
+  std::string columns = glsl_of("sphere { }\nbox { blend columns 0.3 4 }");
+  EXPECT_TRUE(has(columns, "float columns_union(") && has(columns, ", 0.3, 4.0)")) << columns;
+  EXPECT_TRUE(has(glsl_of("sphere { }\nsubtract box { blend groove 0.1 0.3 }"), "float groove_subtract("));
+  EXPECT_TRUE(has(glsl_of("sphere { }\nbox { blend tongue 0.1 0.3 }"), "float tongue_union("));
+  std::string polar = glsl_of("box { position 2 0 0; repeat_polar 4 }\nsphere { position 0 2 0; repeat_polar 3 x }");
+  EXPECT_TRUE(has(polar, "float polar_turn("));
+  EXPECT_TRUE(has(polar, ".xz = rotate2(p")) << polar;
+  EXPECT_TRUE(has(polar, ".xz, 4.0)")) << polar;
+  EXPECT_TRUE(has(polar, ".yz, 3.0)")) << polar;
 }
 
 }  // namespace

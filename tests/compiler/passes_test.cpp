@@ -84,7 +84,8 @@ TEST(Pipeline, O0RunsNoPass) {
 
 TEST(Pipeline, EveryPassKeepsEveryExampleVerified) {
   for (const std::string& name : test::example_names()) {
-    ir::Module m = module_from(test::read_file(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf"));
+    const std::string path = std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf";
+    ir::Module m = module_from(test::read_file(path), path);
     for (const passes::Pass& pass : passes::pass_pipeline()) {
       passes::PassContext context;
       m = pass.run(m, context);

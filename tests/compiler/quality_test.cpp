@@ -175,7 +175,7 @@ TEST(QualityCodegen, EveryExampleCompilesWithAnalyticNormalsAndHalfPrecision) {
       std::string k(knob);
       CompileOptions options;
       ASSERT_EQ(set_quality_knob(options.quality, k.substr(0, k.find('=')), k.substr(k.find('=') + 1)), "");
-      CompileOutput out = compile_source(name + ".sdf", test::read_file(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf"), options);
+      CompileOutput out = compile_source(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf", test::read_file(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf"), options);
       EXPECT_TRUE(out.ok && !out.spirv.empty()) << name << " " << knob << ":\n" << out.diagnostics;
     }
   }

@@ -14,17 +14,18 @@
 namespace sdfc::test {
 
 Lowered lower_text(const std::string& source, const std::string& path) {
-  SourceFile file(path, source);
+  SourceSet sources(SourceFile(path, source));
+  Includes includes(sources, kMaxSourceBytes);
   Diagnostics diags;
-  ast::File tree = parse(file, diags);
+  ast::File tree = parse(sources, diags, &includes);
   Lowered out;
   out.module = lower(tree, diags);
-  out.diagnostics = render_all(diags, file);
+  out.diagnostics = render_all(diags, sources);
   return out;
 }
 
-ir::Module module_from(const std::string& source) {
-  Lowered l = lower_text(source);
+ir::Module module_from(const std::string& source, const std::string& path) {
+  Lowered l = lower_text(source, path);
   EXPECT_TRUE(l.module.has_value()) << l.diagnostics;
   if (!l.module) return ir::Module{};
   return std::move(*l.module);

@@ -18,7 +18,8 @@ struct Lowered {
 
 Lowered lower_text(const std::string& source, const std::string& path = "test.sdf");
 // Lowers and asserts success (fails the test with the diagnostics otherwise).
-ir::Module module_from(const std::string& source);
+// `path`: where the scene is, for its includes and its diagnostics.
+ir::Module module_from(const std::string& source, const std::string& path = "test.sdf");
 // The rendered diagnostics of a full compile to GLSL.
 std::string errors_of(const std::string& source, const std::string& path = "test.sdf");
 

@@ -61,7 +61,8 @@ TEST(ViewChecks, MarchesLongerThanLavapipesLoopLimit) {
 
 TEST(ViewChecks, ExamplesAreQuiet) {
   for (const std::string& name : test::example_names()) {
-    std::string diagnostics = errors_of(test::read_file(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf"));
+    const std::string path = std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf";
+    std::string diagnostics = errors_of(test::read_file(path), path);
     EXPECT_FALSE(has(diagnostics, "warning")) << name << ":\n" << diagnostics;
   }
 }

@@ -63,6 +63,11 @@ const Scene kOperators[] = {
     {"smooth_zero", "box { size 1.2; material red }\nsphere { radius 0.7; position 0.6 0.5 -0.5; blend smooth 0; material blue }"},
     {"chamfer_union", "box { size 1.2; material red }\nbox { size 1; position 0.7 0.6 0; blend chamfer 0.2; material blue }"},
     {"stairs_union", "box { size 1.2; material red }\nbox { size 1; position 0.7 0.6 0; blend stairs 0.3 3; material blue }"},
+    {"columns_union", "box { size 1.2; material red }\nbox { size 1; position 0.7 0.6 0; blend columns 0.4 4; material blue }"},
+    {"groove_subtract",
+     "box { size 1.2; material red }\nsubtract sphere { radius 0.8; position 0.3 0.3 -0.3; blend groove 0.1 0.15; material blue }"},
+    {"tongue_union",
+     "box { size 1.2; material red }\nsphere { radius 0.8; position 0.3 0.3 -0.3; blend tongue 0.1 0.15; material blue }"},
     {"round", "box { size 1.2; round 0.15; rotate 0 30 0\n sphere { radius 0.3; position 0.7 0.7 -0.7; material blue } }"},
     {"onion", "sphere { radius 1; onion 0.1 0.03\n subtract box { size 1.2; position 0 0 -0.8 } }"},
     {"elongate", "torus { radius 0.5; tube 0.15; elongate 0.4 0 0.1; rotate -60 0 0 }"},
@@ -75,7 +80,10 @@ const Scene kOperators[] = {
     {"repeat_infinite", "sphere { radius 0.3; repeat 1 0 1 }"},
     {"repeat_limited", "box { size 0.3; repeat 0.6 0.6 0; repeat_count 3 3 0; material blue }"},
     {"mirror", "group { mirror x\n sphere { radius 0.5; position 0.8 0 0; material blue } }\nbox { size 0.5; material red }"},
-    {"non_uniform_scale", "sphere { scale 1.6 0.8 0.5; rotate 0 30 20 }"},
+    {"repeat_polar",
+     "group { repeat_polar 5\n box { size 0.4; position 1 0 0; rotate 0 20 0; material blue }\n sphere { radius 0.25; position 1 "
+     "0.4 0; material red } }"},
+    {"repeat_polar_z", "torus { radius 0.3; tube 0.08; position 1 0 0; rotate 90 0 0; repeat_polar 7 z }"},
     {"transformed_group",
      "group { rotate 10 30 0; scale 1.2 0.8 1\n box { size 1 0.6 1; material red }\n sphere { radius 0.4; position 0 0.4 0; "
      "material blue } }"},

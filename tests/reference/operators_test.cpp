@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "analysis/lipschitz.h"
@@ -90,6 +91,69 @@ TEST(Operators, ChamferAndStairsFollowHgSdf) {
     if (m < 0) m += 2 * st;
     EXPECT_NEAR(distance(s, p), std::min(std::min(a, b), 0.5 * (u + a + std::abs(m - st))), 1e-9);
   }
+}
+
+// Two half-spaces meeting at a right angle along the z axis: a = y (solid
+// below y = 0), b = x (solid left of x = 0), so (a, b) is the point itself.
+constexpr const char* kFloorAndWall = "plane { }\nplane { normal 1 0 0; ";
+
+TEST(Operators, ColumnsOnlyAddNearTheSeamAndStandNOfThemAlongIt) {
+  const double r = 1;
+  for (int n = 1; n <= 6; ++n) {
+    ir::Module m = scene(std::string(kFloorAndWall) + fmt::format("blend columns {} {} }}", r, n));
+    for (const ir::Vec3& p : samples(300, 3)) {
+      double d = distance(m, p), hard = std::min(p.x, p.y);
+      EXPECT_LE(d, hard + 1e-12);
+      if (p.x >= r || p.y >= r) EXPECT_EQ(d, hard);
+    }
+    // Along a line parallel to the seam's chamfer, at the columns' outer
+    // edge, the empty stretches between solid ones are the gaps between the
+    // n columns and the two faces: n of them.
+    double column = r * std::sqrt(2.0) / ((n - 1) * 2 + std::sqrt(2.0));
+    double sum = std::sqrt(2.0) * (0.9 * column - column * std::sqrt(2.0) + std::sqrt(0.5) * r);  // x + y on that line
+    int gaps = 0;
+    bool was_solid = true;
+    for (int i = 0; i <= 6000; ++i) {
+      double t = -3 + 6.0 * i / 6000;  // x - y
+      bool solid = distance(m, {(sum + t) / 2, (sum - t) / 2, 0.3}) < 0;
+      gaps += was_solid && !solid;
+      was_solid = solid;
+    }
+    EXPECT_EQ(gaps, n) << n << " columns";
+  }
+}
+
+// A groove 0.3 deep and 0.4 wide where the wall's surface (x = 0) crosses the
+// floor: empty inside |x| < 0.2, -0.3 < y < 0; the floor elsewhere.
+TEST(Operators, GrooveCutsItsDepthAndWidthIntoTheFirstShape) {
+  ir::Module m = scene("plane { }\nsubtract plane { normal 1 0 0; blend groove 0.3 0.4 }");
+  for (double x : {-0.15, 0.0, 0.1, 0.19}) {
+    EXPECT_GT(distance(m, {x, -0.01, 0.5}), 0) << x;  // in the groove
+    EXPECT_GT(distance(m, {x, -0.29, 0.5}), 0) << x;
+    EXPECT_LT(distance(m, {x, -0.31, 0.5}), 0) << x;  // below its bottom
+  }
+  for (double x : {-0.5, 0.35, 2.0}) EXPECT_NEAR(distance(m, {x, -0.1, 0}), -0.1, 1e-12) << x;  // beside it: the floor
+  for (const ir::Vec3& p : samples(300, 3)) {
+    EXPECT_GE(distance(m, p), p.y - 1e-12);  // only removes from the floor
+    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) EXPECT_EQ(distance(m, p), p.y);  // farther from the groove than the floor
+  }
+  EXPECT_EQ(m.node(m.root).op, ir::Op::GrooveSubtract);
+}
+
+// A tongue 0.3 high and 0.4 wide on the floor along x = 0.
+TEST(Operators, TongueAddsItsHeightAndWidthToTheFirstShape) {
+  ir::Module m = scene("plane { }\nplane { normal 1 0 0; blend tongue 0.3 0.4 }");
+  for (double x : {-0.15, 0.0, 0.1, 0.19}) {
+    EXPECT_LT(distance(m, {x, 0.01, 0.5}), 0) << x;  // in the tongue
+    EXPECT_LT(distance(m, {x, 0.29, 0.5}), 0) << x;
+    EXPECT_GT(distance(m, {x, 0.31, 0.5}), 0) << x;  // above it
+  }
+  for (double x : {-0.5, 0.35, 2.0}) EXPECT_NEAR(distance(m, {x, 0.1, 0}), 0.1, 1e-12) << x;
+  for (const ir::Vec3& p : samples(300, 3)) {
+    EXPECT_LE(distance(m, p), p.y + 1e-12);  // only adds to the floor
+    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) EXPECT_EQ(distance(m, p), p.y);  // farther from the tongue than the floor
+  }
+  EXPECT_EQ(m.node(m.root).op, ir::Op::TongueUnion);
 }
 
 TEST(Alterations, ElongatedSphereIsACapsule) {
@@ -185,6 +249,64 @@ TEST(Repetition, MirrorReflectsAcrossTheChosenAxes) {
     for (double sx : {-1.0, 1.0})
       for (double sz : {-1.0, 1.0}) best = std::min(best, len(p.x - sx, p.y, p.z - 2 * sz) - 0.5);
     EXPECT_NEAR(distance(m, p), best, 1e-12);
+  }
+}
+
+// The copies of polar repetition written out here: sector k's copy is the
+// object turned by k·360°/N, from the plane's first axis towards its second.
+ir::Vec3 turned(const ir::Vec3& p, int axis, double degrees) {
+  double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
+  if (axis == 0) return {p.x, c * p.y - s * p.z, s * p.y + c * p.z};
+  if (axis == 1) return {c * p.x - s * p.z, p.y, s * p.x + c * p.z};
+  return {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+}
+
+TEST(Repetition, PolarRepetitionIsTheNearestOfTheCopiesWrittenOut) {
+  struct Case { const char* source; ir::Vec3 centre; double radius; int axis, count; };
+  const Case cases[] = {
+      {"sphere { radius 0.5; position 2 0 0; repeat_polar 4 y }", {2, 0, 0}, 0.5, 1, 4},
+      {"sphere { radius 0.5; position 2 0.3 0; repeat_polar 6 }", {2, 0.3, 0}, 0.5, 1, 6},
+      {"sphere { radius 0.4; position 0.2 1.5 0; repeat_polar 5 x }", {0.2, 1.5, 0}, 0.4, 0, 5},
+      {"sphere { radius 0.3; position 1 0 -0.4; repeat_polar 7 z }", {1, 0, -0.4}, 0.3, 2, 7},
+  };
+  for (const Case& c : cases) {
+    ir::Module m = scene(c.source);
+    std::vector<ir::Vec3> copies;
+    for (int k = 0; k < c.count; ++k) copies.push_back(turned(c.centre, c.axis, k * 360.0 / c.count));
+    // Centred copies: each sector's own copy is the nearest, so the field is
+    // exact, and its gradient points away from that copy's centre.
+    for (const ir::Vec3& p : samples(400, 3)) {
+      double best = 1e9;
+      ir::Vec3 nearest;
+      for (const ir::Vec3& q : copies)
+        if (double d = len(p.x - q.x, p.y - q.y, p.z - q.z); d < best) best = d, nearest = q;
+      Sample s = evaluate(m, p);
+      EXPECT_NEAR(s.distance, best - c.radius, 1e-12) << c.source;
+      EXPECT_NEAR(s.gradient.x, (p.x - nearest.x) / best, 1e-9) << c.source;
+      EXPECT_NEAR(s.gradient.y, (p.y - nearest.y) / best, 1e-9) << c.source;
+      EXPECT_NEAR(s.gradient.z, (p.z - nearest.z) / best, 1e-9) << c.source;
+    }
+  }
+}
+
+// Off-centre in its sector, the copy shows which way the sectors turn: copy k
+// is the object turned by +k·72° (y: from +x towards +z), not by -k·72°.
+TEST(Repetition, PolarRepetitionTurnsFromTheFirstAxisTowardsTheSecond) {
+  ir::Module m = scene("sphere { radius 0.2; position 2 0 0.5; repeat_polar 5 }");
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(distance(m, turned({2, 0, 0.5}, 1, k * 72.0)), -0.2, 1e-12) << k;
+    EXPECT_GT(distance(m, turned({2, 0, -0.5}, 1, k * 72.0)), 0.5) << k;
+  }
+}
+
+// atan2 at the axis: the field there and along the whole axis is finite, the
+// distance to the copies (all equally far).
+TEST(Repetition, PolarRepetitionIsFiniteOnItsAxis) {
+  ir::Module m = scene("sphere { radius 0.5; position 2 0 0; repeat_polar 6 }");
+  for (double y : {0.0, -1.0, 3.5}) {
+    Sample s = evaluate(m, {0, y, 0});
+    EXPECT_NEAR(s.distance, len(2, y, 0) - 0.5, 1e-12) << y;
+    EXPECT_TRUE(std::isfinite(s.gradient.x) && std::isfinite(s.gradient.y) && std::isfinite(s.gradient.z)) << y;
   }
 }
 
