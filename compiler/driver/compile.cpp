@@ -21,6 +21,7 @@
 #include "ir/verifier.h"
 #include "lower/lower.h"
 #include "passes/pipeline.h"
+#include "syntax/includes.h"
 #include "syntax/parser.h"
 
 namespace sdfc {
@@ -209,10 +210,8 @@ CompileOutput compile_file(const std::string& path, const CompileOptions& option
     out.unreadable_input = true;
     return out;
   }
-  // Read one byte past the limit, never the whole of a huge file or endless pipe.
-  std::string source(kMaxSourceBytes + 1, '\0');
-  in.read(source.data(), static_cast<std::streamsize>(source.size()));
-  source.resize(static_cast<std::size_t>(in.gcount()));
+  // One byte past the limit at most, never the whole of a huge file or endless pipe.
+  std::string source = read_at_most(in, kMaxSourceBytes);
   return compile_source(path, source, options);
 }
 

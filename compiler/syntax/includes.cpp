@@ -10,6 +10,17 @@ namespace sdfc {
 
 namespace fs = std::filesystem;
 
+std::string read_at_most(std::istream& in, std::size_t limit) {
+  std::string text;
+  char chunk[64 * 1024];
+  while (text.size() <= limit && in.read(chunk, sizeof chunk).gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (!in) break;
+  }
+  if (text.size() > limit + 1) text.resize(limit + 1);
+  return text;
+}
+
 Includes::Includes(SourceSet& sources, std::size_t max_bytes, bool enabled)
     : sources_(sources), max_bytes_(max_bytes), enabled_(enabled) {}
 
@@ -55,9 +66,7 @@ std::optional<std::size_t> Includes::open(std::string_view path, Span at, std::s
     diags.error(at, fmt::format("cannot open included file '{}'", target.string()));
     return std::nullopt;
   }
-  std::string text(max_bytes_ + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  std::string text = read_at_most(in, max_bytes_);
   if (text.size() > max_bytes_) {
     diags.error(at, fmt::format("'{}' is larger than {} MiB, the limit for a scene file", target.string(), max_bytes_ >> 20));
     return std::nullopt;

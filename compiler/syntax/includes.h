@@ -2,6 +2,7 @@
 // with the scene size limit, at most kMaxIncludeDepth deep, and never one
 // that is already open (a cycle). Every file read is a dependency (depfiles).
 #pragma once
+#include <istream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,11 @@
 namespace sdfc {
 
 inline constexpr int kMaxIncludeDepth = 32;
+
+// Up to `limit` + 1 bytes of the stream, read in chunks: a larger file shows
+// as more than the limit, an endless pipe costs nothing past it, and a small
+// file costs no limit-sized buffer.
+std::string read_at_most(std::istream& in, std::size_t limit);
 
 class Includes {
  public:
