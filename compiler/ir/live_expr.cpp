@@ -55,7 +55,10 @@ ExprId LiveExprs::add(const Expr& e) {
   if (canonical.value == 0.0) canonical.value = 0.0;  // -0 and 0 alike
   if (auto it = interned_.find(canonical); it != interned_.end()) return it->second;
   ExprId id = static_cast<ExprId>(exprs_.size());
+  std::uint64_t size = 1;
+  for (int k = 0; k < expr_arity(canonical.op); ++k) size = std::min<std::uint64_t>(size + expanded_size(canonical.args[k]), 1ull << 62);
   exprs_.push_back(canonical);
+  expanded_.push_back(size);
   interned_.emplace(canonical, id);
   return id;
 }

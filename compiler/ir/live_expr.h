@@ -34,6 +34,9 @@ struct Expr {
 };
 
 int expr_arity(ExprOp op);
+// A live value expands (LiveExprs::expanded_size) to at most this many nodes:
+// `let`s that square each other double it each time.
+constexpr std::uint64_t kMaxExpandedLiveSize = 4096;
 // The DSL and GLSL name of a function (min, sqrt, ...); "" for operators.
 const char* expr_function_name(ExprOp op);
 
@@ -46,6 +49,9 @@ class LiveExprs {
  public:
   ExprId add(const Expr& e);
   const Expr& at(ExprId id) const { return exprs_[static_cast<std::size_t>(id)]; }
+  // Nodes of the expression written out as a tree (shared subexpressions
+  // counted at each use): what its GLSL text and descriptions cost.
+  std::uint64_t expanded_size(ExprId id) const { return expanded_[static_cast<std::size_t>(id)]; }
   std::size_t size() const { return exprs_.size(); }
   friend bool operator==(const LiveExprs& a, const LiveExprs& b) { return a.exprs_ == b.exprs_; }
 
@@ -54,6 +60,7 @@ class LiveExprs {
     std::size_t operator()(const Expr& e) const;
   };
   std::vector<Expr> exprs_;  // arguments precede users
+  std::vector<std::uint64_t> expanded_;  // by id, saturating
   std::unordered_map<Expr, ExprId, Hash> interned_;  // lookup only, never iterated
 };
 

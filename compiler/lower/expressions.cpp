@@ -199,6 +199,14 @@ std::optional<Components> ExpressionEvaluator::apply(ir::ExprOp op, const std::v
       diags_.error(at.span, "this expression's value is too large to compute");
       return std::nullopt;
     }
+    // The shader spells a live value out in full: a chain of lets reusing
+    // each other grows it exponentially, so it is bounded here.
+    if (v.live() && module_.exprs.expanded_size(v.expr) > ir::kMaxExpandedLiveSize) {
+      diags_.error(at.span, fmt::format("this live expression would be more than {} operations in the shader "
+                                        "(its lets reuse each other); simplify it or make a part a constant",
+                                        ir::kMaxExpandedLiveSize));
+      return std::nullopt;
+    }
     out.push_back(v);
   }
   return out;

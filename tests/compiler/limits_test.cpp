@@ -207,3 +207,22 @@ TEST(Limits, ExpressionsNestAndChainOnlySoFar) {
 
 }  // namespace
 }  // namespace sdfc
+
+namespace sdfc {
+namespace {
+
+// Each let squares the one before: written out in full the last would be
+// 2^30 operations; the compiler refuses it instead of spelling it out.
+TEST(Limits, LiveLetsThatReuseEachOtherAreBounded) {
+  std::string scene = "param h { default 1; min 0.9; max 1.1 }\nlet a0 = h\n";
+  for (int i = 1; i <= 30; ++i) scene += "let a" + std::to_string(i) + " = a" + std::to_string(i - 1) + " * a" + std::to_string(i - 1) + "\n";
+  scene += "sphere { radius a30 }\n";
+  const std::string text = test::errors_of(scene);
+  EXPECT_NE(text.find("would be more than 4096 operations in the shader"), std::string::npos) << text;
+  std::string fine = "param h { default 1; min 0.9; max 1.1 }\nlet a0 = h\n";
+  for (int i = 1; i <= 8; ++i) fine += "let a" + std::to_string(i) + " = a" + std::to_string(i - 1) + " * a" + std::to_string(i - 1) + "\n";
+  EXPECT_EQ(test::errors_of(fine + "sphere { radius a8 }\n").find("error"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sdfc
