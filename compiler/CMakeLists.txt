@@ -46,6 +46,8 @@ add_library(sdfc_compiler STATIC
   codegen/half_precision.cpp
   codegen/sdf_emitter.cpp
   codegen/scene_table.cpp
+  codegen/grid_build.cpp
+  codegen/scene_grid.cpp
   codegen/glsl_codegen.cpp
   backend/spirv_backend.cpp
   backend/unique_debug_names.cpp

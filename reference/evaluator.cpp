@@ -302,4 +302,9 @@ double distance(const ir::Module& module, ir::Vec3 p) {
   return eval(module, module.root, Point<double>{p.x, p.y, p.z}).distance;
 }
 
+double distance_of(const ir::Module& module, ir::NodeId node, ir::Vec3 p) {
+  assert(node.valid());
+  return eval(module, node, Point<double>{p.x, p.y, p.z}).distance;
+}
+
 }  // namespace sdfc::reference

@@ -21,4 +21,9 @@ Sample evaluate(const ir::Module& module, ir::Vec3 p);
 // Distance only: the same evaluation in plain doubles.
 double distance(const ir::Module& module, ir::Vec3 p);
 
+// The distance of the subtree at `node` alone (a union operand, for the
+// compiler's grid build), in plain doubles. Its values must be constants: a
+// live value is evaluated as its factor alone.
+double distance_of(const ir::Module& module, ir::NodeId node, ir::Vec3 p);
+
 }  // namespace sdfc::reference

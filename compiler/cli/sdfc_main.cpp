@@ -29,8 +29,15 @@ int main(int argc, char** argv) {
   bool print_after_all = false, show_time = false;
   app.add_option("input", input, "scene file (.sdf)")->required();
   app.add_option("-o", output, "output file ('-' for stdout); default: <input>.spv, or stdout for text");
-  app.add_option("--emit", emit, "what to write (scene: the interpreter's scene buffer as text)")
-      ->check(CLI::IsMember({"spirv", "glsl", "ir", "spvasm", "scene"}));
+  app.add_option("--emit", emit,
+                 "what to write (scene: the interpreter's scene buffer as text; grid: each scene grid's cells and lists)")
+      ->check(CLI::IsMember({"spirv", "glsl", "ir", "spvasm", "scene", "grid"}));
+  std::string grids = "auto";
+  app.add_option("--scene-grids", grids,
+                 "-O: large unions as a compile-time grid: auto (above the measured crossover), always "
+                 "(every union a scene table would hold), off (scene tables)")
+      ->check(CLI::IsMember({"auto", "always", "off"}))
+      ->capture_default_str();
   std::string backend = "specialized";
   app.add_option("--backend", backend,
                  "specialized: a shader for this scene; interpret: the generic interpreter shader, "
@@ -80,7 +87,10 @@ int main(int argc, char** argv) {
   options.passes = only_passes;
   options.camera_relative = !absolute;
   if (print_after_all) options.print_ir_after.push_back("all");
-  options.stop_after_glsl = emit == "glsl" || emit == "ir" || emit == "scene" || depfile.only_rule;
+  options.scene_grids = grids == "always" ? sdfc::codegen::GridChoice::Always
+                        : grids == "off"  ? sdfc::codegen::GridChoice::Off
+                                          : sdfc::codegen::GridChoice::Auto;
+  options.stop_after_glsl = emit == "glsl" || emit == "ir" || emit == "scene" || emit == "grid" || depfile.only_rule;
   bool interpret = backend == "interpret";
   if (interpret) options.backend = sdfc::Backend::Interpret;
   if (emit == "scene" && !interpret) {
@@ -102,6 +112,7 @@ int main(int argc, char** argv) {
   else if (emit == "ir") text = result.ir_text;
   else if (emit == "spvasm") text = sdfc::backend::disassemble(result.spirv);
   else if (emit == "scene") text = sdfc::interp::disassemble_scene(result.scene_buffer);
+  else if (emit == "grid") text = result.grid_report.empty() ? "no scene grid: no union is large enough, or -O0\n" : result.grid_report;
 
   if (show_time) {
     const sdfc::CompileTimings& t = result.timings;

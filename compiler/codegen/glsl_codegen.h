@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "diag/source.h"
+#include "codegen/scene_grid.h"
 #include "codegen/scene_table.h"
 #include "ir/ir.h"
 
@@ -14,6 +15,7 @@ struct GlslOptions {
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
   bool early_outs = false;             // bounding-sphere early-outs in unions (-O)
   TableWalk scene_tables = TableWalk::Preorder;  // with early_outs: large unions as a scene table
+  GridChoice scene_grids = GridChoice::Auto;     // with scene tables: the largest unions as grids
   // The camera is known to be outside every solid (driver/view_checks.h):
   // the march then needs no code for rays that start inside or on a surface.
   bool camera_outside = false;
@@ -28,6 +30,7 @@ struct GlslShader {
   // Non-empty when large unions became a scene table (scene_table.h): the
   // contents of the storage buffer the shader reads at kSceneBinding.
   std::vector<float> scene_table;
+  std::string grid_report;  // the grids' cells and lists (SceneGrids::report), when there are grids
   // Non-empty when a setting could not be honoured as asked (a warning's text).
   std::string note;
   // Non-empty when the scene cannot be generated as asked (an error's text); the rest is then empty.

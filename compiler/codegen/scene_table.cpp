@@ -60,7 +60,7 @@ void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& l
     std::string text = fmt::format("{}  return {};\n", code.body, code.distance);
     auto [it, inserted] = template_ids_.emplace(text, static_cast<int>(templates_.size()));
     if (inserted) templates_.push_back(text);
-    const int material = leaf_material(id);
+    const int material = single_material(m_, id);
     range.single_materials = range.single_materials && material >= 0;
     data_[at + 5] = static_cast<float>(it->second);
     data_[at + 6] = static_cast<float>(material);
@@ -70,33 +70,47 @@ void SceneTable::add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& l
   data_[at + 4] = static_cast<float>(data_.size());
 }
 
-int SceneTable::leaf_material(ir::NodeId id) const {
+int single_material(const ir::Module& m, ir::NodeId id) {
   std::set<std::uint32_t> seen, materials;
   std::vector<ir::NodeId> todo{id};
   while (!todo.empty()) {
     ir::NodeId at = todo.back();
     todo.pop_back();
     if (!seen.insert(at.index).second) continue;
-    const ir::Node& n = m_.node(at);
+    const ir::Node& n = m.node(at);
     if (ir::is_primitive(n.op)) materials.insert(n.material);
     for (int i = 0; i < ir::operand_count(n.op); ++i) todo.push_back(n.operands[i]);
   }
   return materials.size() == 1 ? static_cast<int>(*materials.begin()) : -1;
 }
 
-std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t materials,
-                             const std::function<std::string(std::uint32_t)>& material_name) const {
+std::string scene_buffer_views() {
+  return "// Views of the scene buffer (codegen/scene_table.h, scene_grid.h): records' headers\n"
+         "// as vec4 (one load each), leaves' numbers as floats, grid cells and lists as words.\n"
+         "layout(std430, binding = kSceneBinding) readonly buffer SceneTable {\n"
+         "  float scene_table[];\n"
+         "};\n"
+         "layout(std430, binding = kSceneBinding) readonly buffer SceneRecords {\n"
+         "  vec4 scene_records[];\n"
+         "};\n"
+         "layout(std430, binding = kSceneBinding) readonly buffer SceneWords {\n"
+         "  uint scene_words[];\n"
+         "};\n\n";
+}
+
+std::string material_by_index(std::size_t materials, const std::function<std::string(std::uint32_t)>& material_name) {
+  std::string out = "Material table_material(uint m) {\n  switch (m) {\n";
+  for (std::size_t i = 1; i < materials; ++i)
+    out += fmt::format("    case {}u: return {};\n", i, material_name(static_cast<std::uint32_t>(i)));
+  out += fmt::format("  }}\n  return {};\n}}\n\n", material_name(0));
+  return out;
+}
+
+std::string SceneTable::glsl(TableWalk order, bool material_walk) const {
   if (order == TableWalk::NearestFirst && max_depth_ > kWalkStack) order = TableWalk::Preorder;
   std::string out =
       "// The scene table (codegen/scene_table.h): large unions as records, each leaf's\n"
-      "// numbers read by the template of its shape.\n"
-      "// Two views of one buffer: records' headers as vec4 (one load each), leaves' numbers as floats.\n"
-      "layout(std430, binding = kSceneBinding) readonly buffer SceneTable {\n"
-      "  float scene_table[];\n"
-      "};\n"
-      "layout(std430, binding = kSceneBinding) readonly buffer SceneRecords {\n"
-      "  vec4 scene_records[];\n"
-      "};\n\n";
+      "// numbers read by the template of its shape.\n";
   for (std::size_t i = 0; i < templates_.size(); ++i)
     out += fmt::format("float table_leaf_{}(vec3 p, uint base) {{\n{}}}\n\n", i, templates_[i]);
   out += "float table_leaf(uint kind, vec3 p, uint base) {\n  switch (kind) {\n";
@@ -159,13 +173,7 @@ std::string SceneTable::glsl(TableWalk order, bool material_walk, std::size_t ma
   };
   auto walk = [&](bool with_material) { return order == TableWalk::NearestFirst ? nearest_first(with_material) : preorder(with_material); };
   out += walk(false);
-  if (material_walk) {
-    out += walk(true);
-    out += "Material table_material(uint m) {\n  switch (m) {\n";
-    for (std::size_t i = 1; i < materials; ++i)
-      out += fmt::format("    case {}u: return {};\n", i, material_name(static_cast<std::uint32_t>(i)));
-    out += fmt::format("  }}\n  return {};\n}}\n\n", material_name(0));
-  }
+  if (material_walk) out += walk(true);
   return out;
 }
 

@@ -50,6 +50,16 @@ struct LeafCode {
   std::vector<float> values;
 };
 
+// The one material of the shape at `id`, or -1 when it has several.
+int single_material(const ir::Module& m, ir::NodeId id);
+
+// The buffer's views, declared once for the scene table and the grids:
+// scene_table[] (floats), scene_records[] (vec4) and scene_words[] (uint).
+std::string scene_buffer_views();
+
+// Material table_material(uint m): material_name(i) for i < materials.
+std::string material_by_index(std::size_t materials, const std::function<std::string(std::uint32_t)>& material_name);
+
 class SceneTable {
  public:
   SceneTable(const ir::Module& module, const std::vector<analysis::BoundingSphere>& spheres)
@@ -69,18 +79,15 @@ class SceneTable {
   bool empty() const { return data_.empty(); }
   const std::vector<float>& data() const { return data_; }
 
-  // The buffer declaration, the templates, table_leaf() and table_union();
-  // with `material_walk` also table_union_material() and table_material(),
-  // which returns material_name(i) for the scene's `materials` materials.
-  std::string glsl(TableWalk walk, bool material_walk, std::size_t materials,
-                   const std::function<std::string(std::uint32_t)>& material_name) const;
+  // The templates, table_leaf() and table_union(); with `material_walk`
+  // also table_union_material().
+  std::string glsl(TableWalk walk, bool material_walk) const;
 
  private:
   void add(ir::NodeId id, const std::function<LeafCode(ir::NodeId)>& leaf_code, const std::function<bool(ir::NodeId)>& kept_out,
            Range& range, int depth);
   // Whether nothing of the union tree at `id` goes in the table.
   bool all_kept_out(ir::NodeId id, const std::function<bool(ir::NodeId)>& kept_out) const;
-  int leaf_material(ir::NodeId id) const;  // -1: several
 
   const ir::Module& m_;
   const std::vector<analysis::BoundingSphere>& spheres_;

@@ -44,10 +44,16 @@ class Emitter {
     early_outs_ = true;
     spheres_ = std::move(spheres);
   }
-  // Large unions go to `table` (scene_table.h) instead of straight-line code.
+  // Large unions go to `table` (scene_table.h) instead of straight-line code,
+  // and the largest to `grids` (scene_grid.h) as `choice` says.
   void use_table(SceneTable* table) { table_ = table; }
-  // Whether some union's material came from the table's material walk.
-  bool used_material_walk() const { return material_walk_; }
+  void use_grids(SceneGrids* grids, GridChoice choice) {
+    grids_ = grids;
+    grid_choice_ = choice;
+  }
+  // Whether some union's material came from the table's or a grid's material walk.
+  bool used_table_material_walk() const { return table_material_walk_; }
+  bool used_grid_material_walk() const { return grid_material_walk_; }
 
   // A table leaf's code: the node at point "p", every number read from the
   // record (TableCapture), no comments, so equal shapes give equal text.
@@ -176,10 +182,14 @@ class Emitter {
     // the table: as a table leaf, that union would be one function of
     // straight-line code (blend10000: 61 s to compile), as code it gets its own table.
     auto kept_out = [this](ir::NodeId leaf) { return holds_large_union(leaf); };
+    const int leaves = union_leaves(root);
     std::vector<ir::NodeId> kept;
-    if (table_ && !in_table_ && union_leaves(root) > kTableAbove) collect_kept_out(root, kept_out, kept);
-    if (table_ && !in_table_ && union_leaves(root) > kTableAbove && kept.size() < static_cast<std::size_t>(union_leaves(root))) {
+    if (table_ && !in_table_ && leaves > kTableAbove) collect_operands(root, kept_out, kept);
+    if (table_ && !in_table_ && leaves > kTableAbove && kept.size() < static_cast<std::size_t>(leaves)) {
       std::string comment = comment_;
+      if (grids_ && leaves > (grid_choice_ == GridChoice::Always ? kTableAbove : kGridAbove)) {
+        if (std::optional<Value> v = grid_union(root, p, kept_out, kept, comment)) return *v;
+      }
       const SceneTable::Range& range =
           table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); }, kept_out);
       if (!track_) {
@@ -189,7 +199,7 @@ class Emitter {
         return {acc.distance, ""};
       }
       if (range.single_materials) {
-        material_walk_ = true;
+        table_material_walk_ = true;
         std::string d = define("float", "d", "1e30", comment);
         std::string m = define("uint", "m", "0u");
         line(fmt::format("table_union_material({}, {}, {}, {}u, {}u);", p, d, m, range.first, range.end));
@@ -250,6 +260,9 @@ class Emitter {
   // ran 1.58 ms as code, 2.45 ms as a table; grid256's 257, 11.3 ms as code,
   // 4.3 ms as a table.
   static constexpr int kTableAbove = 128;
+  // Unions of more operands become a grid (scene_grid.h), measured as
+  // bench/results/ says beside it.
+  static constexpr int kGridAbove = 128;
 
   // Whether the subtree at `id` holds a union of more than kTableAbove operands.
   bool holds_large_union(ir::NodeId id) {
@@ -264,15 +277,41 @@ class Emitter {
     return known == 1;
   }
 
-  // The operands of the union tree at `root` that `kept_out` keeps out of its table, in order.
-  void collect_kept_out(ir::NodeId id, const std::function<bool(ir::NodeId)>& kept_out, std::vector<ir::NodeId>& out) {
+  // The operands of the union tree at `root` that `wanted` picks, in order.
+  void collect_operands(ir::NodeId id, const std::function<bool(ir::NodeId)>& wanted, std::vector<ir::NodeId>& out) {
     const ir::Node& n = m_.node(id);
     if (n.op == ir::Op::Union) {
-      collect_kept_out(n.operands[0], kept_out, out);
-      collect_kept_out(n.operands[1], kept_out, out);
-    } else if (kept_out(id)) {
+      collect_operands(n.operands[0], wanted, out);
+      collect_operands(n.operands[1], wanted, out);
+    } else if (wanted(id)) {
       out.push_back(id);
     }
+  }
+
+  // The union at `root` as a grid (scene_grid.h): its cell's operands, then
+  // those the grid keeps inline and those `kept` as code. nullopt when no
+  // grid is of use there, or when its material cannot come from the grid.
+  std::optional<Value> grid_union(ir::NodeId root, const std::string& p, const std::function<bool(ir::NodeId)>& kept_out,
+                                  const std::vector<ir::NodeId>& kept, const std::string& comment) {
+    std::vector<ir::NodeId> operands;
+    collect_operands(root, [&](ir::NodeId leaf) { return !kept_out(leaf); }, operands);
+    const SceneGrids::Grid* grid = grids_->add_union(root, operands, [this](ir::NodeId leaf) { return table_leaf(leaf); });
+    if (!grid || (track_ && !grid->single_materials)) return std::nullopt;
+    std::vector<ir::NodeId> joined = grid->inline_operands;
+    joined.insert(joined.end(), kept.begin(), kept.end());
+    if (!track_) {
+      Running acc{define("float", "d", "1e30", comment), ""};
+      line(fmt::format("grid_union_{}({}, {});", grid->index, p, acc.distance));
+      for (ir::NodeId leaf : joined) join_union(leaf, p, acc, comment);
+      return Value{acc.distance, ""};
+    }
+    grid_material_walk_ = true;
+    std::string d = define("float", "d", "1e30", comment);
+    std::string m = define("uint", "m", "0u");
+    line(fmt::format("grid_union_material_{}({}, {}, {});", grid->index, p, d, m));
+    Running acc{d, define("Material", "m", fmt::format("table_material({})", m))};
+    for (ir::NodeId leaf : joined) join_union(leaf, p, acc, comment);
+    return Value{acc.distance, acc.material};
   }
 
   // Operands of the union tree rooted at `id` (1 for any other node).
@@ -428,7 +467,10 @@ class Emitter {
   std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres_;  // per node, for the union early-outs
   SceneTable* table_ = nullptr;
   bool in_table_ = false;            // emitting a table leaf: no tables inside
-  bool material_walk_ = false;       // a union's material came from table_union_material()
+  SceneGrids* grids_ = nullptr;
+  GridChoice grid_choice_ = GridChoice::Off;
+  bool table_material_walk_ = false;  // a union's material came from table_union_material()
+  bool grid_material_walk_ = false;   // ... or from grid_union_material_K()
   std::vector<std::map<std::pair<std::uint32_t, std::string>, Value>> saved_memo_;
   std::string indent_;
   std::map<std::pair<std::uint32_t, std::string>, Value> memo_;
@@ -455,26 +497,43 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
   if (options.early_outs)
     spheres = std::make_shared<const std::vector<analysis::BoundingSphere>>(analysis::bounding_spheres(module));
   std::optional<SceneTable> table;
+  std::optional<SceneGrids> grids;
   if (options.early_outs && options.tables != TableWalk::Off) table.emplace(module, *spheres);
+  if (table && options.grids != GridChoice::Off) grids.emplace(module, *spheres);
+  auto use_layouts = [&](Emitter& e) {
+    if (options.early_outs) e.early_outs(spheres);
+    if (table) e.use_table(&*table);
+    if (grids) e.use_grids(&*grids, options.grids);
+  };
 
   Emitter distance(module, false, describe, material_name);
   if (options.instrument) distance.instrument();
-  if (options.early_outs) distance.early_outs(spheres);
-  if (table) distance.use_table(&*table);
+  use_layouts(distance);
   out.distance = distance.function("scene_distance", false);
   out.snippets = distance.snippets;
-  bool material_walk = false;
+  bool table_material_walk = false, grid_material_walk = false;
   if (module.materials.size() > 1) {
     Emitter material(module, true, describe, material_name);
-    if (options.early_outs) material.early_outs(spheres);
-    if (table) material.use_table(&*table);
+    use_layouts(material);
     out.material = material.function("scene_material", true);
     out.snippets.insert(material.snippets.begin(), material.snippets.end());
-    material_walk = material.used_material_walk();
+    table_material_walk = material.used_table_material_walk();
+    grid_material_walk = material.used_grid_material_walk();
   }
-  if (table && !table->empty()) {
-    out.table = table->glsl(options.tables, material_walk, module.materials.size(), material_name);
-    out.table_data = table->data();
+  const bool has_table = table && !table->empty(), has_grids = grids && !grids->empty();
+  if (has_table || has_grids) {
+    out.table = scene_buffer_views();
+    if (has_table) {
+      out.table += table->glsl(options.tables, table_material_walk);
+      out.table_data = table->data();
+    }
+    if (has_grids) {
+      out.table += grids->glsl(static_cast<std::uint32_t>(out.table_data.size()), grid_material_walk);
+      const std::vector<float> words = grids->data();
+      out.table_data.insert(out.table_data.end(), words.begin(), words.end());
+      out.grid_report = grids->report();
+    }
+    if (table_material_walk || grid_material_walk) out.table += material_by_index(module.materials.size(), material_name);
   }
   return out;
 }

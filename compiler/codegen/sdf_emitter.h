@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/scene_grid.h"
 #include "codegen/scene_table.h"
 #include "ir/ir.h"
 
@@ -18,17 +19,20 @@ struct SdfFunctions {
   std::string material;
   // shaders/ files the functions call, ordered so splicing is deterministic.
   std::set<std::string> snippets;
-  // Large unions as data (scene_table.h): the GLSL that walks them, placed
-  // after the snippets and before the functions, and the table's contents
-  // for the buffer at kSceneBinding. Both empty without large unions.
+  // Large unions as data (scene_table.h, scene_grid.h): the GLSL that walks
+  // them, placed after the snippets and before the functions, and the
+  // buffer's contents at kSceneBinding (the table's records, then the
+  // grids'). Both empty without large unions.
   std::string table;
   std::vector<float> table_data;
+  std::string grid_report;  // `--emit grid` (SceneGrids::report); empty without grids
 };
 
 struct SdfOptions {
   bool instrument = false;   // count primitive evaluations (benchmarks)
   bool early_outs = false;   // skip union operands whose bounding sphere cannot win
   TableWalk tables = TableWalk::Preorder;  // with early_outs: large unions as a scene table
+  GridChoice grids = GridChoice::Auto;     // with tables: the largest unions as grids instead
 };
 
 // `describe` turns a node origin into a short comment ("line 4"), or "".

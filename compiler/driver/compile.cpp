@@ -149,7 +149,7 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
   codegen::GlslShader shader;
   try {
     shader = codegen::generate_shader(piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
-                                                     !options.camera_moves && camera_certainly_outside(piped.module),
+                                                     options.scene_grids, !options.camera_moves && camera_certainly_outside(piped.module),
                                                      options.camera_moves});
   } catch (const codegen::NonFiniteLiteral& e) {
     out.internal_error = true;
@@ -161,6 +161,7 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
     return out;
   }
   out.glsl = std::move(shader.text);
+  out.grid_report = std::move(shader.grid_report);
   if (!shader.note.empty()) out.diagnostics += fmt::format("{}: warning: {}\n", path, shader.note);
   // A scene table (large unions as data) travels like the interpreter's scene buffer.
   const auto* table_bytes = reinterpret_cast<const std::byte*>(shader.scene_table.data());

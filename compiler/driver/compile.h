@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "codegen/scene_grid.h"
 #include "codegen/scene_table.h"
 #include "diag/diagnostics.h"
 #include "driver/quality_overrides.h"
@@ -45,6 +46,9 @@ struct CompileOptions {
   // the walk measured on the H100; the bench's O-code and O-nearest variants
   // compare the others.
   codegen::TableWalk scene_tables = codegen::TableWalk::Preorder;
+  // With scene tables: the largest unions as a compile-time grid instead
+  // (codegen/scene_grid.h). Auto: above the crossover measured on the GPU.
+  codegen::GridChoice scene_grids = codegen::GridChoice::Auto;
   // "NAME=VALUE": live parameter values instead of their defaults
   // (driver/parameter_values.h); the runtime pushes them, the interpreter
   // bakes them into its scene buffer.
@@ -78,6 +82,7 @@ struct CompileOutput {
   std::optional<ir::Module> module;   // IR after the pass pipeline (what the shader was made from)
   std::string ir_text;                // its text form
   std::string ir_dumps;               // --print-ir-after output
+  std::string grid_report;            // --emit grid: each grid's cells, lists, memory, build time
   std::string glsl;                   // generated compute shader
   std::vector<std::uint32_t> spirv;   // validated SPIR-V
   // For the storage buffer at iface::kSceneBinding; empty when the shader

@@ -1,0 +1,316 @@
+#include "codegen/grid_build.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "evaluator.h"
+#include "ir/affine.h"
+#include "ir/primitives.h"
+
+namespace sdfc::codegen {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Cells per gridded operand, and at most this many cells (4 bytes each plus
+// their lists): enough that a list holds a few operands (see build_union_grid).
+constexpr double kCellsPerOperand = 16;
+constexpr double kMinCells = 64;
+constexpr double kMaxCells = 1 << 18;
+// Inner boxes of the build evaluate this many candidates (the nearest by
+// their spheres) for the smallest upper bound; a cell evaluates them all.
+constexpr std::size_t kInnerEvaluations = 4;
+
+// field ≥ (distance to the node's bounding sphere) − slack, per node, for
+// the operators whose bound analysis/bounds.cpp derives that way; infinity
+// where no such bound follows (inexact primitives, distortions, non-uniform
+// scales). One forward sweep: operands precede users in the arena.
+std::vector<double> sphere_slacks(const ir::Module& m) {
+  std::vector<double> slack(m.nodes().size(), kInf);
+  for (std::size_t i = 0; i < m.nodes().size(); ++i) {
+    const ir::Node& n = m.nodes()[i];
+    auto of = [&](int operand) { return slack[n.operands[operand].index]; };
+    if (ir::is_primitive(n.op)) {
+      slack[i] = ir::primitive_facts(n.op).exact ? 0 : kInf;
+      continue;
+    }
+    switch (n.op) {
+      // The union's sphere encloses both operands' spheres; a blend lowers
+      // min(a, b) by at most k/4, and its sphere grew by that much.
+      case ir::Op::Union:
+      case ir::Op::SmoothUnion:
+      // max(a, b) ≥ each operand, and the sphere is one of theirs.
+      case ir::Op::Intersect:
+      case ir::Op::SmoothIntersect: slack[i] = std::max(of(0), of(1)); break;
+      case ir::Op::Subtract:
+      case ir::Op::SmoothSubtract:  // ≥ max(a, −b) ≥ a, and the sphere is a's
+      case ir::Op::Round:           // d − r, the sphere grown by r
+      case ir::Op::Onion:           // |d| − t ≥ d − t, the sphere grown by t
+        slack[i] = of(0);
+        break;
+      case ir::Op::Transform: {
+        // A rotation with a uniform scale σ and s = 1/σ moves distances and
+        // spheres alike; any other matrix shrinks some distances more.
+        Mat3 l;
+        for (int j = 0; j < 9; ++j) l[j] = n.params[j];
+        const SingularValues sv = singular_values(l);
+        const double s = n.params[12];
+        if (sv.smallest > 0 && sv.largest <= sv.smallest * (1 + 1e-9) && std::abs(s * sv.smallest - 1) <= 1e-9)
+          slack[i] = s * of(0);
+        break;
+      }
+      default: break;
+    }
+  }
+  return slack;
+}
+
+// Whether no live value drives the node or anything below it.
+std::vector<bool> without_live_values(const ir::Module& m) {
+  std::vector<bool> constant(m.nodes().size(), true);
+  for (std::size_t i = 0; i < m.nodes().size(); ++i) {
+    const ir::Node& n = m.nodes()[i];
+    bool c = !n.has_parameters();
+    for (int k = 0; k < ir::operand_count(n.op); ++k) c = c && constant[n.operands[k].index];
+    constant[i] = c;
+  }
+  return constant;
+}
+
+struct Box {
+  ir::Vec3 lo, hi;
+  ir::Vec3 centre() const { return {(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2}; }
+  double half_diagonal() const { return std::hypot(hi.x - lo.x, hi.y - lo.y, hi.z - lo.z) / 2; }
+  // The distance from the box to p (0 inside).
+  double distance(const ir::Vec3& p) const {
+    auto axis = [](double v, double a, double b) { return std::max({a - v, v - b, 0.0}); };
+    return std::hypot(axis(p.x, lo.x, hi.x), axis(p.y, lo.y, hi.y), axis(p.z, lo.z, hi.z));
+  }
+};
+
+class Builder {
+ public:
+  Builder(const ir::Module& m, UnionGrid& grid, double pad, double tolerance)
+      : m_(m), g_(grid), pad_(pad), tolerance_(tolerance), lists_(grid.cell_count()) {}
+
+  void mark_occupied() {
+    occupied_.assign(g_.cell_count(), false);
+    for (const GridOperand& o : g_.operands) {
+      const double reach = o.sphere.radius + g_.clearance;  // clearance includes the float margin
+      std::array<std::uint32_t, 3> first{}, last{};
+      const double c[3] = {o.sphere.center.x, o.sphere.center.y, o.sphere.center.z};
+      const double lo[3] = {g_.lo.x, g_.lo.y, g_.lo.z};
+      for (int a = 0; a < 3; ++a) {
+        const double from = std::floor((c[a] - reach - lo[a]) / g_.cell), to = std::floor((c[a] + reach - lo[a]) / g_.cell);
+        first[a] = static_cast<std::uint32_t>(std::clamp(from, 0.0, double(g_.dims[a] - 1)));
+        last[a] = static_cast<std::uint32_t>(std::clamp(to, 0.0, double(g_.dims[a] - 1)));
+      }
+      for (std::uint32_t z = first[2]; z <= last[2]; ++z)
+        for (std::uint32_t y = first[1]; y <= last[1]; ++y)
+          for (std::uint32_t x = first[0]; x <= last[0]; ++x)
+            if (cell_box(x, y, z, x + 1, y + 1, z + 1).distance(o.sphere.center) <= reach) occupied_[index(x, y, z)] = true;
+    }
+  }
+
+  // The cells [from, to) with these candidates (ascending indices into operands).
+  void build(std::array<std::uint32_t, 3> from, std::array<std::uint32_t, 3> to, const std::vector<std::uint32_t>& candidates) {
+    if (!any_occupied(from, to)) return;
+    const bool single = to[0] - from[0] == 1 && to[1] - from[1] == 1 && to[2] - from[2] == 1;
+    const Box box = cell_box(from[0], from[1], from[2], to[0], to[1], to[2]);
+    std::vector<std::uint32_t> kept = prune(box, candidates, single);
+    if (single) {
+      lists_[index(from[0], from[1], from[2])] = std::move(kept);
+      return;
+    }
+    int axis = 0;  // split the longest side in two
+    for (int a = 1; a < 3; ++a)
+      if (to[a] - from[a] > to[axis] - from[axis]) axis = a;
+    std::array<std::uint32_t, 3> mid_to = to, mid_from = from;
+    mid_to[axis] = mid_from[axis] = from[axis] + (to[axis] - from[axis]) / 2;
+    build(from, mid_to, kept);
+    build(mid_from, to, kept);
+  }
+
+  void finish() {
+    g_.cell_first.assign(1, 0);
+    for (const auto& list : lists_) {
+      g_.entries.insert(g_.entries.end(), list.begin(), list.end());
+      g_.cell_first.push_back(static_cast<std::uint32_t>(g_.entries.size()));
+    }
+  }
+
+ private:
+  std::size_t index(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
+    return x + std::size_t{g_.dims[0]} * (y + std::size_t{g_.dims[1]} * z);
+  }
+
+  // Cells [x0, x1) × [y0, y1) × [z0, z1), grown by the float margin.
+  Box cell_box(std::uint32_t x0, std::uint32_t y0, std::uint32_t z0, std::uint32_t x1, std::uint32_t y1, std::uint32_t z1) const {
+    const double c = g_.cell;
+    return {{g_.lo.x + x0 * c - pad_, g_.lo.y + y0 * c - pad_, g_.lo.z + z0 * c - pad_},
+            {g_.lo.x + x1 * c + pad_, g_.lo.y + y1 * c + pad_, g_.lo.z + z1 * c + pad_}};
+  }
+
+  bool any_occupied(std::array<std::uint32_t, 3> from, std::array<std::uint32_t, 3> to) const {
+    for (std::uint32_t z = from[2]; z < to[2]; ++z)
+      for (std::uint32_t y = from[1]; y < to[1]; ++y)
+        for (std::uint32_t x = from[0]; x < to[0]; ++x)
+          if (occupied_[index(x, y, z)]) return true;
+    return false;
+  }
+
+  // The candidates that can be the nearest somewhere in `box` (the rule in grid_build.h).
+  std::vector<std::uint32_t> prune(const Box& box, const std::vector<std::uint32_t>& candidates, bool evaluate_all) {
+    const ir::Vec3 centre = box.centre();
+    const double h = box.half_diagonal();
+    lower_.resize(candidates.size());
+    upper_.assign(candidates.size(), kInf);
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const GridOperand& o = g_.operands[candidates[k]];
+      lower_[k] = std::isfinite(o.sphere_slack) ? box.distance(o.sphere.center) - o.sphere.radius - o.sphere_slack : -kInf;
+    }
+    auto evaluate = [&](std::size_t k) {
+      const GridOperand& o = g_.operands[candidates[k]];
+      const double d = reference::distance_of(m_, o.id, centre);
+      lower_[k] = std::max(lower_[k], d - o.lipschitz * h);
+      upper_[k] = d + o.lipschitz * h;
+    };
+    if (evaluate_all) {
+      for (std::size_t k = 0; k < candidates.size(); ++k)
+        if (g_.operands[candidates[k]].evaluable) evaluate(k);
+    } else {
+      // The few nearest by their spheres give a small enough upper bound.
+      order_.clear();
+      for (std::size_t k = 0; k < candidates.size(); ++k)
+        if (g_.operands[candidates[k]].evaluable) order_.push_back(k);
+      auto nearer = [&](std::size_t a, std::size_t b) {
+        const GridOperand &oa = g_.operands[candidates[a]], &ob = g_.operands[candidates[b]];
+        return box.distance(oa.sphere.center) - oa.sphere.radius < box.distance(ob.sphere.center) - ob.sphere.radius;
+      };
+      const std::size_t n = std::min(order_.size(), kInnerEvaluations);
+      std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(n), order_.end(), nearer);
+      for (std::size_t j = 0; j < n; ++j) evaluate(order_[j]);
+    }
+    const double smallest_upper = *std::min_element(upper_.begin(), upper_.end());
+    std::vector<std::uint32_t> kept;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+      if (lower_[k] <= smallest_upper + tolerance_) kept.push_back(candidates[k]);
+    return kept;
+  }
+
+  const ir::Module& m_;
+  UnionGrid& g_;
+  double pad_, tolerance_;
+  std::vector<std::vector<std::uint32_t>> lists_;
+  std::vector<bool> occupied_;
+  std::vector<double> lower_, upper_;
+  std::vector<std::size_t> order_;
+};
+
+// A cubic cell for about `target` cells over a box of these sides.
+double cell_for(const std::array<double, 3>& sides, double target) {
+  double volume = 1;
+  for (double s : sides) volume *= s;
+  double cell = std::cbrt(volume / target);
+  for (int i = 0; i < 64; ++i) {  // thin boxes have fewer cells than the volume says: shrink until near the target
+    double cells = 1;
+    for (double s : sides) cells *= std::max(1.0, std::ceil(s / cell));
+    if (cells > target * 1.25) cell *= 1.05;
+    else if (cells < target / 1.25) cell /= 1.05;
+    else break;
+  }
+  return cell;
+}
+
+}  // namespace
+
+bool UnionGrid::contains(ir::Vec3 p) const {
+  return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= lo.x + dims[0] * cell && p.y <= lo.y + dims[1] * cell &&
+         p.z <= lo.z + dims[2] * cell;
+}
+
+std::size_t UnionGrid::cell_of(ir::Vec3 p) const {
+  auto axis = [&](double v, double l, std::uint32_t n) {
+    return static_cast<std::size_t>(std::clamp(std::floor((v - l) / cell), 0.0, double(n - 1)));
+  };
+  return axis(p.x, lo.x, dims[0]) + dims[0] * (axis(p.y, lo.y, dims[1]) + dims[1] * axis(p.z, lo.z, dims[2]));
+}
+
+std::size_t UnionGrid::empty_cells() const {
+  std::size_t empty = 0;
+  for (std::size_t c = 0; c < cell_count(); ++c) empty += cell_first[c] == cell_first[c + 1];
+  return empty;
+}
+
+std::size_t UnionGrid::longest_list() const {
+  std::size_t longest = 0;
+  for (std::size_t c = 0; c < cell_count(); ++c) longest = std::max<std::size_t>(longest, cell_first[c + 1] - cell_first[c]);
+  return longest;
+}
+
+GridCandidates classify_grid_operands(const ir::Module& m, std::span<const ir::NodeId> operands,
+                                      const std::vector<analysis::BoundingSphere>& spheres,
+                                      const std::vector<double>& lipschitz) {
+  const std::vector<double> slack = sphere_slacks(m);
+  const std::vector<bool> constant = without_live_values(m);
+  GridCandidates out;
+  for (ir::NodeId id : operands) {
+    GridOperand o{id, spheres[id.index], lipschitz[id.index], slack[id.index], constant[id.index]};
+    if (o.sphere.bounded() && std::isfinite(o.lipschitz) && (o.evaluable || std::isfinite(o.sphere_slack)))
+      out.gridded.push_back(o);
+    else
+      out.kept_inline.push_back(id);
+  }
+  return out;
+}
+
+std::optional<UnionGrid> build_union_grid(const ir::Module& m, GridCandidates candidates) {
+  const auto start = std::chrono::steady_clock::now();
+  if (candidates.gridded.size() < 2) return std::nullopt;
+  UnionGrid g;
+  g.operands = std::move(candidates.gridded);
+  g.inline_operands = std::move(candidates.kept_inline);
+  ir::Vec3 lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
+  for (const GridOperand& o : g.operands) {
+    const ir::Vec3& c = o.sphere.center;
+    const double r = o.sphere.radius;
+    lo = {std::min(lo.x, c.x - r), std::min(lo.y, c.y - r), std::min(lo.z, c.z - r)};
+    hi = {std::max(hi.x, c.x + r), std::max(hi.y, c.y + r), std::max(hi.z, c.z + r)};
+  }
+  const double reach = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+  const double widest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const std::array<double, 3> sides{std::max(hi.x - lo.x, widest * 1e-3), std::max(hi.y - lo.y, widest * 1e-3),
+                                    std::max(hi.z - lo.z, widest * 1e-3)};
+  const double target = std::clamp(kCellsPerOperand * static_cast<double>(g.operands.size()), kMinCells, kMaxCells);
+  g.cell = cell_for(sides, target);
+  // The shader's cell lookup and fields are 32-bit: a cell, its bounds and
+  // the rule's comparisons allow for 64 float spacings at the box's reach.
+  const double float_margin = 64 * ir::kFloatSpacing * reach;
+  if (!(g.cell > 0) || float_margin > 1e-2 * g.cell) return std::nullopt;
+  const double pad = 1e-3 * g.cell + float_margin;
+  g.margin = g.cell / 4 + pad;
+  g.lo = {lo.x - g.margin, lo.y - g.margin, lo.z - g.margin};
+  for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<std::uint32_t>(std::max(1.0, std::ceil((sides[a] + 2 * g.margin) / g.cell)));
+  if (static_cast<double>(g.cell_count()) > 2 * kMaxCells) return std::nullopt;
+
+  const ir::RenderSettings& s = m.settings;
+  g.clearance = g.cell;
+  if (s.ao_samples > 0) g.clearance = std::max(g.clearance, s.ao_distance);
+  const bool soft = s.shadows == ir::ShadowKind::Soft &&
+                    std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
+  if (soft && s.softness > 0) g.clearance = std::max(g.clearance, s.max_distance / s.softness);
+  g.clearance += pad;
+
+  Builder builder(m, g, pad, pad);
+  builder.mark_occupied();
+  std::vector<std::uint32_t> all(g.operands.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  builder.build({0, 0, 0}, g.dims, all);
+  builder.finish();
+  g.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return g;
+}
+
+}  // namespace sdfc::codegen
