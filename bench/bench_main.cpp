@@ -226,6 +226,8 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
   if (!timings.empty())
     progress(fmt::format("{}: compiled in {:.1f} ms (median of {})", tag, base.compile->total_ms(), timings.size()));
   base.spirv_bytes = shader->spirv.size() * sizeof(std::uint32_t);
+  base.grid_build_ms = shader->grids.build_ms;
+  base.grid_bytes = shader->grids.bytes;
 
   try {
     std::optional<rt::ComputePipeline> pipeline;

@@ -73,12 +73,12 @@ double stage(const std::optional<CompileTimings>& t, double CompileTimings::*mem
 
 void print_table(std::FILE* out, const std::vector<Result>& results) {
   const std::string header = fmt::format(
-      "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}",
+      "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8} | {:>7} {:>8}",
       "scene", "prims", "size", "variant", "gpu med", "gpu min", "gpu p90", "evals/px", "tests/px", "hit%", "exh%",
-      "codegen", "glslang", "spv-opt", "spv-val", "pipeline", "spirv B");
+      "codegen", "glslang", "spv-opt", "spv-val", "pipeline", "spirv B", "grid", "grid");
   fmt::print(out, "{}\n", header);
-  fmt::print(out, "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
-             "", "", "", "", "ms", "ms", "ms", "(shaded)", "(shaded)", "", "", "ms", "ms", "ms", "ms", "ms", "");
+  fmt::print(out, "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8} | {:>7} {:>8}\n",
+             "", "", "", "", "ms", "ms", "ms", "(shaded)", "(shaded)", "", "", "ms", "ms", "ms", "ms", "ms", "", "ms", "KiB");
   fmt::print(out, "{}\n", std::string(header.size(), '-'));
   std::string previous_scene;
   for (const Result& r : results) {
@@ -91,7 +91,7 @@ void print_table(std::FILE* out, const std::vector<Result>& results) {
     }
     const auto& t = r.compile;
     fmt::print(out,
-               "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8}\n",
+               "{:<13} {:>6} {:>10} {:<11} | {:>9} {:>9} {:>9} | {:>9} {:>9} {:>6} {:>6} | {:>8} {:>8} {:>8} {:>8} | {:>9} | {:>8} | {:>7} {:>8}\n",
                r.scene, r.primitives, size_text(r), r.variant, number(r.gpu_ms.median, 3, "n/a"),
                number(r.gpu_ms.min, 3, "n/a"), number(r.gpu_ms.p90, 3, "n/a"), number(r.evals_per_pixel, 1, "n/a"),
                number(r.bound_tests_per_pixel, 1, "n/a"),
@@ -100,7 +100,8 @@ void print_table(std::FILE* out, const std::vector<Result>& results) {
                number(stage(t, &CompileTimings::glslang_ms), 2, "-"),
                number(stage(t, &CompileTimings::spirv_opt_ms), 2, "-"),
                number(stage(t, &CompileTimings::spirv_val_ms), 2, "-"), number(r.pipeline_ms, 2, "-"),
-               r.spirv_bytes);
+               r.spirv_bytes, r.grid_bytes ? number(r.grid_build_ms, 2, "-") : "-",
+               r.grid_bytes ? number(r.grid_bytes / 1024.0, 1, "-") : "-");
   }
 }
 
@@ -153,8 +154,9 @@ std::string write_json(const std::filesystem::path& path, const RunInfo& info, c
                        json_number(t->total_ms()));
     else
       s += ",\n     \"compile_ms\": null";
-    s += fmt::format(", \"compile_repetitions\": {}, \"pipeline_ms\": {}, \"spirv_bytes\": {}}}",
-                     r.compile_repetitions, json_number(r.pipeline_ms), r.spirv_bytes);
+    s += fmt::format(", \"compile_repetitions\": {}, \"pipeline_ms\": {}, \"spirv_bytes\": {}, \"grid_build_ms\": {}, "
+                     "\"grid_bytes\": {}}}",
+                     r.compile_repetitions, json_number(r.pipeline_ms), r.spirv_bytes, json_number(r.grid_build_ms), r.grid_bytes);
     s += i + 1 < results.size() ? ",\n" : "\n";
   }
   s += "  ]\n}\n";
@@ -165,7 +167,7 @@ std::string write_csv(const std::filesystem::path& path, const std::vector<Resul
   std::string s =
       "scene,primitives,grid,variant,width,height,ok,error,frames,gpu_median_ms,gpu_min_ms,gpu_p90_ms,gpu_mean_ms,"
       "gpu_max_ms,evals_per_pixel,march_evals_per_pixel,bound_tests_per_pixel,hit_fraction,non_finite,exhausted_primary_fraction,exhausted_shadow_rays,frontend_ms,passes_ms,codegen_ms,"
-      "glslang_ms,spirv_opt_ms,spirv_val_ms,compile_total_ms,compile_repetitions,pipeline_ms,spirv_bytes\n";
+      "glslang_ms,spirv_opt_ms,spirv_val_ms,compile_total_ms,compile_repetitions,pipeline_ms,spirv_bytes,grid_build_ms,grid_bytes\n";
   for (const Result& r : results) {
     const auto& t = r.compile;
     s += fmt::format("{},{},{},{},{},{},{},{},{},", csv_field(r.scene), r.primitives, r.grid ? 1 : 0,
@@ -182,7 +184,8 @@ std::string write_csv(const std::filesystem::path& path, const std::vector<Resul
                      csv_number(stage(t, &CompileTimings::glslang_ms)),
                      csv_number(stage(t, &CompileTimings::spirv_opt_ms)),
                      csv_number(stage(t, &CompileTimings::spirv_val_ms)), csv_number(t ? t->total_ms() : kNaN));
-    s += fmt::format("{},{},{}\n", r.compile_repetitions, csv_number(r.pipeline_ms), r.spirv_bytes);
+    s += fmt::format("{},{},{},{},{}\n", r.compile_repetitions, csv_number(r.pipeline_ms), r.spirv_bytes,
+                     csv_number(r.grid_build_ms), r.grid_bytes);
   }
   return write_text(path, s);
 }

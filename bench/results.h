@@ -36,6 +36,8 @@ struct Result {
   int compile_repetitions = 0;
   double pipeline_ms = 0;               // ComputePipeline::creation_ms of the measured pipeline
   std::size_t spirv_bytes = 0;
+  double grid_build_ms = 0;             // within codegen: building the scene grids (codegen/grid_build.h)
+  std::size_t grid_bytes = 0;           // the grids' part of the scene buffer
 };
 
 struct RunInfo {

@@ -171,6 +171,114 @@ std::string smooth_blobs_source(int count) {
   return s;
 }
 
+// scatter1000: primitives at random positions, rotations and sizes over a
+// field (no layout to reward a regular grid or a balanced hierarchy), some
+// of them melted into smooth-blended clusters, above a floor plane.
+std::string scatter_source(int count) {
+  const int clusters = std::max(1, count / 100), per_cluster = 5;
+  const int loose = std::max(0, count - clusters * per_cluster);
+  const double half = 2.0 * std::sqrt(static_cast<double>(count));  // the field's half width: about 16 objects per 64 square units
+  std::string s = fmt::format(
+      "# scatter{0}: {0} primitives at random positions, rotations and sizes, {1} of them in\n"
+      "# {2} smooth-blended clusters, above a floor plane; one directional light with shadows.\n"
+      "camera {{ position 0 {3:.2f} {4:.2f}; target 0 0 {5:.2f}; fov 50 }}\n"
+      "render {{ max_steps 256; max_distance {6:.0f}; background 0.55 0.65 0.8 }}\n"
+      "ambient 0.12 0.12 0.15\n\n"
+      "material floor {{ diffuse 0.55 0.55 0.5; specular 0.05; shininess 4 }}\n"
+      "material red {{ diffuse 0.85 0.15 0.1; specular 0.6; shininess 64 }}\n"
+      "material gold {{ diffuse 0.9 0.65 0.2; specular 0.9; shininess 96 }}\n"
+      "material jade {{ diffuse 0.2 0.7 0.45; specular 0.3; shininess 16 }}\n"
+      "material blue {{ diffuse 0.2 0.35 0.9; specular 0.5; shininess 32 }}\n"
+      "material white {{ diffuse 0.9 0.9 0.88; specular 0.2; shininess 8 }}\n"
+      "material plum {{ diffuse 0.55 0.2 0.6; specular 0.4; shininess 48 }}\n\n"
+      "directional_light {{ direction -0.5 -1 0.35; color 1 0.96 0.9; shadows on }}\n\n"
+      "plane {{ material floor }}\n",
+      count, clusters * per_cluster, clusters, 1.1 * half, -1.6 * half, -0.1 * half, 5 * half);
+  const int materials = static_cast<int>(std::size(kGridMaterials));
+  auto place = [&](int i) {
+    return fmt::format("rotate {} {} {}; position {:.3f} {:.3f} {:.3f}", static_cast<int>(unit(i, 31) * 180),
+                       static_cast<int>(unit(i, 32) * 180), static_cast<int>(unit(i, 33) * 180), -half + 2 * half * unit(i, 34),
+                       0.6 + 5 * unit(i, 35) * unit(i, 35), -half + 2 * half * unit(i, 36));
+  };
+  for (int i = 0; i < loose; ++i) {
+    const double size = 0.3 + 1.1 * unit(i, 37) * unit(i, 37);  // mostly small, a few large
+    const char* material = kGridMaterials[i % materials];
+    switch (static_cast<int>(unit(i, 38) * 6)) {
+      case 0: s += fmt::format("sphere {{ radius {:.3f}; {}; material {} }}\n", 0.6 * size, place(i), material); break;
+      case 1:
+        s += fmt::format("box {{ size {:.3f} {:.3f} {:.3f}; {}; material {} }}\n", size, 0.5 * size, 0.8 * size, place(i), material);
+        break;
+      case 2:
+        s += fmt::format("torus {{ radius {:.3f}; tube {:.3f}; {}; material {} }}\n", 0.5 * size, 0.15 * size, place(i), material);
+        break;
+      case 3:
+        s += fmt::format("capsule {{ height {:.3f}; radius {:.3f}; {}; material {} }}\n", 1.5 * size, 0.25 * size, place(i), material);
+        break;
+      case 4:
+        s += fmt::format("cylinder {{ radius {:.3f}; height {:.3f}; {}; material {} }}\n", 0.4 * size, size, place(i), material);
+        break;
+      default:
+        s += fmt::format("box {{ size {:.3f}; round {:.3f}; {}; material {} }}\n", 0.8 * size, 0.1 * size, place(i), material);
+        break;
+    }
+  }
+  for (int c = 0; c < clusters; ++c) {
+    const int i = loose + c;
+    s += fmt::format("group {{\n  position {:.3f} {:.3f} {:.3f}\n  material {}\n", -half + 2 * half * unit(i, 41), 1.5 + 3 * unit(i, 42),
+                     -half + 2 * half * unit(i, 43), kGridMaterials[c % materials]);
+    for (int k = 0; k < per_cluster; ++k) {
+      const int j = i * per_cluster + k;
+      s += fmt::format("  sphere {{ radius {:.3f}; position {:.3f} {:.3f} {:.3f}{} }}\n", 0.4 + 0.4 * unit(j, 44), -1.2 + 2.4 * unit(j, 45),
+                       -0.8 + 1.6 * unit(j, 46), -1.2 + 2.4 * unit(j, 47), k == 0 ? "" : "; blend smooth 0.4");
+    }
+    s += "}\n";
+  }
+  return s;
+}
+
+// city: a dense downtown of towers on a tight block grid, sparse houses
+// scattered around it, and tall thin lamp posts along the streets: dense and
+// empty regions side by side, and objects much taller than they are wide.
+std::string city_source() {
+  std::string s =
+      "# city: 400 towers on a tight downtown grid, 400 houses scattered sparsely around it,\n"
+      "# 200 thin lamp posts along the streets; a floor plane, one directional light with shadows.\n"
+      "camera { position 0 55 -95; target 0 0 -8; fov 50 }\n"
+      "render { max_steps 256; max_distance 260; background 0.55 0.65 0.8 }\n"
+      "ambient 0.12 0.12 0.15\n\n"
+      "material street { diffuse 0.35 0.35 0.37; specular 0.05; shininess 4 }\n"
+      "material glass { diffuse 0.35 0.5 0.7; specular 0.9; shininess 96 }\n"
+      "material concrete { diffuse 0.75 0.72 0.68; specular 0.1; shininess 8 }\n"
+      "material brick { diffuse 0.7 0.3 0.2; specular 0.1; shininess 8 }\n"
+      "material roof { diffuse 0.35 0.15 0.12; specular 0.2; shininess 16 }\n"
+      "material steel { diffuse 0.6 0.6 0.62; specular 0.7; shininess 64 }\n\n"
+      "directional_light { direction -0.5 -1 0.35; color 1 0.96 0.9; shadows on }\n\n"
+      "plane { material street }\n";
+  for (int i = 0; i < 400; ++i) {  // downtown: 20 x 20 blocks of 3, towers 1.6 to 2.6 wide
+    const double x = (i % 20 - 9.5) * 3, z = (i / 20 - 9.5) * 3;
+    const double width = 1.6 + 1.0 * unit(i, 51), depth = 1.6 + 1.0 * unit(i, 52);
+    const double height = 3 + 27 * unit(i, 53) * unit(i, 53) * (1 - std::hypot(x, z) / 45);
+    s += fmt::format("box {{ size {:.3f} {:.3f} {:.3f}; position {:.2f} {:.3f} {:.2f}; material {} }}\n", width, height, depth,
+                     x, height / 2, z, i % 3 == 0 ? "concrete" : "glass");
+  }
+  for (int i = 0; i < 400; ++i) {  // suburbs: a ring from 40 to 110 from the centre
+    const double angle = 6.283185307 * unit(i, 54), radius = 40 + 70 * std::sqrt(unit(i, 55));
+    const double x = radius * std::cos(angle), z = radius * std::sin(angle);
+    const int yaw = static_cast<int>(unit(i, 56) * 90);
+    s += fmt::format("box {{ size 2.2 1.6 1.8; rotate 0 {} 0; position {:.2f} 0.8 {:.2f}; material brick }}\n", yaw, x, z);
+    if (i % 2 == 0)  // every other house has a roof of its own
+      s += fmt::format("tri_prism {{ radius 1.2; height 1.8; rotate 0 {} 0; position {:.2f} 2.0 {:.2f}; material roof }}\n",
+                       yaw, x, z);
+  }
+  for (int i = 0; i < 200; ++i) {  // lamp posts along the downtown streets, 6 tall and 0.12 wide
+    const double along = (unit(i, 57) - 0.5) * 60, across = (static_cast<int>(unit(i, 58) * 20) - 9.0) * 3;
+    const bool north_south = i % 2 == 0;
+    s += fmt::format("cylinder {{ radius 0.06; height 6; position {:.2f} 3 {:.2f}; material steel }}\n", north_south ? across : along,
+                     north_south ? along : across);
+  }
+  return s;
+}
+
 // Compile-time scaling (the reliability issue's rows): N small spheres in one
 // list with a smooth blend in its middle, which keeps that list out of a
 // scene table; and the seed scene lit by N point lights.
@@ -207,7 +315,7 @@ std::optional<int> grid_count(std::string_view name) { return counted(name, "gri
 }  // namespace
 
 std::vector<std::string> default_scene_names() {
-  return {"seed", "grid16", "grid64", "grid256", "grid1024", "repetition", "smooth_blobs"};
+  return {"seed", "grid16", "grid64", "grid256", "grid1024", "scatter1000", "city", "repetition", "smooth_blobs"};
 }
 
 std::optional<Scene> make_scene(std::string_view name) {
@@ -221,6 +329,11 @@ std::optional<Scene> make_scene(std::string_view name) {
   if (const std::optional<int> count = grid_count(name))
     return Scene{std::string(name), fmt::format("{} mixed primitives in a grid on a plane", *count),
                  grid_source(*count), *count + 1, true};
+  if (const std::optional<int> count = counted(name, "scatter"))
+    return Scene{std::string(name), fmt::format("{} primitives at random positions, rotations and sizes, smooth-blended clusters", *count),
+                 scatter_source(*count), *count + 1, false};
+  if (name == "city")
+    return Scene{"city", "a dense downtown of towers, sparse houses around it, thin lamp posts", city_source(), 1201, false};
   if (const std::optional<int> count = counted(name, "blend"))
     return Scene{std::string(name), fmt::format("{} spheres in one list, a smooth blend in its middle", *count),
                  blend_list_source(*count), *count, false};

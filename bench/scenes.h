@@ -20,7 +20,9 @@ struct Scene {
 std::vector<std::string> default_scene_names();
 
 // "seed", "repetition", "smooth_blobs", "gridN" for any N in 1..65536
-// (N mixed primitives on a floor plane), "blendN" (N spheres in one list with
+// (N mixed primitives on a floor plane), "scatterN" (N primitives at random
+// places, rotations and sizes, some in smooth-blended clusters), "city"
+// (dense towers, sparse houses, thin lamp posts), "blendN" (N spheres in one list with
 // a smooth blend in its middle) or "lightsN" (the seed scene lit by N point
 // lights), the last two for compile-time scaling; nullopt for any other name.
 std::optional<Scene> make_scene(std::string_view name);

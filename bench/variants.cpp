@@ -7,12 +7,14 @@ namespace {
 // per instrumentation flag), so a scene's compile time is its IR passes and
 // encoding; the first scene also reports the one-time glslang cost.
 Variant compiled(std::string name, bool optimize, Backend backend = Backend::Specialized,
-                 codegen::TableWalk scene_tables = codegen::TableWalk::Preorder) {
+                 codegen::TableWalk scene_tables = codegen::TableWalk::Preorder,
+                 codegen::GridChoice scene_grids = codegen::GridChoice::Auto) {
   return Variant{std::move(name),
-                 [optimize, backend, scene_tables](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
+                 [optimize, backend, scene_tables, scene_grids](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
                    CompileOptions options;
                    options.optimize = optimize;
                    options.scene_tables = scene_tables;
+                   options.scene_grids = scene_grids;
                    options.instrument_evaluations = instrumented;
                    options.backend = backend;
                    CompileOutput out = compile_source(scene.name + ".sdf", scene.source, options);
@@ -22,6 +24,7 @@ Variant compiled(std::string name, bool optimize, Backend backend = Backend::Spe
                    shader.spirv = std::move(out.spirv);
                    shader.scene_buffer = std::move(out.scene_buffer);
                    shader.timings = out.timings;
+                   shader.grids = std::move(out.grids);
                    return shader;
                  }};
 }
@@ -36,15 +39,21 @@ std::vector<std::string> known_variant_ids() {
   // "O-code": -O with every union as straight-line code (no scene table), the
   // measurement behind the table threshold.
   // "O-nearest": tables walked nearer child first (a small stack) instead of
-  // in record order.
-  return {"O0", "O", "O-code", "O-nearest", "interpret", "interpret-O"};
+  // in record order, grids off.
+  // "O-table": -O with grids off (every large union a scene table); "O-grid":
+  // every union a table would hold as a grid: the measurement behind the
+  // grid threshold.
+  return {"O0", "O", "O-code", "O-nearest", "O-table", "O-grid", "interpret", "interpret-O"};
 }
 
 std::optional<Variant> make_variant(const std::string& id) {
   if (id == "O0") return compiled("-O0", false);
   if (id == "O") return compiled("-O", true);
   if (id == "O-code") return compiled("-O code", true, Backend::Specialized, codegen::TableWalk::Off);
-  if (id == "O-nearest") return compiled("-O nearest", true, Backend::Specialized, codegen::TableWalk::NearestFirst);
+  if (id == "O-nearest")
+    return compiled("-O nearest", true, Backend::Specialized, codegen::TableWalk::NearestFirst, codegen::GridChoice::Off);
+  if (id == "O-table") return compiled("-O table", true, Backend::Specialized, codegen::TableWalk::Preorder, codegen::GridChoice::Off);
+  if (id == "O-grid") return compiled("-O grid", true, Backend::Specialized, codegen::TableWalk::Preorder, codegen::GridChoice::Always);
   if (id == "interpret") return compiled("interpret", false, Backend::Interpret);
   if (id == "interpret-O") return compiled("interpret-O", true, Backend::Interpret);
   return std::nullopt;

@@ -23,6 +23,7 @@ struct PreparedShader {
   // The compile-time split; nullopt for a variant that compiles nothing per
   // scene (an interpreter compiles its one shader once).
   std::optional<CompileTimings> timings;
+  codegen::GridSummary grids;  // the scene grids' build time and memory (none: zeros)
 };
 
 struct Variant {

@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   else if (emit == "ir") text = result.ir_text;
   else if (emit == "spvasm") text = sdfc::backend::disassemble(result.spirv);
   else if (emit == "scene") text = sdfc::interp::disassemble_scene(result.scene_buffer);
-  else if (emit == "grid") text = result.grid_report.empty() ? "no scene grid: no union is large enough, or -O0\n" : result.grid_report;
+  else if (emit == "grid") text = result.grids.report.empty() ? "no scene grid: no union is large enough, or -O0\n" : result.grids.report;
 
   if (show_time) {
     const sdfc::CompileTimings& t = result.timings;

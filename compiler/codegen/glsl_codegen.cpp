@@ -186,7 +186,7 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
       if (snippet.starts_with("sdf/") || snippet.starts_with("ops/")) snippets += std::string(embedded::file(snippet)) + "\n";
     HalfPrecisionText retyped = to_half_precision("// In half precision ('precision fp16').\n" + snippets + sdf.distance);
     if (retyped.out_of_range)
-      return {"", {}, "", "", fmt::format("'precision fp16': the scene needs the value {}, beyond half precision's largest (65504); "
+      return {"", {}, {}, "", fmt::format("'precision fp16': the scene needs the value {}, beyond half precision's largest (65504); "
                                       "use 'precision fp32' or scale the scene down", *retyped.out_of_range)};
     out += retyped.text + "\n";
     out += "// The march's 32-bit interface to the half-precision distance.\n"
@@ -210,7 +210,7 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   out += normals;
   out += shade_function(m) + "\n";
   out += embedded::file("march.glsl");
-  return {std::move(out), std::move(sdf.table_data), std::move(sdf.grid_report), std::move(note), ""};
+  return {std::move(out), std::move(sdf.table_data), std::move(sdf.grids), std::move(note), ""};
 }
 
 }  // namespace sdfc::codegen

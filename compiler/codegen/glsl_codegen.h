@@ -30,7 +30,7 @@ struct GlslShader {
   // Non-empty when large unions became a scene table (scene_table.h): the
   // contents of the storage buffer the shader reads at kSceneBinding.
   std::vector<float> scene_table;
-  std::string grid_report;  // the grids' cells and lists (SceneGrids::report), when there are grids
+  GridSummary grids;  // the grids' cells, lists, memory and build time, when there are grids
   // Non-empty when a setting could not be honoured as asked (a warning's text).
   std::string note;
   // Non-empty when the scene cannot be generated as asked (an error's text); the rest is then empty.

@@ -269,6 +269,13 @@ GridCandidates classify_grid_operands(const ir::Module& m, std::span<const ir::N
 std::optional<UnionGrid> build_union_grid(const ir::Module& m, GridCandidates candidates) {
   const auto start = std::chrono::steady_clock::now();
   if (candidates.gridded.size() < 2) return std::nullopt;
+  // A soft shadow's penumbra (min of softness × d / t along the ray) reads
+  // the field far from every surface, out to t / softness: a stand-in there
+  // would darken it (rings on the floor), and a box and clearance that wide
+  // would hold every operand in every cell. Such scenes keep their table.
+  if (m.settings.shadows == ir::ShadowKind::Soft &&
+      std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; }))
+    return std::nullopt;
   UnionGrid g;
   g.operands = std::move(candidates.gridded);
   g.inline_operands = std::move(candidates.kept_inline);
@@ -290,18 +297,16 @@ std::optional<UnionGrid> build_union_grid(const ir::Module& m, GridCandidates ca
   const double float_margin = 64 * ir::kFloatSpacing * reach;
   if (!(g.cell > 0) || float_margin > 1e-2 * g.cell) return std::nullopt;
   const double pad = 1e-3 * g.cell + float_margin;
-  g.margin = g.cell / 4 + pad;
+  // Ambient occlusion samples the field up to ao_distance from a surface:
+  // never as far as a stand-in (outside the box, an empty cell).
+  const ir::RenderSettings& s = m.settings;
+  const double occlusion = s.ao_samples > 0 ? s.ao_distance : 0.0;
+  g.margin = std::max(g.cell / 4, occlusion) + pad;
   g.lo = {lo.x - g.margin, lo.y - g.margin, lo.z - g.margin};
   for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<std::uint32_t>(std::max(1.0, std::ceil((sides[a] + 2 * g.margin) / g.cell)));
   if (static_cast<double>(g.cell_count()) > 2 * kMaxCells) return std::nullopt;
 
-  const ir::RenderSettings& s = m.settings;
-  g.clearance = g.cell;
-  if (s.ao_samples > 0) g.clearance = std::max(g.clearance, s.ao_distance);
-  const bool soft = s.shadows == ir::ShadowKind::Soft &&
-                    std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
-  if (soft && s.softness > 0) g.clearance = std::max(g.clearance, s.max_distance / s.softness);
-  g.clearance += pad;
+  g.clearance = std::max(g.cell, occlusion) + pad;
 
   Builder builder(m, g, pad, pad);
   builder.mark_occupied();

@@ -53,10 +53,10 @@ struct UnionGrid {
   // The box reaches this far beyond every operand's sphere: outside it, the
   // distance to the box + margin is a lower bound of every operand's distance.
   double margin = 0;
-  // Every operand's sphere is at least this far from an empty cell. Large
-  // enough that a bound instead of the field changes no pixel: ambient
-  // occlusion samples never reach an empty cell, and a soft shadow's
-  // penumbra term (softness × d / t) saturates there.
+  // Every operand's sphere is at least this far from an empty cell. Far
+  // enough (as the margin) that a bound instead of the field changes no
+  // pixel: ambient occlusion samples never reach an empty cell or the
+  // outside. (Soft shadows read the field farther out: no grid for them.)
   double clearance = 0;
   std::vector<GridOperand> operands;        // in the grid, in the union's order
   std::vector<ir::NodeId> inline_operands;  // evaluated everywhere, in the union's order
@@ -87,7 +87,8 @@ GridCandidates classify_grid_operands(const ir::Module& m, std::span<const ir::N
                                       const std::vector<double>& lipschitz);
 
 // The grid over `candidates.gridded`; nullopt when a grid is no use: fewer
-// than two operands in it, or cells too small for 32-bit coordinates there.
+// than two operands in it, cells too small for 32-bit coordinates there, or
+// soft shadows (see UnionGrid::clearance).
 std::optional<UnionGrid> build_union_grid(const ir::Module& m, GridCandidates candidates);
 
 }  // namespace sdfc::codegen

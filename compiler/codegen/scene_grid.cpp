@@ -172,9 +172,12 @@ std::string SceneGrids::glsl(std::uint32_t base, bool material_walk) const {
   return out;
 }
 
-std::string SceneGrids::report() const {
-  std::string out;
+GridSummary SceneGrids::summary() const {
+  GridSummary summary;
+  std::string& out = summary.report;
   for (const Built& b : grids_) {
+    summary.build_ms += b.cells.build_ms;
+    summary.bytes += 4 * b.words.size();
     const UnionGrid& g = b.cells;
     const std::size_t cells = g.cell_count(), empty = g.empty_cells();
     const double mean = cells == empty ? 0 : static_cast<double>(g.entries.size()) / static_cast<double>(cells - empty);
@@ -188,7 +191,7 @@ std::string SceneGrids::report() const {
         4 * (b.templates.empty() ? b.words.size() : b.templates.front().records) - 4 * cells,
         4 * (b.words.size() - (b.templates.empty() ? b.words.size() : b.templates.front().records)), g.build_ms);
   }
-  return out;
+  return summary;
 }
 
 }  // namespace sdfc::codegen

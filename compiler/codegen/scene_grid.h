@@ -33,6 +33,13 @@ namespace sdfc::codegen {
 // table; Off: scene tables as before.
 enum class GridChoice { Off, Auto, Always };
 
+// What the grids of one shader cost (`--emit grid`, the benchmark's columns).
+struct GridSummary {
+  std::string report;    // per grid: cells, list lengths, memory, build time
+  double build_ms = 0;   // every grid's build_union_grid, together
+  std::size_t bytes = 0; // the grids' part of the scene buffer
+};
+
 class SceneGrids {
  public:
   SceneGrids(const ir::Module& module, const std::vector<analysis::BoundingSphere>& spheres)
@@ -50,13 +57,17 @@ class SceneGrids {
   const Grid* add_union(ir::NodeId root, std::span<const ir::NodeId> operands,
                         const std::function<LeafCode(ir::NodeId)>& leaf_code);
 
+  // The grid built for `root`, if any.
+  const Grid* grid_of(ir::NodeId root) const {
+    auto it = by_root_.find(root.index);
+    return it == by_root_.end() || it->second < 0 ? nullptr : &grids_[it->second].grid;
+  }
   bool empty() const { return grids_.empty(); }
   // The functions, reading the buffer from word `base` (after the scene table).
   std::string glsl(std::uint32_t base, bool material_walk) const;
   // The words to place at `base`, as the floats of the scene buffer (bit for bit).
   std::vector<float> data() const;
-  // `--emit grid`: per grid its cells, list lengths, memory and build time.
-  std::string report() const;
+  GridSummary summary() const;
 
  private:
   struct TemplateUse {

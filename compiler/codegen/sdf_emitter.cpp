@@ -190,24 +190,9 @@ class Emitter {
       if (grids_ && leaves > (grid_choice_ == GridChoice::Always ? kTableAbove : kGridAbove)) {
         if (std::optional<Value> v = grid_union(root, p, kept_out, kept, comment)) return *v;
       }
-      const SceneTable::Range& range =
-          table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); }, kept_out);
-      if (!track_) {
-        Running acc{define("float", "d", "1e30", comment), ""};
-        line(fmt::format("table_union({}, {}, {}u, {}u);", p, acc.distance, range.first, range.end));
-        for (ir::NodeId leaf : kept) join_union(leaf, p, acc, comment);
-        return {acc.distance, ""};
-      }
-      if (range.single_materials) {
-        table_material_walk_ = true;
-        std::string d = define("float", "d", "1e30", comment);
-        std::string m = define("uint", "m", "0u");
-        line(fmt::format("table_union_material({}, {}, {}, {}u, {}u);", p, d, m, range.first, range.end));
-        Running acc{d, define("Material", "m", fmt::format("table_material({})", m))};
-        for (ir::NodeId leaf : kept) join_union(leaf, p, acc, comment);
-        return {acc.distance, acc.material};
-      }
-      // A leaf of several materials: this union's material stays code (in parts).
+      // A grid's operands of several materials: its material stays code (in parts).
+      if (!grids_ || !grids_->grid_of(root))
+        if (std::optional<Value> v = table_union(root, p, kept_out, kept, comment)) return *v;
     }
     std::string comment = comment_;
     Running acc;
@@ -286,6 +271,27 @@ class Emitter {
     } else if (wanted(id)) {
       out.push_back(id);
     }
+  }
+
+  // The union at `root` as a scene table walk, then the operands `kept` as
+  // code. nullopt when its material cannot come from the table.
+  std::optional<Value> table_union(ir::NodeId root, const std::string& p, const std::function<bool(ir::NodeId)>& kept_out,
+                                   const std::vector<ir::NodeId>& kept, const std::string& comment) {
+    const SceneTable::Range& range = table_->add_union(root, [this](ir::NodeId leaf) { return table_leaf(leaf); }, kept_out);
+    if (!track_) {
+      Running acc{define("float", "d", "1e30", comment), ""};
+      line(fmt::format("table_union({}, {}, {}u, {}u);", p, acc.distance, range.first, range.end));
+      for (ir::NodeId leaf : kept) join_union(leaf, p, acc, comment);
+      return Value{acc.distance, ""};
+    }
+    if (!range.single_materials) return std::nullopt;  // a leaf of several materials
+    table_material_walk_ = true;
+    std::string d = define("float", "d", "1e30", comment);
+    std::string m = define("uint", "m", "0u");
+    line(fmt::format("table_union_material({}, {}, {}, {}u, {}u);", p, d, m, range.first, range.end));
+    Running acc{d, define("Material", "m", fmt::format("table_material({})", m))};
+    for (ir::NodeId leaf : kept) join_union(leaf, p, acc, comment);
+    return Value{acc.distance, acc.material};
   }
 
   // The union at `root` as a grid (scene_grid.h): its cell's operands, then
@@ -531,7 +537,7 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
       out.table += grids->glsl(static_cast<std::uint32_t>(out.table_data.size()), grid_material_walk);
       const std::vector<float> words = grids->data();
       out.table_data.insert(out.table_data.end(), words.begin(), words.end());
-      out.grid_report = grids->report();
+      out.grids = grids->summary();
     }
     if (table_material_walk || grid_material_walk) out.table += material_by_index(module.materials.size(), material_name);
   }

@@ -25,7 +25,7 @@ struct SdfFunctions {
   // grids'). Both empty without large unions.
   std::string table;
   std::vector<float> table_data;
-  std::string grid_report;  // `--emit grid` (SceneGrids::report); empty without grids
+  GridSummary grids;  // empty without grids
 };
 
 struct SdfOptions {

@@ -161,7 +161,7 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
     return out;
   }
   out.glsl = std::move(shader.text);
-  out.grid_report = std::move(shader.grid_report);
+  out.grids = std::move(shader.grids);
   if (!shader.note.empty()) out.diagnostics += fmt::format("{}: warning: {}\n", path, shader.note);
   // A scene table (large unions as data) travels like the interpreter's scene buffer.
   const auto* table_bytes = reinterpret_cast<const std::byte*>(shader.scene_table.data());

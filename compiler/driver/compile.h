@@ -82,7 +82,7 @@ struct CompileOutput {
   std::optional<ir::Module> module;   // IR after the pass pipeline (what the shader was made from)
   std::string ir_text;                // its text form
   std::string ir_dumps;               // --print-ir-after output
-  std::string grid_report;            // --emit grid: each grid's cells, lists, memory, build time
+  codegen::GridSummary grids;         // --emit grid: each grid's cells, lists, memory, build time
   std::string glsl;                   // generated compute shader
   std::vector<std::uint32_t> spirv;   // validated SPIR-V
   // For the storage buffer at iface::kSceneBinding; empty when the shader

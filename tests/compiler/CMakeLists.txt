@@ -20,6 +20,7 @@ add_executable(compiler_tests
   messages_test.cpp
   scene_sidecar_test.cpp
   spirv_backend_test.cpp
+  grid_test.cpp
   scene_helpers.cpp)
 target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE

@@ -124,8 +124,15 @@ int occurrences(const std::string& text, const std::string& what) {
 // A large union becomes a scene table (codegen/scene_table.h): one walk, one
 // template per leaf shape, every number in the table; small scenes and -O0
 // stay straight-line code with literal constants.
-codegen::GlslShader shader_of(const std::string& scene, bool optimize = true) {
+// Scene tables: with grids off (grid_test.cpp has the grids).
+CompileOptions tables_only() {
   CompileOptions options;
+  options.scene_grids = codegen::GridChoice::Off;
+  return options;
+}
+
+codegen::GlslShader shader_of(const std::string& scene, bool optimize = true) {
+  CompileOptions options = tables_only();
   options.optimize = optimize;
   options.stop_after_glsl = true;
   CompileOutput out = compile_source("row.sdf", scene, options);
@@ -164,7 +171,7 @@ TEST(Codegen, LargeUnionInsideATableLeafStaysOneTemplate) {
   std::string scene = row_of_objects(150) + "group { rotate 0 30 0; position 0 5 0\n";
   for (int i = 0; i < 70; ++i) scene += fmt::format(" sphere {{ radius 0.3; position {} 0 0; material a }}\n", i);
   scene += "}\n";
-  CompileOutput out = compile_source("nested.sdf", scene, {});
+  CompileOutput out = compile_source("nested.sdf", scene, tables_only());
   ASSERT_TRUE(out.ok) << out.diagnostics;
   EXPECT_FALSE(has(out.glsl, "_part")) << "a part inside a template would be lost";
   EXPECT_EQ(occurrences(out.glsl, "table_union(p, "), 1);
@@ -175,7 +182,9 @@ TEST(Codegen, LargeUnionInsideATableLeafStaysOneTemplate) {
 // the distance is still a table walk, the material stays code, in parts.
 TEST(Codegen, MixedMaterialLeavesKeepTheMaterialAsCode) {
   std::string scene = row_of_objects(199) + "sphere { position 50 0 0; material a\n sphere { position 50 1 0; material b; blend smooth 0.5 } }\n";
-  std::string g = glsl_of(scene);
+  CompileOptions options = tables_only();
+  options.stop_after_glsl = true;
+  std::string g = compile_source("mixed.sdf", scene, options).glsl;
   EXPECT_TRUE(has(g, "table_union(p, d0, 0u, "));
   EXPECT_FALSE(has(g, "table_union_material"));
   EXPECT_TRUE(has(g, "void scene_material_part"));

@@ -84,37 +84,96 @@ TEST(Render, PartFunctionsRenderLikeTheReference) {
   EXPECT_TRUE(context().validation_messages().empty());
 }
 
-TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
-  std::string scene = grid_of_objects(150);
-  CompileOutput optimized = compile(scene), unoptimized = compile(scene, false);
+// `optimized` renders like the reference, and like -O0's straight-line code
+// in colour too: at most 1 in 200 pixels hit by both differ by more than
+// `colour_tolerance`. A scene table computes -O0's field everywhere, so its
+// march takes the same steps (1e-3). A grid's stand-ins outside its box and in
+// empty cells are lower bounds: the march takes other steps there and stops
+// elsewhere within the hit tolerance, which moves a grazing hit's normal by
+// about a percent (2e-2).
+void expect_like_reference_and_o0(const char* name, const CompileOutput& optimized, const std::string& scene,
+                                  float colour_tolerance = 1e-3f) {
+  CompileOutput unoptimized = compile(scene, false);
   ASSERT_TRUE(optimized.ok && unoptimized.ok) << optimized.diagnostics << unoptimized.diagnostics;
-  ASSERT_FALSE(optimized.scene_buffer.empty()) << "the scene should have a table";
-  ASSERT_NE(optimized.glsl.find("table_union_material("), std::string::npos);
   rt::Frame o1 = render(optimized, iface::kViewShaded), o0 = render(unoptimized, iface::kViewShaded);
   EXPECT_EQ(rt::count_non_finite(o1), 0u);
-  expect_matches_reference("scene_table", o1, *optimized.module);
+  expect_matches_reference(name, o1, *optimized.module);
   std::size_t both_hit = 0, colour_differs = 0;
   for (std::size_t i = 0; i < std::size_t{kSize} * kSize; ++i) {
     if (o1.pixels[4 * i + 3] < 0 || o0.pixels[4 * i + 3] < 0) continue;
     ++both_hit;
     float worst = 0;
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(o1.pixels[4 * i + c] - o0.pixels[4 * i + c]));
-    colour_differs += worst > 1e-3f;
+    colour_differs += worst > colour_tolerance;
   }
-  std::printf("scene_table: -O vs -O0 colour differs by > 1e-3 on %zu of %zu pixels hit by both\n", colour_differs,
+  std::printf("%s: -O vs -O0 colour differs by > %g on %zu of %zu pixels hit by both\n", name, colour_tolerance, colour_differs,
               both_hit);
   EXPECT_GT(both_hit, std::size_t{kSize} * kSize / 2);
   EXPECT_LE(colour_differs, both_hit / 200);
+  EXPECT_TRUE(context().validation_messages().empty());
+}
+
+CompileOutput compile_with(const std::string& scene, codegen::GridChoice grids,
+                           codegen::TableWalk walk = codegen::TableWalk::Preorder) {
+  CompileOptions options;
+  options.scene_grids = grids;
+  options.scene_tables = walk;
+  return compile_source("scene.sdf", scene, options);
+}
+
+TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
+  std::string scene = grid_of_objects(150);
+  CompileOutput optimized = compile_with(scene, codegen::GridChoice::Off);
+  ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
+  ASSERT_FALSE(optimized.scene_buffer.empty()) << "the scene should have a table";
+  ASSERT_NE(optimized.glsl.find("table_union_material("), std::string::npos);
+  expect_like_reference_and_o0("scene_table", optimized, scene);
 
   // The nearest-first walk finds the same surfaces.
-  CompileOptions nearest;
-  nearest.scene_tables = codegen::TableWalk::NearestFirst;
-  CompileOutput walked = compile_source("table.sdf", scene, nearest);
+  CompileOutput walked = compile_with(scene, codegen::GridChoice::Off, codegen::TableWalk::NearestFirst);
   ASSERT_TRUE(walked.ok) << walked.diagnostics;
   ASSERT_NE(walked.glsl, optimized.glsl);
   rt::Frame o2 = render(walked, iface::kViewShaded);
   expect_matches_reference("scene_table_nearest_first", o2, *walked.module);
   EXPECT_TRUE(context().validation_messages().empty());
+}
+
+// The same union as a grid (codegen/scene_grid.h): the same pictures.
+TEST(Render, SceneGridRendersLikeTheReferenceAndLikeO0) {
+  std::string scene = grid_of_objects(150);
+  CompileOutput optimized = compile_with(scene, codegen::GridChoice::Always);
+  ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
+  ASSERT_NE(optimized.glsl.find("grid_union_material_0("), std::string::npos);
+  ASSERT_EQ(optimized.glsl.find("table_union("), std::string::npos);
+  expect_like_reference_and_o0("scene_grid", optimized, scene, 2e-2f);
+}
+
+// Scattered, rotated shapes of every size with smooth-blended clusters and
+// ambient occlusion (whose samples must never reach a stand-in), seen from
+// inside the grid's box.
+TEST(Render, ScatteredSceneGridWithOcclusionRendersLikeO0) {
+  std::string scene =
+      "camera { position 1 3 -9; target 0 1 4; fov 60 }\n"
+      "render { max_steps 300; ambient_occlusion 4; ao_distance 0.6 }\n"
+      "directional_light { direction -0.3 -1 0.4; shadows on }\n"
+      "material red { diffuse 0.9 0.2 0.2 }\nmaterial blue { diffuse 0.2 0.3 0.9 }\nplane { }\n";
+  for (int i = 0; i < 170; ++i) {
+    const double x = -10 + 20 * std::fmod(i * 0.618034, 1.0), z = -4 + 24 * std::fmod(i * 0.414214, 1.0);
+    const double size = 0.3 + 0.9 * std::fmod(i * 0.7548777, 1.0);
+    scene += (i % 3 == 0 ? "sphere { radius " + std::to_string(0.6 * size)
+              : i % 3 == 1 ? "box { size " + std::to_string(size) + " " + std::to_string(0.5 * size) + " " + std::to_string(size)
+                           : "torus { radius " + std::to_string(0.6 * size) + "; tube " + std::to_string(0.2 * size)) +
+             "; rotate " + std::to_string(i * 37 % 180) + " " + std::to_string(i * 53 % 180) + " 0; position " + std::to_string(x) +
+             " " + std::to_string(0.8 + 2.5 * std::fmod(i * 0.3247, 1.0)) + " " + std::to_string(z) + "; material " +
+             (i % 2 ? "red" : "blue") + " }\n";
+  }
+  for (int c = 0; c < 3; ++c)
+    scene += "group { material blue; position " + std::to_string(-4 + 4 * c) + " 1.5 2; sphere { radius 0.7 } "
+             "sphere { radius 0.5; position 0.8 0.3 0; blend smooth 0.3 } sphere { radius 0.4; position -0.6 0.5 0.2; blend smooth 0.3 } }\n";
+  CompileOutput optimized = compile_with(scene, codegen::GridChoice::Always);
+  ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
+  ASSERT_NE(optimized.glsl.find("grid_union_0("), std::string::npos);
+  expect_like_reference_and_o0("scene_grid_scattered", optimized, scene, 2e-2f);
 }
 
 // A smooth blend in the middle of a long list: the objects before it are the
@@ -126,7 +185,7 @@ TEST(Render, ABlendInALongListKeepsBothHalvesInTables) {
   std::size_t at = 0;
   for (int line = 0; line < 5 + 150; ++line) at = scene.find('\n', at) + 1;  // the 151st object's line
   scene.insert(scene.find(" }", at), "; blend smooth 0.3");
-  CompileOutput optimized = compile(scene);
+  CompileOutput optimized = compile_with(scene, codegen::GridChoice::Off);
   ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
   std::size_t walks = 0;
   for (std::size_t i = optimized.glsl.find("  table_union_material("); i != std::string::npos;
