@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   std::string grids = "auto";
   app.add_option("--scene-grids", grids,
                  "-O: large unions as a compile-time grid: auto (above the measured crossover), always "
-                 "(every union a scene table would hold), off (scene tables)")
+                 "(every union of more than 16 operands), off (scene tables)")
       ->check(CLI::IsMember({"auto", "always", "off"}))
       ->capture_default_str();
   std::string backend = "specialized";

@@ -22,6 +22,9 @@ constexpr double kMaxCells = 1 << 18;
 // Inner boxes of the build evaluate this many candidates (the nearest by
 // their spheres) for the smallest upper bound; a cell evaluates them all.
 constexpr std::size_t kInnerEvaluations = 4;
+// A cell of more operands than this is cut into sub-cells, at most this many per axis.
+constexpr std::size_t kRefineAbove = 6;
+constexpr std::uint32_t kMaxSplit = 4;
 
 // field ≥ (distance to the node's bounding sphere) − slack, per node, for
 // the operators whose bound analysis/bounds.cpp derives that way; infinity
@@ -83,10 +86,12 @@ struct Box {
   ir::Vec3 lo, hi;
   ir::Vec3 centre() const { return {(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2}; }
   double half_diagonal() const { return std::hypot(hi.x - lo.x, hi.y - lo.y, hi.z - lo.z) / 2; }
-  // The distance from the box to p (0 inside).
+  // The distance from the box to p (0 inside). Coordinates stay below
+  // ir::kLargestMagnitude: the squares cannot overflow (no std::hypot, which is slow).
   double distance(const ir::Vec3& p) const {
-    auto axis = [](double v, double a, double b) { return std::max({a - v, v - b, 0.0}); };
-    return std::hypot(axis(p.x, lo.x, hi.x), axis(p.y, lo.y, hi.y), axis(p.z, lo.z, hi.z));
+    auto axis = [](double v, double a, double b) { return std::max(std::max(a - v, v - b), 0.0); };
+    const double x = axis(p.x, lo.x, hi.x), y = axis(p.y, lo.y, hi.y), z = axis(p.z, lo.z, hi.z);
+    return std::sqrt(x * x + y * y + z * z);
   }
 };
 
@@ -121,7 +126,7 @@ class Builder {
     const Box box = cell_box(from[0], from[1], from[2], to[0], to[1], to[2]);
     std::vector<std::uint32_t> kept = prune(box, candidates, single);
     if (single) {
-      lists_[index(from[0], from[1], from[2])] = std::move(kept);
+      refine(from, kept);
       return;
     }
     int axis = 0;  // split the longest side in two
@@ -134,14 +139,42 @@ class Builder {
   }
 
   void finish() {
-    g_.cell_first.assign(1, 0);
-    for (const auto& list : lists_) {
-      g_.entries.insert(g_.entries.end(), list.begin(), list.end());
-      g_.cell_first.push_back(static_cast<std::uint32_t>(g_.entries.size()));
+    g_.first_slot.assign(1, 0);
+    g_.slot_first.assign(1, 0);
+    g_.split.resize(g_.cell_count());
+    for (std::size_t c = 0; c < lists_.size(); ++c) {
+      g_.split[c] = static_cast<std::uint8_t>(std::lround(std::cbrt(static_cast<double>(std::max<std::size_t>(lists_[c].size(), 1)))));
+      for (const auto& list : lists_[c]) {
+        g_.entries.insert(g_.entries.end(), list.begin(), list.end());
+        g_.slot_first.push_back(static_cast<std::uint32_t>(g_.entries.size()));
+      }
+      if (lists_[c].empty()) g_.slot_first.push_back(static_cast<std::uint32_t>(g_.entries.size()));  // an empty cell's one empty list
+      g_.first_slot.push_back(static_cast<std::uint32_t>(g_.slot_first.size() - 1));
     }
   }
 
  private:
+  // A cell whose list is long is cut into s³ sub-cells with a list each
+  // (pruned from the cell's): dense regions get finer cells, sparse ones
+  // keep the coarse grid.
+  void refine(std::array<std::uint32_t, 3> at, std::vector<std::uint32_t> kept) {
+    std::vector<std::vector<std::uint32_t>>& lists = lists_[index(at[0], at[1], at[2])];
+    const std::uint32_t s = kept.size() <= kRefineAbove ? 1u
+                            : std::min<std::uint32_t>(kMaxSplit, static_cast<std::uint32_t>(std::ceil(std::cbrt(kept.size() / 2.0))));
+    if (s == 1) {
+      lists.push_back(std::move(kept));
+      return;
+    }
+    const double step = g_.cell / s, c = g_.cell;
+    for (std::uint32_t z = 0; z < s; ++z)
+      for (std::uint32_t y = 0; y < s; ++y)
+        for (std::uint32_t x = 0; x < s; ++x) {
+          const ir::Vec3 lo{g_.lo.x + at[0] * c + x * step, g_.lo.y + at[1] * c + y * step, g_.lo.z + at[2] * c + z * step};
+          const Box box{{lo.x - pad_, lo.y - pad_, lo.z - pad_}, {lo.x + step + pad_, lo.y + step + pad_, lo.z + step + pad_}};
+          lists.push_back(prune(box, kept, true));
+        }
+  }
+
   std::size_t index(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
     return x + std::size_t{g_.dims[0]} * (y + std::size_t{g_.dims[1]} * z);
   }
@@ -166,10 +199,12 @@ class Builder {
     const ir::Vec3 centre = box.centre();
     const double h = box.half_diagonal();
     lower_.resize(candidates.size());
+    gap_.resize(candidates.size());
     upper_.assign(candidates.size(), kInf);
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       const GridOperand& o = g_.operands[candidates[k]];
-      lower_[k] = std::isfinite(o.sphere_slack) ? box.distance(o.sphere.center) - o.sphere.radius - o.sphere_slack : -kInf;
+      gap_[k] = box.distance(o.sphere.center) - o.sphere.radius;  // to the sphere: a lower bound of the distance
+      lower_[k] = std::isfinite(o.sphere_slack) ? gap_[k] - o.sphere_slack : -kInf;
     }
     auto evaluate = [&](std::size_t k) {
       const GridOperand& o = g_.operands[candidates[k]];
@@ -178,17 +213,24 @@ class Builder {
       upper_[k] = d + o.lipschitz * h;
     };
     if (evaluate_all) {
+      // Nearest by the sphere bound first: once that bound is above the
+      // smallest upper bound so far, the rest are dropped unevaluated.
+      order_.clear();
       for (std::size_t k = 0; k < candidates.size(); ++k)
-        if (g_.operands[candidates[k]].evaluable) evaluate(k);
+        if (g_.operands[candidates[k]].evaluable) order_.push_back(k);
+      std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return lower_[a] < lower_[b]; });
+      double smallest = kInf;
+      for (std::size_t k : order_) {
+        if (lower_[k] > smallest + tolerance_) break;
+        evaluate(k);
+        smallest = std::min(smallest, upper_[k]);
+      }
     } else {
       // The few nearest by their spheres give a small enough upper bound.
       order_.clear();
       for (std::size_t k = 0; k < candidates.size(); ++k)
         if (g_.operands[candidates[k]].evaluable) order_.push_back(k);
-      auto nearer = [&](std::size_t a, std::size_t b) {
-        const GridOperand &oa = g_.operands[candidates[a]], &ob = g_.operands[candidates[b]];
-        return box.distance(oa.sphere.center) - oa.sphere.radius < box.distance(ob.sphere.center) - ob.sphere.radius;
-      };
+      auto nearer = [&](std::size_t a, std::size_t b) { return gap_[a] < gap_[b]; };
       const std::size_t n = std::min(order_.size(), kInnerEvaluations);
       std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(n), order_.end(), nearer);
       for (std::size_t j = 0; j < n; ++j) evaluate(order_[j]);
@@ -203,9 +245,9 @@ class Builder {
   const ir::Module& m_;
   UnionGrid& g_;
   double pad_, tolerance_;
-  std::vector<std::vector<std::uint32_t>> lists_;
+  std::vector<std::vector<std::vector<std::uint32_t>>> lists_;  // per cell, its sub-cells' lists (none: empty)
   std::vector<bool> occupied_;
-  std::vector<double> lower_, upper_;
+  std::vector<double> lower_, upper_, gap_;
   std::vector<std::size_t> order_;
 };
 
@@ -238,15 +280,32 @@ std::size_t UnionGrid::cell_of(ir::Vec3 p) const {
   return axis(p.x, lo.x, dims[0]) + dims[0] * (axis(p.y, lo.y, dims[1]) + dims[1] * axis(p.z, lo.z, dims[2]));
 }
 
+std::span<const std::uint32_t> UnionGrid::list_at(ir::Vec3 p) const {
+  const std::size_t c = cell_of(p);
+  const std::uint32_t s = split[c];
+  if (s == 1) return slot(first_slot[c]);
+  const std::size_t x = c % dims[0], y = c / dims[0] % dims[1], z = c / (std::size_t{dims[0]} * dims[1]);
+  auto sub = [&](double v, double l, std::size_t i) {
+    return static_cast<std::uint32_t>(std::clamp(std::floor(((v - l) / cell - static_cast<double>(i)) * s), 0.0, s - 1.0));
+  };
+  return slot(first_slot[c] + sub(p.x, lo.x, x) + s * (sub(p.y, lo.y, y) + s * sub(p.z, lo.z, z)));
+}
+
 std::size_t UnionGrid::empty_cells() const {
   std::size_t empty = 0;
-  for (std::size_t c = 0; c < cell_count(); ++c) empty += cell_first[c] == cell_first[c + 1];
+  for (std::size_t c = 0; c < cell_count(); ++c) empty += is_empty(c);
   return empty;
+}
+
+std::size_t UnionGrid::refined_cells() const {
+  std::size_t refined = 0;
+  for (std::uint8_t s : split) refined += s > 1;
+  return refined;
 }
 
 std::size_t UnionGrid::longest_list() const {
   std::size_t longest = 0;
-  for (std::size_t c = 0; c < cell_count(); ++c) longest = std::max<std::size_t>(longest, cell_first[c + 1] - cell_first[c]);
+  for (std::size_t s = 0; s + 1 < slot_first.size(); ++s) longest = std::max<std::size_t>(longest, slot(s).size());
   return longest;
 }
 

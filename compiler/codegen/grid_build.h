@@ -60,19 +60,27 @@ struct UnionGrid {
   double clearance = 0;
   std::vector<GridOperand> operands;        // in the grid, in the union's order
   std::vector<ir::NodeId> inline_operands;  // evaluated everywhere, in the union's order
-  // The cells' lists (x fastest, then y, then z) as ranges of `entries`
-  // (indices into `operands`, ascending); an empty cell's range is empty.
-  std::vector<std::uint32_t> cell_first;  // cell_count() + 1
+  // Cells go x fastest, then y, then z. A cell of a long list is split into
+  // split³ sub-cells (x fastest), each with its own list: the cell's slots.
+  // A list is a range of `entries` (indices into `operands`, ascending); an
+  // empty cell has one slot, with nothing in it.
+  std::vector<std::uint8_t> split;        // per cell: sub-cells per axis (1: not split)
+  std::vector<std::uint32_t> first_slot;  // per cell, and one past the last
+  std::vector<std::uint32_t> slot_first;  // per slot, and one past the last: into entries
   std::vector<std::uint32_t> entries;
   double build_ms = 0;
 
   std::size_t cell_count() const { return std::size_t{dims[0]} * dims[1] * dims[2]; }
-  std::span<const std::uint32_t> list(std::size_t cell) const {
-    return {entries.data() + cell_first[cell], entries.data() + cell_first[cell + 1]};
+  std::size_t slot_count() const { return slot_first.size() - 1; }
+  std::span<const std::uint32_t> slot(std::size_t s) const {
+    return {entries.data() + slot_first[s], entries.data() + slot_first[s + 1]};
   }
+  bool is_empty(std::size_t cell) const { return split[cell] == 1 && slot(first_slot[cell]).empty(); }
   bool contains(ir::Vec3 p) const;
   std::size_t cell_of(ir::Vec3 p) const;  // the cell at p, clamped into the box
+  std::span<const std::uint32_t> list_at(ir::Vec3 p) const;  // what the shader evaluates at p (in the box)
   std::size_t empty_cells() const;
+  std::size_t refined_cells() const;
   std::size_t longest_list() const;
 };
 

@@ -14,6 +14,9 @@ namespace sdfc::codegen {
 namespace {
 
 constexpr std::uint32_t kMaxRecordNumber = 0xFFFF;  // entries are 16-bit
+// A cell word with this bit holds (split − 1) << 29 and the offset of its
+// split³ sub-cells' words.
+constexpr std::uint32_t kSplitCell = 0x80000000u;
 constexpr std::size_t kMaxGridWords = std::size_t{1} << 26;  // 256 MiB: far past any grid kMaxCells allows
 
 }  // namespace
@@ -63,17 +66,16 @@ const SceneGrids::Grid* SceneGrids::add_union(ir::NodeId root, std::span<const i
     records[u].push_back(static_cast<float>(std::max(material, 0)));
   }
 
-  // Cells, then each non-empty cell's list, then the records.
+  // Cells, then each non-empty cell's list (or its sub-cells' words and
+  // lists), then the records.
   const std::size_t cell_count = cells->cell_count();
   b.words.assign(cell_count, 0u);
   std::vector<std::pair<std::size_t, std::uint32_t>> entries;  // (template use, record), sorted
-  for (std::size_t c = 0; c < cell_count; ++c) {
-    std::span<const std::uint32_t> list = cells->list(c);
-    if (list.empty()) continue;
+  auto add_list = [&](std::span<const std::uint32_t> list) {
     entries.clear();
     for (std::uint32_t operand : list) entries.emplace_back(placed[operand].use, placed[operand].record);
     std::sort(entries.begin(), entries.end());
-    b.words[c] = static_cast<std::uint32_t>(b.words.size());
+    const auto at = static_cast<std::uint32_t>(b.words.size());
     const std::size_t runs_at = b.words.size();
     b.words.push_back(0);
     for (std::size_t k = 0; k < entries.size(); ++k) {
@@ -87,12 +89,28 @@ const SceneGrids::Grid* SceneGrids::add_union(ir::NodeId root, std::span<const i
       const std::uint32_t low = entries[k].second, high = k + 1 < entries.size() ? entries[k + 1].second : 0u;
       b.words.push_back(low | high << 16);
     }
+    return at;
+  };
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    if (cells->is_empty(c)) continue;
+    const std::uint32_t s = cells->split[c], first = cells->first_slot[c];
+    if (s == 1) {
+      b.words[c] = add_list(cells->slot(first));
+      continue;
+    }
+    const auto block = static_cast<std::uint32_t>(b.words.size());
+    b.words.resize(b.words.size() + std::size_t{s} * s * s);
+    for (std::uint32_t k = 0; k < s * s * s; ++k) {
+      const std::uint32_t list = add_list(cells->slot(first + k));
+      b.words[block + k] = list;
+    }
+    b.words[c] = kSplitCell | (s - 1) << 29 | block;
   }
   for (std::size_t u = 0; u < b.templates.size(); ++u) {
     b.templates[u].records = static_cast<std::uint32_t>(b.words.size());
     for (float value : records[u]) b.words.push_back(std::bit_cast<std::uint32_t>(value));
   }
-  if (std::size_t{words_} + b.words.size() > kMaxGridWords) throw std::length_error("internal compiler error: scene grid too large");
+  if (std::size_t{words_} + b.words.size() > kMaxGridWords || b.words.size() >= (std::size_t{1} << 29)) throw std::length_error("internal compiler error: scene grid too large");
   words_ += static_cast<std::uint32_t>(b.words.size());
   b.cells = std::move(*cells);
   by_root_.emplace(root.index, static_cast<int>(grids_.size()));
@@ -124,7 +142,12 @@ std::string SceneGrids::function(const Built& b, std::uint32_t base, bool with_m
       "  }}\n"
       "  uvec3 c = uvec3(min(g, {9} - 1.0));\n"
       "  uint list = scene_words[{11}u + c.x + {12}u * (c.y + {13}u * c.z)];\n"
-      "  if (list == 0u) {{\n"
+      "  if (list >= 0x80000000u) {{\n"
+      "    // A dense cell, split into s^3 sub-cells with a list each.\n"
+      "    uint s = ((list >> 29) & 3u) + 1u;\n"
+      "    uvec3 k = min(uvec3((g - vec3(c)) * float(s)), uvec3(s - 1u));\n"
+      "    list = scene_words[{11}u + (list & 0x1FFFFFFFu) + k.x + s * (k.y + s * k.z)];\n"
+      "  }} else if (list == 0u) {{\n"
       "    // An empty cell: every operand is at least the clearance beyond its sides.\n"
       "    vec3 f = g - vec3(c), edge = min(f, 1.0 - f);\n"
       "    d = min(d, {14} + max(min(edge.x, min(edge.y, edge.z)), 0.0) * {4});\n"
@@ -179,15 +202,15 @@ GridSummary SceneGrids::summary() const {
     summary.build_ms += b.cells.build_ms;
     summary.bytes += 4 * b.words.size();
     const UnionGrid& g = b.cells;
-    const std::size_t cells = g.cell_count(), empty = g.empty_cells();
-    const double mean = cells == empty ? 0 : static_cast<double>(g.entries.size()) / static_cast<double>(cells - empty);
+    const std::size_t cells = g.cell_count(), empty = g.empty_cells(), lists = g.slot_count() - empty;
+    const double mean = lists == 0 ? 0 : static_cast<double>(g.entries.size()) / static_cast<double>(lists);
     out += fmt::format(
         "grid {}: {} operands in the grid, {} kept inline\n"
         "  box {} + {}x{}x{} cells of {:.6g} (margin {:.4g}, clearance {:.4g})\n"
-        "  cells {}: {} empty, {} with a list; operands per list: mean {:.2f}, max {}\n"
+        "  cells {}: {} empty, {} split into sub-cells; {} lists of operands: mean {:.2f}, max {}\n"
         "  memory {} bytes ({} cells, {} list, {} records); built in {:.2f} ms\n",
         b.grid.index, g.operands.size(), g.inline_operands.size(), vec3_literal(g.lo), g.dims[0], g.dims[1], g.dims[2],
-        g.cell, g.margin, g.clearance, cells, empty, cells - empty, mean, g.longest_list(), 4 * b.words.size(), 4 * cells,
+        g.cell, g.margin, g.clearance, cells, empty, g.refined_cells(), lists, mean, g.longest_list(), 4 * b.words.size(), 4 * cells,
         4 * (b.templates.empty() ? b.words.size() : b.templates.front().records) - 4 * cells,
         4 * (b.words.size() - (b.templates.empty() ? b.words.size() : b.templates.front().records)), g.build_ms);
   }

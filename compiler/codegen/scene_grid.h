@@ -29,8 +29,8 @@
 namespace sdfc::codegen {
 
 // Whether large unions become grids (-O). Auto: above the measured crossover
-// (kGridAbove in sdf_emitter.cpp); Always: every union that would be a scene
-// table; Off: scene tables as before.
+// (kGridAbove in sdf_emitter.cpp); Always: every union of more than 16
+// operands (to measure that crossover); Off: scene tables as before.
 enum class GridChoice { Off, Auto, Always };
 
 // What the grids of one shader cost (`--emit grid`, the benchmark's columns).

@@ -183,15 +183,16 @@ class Emitter {
     // straight-line code (blend10000: 61 s to compile), as code it gets its own table.
     auto kept_out = [this](ir::NodeId leaf) { return holds_large_union(leaf); };
     const int leaves = union_leaves(root);
+    const bool as_grid = grids_ && !in_table_ && leaves > (grid_choice_ == GridChoice::Always ? kAlwaysGridAbove : kGridAbove);
+    const bool as_table = table_ && !in_table_ && leaves > kTableAbove;
     std::vector<ir::NodeId> kept;
-    if (table_ && !in_table_ && leaves > kTableAbove) collect_operands(root, kept_out, kept);
-    if (table_ && !in_table_ && leaves > kTableAbove && kept.size() < static_cast<std::size_t>(leaves)) {
+    if (as_grid || as_table) collect_operands(root, kept_out, kept);
+    if ((as_grid || as_table) && kept.size() < static_cast<std::size_t>(leaves)) {
       std::string comment = comment_;
-      if (grids_ && leaves > (grid_choice_ == GridChoice::Always ? kTableAbove : kGridAbove)) {
+      if (as_grid)
         if (std::optional<Value> v = grid_union(root, p, kept_out, kept, comment)) return *v;
-      }
       // A grid's operands of several materials: its material stays code (in parts).
-      if (!grids_ || !grids_->grid_of(root))
+      if (as_table && (!grids_ || !grids_->grid_of(root)))
         if (std::optional<Value> v = table_union(root, p, kept_out, kept, comment)) return *v;
     }
     std::string comment = comment_;
@@ -248,6 +249,9 @@ class Emitter {
   // Unions of more operands become a grid (scene_grid.h), measured as
   // bench/results/ says beside it.
   static constexpr int kGridAbove = 128;
+  // GridChoice::Always: every union of more operands (the bench's O-grid,
+  // which measures the crossover with code and tables).
+  static constexpr int kAlwaysGridAbove = 16;
 
   // Whether the subtree at `id` holds a union of more than kTableAbove operands.
   bool holds_large_union(ir::NodeId id) {

@@ -101,8 +101,8 @@ TEST(Grid, ThePlaneStaysInlineAndEveryOtherOperandIsGridded) {
   ASSERT_EQ(b.grid.inline_operands.size(), 1u);
   EXPECT_EQ(m.node(b.grid.inline_operands[0]).op, ir::Op::Transform);  // the placed plane
   EXPECT_EQ(b.grid.operands.size() + 1, b.operands.size());
-  for (std::size_t c = 0; c < b.grid.cell_count(); ++c) {
-    std::span<const std::uint32_t> list = b.grid.list(c);
+  for (std::size_t s = 0; s < b.grid.slot_count(); ++s) {
+    std::span<const std::uint32_t> list = b.grid.slot(s);
     EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
     for (std::uint32_t i : list) ASSERT_LT(i, b.grid.operands.size());
   }
@@ -119,11 +119,12 @@ TEST(Grid, EveryCellsListGivesTheWholeUnionsField) {
   std::mt19937 rng(11);
   std::size_t checked = 0, differ = 0;
   for (std::size_t c = 0; c < b.grid.cell_count(); ++c) {
-    if (b.grid.list(c).empty()) continue;
-    for (int k = 0; k < 3; ++k) {
+    if (b.grid.is_empty(c)) continue;
+    const int split = b.grid.split[c];
+    for (int k = 0; k < 3 * split * split * split; ++k) {  // split cells: about 3 points per sub-cell
       const ir::Vec3 p = in_cell(b.grid, c, rng);
       ASSERT_EQ(b.grid.cell_of(p), c);
-      const double full = gridded_minimum(m, b.grid, all, p), pruned = gridded_minimum(m, b.grid, b.grid.list(c), p);
+      const double full = gridded_minimum(m, b.grid, all, p), pruned = gridded_minimum(m, b.grid, b.grid.list_at(p), p);
       ++checked;
       if (full != pruned) {
         ++differ;
@@ -155,7 +156,7 @@ TEST(Grid, PointsNearTheSurfacesGetTheWholeUnionsField) {
       const ir::Vec3 p{o.sphere.center.x + dir.x / len * r, o.sphere.center.y + dir.y / len * r, o.sphere.center.z + dir.z / len * r};
       if (!b.grid.contains(p)) continue;
       const std::size_t c = b.grid.cell_of(p);
-      const double full = gridded_minimum(m, b.grid, all, p), pruned = gridded_minimum(m, b.grid, b.grid.list(c), p);
+      const double full = gridded_minimum(m, b.grid, all, p), pruned = gridded_minimum(m, b.grid, b.grid.list_at(p), p);
       if (full != pruned && ++differ < 5)
         ADD_FAILURE() << fmt::format("cell {} at ({}, {}, {}): full {} pruned {}", c, p.x, p.y, p.z, full, pruned);
     }
@@ -175,7 +176,7 @@ TEST(Grid, EmptyCellsAndTheOutsideNeverOverstepTheDistance) {
   std::mt19937 rng(13);
   std::size_t checked = 0;
   for (std::size_t c = 0; c < b.grid.cell_count(); ++c) {
-    if (!b.grid.list(c).empty()) continue;
+    if (!b.grid.is_empty(c)) continue;
     const ir::Vec3 p = in_cell(b.grid, c, rng);
     const double x = (p.x - b.grid.lo.x) / b.grid.cell, y = (p.y - b.grid.lo.y) / b.grid.cell, z = (p.z - b.grid.lo.z) / b.grid.cell;
     auto edge = [](double f) { return std::min(f - std::floor(f), std::floor(f) + 1 - f); };
@@ -217,9 +218,9 @@ TEST(Grid, ALiveParameterSweptAcrossItsRangeNeverMakesAPrunedOperandMatter) {
     const ir::Module bound = ir::bind_parameters(m, values);  // node ids are kept
     std::size_t differ = 0;
     for (std::size_t c = 0; c < b.grid.cell_count(); ++c) {
-      if (b.grid.list(c).empty()) continue;
+      if (b.grid.is_empty(c)) continue;
       const ir::Vec3 p = in_cell(b.grid, c, rng);
-      const double full = gridded_minimum(bound, b.grid, all, p), pruned = gridded_minimum(bound, b.grid, b.grid.list(c), p);
+      const double full = gridded_minimum(bound, b.grid, all, p), pruned = gridded_minimum(bound, b.grid, b.grid.list_at(p), p);
       differ += full != pruned;
     }
     EXPECT_EQ(differ, 0u) << fmt::format("r = {}, x = {}", values[0], values[1]);
