@@ -88,6 +88,18 @@ torus {
 // The materials the grid cycles through.
 constexpr const char* kGridMaterials[] = {"red", "gold", "jade", "blue", "white", "plum"};
 
+// The grid's and the scatter's floor, materials, light and plane.
+const char* const kFloorMaterialsAndLight =
+    "material floor { diffuse 0.55 0.55 0.5; specular 0.05; shininess 4 }\n"
+    "material red { diffuse 0.85 0.15 0.1; specular 0.6; shininess 64 }\n"
+    "material gold { diffuse 0.9 0.65 0.2; specular 0.9; shininess 96 }\n"
+    "material jade { diffuse 0.2 0.7 0.45; specular 0.3; shininess 16 }\n"
+    "material blue { diffuse 0.2 0.35 0.9; specular 0.5; shininess 32 }\n"
+    "material white { diffuse 0.9 0.9 0.88; specular 0.2; shininess 8 }\n"
+    "material plum { diffuse 0.55 0.2 0.6; specular 0.4; shininess 48 }\n\n"
+    "directional_light { direction -0.5 -1 0.35; color 1 0.96 0.9; shadows on }\n\n"
+    "plane { material floor }\n";
+
 std::string grid_source(int count) {
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
   const double spacing = 2.4;
@@ -103,17 +115,8 @@ std::string grid_source(int count) {
       "# on a floor plane, {2} materials, one directional light with shadows.\n"
       "camera {{ position 0 {3:.3f} {4:.3f}; target 0 0 {5:.3f}; fov 50 }}\n"
       "render {{ max_steps 192; max_distance {6:.0f}; background 0.55 0.65 0.8 }}\n"
-      "ambient 0.12 0.12 0.15\n\n"
-      "material floor {{ diffuse 0.55 0.55 0.5; specular 0.05; shininess 4 }}\n"
-      "material red {{ diffuse 0.85 0.15 0.1; specular 0.6; shininess 64 }}\n"
-      "material gold {{ diffuse 0.9 0.65 0.2; specular 0.9; shininess 96 }}\n"
-      "material jade {{ diffuse 0.2 0.7 0.45; specular 0.3; shininess 16 }}\n"
-      "material blue {{ diffuse 0.2 0.35 0.9; specular 0.5; shininess 32 }}\n"
-      "material white {{ diffuse 0.9 0.9 0.88; specular 0.2; shininess 8 }}\n"
-      "material plum {{ diffuse 0.55 0.2 0.6; specular 0.4; shininess 48 }}\n\n"
-      "directional_light {{ direction -0.5 -1 0.35; color 1 0.96 0.9; shadows on }}\n\n"
-      "plane {{ material floor }}\n",
-      count, side, std::size(kGridMaterials), cam_y, cam_z, -0.12 * half, far);
+      "ambient 0.12 0.12 0.15\n\n{7}",
+      count, side, std::size(kGridMaterials), cam_y, cam_z, -0.12 * half, far, kFloorMaterialsAndLight);
   const int materials = static_cast<int>(std::size(kGridMaterials));
   for (int i = 0; i < count; ++i) {
     const int row = i / side, col = i % side;
@@ -183,17 +186,8 @@ std::string scatter_source(int count) {
       "# {2} smooth-blended clusters, above a floor plane; one directional light with shadows.\n"
       "camera {{ position 0 {3:.2f} {4:.2f}; target 0 0 {5:.2f}; fov 50 }}\n"
       "render {{ max_steps 256; max_distance {6:.0f}; background 0.55 0.65 0.8 }}\n"
-      "ambient 0.12 0.12 0.15\n\n"
-      "material floor {{ diffuse 0.55 0.55 0.5; specular 0.05; shininess 4 }}\n"
-      "material red {{ diffuse 0.85 0.15 0.1; specular 0.6; shininess 64 }}\n"
-      "material gold {{ diffuse 0.9 0.65 0.2; specular 0.9; shininess 96 }}\n"
-      "material jade {{ diffuse 0.2 0.7 0.45; specular 0.3; shininess 16 }}\n"
-      "material blue {{ diffuse 0.2 0.35 0.9; specular 0.5; shininess 32 }}\n"
-      "material white {{ diffuse 0.9 0.9 0.88; specular 0.2; shininess 8 }}\n"
-      "material plum {{ diffuse 0.55 0.2 0.6; specular 0.4; shininess 48 }}\n\n"
-      "directional_light {{ direction -0.5 -1 0.35; color 1 0.96 0.9; shadows on }}\n\n"
-      "plane {{ material floor }}\n",
-      count, clusters * per_cluster, clusters, 1.1 * half, -1.6 * half, -0.1 * half, 5 * half);
+      "ambient 0.12 0.12 0.15\n\n{7}",
+      count, clusters * per_cluster, clusters, 1.1 * half, -1.6 * half, -0.1 * half, 5 * half, kFloorMaterialsAndLight);
   const int materials = static_cast<int>(std::size(kGridMaterials));
   auto place = [&](int i) {
     return fmt::format("rotate {} {} {}; position {:.3f} {:.3f} {:.3f}", static_cast<int>(unit(i, 31) * 180),

@@ -65,6 +65,29 @@ void print_targets(std::FILE* out, const std::vector<Result>& results) {
   };
   compile_time("grid1024", 250);
   compile_time("seed", 20);
+
+  // Issue 12 (scene grids), at 1920x1080: -O against -O table (the grids off,
+  // every large union a scene table as before), in the same run.
+  fmt::print(out, "targets (issue 12, scene grids; the GPU ones are set for the H100):\n");
+  auto ratio_of = [&](const char* scene, const char* base_scene, const char* variant, const char* base_variant) {
+    const Result* a = find(results, scene, variant, 1920, 1080);
+    const Result* b = find(results, base_scene, base_variant, 1920, 1080);
+    return a && b ? std::optional<double>(a->gpu_ms.median / b->gpu_ms.median) : std::nullopt;
+  };
+  std::optional<double> growth = ratio_of("grid1024", "grid16", "-O", "-O");
+  line(out, "1920x1080: grid1024 / grid16 GPU time at -O <= 4", growth, "x", growth && *growth <= 4);
+  std::optional<double> scatter = ratio_of("scatter1000", "grid16", "-O", "-O");
+  line(out, "1920x1080: scatter1000 / grid16 GPU time at -O <= 5", scatter, "x", scatter && *scatter <= 5);
+  const Result* grid = find_any_size(results, "grid1024", "-O");
+  std::optional<double> build, memory;
+  if (grid && grid->grid_bytes) build = grid->grid_build_ms, memory = grid->grid_bytes / 1048576.0;
+  line(out, "grid1024: grid build <= 50 ms", build, "ms", build && *build <= 50);
+  line(out, "grid1024: grid memory <= 16 MiB", memory, "MiB", memory && *memory <= 16);
+  for (const Result& r : results) {
+    if (!r.ok || r.variant != "-O" || r.width != 1920 || r.height != 1080) continue;
+    std::optional<double> slower = ratio_of(r.scene.c_str(), r.scene.c_str(), "-O", "-O table");
+    if (slower) line(out, fmt::format("{}: -O / -O table GPU time <= 1.05", r.scene), slower, "x", *slower <= 1.05);
+  }
 }
 
 }  // namespace sdfc::bench
