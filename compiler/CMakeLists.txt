@@ -65,7 +65,7 @@ add_library(sdfc_compiler STATIC
 target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_compiler
   PUBLIC sdfc_ir fmt::fmt-header-only sdfc_reference
-  PRIVATE sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  PRIVATE Threads::Threads sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)
 
 add_executable(sdfc cli/sdfc_main.cpp)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "evaluator.h"
 #include "ir/affine.h"
@@ -22,6 +23,7 @@ constexpr double kMaxCells = 1 << 18;
 // Inner boxes of the build evaluate this many candidates (the nearest by
 // their spheres) for the smallest upper bound; a cell evaluates them all.
 constexpr std::size_t kInnerEvaluations = 4;
+constexpr std::size_t kEvaluateAllBelow = 8;  // cells in a box
 // A cell of more operands than this is cut into sub-cells, at most this many per axis.
 constexpr std::size_t kRefineAbove = 6;
 constexpr std::uint32_t kMaxSplit = 4;
@@ -119,12 +121,18 @@ class Builder {
     }
   }
 
-  // The cells [from, to) with these candidates (ascending indices into operands).
-  void build(std::array<std::uint32_t, 3> from, std::array<std::uint32_t, 3> to, const std::vector<std::uint32_t>& candidates) {
+  // The cells [from, to) with these candidates (ascending indices into
+  // operands). The first `parallel_levels` levels build their first half
+  // on a thread of its own: cells are disjoint, the rest is read-only.
+  void build(std::array<std::uint32_t, 3> from, std::array<std::uint32_t, 3> to, const std::vector<std::uint32_t>& candidates,
+             int parallel_levels = 0) {
     if (!any_occupied(from, to)) return;
     const bool single = to[0] - from[0] == 1 && to[1] - from[1] == 1 && to[2] - from[2] == 1;
     const Box box = cell_box(from[0], from[1], from[2], to[0], to[1], to[2]);
-    std::vector<std::uint32_t> kept = prune(box, candidates, single);
+    // Small boxes evaluate every candidate that may matter, as cells do:
+    // operands whose spheres are loose (tall, thin) drop out before the cells.
+    const std::size_t cells = std::size_t{to[0] - from[0]} * (to[1] - from[1]) * (to[2] - from[2]);
+    std::vector<std::uint32_t> kept = prune(box, candidates, cells <= kEvaluateAllBelow);
     if (single) {
       refine(from, kept);
       return;
@@ -134,6 +142,12 @@ class Builder {
       if (to[a] - from[a] > to[axis] - from[axis]) axis = a;
     std::array<std::uint32_t, 3> mid_to = to, mid_from = from;
     mid_to[axis] = mid_from[axis] = from[axis] + (to[axis] - from[axis]) / 2;
+    if (parallel_levels > 0) {
+      std::thread first([&] { build(from, mid_to, kept, parallel_levels - 1); });
+      build(mid_from, to, kept, parallel_levels - 1);
+      first.join();
+      return;
+    }
     build(from, mid_to, kept);
     build(mid_from, to, kept);
   }
@@ -198,6 +212,9 @@ class Builder {
   std::vector<std::uint32_t> prune(const Box& box, const std::vector<std::uint32_t>& candidates, bool evaluate_all) {
     const ir::Vec3 centre = box.centre();
     const double h = box.half_diagonal();
+    // Scratch, per thread (build's threads share the builder).
+    thread_local std::vector<double> lower_, upper_, gap_;
+    thread_local std::vector<std::size_t> order_;
     lower_.resize(candidates.size());
     gap_.resize(candidates.size());
     upper_.assign(candidates.size(), kInf);
@@ -247,8 +264,6 @@ class Builder {
   double pad_, tolerance_;
   std::vector<std::vector<std::vector<std::uint32_t>>> lists_;  // per cell, its sub-cells' lists (none: empty)
   std::vector<bool> occupied_;
-  std::vector<double> lower_, upper_, gap_;
-  std::vector<std::size_t> order_;
 };
 
 // A cubic cell for about `target` cells over a box of these sides.
@@ -371,7 +386,9 @@ std::optional<UnionGrid> build_union_grid(const ir::Module& m, GridCandidates ca
   builder.mark_occupied();
   std::vector<std::uint32_t> all(g.operands.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  builder.build({0, 0, 0}, g.dims, all);
+  // Threads: as many as the machine has, up to 8 (three levels of halves).
+  const unsigned threads = std::thread::hardware_concurrency();
+  builder.build({0, 0, 0}, g.dims, all, threads >= 8 ? 3 : threads >= 4 ? 2 : threads >= 2 ? 1 : 0);
   builder.finish();
   g.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return g;
