@@ -27,6 +27,7 @@ constexpr std::size_t kEvaluateAllBelow = 8;  // cells in a box
 // A cell of more operands than this is cut into sub-cells, at most this many per axis.
 constexpr std::size_t kRefineAbove = 6;
 constexpr std::uint32_t kMaxSplit = 4;
+constexpr double kMaxSlots = 1 << 22;
 
 // field ≥ (distance to the node's bounding sphere) − slack, per node, for
 // the operators whose bound analysis/bounds.cpp derives that way; infinity
@@ -100,7 +101,10 @@ struct Box {
 class Builder {
  public:
   Builder(const ir::Module& m, UnionGrid& grid, double pad, double tolerance)
-      : m_(m), g_(grid), pad_(pad), tolerance_(tolerance), lists_(grid.cell_count()) {}
+      : m_(m), g_(grid), pad_(pad), tolerance_(tolerance), lists_(grid.cell_count()),
+        // At most kMaxSlots lists however many cells split: the memory stays bounded.
+        max_split_(static_cast<std::uint32_t>(std::clamp(std::floor(std::cbrt(kMaxSlots / static_cast<double>(grid.cell_count()))), 1.0,
+                                                         static_cast<double>(kMaxSplit)))) {}
 
   void mark_occupied() {
     occupied_.assign(g_.cell_count(), false);
@@ -174,7 +178,7 @@ class Builder {
   void refine(std::array<std::uint32_t, 3> at, std::vector<std::uint32_t> kept) {
     std::vector<std::vector<std::uint32_t>>& lists = lists_[index(at[0], at[1], at[2])];
     const std::uint32_t s = kept.size() <= kRefineAbove ? 1u
-                            : std::min<std::uint32_t>(kMaxSplit, static_cast<std::uint32_t>(std::ceil(std::cbrt(kept.size() / 2.0))));
+                            : std::min<std::uint32_t>(max_split_, static_cast<std::uint32_t>(std::ceil(std::cbrt(kept.size() / 2.0))));
     if (s == 1) {
       lists.push_back(std::move(kept));
       return;
@@ -262,6 +266,7 @@ class Builder {
   const ir::Module& m_;
   UnionGrid& g_;
   double pad_, tolerance_;
+  std::uint32_t max_split_;
   std::vector<std::vector<std::vector<std::uint32_t>>> lists_;  // per cell, its sub-cells' lists (none: empty)
   std::vector<bool> occupied_;
 };

@@ -110,7 +110,10 @@ const SceneGrids::Grid* SceneGrids::add_union(ir::NodeId root, std::span<const i
     b.templates[u].records = static_cast<std::uint32_t>(b.words.size());
     for (float value : records[u]) b.words.push_back(std::bit_cast<std::uint32_t>(value));
   }
-  if (std::size_t{words_} + b.words.size() > kMaxGridWords || b.words.size() >= (std::size_t{1} << 29)) throw std::length_error("internal compiler error: scene grid too large");
+  if (std::size_t{words_} + b.words.size() > kMaxGridWords || b.words.size() >= (std::size_t{1} << 29)) {
+    by_root_.emplace(root.index, -1);  // too large for the buffer's offsets: keep the table
+    return nullptr;
+  }
   words_ += static_cast<std::uint32_t>(b.words.size());
   b.cells = std::move(*cells);
   by_root_.emplace(root.index, static_cast<int>(grids_.size()));
