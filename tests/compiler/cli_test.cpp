@@ -138,6 +138,28 @@ TEST_F(Cli, EmitsTextForms) {
   EXPECT_NE(bad_emit.exit_code, 0);
 }
 
+// --emit grid describes each scene grid; --scene-grids picks tables or grids.
+TEST_F(Cli, EmitsTheSceneGrids) {
+  std::string scene = "camera { position 0 10 -20 }\n";
+  for (int i = 0; i < 200; ++i) scene += "sphere { radius 0.4; position " + std::to_string(i % 20) + " 0 " + std::to_string(i / 20) + " }\n";
+  write("big.sdf", scene);
+  CliRun grid = sdfc(path("big.sdf") + " --emit grid");
+  ASSERT_EQ(grid.exit_code, 0) << grid.err;
+  EXPECT_NE(grid.out.find("grid 0: 200 operands in the grid, 0 kept inline"), std::string::npos) << grid.out;
+  EXPECT_NE(grid.out.find("lists of operands: mean"), std::string::npos) << grid.out;
+  EXPECT_NE(grid.out.find("bytes ("), std::string::npos) << grid.out;
+  CliRun off = sdfc(path("big.sdf") + " --emit grid --scene-grids off");
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_NE(off.out.find("no scene grid"), std::string::npos) << off.out;
+  CliRun glsl = sdfc(path("big.sdf") + " --emit glsl --scene-grids off");
+  EXPECT_NE(glsl.out.find("table_union("), std::string::npos);
+  EXPECT_NE(sdfc(path("big.sdf") + " --scene-grids sometimes").exit_code, 0);
+  // The shader and its buffer: the grid's words travel in the sidecar.
+  CliRun spv = sdfc(path("big.sdf") + " -o " + path("big.spv"));
+  ASSERT_EQ(spv.exit_code, 0) << spv.err;
+  EXPECT_GT(test::read_file(path("big.spv.scene")).size(), 1000u);
+}
+
 TEST_F(Cli, PrintsIrAfterPasses) {
   write("s.sdf", "group { position 1 0 0\n sphere { } }\n");
   CliRun r = sdfc(path("s.sdf") + " --emit ir --print-ir-after=fuse-transforms -o " + path("ir.txt"));
