@@ -24,6 +24,11 @@
 // Operands with neither bound (unbounded, an infinite Lipschitz bound, live
 // without a sphere bound) stay out of the grid, evaluated everywhere. No list
 // is ever truncated.
+//
+// Cells are grown by a float margin only (1e-3 of a cell and 64 float
+// spacings at the box's reach), for the shader's rounding of the point and
+// of the fields: a normal's samples and a shadow ray's start each look up
+// their own cell, so no cell needs to cover its neighbours' points.
 #pragma once
 #include <array>
 #include <cstdint>
