@@ -101,10 +101,11 @@ struct Box {
 class Builder {
  public:
   Builder(const ir::Module& m, UnionGrid& grid, double pad, double tolerance)
-      : m_(m), g_(grid), pad_(pad), tolerance_(tolerance), lists_(grid.cell_count()),
+      : m_(m), g_(grid), pad_(pad), tolerance_(tolerance),
         // At most kMaxSlots lists however many cells split: the memory stays bounded.
         max_split_(static_cast<std::uint32_t>(std::clamp(std::floor(std::cbrt(kMaxSlots / static_cast<double>(grid.cell_count()))), 1.0,
-                                                         static_cast<double>(kMaxSplit)))) {}
+                                                         static_cast<double>(kMaxSplit)))),
+        lists_(grid.cell_count()) {}
 
   void mark_occupied() {
     occupied_.assign(g_.cell_count(), false);

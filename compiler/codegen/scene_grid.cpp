@@ -48,9 +48,10 @@ const SceneGrids::Grid* SceneGrids::add_union(ir::NodeId root, std::span<const i
     std::string text = fmt::format("{}  return {};\n", code.body, code.distance);
     auto [it, inserted] = template_ids_.emplace(text, static_cast<int>(templates_.size()));
     if (inserted) templates_.push_back(text);
-    auto use = std::find_if(b.templates.begin(), b.templates.end(), [&](const TemplateUse& u) { return u.id == it->second; });
+    const int template_id = it->second;
+    auto use = std::find_if(b.templates.begin(), b.templates.end(), [&](const TemplateUse& u) { return u.id == template_id; });
     if (use == b.templates.end()) {
-      b.templates.push_back({it->second, 0, static_cast<std::uint32_t>(code.values.size() + 1), 0});
+      b.templates.push_back({template_id, 0, static_cast<std::uint32_t>(code.values.size() + 1), 0});
       records.emplace_back();
       use = b.templates.end() - 1;
     }
