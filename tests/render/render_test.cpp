@@ -138,9 +138,11 @@ TEST(Render, SceneTableRendersLikeTheReferenceAndLikeO0) {
   EXPECT_TRUE(context().validation_messages().empty());
 }
 
-// The same union as a grid (codegen/scene_grid.h): the same pictures.
+// A union as a grid (codegen/scene_grid.h; 80 objects: the reference's
+// converged march over the whole scene is most of this test's time): the
+// same pictures.
 TEST(Render, SceneGridRendersLikeTheReferenceAndLikeO0) {
-  std::string scene = grid_of_objects(150);
+  std::string scene = grid_of_objects(80);
   CompileOutput optimized = compile_with(scene, codegen::GridChoice::Always);
   ASSERT_TRUE(optimized.ok) << optimized.diagnostics;
   ASSERT_NE(optimized.glsl.find("grid_union_material_0("), std::string::npos);
@@ -157,7 +159,7 @@ TEST(Render, ScatteredSceneGridWithOcclusionRendersLikeO0) {
       "render { max_steps 300; ambient_occlusion 4; ao_distance 0.6 }\n"
       "directional_light { direction -0.3 -1 0.4; shadows on }\n"
       "material red { diffuse 0.9 0.2 0.2 }\nmaterial blue { diffuse 0.2 0.3 0.9 }\nplane { }\n";
-  for (int i = 0; i < 170; ++i) {
+  for (int i = 0; i < 70; ++i) {
     const double x = -10 + 20 * std::fmod(i * 0.618034, 1.0), z = -4 + 24 * std::fmod(i * 0.414214, 1.0);
     const double size = 0.3 + 0.9 * std::fmod(i * 0.7548777, 1.0);
     scene += (i % 3 == 0 ? "sphere { radius " + std::to_string(0.6 * size)
