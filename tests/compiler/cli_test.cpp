@@ -143,7 +143,7 @@ TEST_F(Cli, EmitsTheSceneGrids) {
   std::string scene = "camera { position 0 10 -20 }\n";
   for (int i = 0; i < 200; ++i) scene += "sphere { radius 0.4; position " + std::to_string(i % 20) + " 0 " + std::to_string(i / 20) + " }\n";
   write("big.sdf", scene);
-  CliRun grid = sdfc(path("big.sdf") + " --emit grid");
+  CliRun grid = sdfc(path("big.sdf") + " --emit grid --scene-grids always");
   ASSERT_EQ(grid.exit_code, 0) << grid.err;
   EXPECT_NE(grid.out.find("grid 0: 200 operands in the grid, 0 kept inline"), std::string::npos) << grid.out;
   EXPECT_NE(grid.out.find("lists of operands: mean"), std::string::npos) << grid.out;
