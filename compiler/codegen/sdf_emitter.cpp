@@ -246,8 +246,12 @@ class Emitter {
   // ran 1.58 ms as code, 2.45 ms as a table; grid256's 257, 11.3 ms as code,
   // 4.3 ms as a table.
   static constexpr int kTableAbove = 128;
-  // Unions of more operands become a grid (scene_grid.h), measured as
-  // bench/results/ says beside it.
+  // Unions of more operands become a grid (scene_grid.h) instead of a table.
+  // Measured on lavapipe (bench/results/lavapipe-grids, 256x144): code beat a
+  // grid up to grid100's 101 operands (54 ms against 96), a grid beat the
+  // table from grid256's 257 (96 ms against 658; grid1024 135 against 1036).
+  // The GPU's crossover is the measurement still owed (lavapipe times
+  // branches badly); until then the grid takes over the table's range.
   static constexpr int kGridAbove = 128;
   // GridChoice::Always: every union of more operands (the bench's O-grid,
   // which measures the crossover with code and tables).
