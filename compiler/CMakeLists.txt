@@ -3,7 +3,9 @@
 # alone, so the compiler may use the reference (driver/view_checks.cpp).
 add_library(sdfc_ir STATIC
   diag/source.cpp
+  diag/codes.cpp
   diag/diagnostics.cpp
+  diag/diagnostics_json.cpp
   ir/ir.cpp
   ir/live_expr.cpp
   ir/op_info.cpp
@@ -18,7 +20,7 @@ add_library(sdfc_ir STATIC
   analysis/representable.cpp
 )
 target_include_directories(sdfc_ir PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(sdfc_ir PUBLIC fmt::fmt-header-only)
+target_link_libraries(sdfc_ir PUBLIC fmt::fmt-header-only PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(sdfc_compiler STATIC
   syntax/lexer.cpp
@@ -57,16 +59,19 @@ add_library(sdfc_compiler STATIC
   driver/compile.cpp
   driver/deep_stack.cpp
   driver/depfile.cpp
+  driver/reflection.cpp
+  driver/spirv_formats.cpp
   driver/parameter_values.cpp
   driver/scene_sidecar.cpp
   driver/quality_overrides.cpp
   driver/view_checks.cpp
+  api/api.cpp
 )
-target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(sdfc_compiler
   PUBLIC sdfc_ir fmt::fmt-header-only sdfc_reference
-  PRIVATE Threads::Threads sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  PRIVATE Threads::Threads nlohmann_json::nlohmann_json sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)
 
 add_executable(sdfc cli/sdfc_main.cpp)
-target_link_libraries(sdfc PRIVATE sdfc_compiler sdfc_io CLI11::CLI11)
+target_link_libraries(sdfc PRIVATE sdfc_compiler sdfc_io CLI11::CLI11 fmt::fmt-header-only)

@@ -54,7 +54,7 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
     if (reported[i]) return;
     reported[i] = true;
     const ir::Node& n = m.nodes()[i];
-    diagnostics.error(m.origin(ir::NodeId{static_cast<std::uint32_t>(i)}),
+    diagnostics.error(DiagnosticCode::NotRepresentable, m.origin(ir::NodeId{static_cast<std::uint32_t>(i)}),
                       fmt::format("this object's {} {} {} (from its properties, its parents' and the camera's position); "
                                   "make the scene smaller, nearer the camera, or less extremely scaled",
                                   ir::op_name(n.op), what, why));
@@ -97,13 +97,13 @@ void check_representable(const ir::Module& m, Diagnostics& diagnostics) {
   }
   // The global step: 1 / L of what is left at the root (step-scale pass).
   if (std::string why = problem(m.settings.step_scale); !why.empty() || m.settings.step_scale <= 0)
-    diagnostics.error({}, fmt::format("the march's step scale {} (1 / the Lipschitz bound of the scene's distortions); "
+    diagnostics.error(DiagnosticCode::NotRepresentable, {}, fmt::format("the march's step scale {} (1 / the Lipschitz bound of the scene's distortions); "
                                       "make the twist, bend or displacement at the root milder",
                                       why.empty() ? "is not positive" : why));
   const ir::Camera& c = m.camera;
   for (double v : {c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z}) {
     if (std::string why = problem(v); !why.empty()) {
-      diagnostics.error({}, fmt::format("the camera's position or target {}", why));
+      diagnostics.error(DiagnosticCode::NotRepresentable, {}, fmt::format("the camera's position or target {}", why));
       break;
     }
   }

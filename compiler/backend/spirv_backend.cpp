@@ -15,7 +15,35 @@ namespace sdfc::backend {
 
 namespace {
 
-constexpr spv_target_env kTargetEnv = SPV_ENV_VULKAN_1_1;
+spv_target_env tools_env(TargetEnv env) {
+  switch (env) {
+    case TargetEnv::Vulkan1_0: return SPV_ENV_VULKAN_1_0;
+    case TargetEnv::Vulkan1_1: return SPV_ENV_VULKAN_1_1;
+    case TargetEnv::Vulkan1_2: return SPV_ENV_VULKAN_1_2;
+    case TargetEnv::Vulkan1_3: return SPV_ENV_VULKAN_1_3;
+  }
+  return SPV_ENV_VULKAN_1_1;
+}
+
+glslang::EShTargetClientVersion client_version(TargetEnv env) {
+  switch (env) {
+    case TargetEnv::Vulkan1_0: return glslang::EShTargetVulkan_1_0;
+    case TargetEnv::Vulkan1_1: return glslang::EShTargetVulkan_1_1;
+    case TargetEnv::Vulkan1_2: return glslang::EShTargetVulkan_1_2;
+    case TargetEnv::Vulkan1_3: return glslang::EShTargetVulkan_1_3;
+  }
+  return glslang::EShTargetVulkan_1_1;
+}
+
+glslang::EShTargetLanguageVersion language_version(TargetEnv env) {
+  switch (env) {
+    case TargetEnv::Vulkan1_0: return glslang::EShTargetSpv_1_0;
+    case TargetEnv::Vulkan1_1: return glslang::EShTargetSpv_1_3;
+    case TargetEnv::Vulkan1_2: return glslang::EShTargetSpv_1_5;
+    case TargetEnv::Vulkan1_3: return glslang::EShTargetSpv_1_6;
+  }
+  return glslang::EShTargetSpv_1_3;
+}
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -29,8 +57,20 @@ void ensure_glslang_initialized() {
 
 }  // namespace
 
-std::string validate_spirv(std::span<const std::uint32_t> words) {
-  spvtools::SpirvTools tools(kTargetEnv);
+const char* name_of(TargetEnv env) {
+  switch (env) {
+    case TargetEnv::Vulkan1_0: return "vulkan1.0";
+    case TargetEnv::Vulkan1_1: return "vulkan1.1";
+    case TargetEnv::Vulkan1_2: return "vulkan1.2";
+    case TargetEnv::Vulkan1_3: return "vulkan1.3";
+  }
+  return "vulkan1.1";
+}
+
+std::uint32_t spirv_version(TargetEnv env) { return static_cast<std::uint32_t>(language_version(env)); }
+
+std::string validate_spirv(std::span<const std::uint32_t> words, TargetEnv env) {
+  spvtools::SpirvTools tools(tools_env(env));
   std::string messages;
   tools.SetMessageConsumer([&messages](spv_message_level_t, const char*, const spv_position_t& pos, const char* text) {
     messages += "word " + std::to_string(pos.index) + ": " + text + "\n";
@@ -40,7 +80,8 @@ std::string validate_spirv(std::span<const std::uint32_t> words) {
 }
 
 std::string disassemble(std::span<const std::uint32_t> words) {
-  spvtools::SpirvTools tools(kTargetEnv);
+  // The newest environment reads every version sdfc writes.
+  spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_3);
   std::string text;
   if (!tools.Disassemble(words.data(), words.size(), &text,
                          SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
@@ -59,8 +100,8 @@ SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
   const char* name = "scene.comp";
   shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
   shader.setEnvInput(glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan, 100);
-  shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
-  shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
+  shader.setEnvClient(glslang::EShClientVulkan, client_version(options.target_env));
+  shader.setEnvTarget(glslang::EShTargetSpv, language_version(options.target_env));
   const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 450, false, messages)) {
     result.error = std::string(shader.getInfoLog()) + shader.getInfoDebugLog();
@@ -82,7 +123,7 @@ SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
 
   if (options.optimize) {
     start = std::chrono::steady_clock::now();
-    spvtools::Optimizer optimizer(kTargetEnv);
+    spvtools::Optimizer optimizer(tools_env(options.target_env));
     std::string opt_messages;
     optimizer.SetMessageConsumer([&opt_messages](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
       if (level <= SPV_MSG_ERROR) opt_messages += std::string(m) + "\n";
@@ -115,7 +156,7 @@ SpirvResult glsl_to_spirv(std::string_view glsl, const SpirvOptions& options) {
   }
 
   start = std::chrono::steady_clock::now();
-  result.error = validate_spirv(result.words);
+  result.error = validate_spirv(result.words, options.target_env);
   if (!result.error.empty()) {
     result.error = "spirv-val: " + result.error;
     result.words.clear();

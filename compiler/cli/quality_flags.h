@@ -32,17 +32,25 @@ inline constexpr QualityFlag kQualityFlags[] = {
     {"ao_distance", "--ao-distance", "how far from the surface ambient occlusion looks"},
 };
 
-inline void add_quality_flags(CLI::App& app, QualityOverrides& overrides) {
+// `set(knob, value)` returns "" or why the value is refused (a usage error).
+template <typename SetKnob>
+void add_quality_flags(CLI::App& app, SetKnob set) {
   for (const QualityFlag& f : kQualityFlags) {
     std::string knob = f.knob;
     app.add_option_function<std::string>(
            f.flag,
-           [&overrides, knob](const std::string& value) {
-             if (std::string error = set_quality_knob(overrides, knob, value); !error.empty()) throw CLI::ValidationError(error);
+           [set, knob](const std::string& value) {
+             if (std::string error = set(knob, value); !error.empty()) throw CLI::ValidationError(error);
            },
            f.help)
         ->group("Quality (over the scene's render { })");
   }
+}
+
+inline void add_quality_flags(CLI::App& app, QualityOverrides& overrides) {
+  add_quality_flags(app, [&overrides](const std::string& knob, const std::string& value) {
+    return set_quality_knob(overrides, knob, value);
+  });
 }
 
 }  // namespace sdfc::cli

@@ -6,13 +6,17 @@
 
 namespace sdfc {
 
-void Diagnostics::add(Severity severity, Span span, std::string message) {
+void Diagnostics::add(Severity severity, DiagnosticCode code, Span span, std::string message) {
   if (severity == Severity::Error) ++error_count_;
   if (error_count_ > kKeptErrors) return;  // past the limit nothing is kept, warnings and notes included
-  list_.push_back({severity, span, std::move(message)});
+  list_.push_back({severity, span, std::move(message), code});
 }
 
-static const char* severity_name(Severity s) {
+void Diagnostics::note(Span span, std::string message) {
+  add(Severity::Note, list_.empty() ? DiagnosticCode::Unclassified : list_.back().code, span, std::move(message));
+}
+
+const char* severity_name(Severity s) {
   switch (s) {
     case Severity::Error: return "error";
     case Severity::Warning: return "warning";
@@ -76,9 +80,11 @@ std::string render_all(const Diagnostics& diagnostics, const SourceFile& file, s
   return render_all(diagnostics, single(file), error_limit);
 }
 
-std::string render_all(const Diagnostics& diagnostics, const SourceSet& sources, std::size_t error_limit) {
-  // In source order, like a compiler reading top to bottom; a note stays with
-  // the diagnostic it explains. Stable, so equal positions keep report order.
+namespace {
+
+// In source order, like a compiler reading top to bottom; a note stays with
+// the diagnostic it explains. Stable, so equal positions keep report order.
+std::vector<std::vector<const Diagnostic*>> in_source_order(const Diagnostics& diagnostics, const SourceSet& sources) {
   std::vector<std::vector<const Diagnostic*>> groups;
   for (const Diagnostic& d : diagnostics.all()) {
     if (d.severity == Severity::Note && !groups.empty()) groups.back().push_back(&d);
@@ -87,6 +93,40 @@ std::string render_all(const Diagnostics& diagnostics, const SourceSet& sources,
   std::stable_sort(groups.begin(), groups.end(), [&](const auto& a, const auto& b) {
     return sources.order_key(a[0]->span.begin) < sources.order_key(b[0]->span.begin);
   });
+  return groups;
+}
+
+LocatedDiagnostic locate(const Diagnostic& d, const SourceSet& sources) {
+  LocatedDiagnostic out{d.severity, d.code, d.message};
+  std::size_t i = sources.file_at(d.span.begin);
+  const SourceFile& file = sources.file(i);
+  out.file = file.path();
+  LineCol begin = file.line_col(d.span.begin - sources.base(i));
+  LineCol end = file.line_col(std::max(d.span.end, d.span.begin) - sources.base(i));
+  out.line = begin.line;
+  out.column = begin.column;
+  out.end_line = end.line;
+  out.end_column = end.column;
+  for (std::size_t f = i; sources.included_at(f);) {
+    Span at = *sources.included_at(f);
+    f = sources.file_at(at.begin);
+    out.included_from.insert(out.included_from.begin(),
+                             {sources.file(f).path(), sources.file(f).line_col(at.begin - sources.base(f)).line});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<LocatedDiagnostic> locate_all(const Diagnostics& diagnostics, const SourceSet& sources) {
+  std::vector<LocatedDiagnostic> out;
+  for (const auto& group : in_source_order(diagnostics, sources))
+    for (const Diagnostic* d : group) out.push_back(locate(*d, sources));
+  return out;
+}
+
+std::string render_all(const Diagnostics& diagnostics, const SourceSet& sources, std::size_t error_limit) {
+  const auto groups = in_source_order(diagnostics, sources);
   std::string out;
   std::size_t shown = 0;
   for (const auto& group : groups) {

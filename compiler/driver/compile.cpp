@@ -42,6 +42,23 @@ std::string save_failed_glsl(std::string_view path, const std::string& glsl) {
   return f ? where : std::string("(could not be written)");
 }
 
+// Diagnostics go out twice: as clang-style text and as located data (for
+// --diagnostics-format and the library API).
+void report(CompileOutput& out, const Diagnostics& diags, const SourceSet& sources, std::size_t error_limit) {
+  out.diagnostics += render_all(diags, sources, error_limit);
+  std::vector<LocatedDiagnostic> located = locate_all(diags, sources);
+  out.reported.insert(out.reported.end(), std::make_move_iterator(located.begin()), std::make_move_iterator(located.end()));
+}
+
+// One without a span: `where` is the file it concerns, or empty for sdfc's
+// own (the text then says "sdfc:"). `label` overrides the severity's word.
+void report_plain(CompileOutput& out, std::string_view where, Severity severity, DiagnosticCode code, std::string message,
+                  std::string_view label = {}) {
+  out.diagnostics += fmt::format("{}: {}: {}\n", where.empty() ? "sdfc" : where, label.empty() ? severity_name(severity) : label,
+                                 message);
+  out.reported.push_back({severity, code, std::move(message), std::string(where)});
+}
+
 // The interpreter back end: the scene encoded as data for the generic shader,
 // which is compiled once per process (interp::interpreter_spirv).
 void interpret(std::string_view path, const SourceSet& file, ir::Module module, const CompileOptions& options,
@@ -49,11 +66,12 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
   auto start = Clock::now();
   Diagnostics diags;
   interp::EncodedScene scene = interp::encode_scene(module, {.early_outs = options.optimize}, diags);
-  out.diagnostics += render_all(diags, file, options.error_limit);
+  report(out, diags, file, options.error_limit);
   // Its one generic shader computes in 32 bits and estimates normals by differences.
   if (module.settings.precision != ir::Precision::Fp32)
-    out.diagnostics += fmt::format("{}: warning: the interpreter backend computes in fp32 ('precision {}' is for the specialized shader)\n",
-                                   path, ir::name_of(module.settings.precision));
+    report_plain(out, path, Severity::Warning, DiagnosticCode::InterpreterPrecision,
+                 fmt::format("the interpreter backend computes in fp32 ('precision {}' is for the specialized shader)",
+                             ir::name_of(module.settings.precision)));
   if (!scene.ok()) return;
   out.scene_buffer = std::move(scene.bytes);
   out.glsl = interp::interpreter_glsl(options.instrument_evaluations);
@@ -65,7 +83,7 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
   }
   // The generic shader always goes through spirv-opt, as an engine would ship
   // it: -O0 / -O choose only what is done to the scene (IR passes, skips).
-  interp::InterpreterSpirv shader = interp::interpreter_spirv(/*optimize=*/true, options.instrument_evaluations);
+  interp::InterpreterSpirv shader = interp::interpreter_spirv(/*optimize=*/true, options.instrument_evaluations, options.target_env);
   if (!shader.cached) {
     out.timings.glslang_ms = shader.result.glslang_ms;
     out.timings.spirv_opt_ms = shader.result.optimize_ms;
@@ -73,10 +91,10 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
   }
   if (!shader.result.ok()) {
     out.internal_error = true;
-    out.diagnostics += fmt::format(
-        "{}: internal compiler error: the interpreter shader was rejected; this is a bug in sdfc.\n"
-        "its GLSL written to {}\n{}",
-        path, save_failed_glsl("interpreter", out.glsl), shader.result.error);
+    report_plain(out, path, Severity::Error, DiagnosticCode::Internal,
+                 fmt::format("the interpreter shader was rejected; this is a bug in sdfc.\nits GLSL written to {}\n{}",
+                             save_failed_glsl("interpreter", out.glsl), shader.result.error),
+                 "internal compiler error");
     return;
   }
   out.spirv = shader.result.words;
@@ -88,8 +106,8 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
 static CompileOutput compile_on_this_thread(std::string_view path, std::string_view source, const CompileOptions& options) {
   CompileOutput out;
   if (source.size() > kMaxSourceBytes) {
-    out.diagnostics = fmt::format("{}: error: the file is larger than {} MiB, the limit for a scene file\n", path,
-                                  kMaxSourceBytes >> 20);
+    report_plain(out, path, Severity::Error, DiagnosticCode::SourceTooLarge,
+                 fmt::format("the file is larger than {} MiB, the limit for a scene file", kMaxSourceBytes >> 20));
     return out;
   }
   SourceSet file(SourceFile{std::string(path), std::string(source)});
@@ -103,14 +121,14 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
   // elsewhere in the file are reported in the same run.
   std::optional<ir::Module> lowered = lower(tree, diags);
   out.timings.frontend_ms = ms_since(start);
-  out.diagnostics = render_all(diags, file, options.error_limit);
+  report(out, diags, file, options.error_limit);
   if (!lowered) return out;
-  if (const std::string error = assign_parameters(*lowered, options.parameter_values); !error.empty()) {
-    out.diagnostics += fmt::format("sdfc: error: {}\n", error);
+  if (std::string error = assign_parameters(*lowered, options.parameter_values); !error.empty()) {
+    report_plain(out, {}, Severity::Error, DiagnosticCode::BadParameterValue, std::move(error));
     return out;
   }
-  if (const std::string error = apply_quality_overrides(lowered->settings, options.quality); !error.empty()) {
-    out.diagnostics += fmt::format("sdfc: error: {}\n", error);
+  if (std::string error = apply_quality_overrides(lowered->settings, options.quality); !error.empty()) {
+    report_plain(out, {}, Severity::Error, DiagnosticCode::BadQualityFlag, std::move(error));
     return out;
   }
 
@@ -123,9 +141,9 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
   passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
   out.timings.passes_ms = ms_since(start);
   out.ir_dumps = std::move(piped.dumps);
-  out.diagnostics += render_all(piped.diagnostics, file, options.error_limit);
+  report(out, piped.diagnostics, file, options.error_limit);
   if (!piped.errors.empty()) {
-    for (const std::string& e : piped.errors) out.diagnostics += fmt::format("sdfc: error: {}\n", e);
+    for (const std::string& e : piped.errors) report_plain(out, {}, Severity::Error, DiagnosticCode::PassPipeline, e);
     return out;
   }
   // Values that combined into numbers a 32-bit shader cannot hold are the
@@ -133,12 +151,12 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
   Diagnostics range;
   analysis::check_representable(piped.module, range);
   if (range.has_errors()) {
-    out.diagnostics += render_all(range, file, options.error_limit);
+    report(out, range, file, options.error_limit);
     return out;
   }
   Diagnostics view;
   check_view(piped.module, view);
-  out.diagnostics += render_all(view, file, options.error_limit);
+  report(out, view, file, options.error_limit);
   out.ir_text = ir::print(piped.module);
   if (options.backend == Backend::Interpret) {
     interpret(path, file, std::move(piped.module), options, out);
@@ -153,16 +171,19 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
                                                      options.camera_moves});
   } catch (const codegen::NonFiniteLiteral& e) {
     out.internal_error = true;
-    out.diagnostics += fmt::format("{}: {}\n", path, e.what());
+    std::string_view what = e.what();
+    constexpr std::string_view kLabel = "internal compiler error: ";
+    if (what.starts_with(kLabel)) what.remove_prefix(kLabel.size());
+    report_plain(out, path, Severity::Error, DiagnosticCode::Internal, std::string(what), "internal compiler error");
     return out;
   }
   if (!shader.error.empty()) {
-    out.diagnostics += fmt::format("{}: error: {}\n", path, shader.error);
+    report_plain(out, path, Severity::Error, DiagnosticCode::ShaderGeneration, shader.error);
     return out;
   }
   out.glsl = std::move(shader.text);
   out.grids = std::move(shader.grids);
-  if (!shader.note.empty()) out.diagnostics += fmt::format("{}: warning: {}\n", path, shader.note);
+  if (!shader.note.empty()) report_plain(out, path, Severity::Warning, DiagnosticCode::ShaderNote, shader.note);
   // A scene table (large unions as data) travels like the interpreter's scene buffer.
   const auto* table_bytes = reinterpret_cast<const std::byte*>(shader.scene_table.data());
   out.scene_buffer.assign(table_bytes, table_bytes + shader.scene_table.size() * sizeof(float));
@@ -173,16 +194,16 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
     return out;
   }
 
-  backend::SpirvResult spirv = backend::glsl_to_spirv(out.glsl, {options.optimize});
+  backend::SpirvResult spirv = backend::glsl_to_spirv(out.glsl, {options.optimize, options.target_env});
   out.timings.glslang_ms = spirv.glslang_ms;
   out.timings.spirv_opt_ms = spirv.optimize_ms;
   out.timings.spirv_val_ms = spirv.validate_ms;
   if (!spirv.ok()) {
     out.internal_error = true;
-    out.diagnostics += fmt::format(
-        "{}: internal compiler error: the generated shader was rejected; this is a bug in sdfc.\n"
-        "generated GLSL written to {}\n{}",
-        path, save_failed_glsl(path, out.glsl), spirv.error);
+    report_plain(out, path, Severity::Error, DiagnosticCode::Internal,
+                 fmt::format("the generated shader was rejected; this is a bug in sdfc.\ngenerated GLSL written to {}\n{}",
+                             save_failed_glsl(path, out.glsl), spirv.error),
+                 "internal compiler error");
     return out;
   }
   out.spirv = std::move(spirv.words);
@@ -200,14 +221,14 @@ CompileOutput compile_file(const std::string& path, const CompileOptions& option
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     CompileOutput out;
-    out.diagnostics = fmt::format("sdfc: error: '{}' is a directory, not a scene file\n", path);
+    report_plain(out, {}, Severity::Error, DiagnosticCode::UnreadableInput, fmt::format("'{}' is a directory, not a scene file", path));
     out.unreadable_input = true;
     return out;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     CompileOutput out;
-    out.diagnostics = fmt::format("sdfc: error: cannot open '{}'\n", path);
+    report_plain(out, {}, Severity::Error, DiagnosticCode::UnreadableInput, fmt::format("cannot open '{}'", path));
     out.unreadable_input = true;
     return out;
   }

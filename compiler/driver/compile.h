@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "backend/spirv_backend.h"
 #include "codegen/scene_grid.h"
 #include "codegen/scene_table.h"
 #include "diag/diagnostics.h"
@@ -60,6 +61,8 @@ struct CompileOptions {
   bool includes = true;
   // Errors shown per stage before the rest are only counted (-ferror-limit=N; 0: all).
   std::size_t error_limit = kDefaultErrorLimit;
+  // The Vulkan version the SPIR-V is for (--target-env).
+  backend::TargetEnv target_env = backend::kDefaultTargetEnv;
 };
 
 struct CompileTimings {
@@ -77,6 +80,7 @@ struct CompileTimings {
 struct CompileOutput {
   bool ok = false;
   std::string diagnostics;            // rendered errors/warnings, clang style
+  std::vector<LocatedDiagnostic> reported;  // the same as data, with codes (every one, past the error limit too)
   bool unreadable_input = false;      // the file could not be read (an I/O error, not the scene's)
   bool internal_error = false;        // a bug in sdfc, not the scene's fault (the fuzzers' oracle)
   std::optional<ir::Module> module;   // IR after the pass pipeline (what the shader was made from)

@@ -20,7 +20,7 @@ struct Header {
   std::uint64_t payload_bytes;
   std::uint64_t checksum;
 };
-static_assert(sizeof(Header) == 32);
+static_assert(sizeof(Header) == kSidecarHeaderBytes);
 
 // FNV-1a, 64 bits: a checksum against stale and damaged files, not an attacker.
 std::uint64_t checksum(std::span<const std::byte> bytes) {

@@ -15,6 +15,8 @@
 namespace sdfc {
 
 inline constexpr std::uint32_t kSidecarVersion = 1;
+// The payload (the buffer's contents) starts this many bytes into the file.
+inline constexpr std::size_t kSidecarHeaderBytes = 32;
 
 struct PairedOutputs {
   std::vector<std::uint32_t> spirv;  // tagged with the sidecar's checksum

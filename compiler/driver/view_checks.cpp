@@ -49,17 +49,19 @@ const char* object_name(const ir::Module& m, ir::NodeId id) {
 
 class Limited {
  public:
-  Limited(Diagnostics& d) : d_(d) {}
+  // Every warning of one kind, so one code; the count at the end shares it.
+  Limited(Diagnostics& d, DiagnosticCode code) : d_(d), code_(code) {}
   void warning(Span at, std::string message) {
-    if (++count_ <= kMaxWarningsPerKind) d_.warning(at, std::move(message));
+    if (++count_ <= kMaxWarningsPerKind) d_.warning(code_, at, std::move(message));
   }
   void summarize(const char* what) {
     if (count_ > kMaxWarningsPerKind)
-      d_.warning({}, fmt::format("{} more objects {}", count_ - kMaxWarningsPerKind, what));
+      d_.warning(code_, {}, fmt::format("{} more objects {}", count_ - kMaxWarningsPerKind, what));
   }
 
  private:
   Diagnostics& d_;
+  DiagnosticCode code_;
   std::size_t count_ = 0;
 };
 
@@ -79,12 +81,12 @@ void check_camera_position(const ir::Module& m, const std::vector<ir::NodeId>& o
   }
   const char* what = object_name(m, blame);
   if (d < 0) {
-    diagnostics.warning(m.origin(blame),
+    diagnostics.warning(DiagnosticCode::CameraInsideObject, m.origin(blame),
                         fmt::format("the camera is inside this {} (the distance field is {:.3g} there): rays start "
                                     "inside the solid, so the picture shows its inside faces",
                                     what, d));
   } else {
-    diagnostics.warning(m.origin(blame),
+    diagnostics.warning(DiagnosticCode::CameraInsideObject, m.origin(blame),
                         fmt::format("the camera is on the surface of this {} (the distance field is {:.3g} there, within "
                                     "epsilon {:.3g}): each ray decides its side a few epsilons along; move the camera off it",
                                     what, d, m.settings.epsilon));
@@ -94,7 +96,7 @@ void check_camera_position(const ir::Module& m, const std::vector<ir::NodeId>& o
 // The smallest size of each primitive in world units: its positive size
 // parameters (op table) times the distance scale of the transforms above it.
 void check_features(const ir::Module& m, Diagnostics& diagnostics) {
-  Limited limited(diagnostics);
+  Limited limited(diagnostics, DiagnosticCode::FeatureBelowEpsilon);
   std::map<std::pair<std::uint32_t, double>, bool> seen;
   std::size_t visits = 0;
   std::vector<std::pair<ir::NodeId, double>> stack{{m.root, 1.0}};
@@ -135,7 +137,7 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
 void check_distances(const ir::Module& m, const std::vector<ir::NodeId>& objects, Diagnostics& diagnostics) {
   const std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
   const ir::RenderSettings& s = m.settings;
-  Limited beyond(diagnostics), coarse(diagnostics);
+  Limited beyond(diagnostics, DiagnosticCode::BeyondMaxDistance), coarse(diagnostics, DiagnosticCode::FloatPrecisionLoss);
   for (ir::NodeId id : objects) {
     const analysis::BoundingSphere& sphere = spheres[id.index];
     if (!sphere.bounded()) continue;
@@ -181,7 +183,7 @@ void check_horizons(const ir::Module& m, const std::vector<ir::NodeId>& objects,
     if (towards >= std::sin(half_fov)) continue;  // the horizon is out of view
     double steps = std::log(h / s.epsilon) * s.max_distance / h / s.step_scale;
     if (steps <= s.max_steps) continue;
-    diagnostics.warning(m.origin(id),
+    diagnostics.warning(DiagnosticCode::SlowHorizon, m.origin(id),
                         fmt::format("rays towards this plane's horizon need about {:.0f} steps to reach max_distance {:.3g} "
                                     "from a camera {:.3g} above it, more than max_steps {}: the rays nearest the horizon run "
                                     "out of steps (they are shaded where they came closest); raise 'render {{ max_steps ... }}' "
@@ -200,7 +202,7 @@ void check_loop_budget(const ir::Module& m, Diagnostics& diagnostics) {
   // + the normal's taps and the ambient-occlusion samples
   std::uint64_t worst = std::uint64_t{s.max_steps} + std::uint64_t{s.shadow_steps} * shadowed + 6 + s.ao_samples;
   if (worst > kLavapipeIterations)
-    diagnostics.warning({}, fmt::format("a pixel may take up to {} loop iterations (max_steps {} for the primary ray, "
+    diagnostics.warning(DiagnosticCode::LoopLimit, {}, fmt::format("a pixel may take up to {} loop iterations (max_steps {} for the primary ray, "
                                         "shadow_steps {} for each of {} shadowed lights): Mesa's lavapipe stops a shader "
                                         "invocation's loops after {} in all, so there the picture would be wrong; lower "
                                         "max_steps or shadow_steps",

@@ -117,12 +117,12 @@ std::optional<Components> ExpressionEvaluator::expr(const ast::Expr& e, const Sc
       if (e.name == "pi") return Components{{std::numbers::pi}};
       if (const Components* c = scope.find(e.name)) return *c;
       if (find_function(e.name)) {
-        diags_.error(e.span, fmt::format("'{}' is a function: call it as '{}(...)'", e.name, e.name));
+        diags_.error(DiagnosticCode::WrongValueKind, e.span, fmt::format("'{}' is a function: call it as '{}(...)'", e.name, e.name));
         return std::nullopt;
       }
       std::vector<std::string> candidates = scope.names();
       for (const std::string& f : function_names()) candidates.push_back(f);
-      diags_.error(e.span, fmt::format("unknown name '{}'{}", e.name, did_you_mean(e.name, candidates)));
+      diags_.error(DiagnosticCode::UnknownName, e.span, fmt::format("unknown name '{}'{}", e.name, did_you_mean(e.name, candidates)));
       return std::nullopt;
     }
     case ast::Expr::Kind::Negate: {
@@ -147,7 +147,7 @@ std::optional<Components> ExpressionEvaluator::expr(const ast::Expr& e, const Sc
           continue;
         }
         if (c->size() != 1) {
-          diags_.error(arg.span, "a vector's x, y and z are numbers, not vectors");
+          diags_.error(DiagnosticCode::WrongValueKind, arg.span, "a vector's x, y and z are numbers, not vectors");
           ok = false;
           continue;
         }
@@ -165,11 +165,11 @@ std::optional<Components> ExpressionEvaluator::call(const ast::Expr& e, const Sc
   if (!f) {
     std::vector<std::string> names;
     for (const Function& g : kFunctions) names.emplace_back(g.name);
-    diags_.error(e.name_span, fmt::format("unknown function '{}'{}", e.name, did_you_mean(e.name, names)));
+    diags_.error(DiagnosticCode::UnknownFunction, e.name_span, fmt::format("unknown function '{}'{}", e.name, did_you_mean(e.name, names)));
     return std::nullopt;
   }
   if (static_cast<int>(e.args.size()) != ir::expr_arity(f->op)) {
-    diags_.error(e.span, fmt::format("'{}' takes {} argument{} {}, but {} {} given", f->name, ir::expr_arity(f->op),
+    diags_.error(DiagnosticCode::WrongValueCount, e.span, fmt::format("'{}' takes {} argument{} {}, but {} {} given", f->name, ir::expr_arity(f->op),
                                      ir::expr_arity(f->op) == 1 ? "" : "s", f->arguments, e.args.size(),
                                      e.args.size() == 1 ? "was" : "were"));
     return std::nullopt;
@@ -196,13 +196,13 @@ std::optional<Components> ExpressionEvaluator::apply(ir::ExprOp op, const std::v
     if (!check_domain(op, here, at)) return std::nullopt;
     ir::LiveValue v = ir::fold(module_.exprs, op, here);
     if (!v.live() && !std::isfinite(v.constant)) {
-      diags_.error(at.span, "this expression's value is too large to compute");
+      diags_.error(DiagnosticCode::ValueTooLarge, at.span, "this expression's value is too large to compute");
       return std::nullopt;
     }
     // The shader spells a live value out in full: a chain of lets reusing
     // each other grows it exponentially, so it is bounded here.
     if (v.live() && module_.exprs.expanded_size(v.expr) > ir::kMaxExpandedLiveSize) {
-      diags_.error(at.span, fmt::format("this live expression would be more than {} operations in the shader "
+      diags_.error(DiagnosticCode::LiveExpressionTooLarge, at.span, fmt::format("this live expression would be more than {} operations in the shader "
                                         "(its lets reuse each other); simplify it or make a part a constant",
                                         ir::kMaxExpandedLiveSize));
       return std::nullopt;
@@ -219,11 +219,11 @@ bool ExpressionEvaluator::check_domain(ir::ExprOp op, const std::vector<ir::Live
   if (op == ir::ExprOp::Div) {
     ir::Interval r = range(args[1]);
     if (!args[1].live() && args[1].constant == 0) {
-      diags_.error(at.args[1].span, "division by zero");
+      diags_.error(DiagnosticCode::DivisionByZero, at.args[1].span, "division by zero");
       return false;
     }
     if (args[1].live() && r.contains(0)) {
-      diags_.error(at.args[1].span, fmt::format("division by '{}', which is 0 for some values of parameter '{}' (it ranges over [{}, {}])",
+      diags_.error(DiagnosticCode::DivisionByZero, at.args[1].span, fmt::format("division by '{}', which is 0 for some values of parameter '{}' (it ranges over [{}, {}])",
                                                 describe(args[1]), parameter_name(args[1]), r.low, r.high));
       return false;
     }
@@ -231,9 +231,9 @@ bool ExpressionEvaluator::check_domain(ir::ExprOp op, const std::vector<ir::Live
   if (op == ir::ExprOp::Sqrt) {
     ir::Interval r = range(args[0]);
     if (r.low < 0) {
-      if (!args[0].live()) diags_.error(operand.span, fmt::format("square root of a negative number ({})", r.low));
+      if (!args[0].live()) diags_.error(DiagnosticCode::DomainError, operand.span, fmt::format("square root of a negative number ({})", r.low));
       else
-        diags_.error(operand.span, fmt::format("square root of '{}', which is negative for some values of parameter '{}' "
+        diags_.error(DiagnosticCode::DomainError, operand.span, fmt::format("square root of '{}', which is negative for some values of parameter '{}' "
                                                "(it ranges over [{}, {}])",
                                                describe(args[0]), parameter_name(args[0]), r.low, r.high));
       return false;
@@ -242,7 +242,7 @@ bool ExpressionEvaluator::check_domain(ir::ExprOp op, const std::vector<ir::Live
   if (op == ir::ExprOp::Clamp) {
     ir::Interval low = range(args[1]), high = range(args[2]);
     if (low.high > high.low) {
-      diags_.error(at.span, "'clamp' needs its low bound below its high bound");
+      diags_.error(DiagnosticCode::InconsistentValues, at.span, "'clamp' needs its low bound below its high bound");
       return false;
     }
   }

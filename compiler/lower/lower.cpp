@@ -51,9 +51,9 @@ class Lowering {
     module_.root = combine_in_order(ir::NodeId{}, objects, kNoMaterial, "the scene", scene_scope_);
     // After other errors (an unknown block may be a misspelt object) this would only add noise.
     if (objects.empty() && !diags_.has_errors())
-      diags_.error(Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
+      diags_.error(DiagnosticCode::NoObjects, Span{}, "the scene has no objects; add one, e.g. 'sphere { radius 1 }'");
     for (const auto& [name, decl] : declared_materials_) {
-      if (!decl.used) diags_.warning(decl.label_span, fmt::format("material '{}' is never used", name));
+      if (!decl.used) diags_.warning(DiagnosticCode::UnusedMaterial, decl.label_span, fmt::format("material '{}' is never used", name));
       else check_shading_range(name, decl);
     }
     if (module_.materials.empty()) module_.materials.push_back(default_material_);  // scene had errors
@@ -81,7 +81,7 @@ class Lowering {
     double light = std::max({module_.ambient.x, module_.ambient.y, module_.ambient.z});
     for (const ir::Light& l : module_.lights) light = std::max(light, std::max({l.color.x, l.color.y, l.color.z}) * l.intensity);
     if (reflect * light > ir::kLargestMagnitude)
-      diags_.error(decl.label_span, fmt::format("material '{}' lit by the scene's light shades to {:.3g}, beyond what the GPU's "
+      diags_.error(DiagnosticCode::ShadingOverflow, decl.label_span, fmt::format("material '{}' lit by the scene's light shades to {:.3g}, beyond what the GPU's "
                                                 "32-bit floats can hold (keep colours times light <= {:.0e})",
                                                 name, reflect * light, ir::kLargestMagnitude));
   }
@@ -96,11 +96,11 @@ class Lowering {
   // A name for a let, a param or a shape: not a built-in word, not taken.
   bool check_new_name(const std::string& name, Span at, std::string_view what) {
     if (is_builtin_name(name) || std::find(kReservedWords.begin(), kReservedWords.end(), name) != kReservedWords.end()) {
-      diags_.error(at, fmt::format("'{}' is a built-in name; choose another name for this {}", name, what));
+      diags_.error(DiagnosticCode::ReservedName, at, fmt::format("'{}' is a built-in name; choose another name for this {}", name, what));
       return false;
     }
     if (std::optional<Span> first = scene_scope_.defined_here(name)) {
-      diags_.error(at, fmt::format("'{}' is already defined", name));
+      diags_.error(DiagnosticCode::DuplicateDefinition, at, fmt::format("'{}' is already defined", name));
       diags_.note(*first, "first defined here");
       return false;
     }
@@ -119,7 +119,7 @@ class Lowering {
         ok = ok && c;
       }
       if (ok && value.size() != 1 && value.size() != 3) {
-        diags_.error(l.span, fmt::format("'let {}' is {} numbers; a let is one number or a vector of three", l.name, value.size()));
+        diags_.error(DiagnosticCode::WrongValueCount, l.span, fmt::format("'let {}' is {} numbers; a let is one number or a vector of three", l.name, value.size()));
         ok = false;
       }
       // A let that failed is still bound (to 0), so its uses do not add "unknown name" errors.
@@ -131,22 +131,22 @@ class Lowering {
   void collect_shapes(const std::vector<ast::Shape>& shapes) {
     for (const ast::Shape& sh : shapes) {
       if (is_built_in_object(sh.name) || std::find(kSceneKeywords.begin(), kSceneKeywords.end(), sh.name) != kSceneKeywords.end()) {
-        diags_.error(sh.name_span, fmt::format("'{}' is a built-in block; choose another name for this shape", sh.name));
+        diags_.error(DiagnosticCode::ReservedName, sh.name_span, fmt::format("'{}' is a built-in block; choose another name for this shape", sh.name));
         continue;
       }
       if (!check_new_name(sh.name, sh.name_span, "shape")) continue;
       if (auto it = shapes_.find(sh.name); it != shapes_.end()) {
-        diags_.error(sh.name_span, fmt::format("shape '{}' is defined more than once", sh.name));
+        diags_.error(DiagnosticCode::DuplicateDefinition, sh.name_span, fmt::format("shape '{}' is defined more than once", sh.name));
         diags_.note(it->second->name_span, "first defined here");
         continue;
       }
       for (std::size_t i = 0; i < sh.arguments.size(); ++i) {
         const ast::ShapeArgument& a = sh.arguments[i];
         if (is_builtin_name(a.name) || is_object_property(a.name))
-          diags_.error(a.name_span, fmt::format("'{}' cannot name an argument: it is {} of every object", a.name,
+          diags_.error(DiagnosticCode::ReservedName, a.name_span, fmt::format("'{}' cannot name an argument: it is {} of every object", a.name,
                                                 is_builtin_name(a.name) ? "a built-in name" : "a property"));
         for (std::size_t j = 0; j < i; ++j)
-          if (sh.arguments[j].name == a.name) diags_.error(a.name_span, fmt::format("shape '{}' has two arguments named '{}'", sh.name, a.name));
+          if (sh.arguments[j].name == a.name) diags_.error(DiagnosticCode::DuplicateDefinition, a.name_span, fmt::format("shape '{}' has two arguments named '{}'", sh.name, a.name));
       }
       shapes_[sh.name] = &sh;
     }
@@ -159,14 +159,14 @@ class Lowering {
   }
 
   void scene_block(const ast::Block& b) {
-    if (b.combine) diags_.error(b.combine_span, fmt::format("'{}' applies to objects, not to '{}'", ast::combine_keyword(*b.combine), b.keyword));
+    if (b.combine) diags_.error(DiagnosticCode::MisplacedCombine, b.combine_span, fmt::format("'{}' applies to objects, not to '{}'", ast::combine_keyword(*b.combine), b.keyword));
     if (b.keyword == "material" || b.keyword == "param") return;  // collected up front
-    if (!b.label.empty()) diags_.error(b.label_span, fmt::format("'{}' takes no name", b.keyword));
+    if (!b.label.empty()) diags_.error(DiagnosticCode::BadBlockName, b.label_span, fmt::format("'{}' takes no name", b.keyword));
     reject_children(b);
     if (b.keyword == "camera" || b.keyword == "render") {
       auto [first, inserted] = single_blocks_.emplace(b.keyword, b.keyword_span);
       if (!inserted) {  // a second one would silently win: say so instead
-        diags_.error(b.keyword_span, fmt::format("a second '{}' block; a scene has at most one", b.keyword));
+        diags_.error(DiagnosticCode::DuplicateDefinition, b.keyword_span, fmt::format("a second '{}' block; a scene has at most one", b.keyword));
         diags_.note(first->second, fmt::format("the first '{}' block is here", b.keyword));
         return;
       }
@@ -178,17 +178,17 @@ class Lowering {
       std::vector<std::string> all = kSceneKeywords;
       all.insert(all.end(), object_keywords().begin(), object_keywords().end());
       for (const auto& [name, shape] : shapes_) all.push_back(name);
-      diags_.error(b.keyword_span, fmt::format("unknown block '{}'{}", b.keyword, did_you_mean(b.keyword, all)));
+      diags_.error(DiagnosticCode::UnknownBlock, b.keyword_span, fmt::format("unknown block '{}'{}", b.keyword, did_you_mean(b.keyword, all)));
     }
   }
 
   void reject_children(const ast::Block& b) {
     for (const ast::Block& child : b.blocks)
-      diags_.error(child.keyword_span, fmt::format("'{}' cannot appear inside '{}'", child.keyword, b.keyword));
+      diags_.error(DiagnosticCode::MisplacedBlock, child.keyword_span, fmt::format("'{}' cannot appear inside '{}'", child.keyword, b.keyword));
   }
 
   void camera(const ast::Block& b) {
-    if (seen_camera_) diags_.error(b.keyword_span, "the scene has more than one camera");
+    if (seen_camera_) diags_.error(DiagnosticCode::DuplicateDefinition, b.keyword_span, "the scene has more than one camera");
     seen_camera_ = true;
     PropertyReader r = reader(b.properties, "camera", scene_scope_);
     ir::Camera& c = module_.camera;
@@ -200,12 +200,12 @@ class Lowering {
     ir::Vec3 forward{c.target.x - c.position.x, c.target.y - c.position.y, c.target.z - c.position.z};
     double fl = length(forward);
     if (!(fl > 0)) {
-      diags_.error(b.keyword_span, "camera 'position' and 'target' are the same point");
+      diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "camera 'position' and 'target' are the same point");
       return;
     }
     ir::Vec3 f = normalize(forward), u = normalize(c.up);
     double cosine = std::abs(f.x * u.x + f.y * u.y + f.z * u.z);
-    if (cosine > 1 - 1e-9) diags_.error(b.keyword_span, "camera 'up' is parallel to the view direction");
+    if (cosine > 1 - 1e-9) diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "camera 'up' is parallel to the view direction");
   }
 
   void render(const ast::Block& b) {
@@ -235,12 +235,12 @@ class Lowering {
       r.number("step_scale", 1);
     }
     r.finish();
-    if (s.epsilon >= s.max_distance) diags_.error(b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
+    if (s.epsilon >= s.max_distance) diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
   }
 
   void light(const ast::Block& b) {
     if (module_.lights.size() == ir::kMaxLights) {
-      if (!lights_refused_) diags_.error(b.keyword_span, fmt::format("a scene can have at most {} lights", ir::kMaxLights));
+      if (!lights_refused_) diags_.error(DiagnosticCode::TooManyLights, b.keyword_span, fmt::format("a scene can have at most {} lights", ir::kMaxLights));
       lights_refused_ = true;
       return;
     }
@@ -258,7 +258,7 @@ class Lowering {
     // The shader multiplies them: the product must stay a finite 32-bit float.
     if (double radiance = std::max({l.color.x, l.color.y, l.color.z}) * l.intensity; radiance > ir::kLargestMagnitude) {
       const ast::Property* at = r.find("intensity") ? r.find("intensity") : r.find("color");
-      diags_.error(at ? at->span : b.keyword_span,
+      diags_.error(DiagnosticCode::ShadingOverflow, at ? at->span : b.keyword_span,
                    fmt::format("the light's color times its intensity is {:.3g}, beyond what the GPU's 32-bit floats "
                                "can shade with (keep it <= {:.0e})",
                                radiance, ir::kLargestMagnitude));
@@ -274,17 +274,17 @@ class Lowering {
       if (b.keyword != "param") continue;
       reject_children(b);
       if (b.label.empty()) {
-        diags_.error(b.keyword_span, "a parameter needs a name, e.g. 'param radius { default 1; min 0.5; max 2 }'");
+        diags_.error(DiagnosticCode::BadBlockName, b.keyword_span, "a parameter needs a name, e.g. 'param radius { default 1; min 0.5; max 2 }'");
         continue;
       }
       auto same = [&](const ir::Parameter& p) { return p.name == b.label; };
       if (std::any_of(module_.parameters.begin(), module_.parameters.end(), same)) {
-        diags_.error(b.label_span, fmt::format("parameter '{}' is declared more than once", b.label));
+        diags_.error(DiagnosticCode::DuplicateDefinition, b.label_span, fmt::format("parameter '{}' is declared more than once", b.label));
         continue;
       }
       if (!check_new_name(b.label, b.label_span, "parameter")) continue;
       if (module_.parameters.size() == ir::kMaxParameters) {
-        diags_.error(b.label_span, fmt::format("a scene can have at most {} parameters", ir::kMaxParameters));
+        diags_.error(DiagnosticCode::TooManyParameters, b.label_span, fmt::format("a scene can have at most {} parameters", ir::kMaxParameters));
         continue;
       }
       // Its range is constant: expressions of numbers and pi, nothing live.
@@ -297,9 +297,9 @@ class Lowering {
       p.max = r.number("max", p.value);
       r.finish();
       if (!r.has("min") || !r.has("max"))
-        diags_.error(b.keyword_span, fmt::format("parameter '{}' needs a range: 'min' and 'max'", b.label));
+        diags_.error(DiagnosticCode::MissingValue, b.keyword_span, fmt::format("parameter '{}' needs a range: 'min' and 'max'", b.label));
       else if (!(p.min <= p.value && p.value <= p.max))
-        diags_.error(b.keyword_span, fmt::format("parameter '{}': default {} is outside [{}, {}]", b.label, p.value, p.min, p.max));
+        diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, fmt::format("parameter '{}': default {} is outside [{}, {}]", b.label, p.value, p.min, p.max));
       module_.parameters.push_back(p);
       const auto slot = static_cast<std::int32_t>(module_.parameters.size() - 1);
       scene_scope_.bind(p.name, {ir::parameter_value(module_.exprs, slot)}, b.label_span);
@@ -311,11 +311,11 @@ class Lowering {
       if (b.keyword != "material") continue;
       reject_children(b);
       if (b.label.empty()) {
-        diags_.error(b.keyword_span, "a material needs a name, e.g. 'material red { diffuse 1 0 0 }'");
+        diags_.error(DiagnosticCode::BadBlockName, b.keyword_span, "a material needs a name, e.g. 'material red { diffuse 1 0 0 }'");
         continue;
       }
       if (auto it = declared_materials_.find(b.label); it != declared_materials_.end()) {
-        diags_.error(b.label_span, fmt::format("material '{}' is defined more than once", b.label));
+        diags_.error(DiagnosticCode::DuplicateDefinition, b.label_span, fmt::format("material '{}' is defined more than once", b.label));
         diags_.note(it->second.label_span, "first defined here");
         continue;
       }
@@ -358,9 +358,9 @@ class Lowering {
       ast::Combine how = child->combine.value_or(ast::Combine::Union);
       if (!acc.valid()) {
         if (how != ast::Combine::Union)
-          diags_.error(child->combine_span, fmt::format("'{}' has nothing before it in {} to act on", ast::combine_keyword(how), where));
+          diags_.error(DiagnosticCode::MisplacedCombine, child->combine_span, fmt::format("'{}' has nothing before it in {} to act on", ast::combine_keyword(how), where));
         else if (blend.kind != Blend::Kind::None)
-          diags_.error(blend.span, fmt::format("'blend' has nothing before it in {} to blend with", where));
+          diags_.error(DiagnosticCode::MisplacedCombine, blend.span, fmt::format("'blend' has nothing before it in {} to blend with", where));
         acc = shape;
         continue;
       }
@@ -393,7 +393,7 @@ class Lowering {
       case K::Chamfer:
       case K::Stairs:
         if (how != ast::Combine::Union) {
-          diags_.error(blend.span, fmt::format("'blend {}' works with union only", blend.kind == K::Chamfer ? "chamfer" : "stairs"));
+          diags_.error(DiagnosticCode::BlendMismatch, blend.span, fmt::format("'blend {}' works with union only", blend.kind == K::Chamfer ? "chamfer" : "stairs"));
           return std::nullopt;
         }
         n.op = blend.kind == K::Chamfer ? ir::Op::ChamferUnion : ir::Op::StairsUnion;
@@ -405,7 +405,7 @@ class Lowering {
       case K::Groove: {
         const ast::Combine wants = blend.kind == K::Groove ? ast::Combine::Subtract : ast::Combine::Union;
         if (how != wants) {
-          diags_.error(blend.span, fmt::format("'blend {}' works with {} only", blend_name(blend.kind),
+          diags_.error(DiagnosticCode::BlendMismatch, blend.span, fmt::format("'blend {}' works with {} only", blend_name(blend.kind),
                                                wants == ast::Combine::Union ? "union" : "subtract"));
           return std::nullopt;
         }
@@ -428,7 +428,7 @@ class Lowering {
   LoweredObject object(const ast::Block& b, std::uint32_t inherited_material, const Scope& scope) {
     if (++object_count_ > ir::kMaxObjects) {
       if (object_count_ == ir::kMaxObjects + 1)
-        diags_.error(b.keyword_span, fmt::format("a scene can have at most {} objects (groups included)", ir::kMaxObjects));
+        diags_.error(DiagnosticCode::TooManyObjects, b.keyword_span, fmt::format("a scene can have at most {} objects (groups included)", ir::kMaxObjects));
       return {};
     }
     const bool body = b.keyword == "shape";  // a shape's own block, lowered for one instance
@@ -449,7 +449,7 @@ class Lowering {
       } else {
         std::vector<std::string> names;
         for (const auto& [name, decl] : declared_materials_) names.push_back(name);
-        diags_.error(m->span, fmt::format("unknown material '{}'{}", m->name, did_you_mean(m->name, names)));
+        diags_.error(DiagnosticCode::UnknownMaterial, m->span, fmt::format("unknown material '{}'{}", m->name, did_you_mean(m->name, names)));
       }
     }
     ir::NodeId own = instance_of ? instance(*instance_of, b, arguments, material) : primitive(b, r, material);
@@ -463,12 +463,12 @@ class Lowering {
       } else if (is_object(child.keyword)) {
         children.push_back(&child);
       } else {
-        diags_.error(child.keyword_span, fmt::format("'{}' cannot appear inside an object", child.keyword));
+        diags_.error(DiagnosticCode::MisplacedBlock, child.keyword_span, fmt::format("'{}' cannot appear inside an object", child.keyword));
       }
     }
     ir::NodeId shape = combine_in_order(own, children, material, fmt::format("this '{}'", b.keyword), scope);
     if ((b.keyword == "group" || body) && children.empty() && !refused)
-      diags_.error(b.keyword_span, body ? fmt::format("shape '{}' needs at least one object inside it", b.label)
+      diags_.error(DiagnosticCode::NoObjects, b.keyword_span, body ? fmt::format("shape '{}' needs at least one object inside it", b.label)
                                         : std::string("a group needs at least one object inside it"));
     if (!shape.valid()) return {shape, modifiers.blend};
     // Modifiers, like the transform, act on the object together with its children.
@@ -484,7 +484,7 @@ class Lowering {
       const ast::Property* given = r.take_raw(a.name);
       const std::vector<ast::Value>* values = given ? &given->values : a.default_values.empty() ? nullptr : &a.default_values;
       if (!values) {
-        diags_.error(use,
+        diags_.error(DiagnosticCode::MissingValue, use,
                      fmt::format("shape '{}' needs a value for '{}' (it has no default)", sh.name, a.name));
         diags_.note(a.name_span, fmt::format("'{}' is declared here", a.name));
         ok = false;
@@ -500,7 +500,7 @@ class Lowering {
         good = good && c;
       }
       if (good && value.size() != 1 && value.size() != 3) {
-        diags_.error(given ? given->span : a.name_span, fmt::format("'{}' is {} numbers; an argument is one number or a vector of three",
+        diags_.error(DiagnosticCode::WrongValueCount, given ? given->span : a.name_span, fmt::format("'{}' is {} numbers; an argument is one number or a vector of three",
                                                                    a.name, value.size()));
         good = false;
       }
@@ -516,7 +516,7 @@ class Lowering {
   // The shape's body for this instance; recursion is an error with the chain of uses.
   ir::NodeId instance(const ast::Shape& sh, const ast::Block& use, const Scope& arguments, std::uint32_t material) {
     if (std::find(active_shapes_.begin(), active_shapes_.end(), &sh) != active_shapes_.end()) {
-      diags_.error(use.keyword_span, fmt::format("shape '{}' uses itself (shapes cannot be recursive)", sh.name));
+      diags_.error(DiagnosticCode::RecursiveShape, use.keyword_span, fmt::format("shape '{}' uses itself (shapes cannot be recursive)", sh.name));
       for (auto it = active_shapes_.rbegin(); it != active_shapes_.rend(); ++it)
         diags_.note((*it)->name_span, fmt::format("inside shape '{}'", (*it)->name));
       return {};
@@ -565,7 +565,7 @@ class Lowering {
     n.params[12] = std::min({scale.x, scale.y, scale.z});
     for (double p : n.params)
       if (!std::isfinite(p)) {
-        diags_.error(span, "this object's position, rotation and scale give a non-finite transform");
+        diags_.error(DiagnosticCode::ValueTooLarge, span, "this object's position, rotation and scale give a non-finite transform");
         return child;
       }
     n.operands[0] = child;

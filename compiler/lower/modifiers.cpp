@@ -39,12 +39,12 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   const ast::Property* p = r.take_raw("blend");  // mixed names and numbers: parsed here
   if (!p) return blend;
   blend.span = p->span;
-  auto fail = [&](Span at, const std::string& message) {
-    diags.error(at, message);
+  auto fail = [&](DiagnosticCode code, Span at, const std::string& message) {
+    diags.error(code, at, message);
     return Blend{};
   };
   if (p->values.empty() || p->values[0].kind != ast::Value::Kind::Name)
-    return fail(p->name_span, "'blend' takes a style and a radius: 'blend smooth 0.5', 'blend chamfer 0.2' or 'blend stairs 0.3 4'");
+    return fail(DiagnosticCode::WrongValueCount, p->name_span, "'blend' takes a style and a radius: 'blend smooth 0.5', 'blend chamfer 0.2' or 'blend stairs 0.3 4'");
   const std::string& style = p->values[0].name;
   using K = Blend::Kind;
   static constexpr K kStyles[] = {K::Smooth, K::Chamfer, K::Stairs, K::Columns, K::Groove, K::Tongue};
@@ -53,13 +53,13 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   if (blend.kind == K::None) {
     std::vector<std::string> names;
     for (K kind : kStyles) names.push_back(blend_name(kind));
-    return fail(p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, names)));
+    return fail(DiagnosticCode::InvalidChoice, p->values[0].span, fmt::format("unknown blend style '{}'{}", style, did_you_mean(style, names)));
   }
   const bool counted = blend.kind == K::Stairs || blend.kind == K::Columns;
   const bool two_sizes = blend.kind == K::Groove || blend.kind == K::Tongue;
   std::size_t want = counted || two_sizes ? 3 : 2;
   if (p->values.size() != want)
-    return fail(p->span, fmt::format("'blend {}' takes {}", style,
+    return fail(DiagnosticCode::WrongValueCount, p->span, fmt::format("'blend {}' takes {}", style,
                                      counted     ? fmt::format("a radius and a number of {}", blend.kind == K::Stairs ? "steps" : "columns")
                                      : two_sizes ? fmt::format("a {} and a width", blend.kind == K::Groove ? "depth" : "height")
                                                  : std::string("one radius")));
@@ -72,7 +72,7 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   if (!radius) return Blend{};
   // 0 is the hard operator, chosen when the shader is made: a live radius must stay above it.
   if (radius->is_live() && !(r.range_of(*radius).low > 0))
-    return fail(p->values[1].span, fmt::format("a live blend radius must be greater than 0 over its whole range (it can be {})",
+    return fail(DiagnosticCode::LiveValueOutOfRange, p->values[1].span, fmt::format("a live blend radius must be greater than 0 over its whole range (it can be {})",
                                                r.range_of(*radius).low));
   blend.radius = *radius;
   if (counted) {
@@ -81,7 +81,7 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
     if (!steps) return Blend{};
     blend.steps = steps->value;
     if (blend.steps != std::floor(blend.steps) || blend.steps < 1 || blend.steps > 100)
-      return fail(p->values[2].span, fmt::format("{} need a whole number of {} from 1 to 100 (got {})", style,
+      return fail(DiagnosticCode::ValueOutOfRange, p->values[2].span, fmt::format("{} need a whole number of {} from 1 to 100 (got {})", style,
                                                  blend.kind == K::Stairs ? "steps" : "columns", blend.steps));
   }
   if (two_sizes) {
@@ -116,7 +116,7 @@ void read_polar_repetition(PropertyReader& r, Modifiers& m, Diagnostics& diags) 
   if (!polar) return;
   double n = polar->number;
   if (n != std::floor(n) || n < 1 || n > ir::kMaxPolarCount) {
-    diags.error(p->values[0].span,
+    diags.error(DiagnosticCode::ValueOutOfRange, p->values[0].span,
                 fmt::format("'repeat_polar' takes a whole number of sectors from 1 to {} (got {})", ir::kMaxPolarCount, n));
     return;
   }
@@ -149,7 +149,7 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
     push(m, ir::Op::Twist, {twist->number * kRadiansPerDegree, static_cast<double>(twist->axis)}, property_span(r, "twist"));
   if (auto values = r.numbers("displace", 2, "an amplitude and a frequency"); values.size() == 2) {
     if (!(values[1] > 0))
-      diags.error(property_span(r, "displace"), fmt::format("displacement frequency must be greater than 0 (got {})", values[1]));
+      diags.error(DiagnosticCode::ValueOutOfRange, property_span(r, "displace"), fmt::format("displacement frequency must be greater than 0 (got {})", values[1]));
     else if (values[0] != 0)
       push(m, ir::Op::Displace, {values[0], values[1]}, property_span(r, "displace"));
   }
@@ -159,9 +159,9 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
     const double c[3] = {count.x, count.y, count.z}, per[3] = {period.x, period.y, period.z};
     for (int axis = 0; axis < 3; ++axis) {
       if (c[axis] != std::floor(c[axis]) || c[axis] > 1e6)
-        diags.error(property_span(r, "repeat_count"), "'repeat_count' takes whole numbers (0 = repeat forever on that axis)");
+        diags.error(DiagnosticCode::ValueOutOfRange, property_span(r, "repeat_count"), "'repeat_count' takes whole numbers (0 = repeat forever on that axis)");
       else if (c[axis] > 0 && per[axis] == 0)
-        diags.error(property_span(r, "repeat_count"),
+        diags.error(DiagnosticCode::MissingValue, property_span(r, "repeat_count"),
                     fmt::format("'repeat_count' on the {} axis needs a 'repeat' period on that axis", "xyz"[axis]));
     }
   }

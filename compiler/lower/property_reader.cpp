@@ -78,7 +78,7 @@ bool PropertyReader::arity(const ast::Property& p, std::size_t want, std::string
   // `camera { position 0 0 0 target 0 0 1 }` reads as one property: say why.
   bool swallowed_a_name = p.values.size() > want && std::any_of(p.values.begin() + static_cast<long>(want), p.values.end(),
                                                                 [](const ast::Value& v) { return v.kind == ast::Value::Kind::Name; });
-  diags_.error(at, fmt::format("'{}' takes {}, but {} value{} given{}", p.name, what, p.values.size(),
+  diags_.error(DiagnosticCode::WrongValueCount, at, fmt::format("'{}' takes {}, but {} value{} given{}", p.name, what, p.values.size(),
                                p.values.size() == 1 ? " was" : "s were",
                                swallowed_a_name ? " (end each property with a new line or ';')" : ""));
   return false;
@@ -98,12 +98,12 @@ std::optional<std::vector<PropertyReader::Component>> PropertyReader::components
       continue;
     }
     if (!evaluator_ || !scope_) {
-      diags_.error(v.span, fmt::format("'{}' expects a number, found {}", p.name, describe_value(v)));
+      diags_.error(DiagnosticCode::WrongValueKind, v.span, fmt::format("'{}' expects a number, found {}", p.name, describe_value(v)));
       ok = false;
       continue;
     }
     if (v.kind == ast::Value::Kind::Name && !scope_->find(v.name) && !is_builtin_name(v.name)) {
-      diags_.error(v.span, fmt::format("'{}' expects a number, found the unknown name '{}'{}", p.name, v.name,
+      diags_.error(DiagnosticCode::UnknownName, v.span, fmt::format("'{}' expects a number, found the unknown name '{}'{}", p.name, v.name,
                                        did_you_mean(v.name, scope_->names())));
       ok = false;
       continue;
@@ -131,11 +131,11 @@ std::optional<std::vector<PropertyReader::Component>> PropertyReader::exactly(co
   if (!c) return std::nullopt;
   if (c->size() == want) return c;
   if (p.values.size() == 1 && c->size() == 3) {
-    diags_.error(p.values[0].span, fmt::format("'{}' takes {}, but this is a vector", p.name, what));
+    diags_.error(DiagnosticCode::WrongValueCount, p.values[0].span, fmt::format("'{}' takes {}, but this is a vector", p.name, what));
     return std::nullopt;
   }
   if (p.values.size() == want) {  // the count is right, but some value was a vector
-    diags_.error(Span::cover(p.values.front().span, p.values.back().span),
+    diags_.error(DiagnosticCode::WrongValueCount, Span::cover(p.values.front().span, p.values.back().span),
                  fmt::format("'{}' takes {}, but {} numbers were given (a vector counts as three)", p.name, what, c->size()));
     return std::nullopt;
   }
@@ -146,7 +146,7 @@ std::optional<std::vector<PropertyReader::Component>> PropertyReader::exactly(co
 bool PropertyReader::check_constant(double v, Span at, std::string_view property, Constraint c) {
   // Every value ends up in a 32-bit float on the GPU: keep far from its limits.
   if (std::abs(v) > 1e30) {
-    diags_.error(at, fmt::format("'{}' value {} is too large (the GPU computes in 32-bit floats; keep |value| <= 1e30)", property, v));
+    diags_.error(DiagnosticCode::ValueTooLarge, at, fmt::format("'{}' value {} is too large (the GPU computes in 32-bit floats; keep |value| <= 1e30)", property, v));
     return false;
   }
   const char* problem = nullptr;
@@ -160,7 +160,7 @@ bool PropertyReader::check_constant(double v, Span at, std::string_view property
     case Constraint::NonZero: if (v == 0) problem = "must not be 0"; break;
   }
   if (problem) {
-    diags_.error(at, fmt::format("'{}' {} (got {})", property, problem, v));
+    diags_.error(DiagnosticCode::ValueOutOfRange, at, fmt::format("'{}' {} (got {})", property, problem, v));
     return false;
   }
   return true;
@@ -168,7 +168,7 @@ bool PropertyReader::check_constant(double v, Span at, std::string_view property
 
 std::optional<double> PropertyReader::constant(const Component& c, std::string_view property, Constraint constraint) {
   if (c.value.live()) {
-    diags_.error(c.span, fmt::format("parameter '{}' cannot drive '{}': this value is baked into the shader",
+    diags_.error(DiagnosticCode::LiveValueNotAllowed, c.span, fmt::format("parameter '{}' cannot drive '{}': this value is baked into the shader",
                                      evaluator_->parameter_name(c.value), property));
     return std::nullopt;
   }
@@ -192,7 +192,7 @@ std::optional<Scalar> PropertyReader::live(const Component& c, std::string_view 
   if (!ok) {
     std::string name = evaluator_->parameter_name(c.value);
     std::string what = evaluator_->describe(c.value);
-    diags_.error(c.span, what == name ? fmt::format("parameter '{}' can take values in [{}, {}], which '{}' does not allow", name,
+    diags_.error(DiagnosticCode::LiveValueOutOfRange, c.span, what == name ? fmt::format("parameter '{}' can take values in [{}, {}], which '{}' does not allow", name,
                                                     r.low, r.high, property)
                                       : fmt::format("'{}' can take values in [{}, {}] as parameter '{}' varies, which '{}' does not allow",
                                                     what, r.low, r.high, name, property));
@@ -266,7 +266,7 @@ double PropertyReader::number_in(std::string_view name, double fallback, double 
   if (!v) return fallback;
   bool ok = (low_open ? *v > low : *v >= low) && (high_open ? *v < high : *v <= high);
   if (!ok) {
-    diags_.error((*c)[0].span, fmt::format("'{}' must be in {}{}, {}{} (got {})", name, low_open ? "(" : "[", low, high,
+    diags_.error(DiagnosticCode::ValueOutOfRange, (*c)[0].span, fmt::format("'{}' must be in {}{}, {}{} (got {})", name, low_open ? "(" : "[", low, high,
                                            high_open ? ")" : "]", *v));
     return fallback;
   }
@@ -281,7 +281,7 @@ std::uint32_t PropertyReader::integer_in(std::string_view name, std::uint32_t fa
   std::optional<double> v = constant((*c)[0], name, Constraint::Any);
   if (!v) return fallback;
   if (*v != std::floor(*v) || *v < low || *v > high) {
-    diags_.error((*c)[0].span, fmt::format("'{}' must be a whole number from {} to {} (got {})", name, low, high, *v));
+    diags_.error(DiagnosticCode::ValueOutOfRange, (*c)[0].span, fmt::format("'{}' must be a whole number from {} to {} (got {})", name, low, high, *v));
     return fallback;
   }
   return static_cast<std::uint32_t>(*v);
@@ -301,7 +301,7 @@ ir::Vec3 PropertyReader::vec3(std::string_view name, ir::Vec3 fallback, Constrai
     std::optional<double> v = constant((*c)[0], name, per_component);
     if (!v) return fallback;
     if (constraint == Constraint::NonZero && *v == 0) {
-      diags_.error((*c)[0].span, fmt::format("'{}' must not be zero", name));
+      diags_.error(DiagnosticCode::ValueOutOfRange, (*c)[0].span, fmt::format("'{}' must not be zero", name));
       return fallback;
     }
     return {*v, *v, *v};
@@ -321,12 +321,12 @@ ir::Vec3 PropertyReader::vec3(std::string_view name, ir::Vec3 fallback, Constrai
   ir::Vec3 out{xyz[0], xyz[1], xyz[2]};
   Span whole = Span::cover(p->values.front().span, p->values.back().span);
   if (constraint == Constraint::NonZero && out.x == 0 && out.y == 0 && out.z == 0) {
-    diags_.error(whole, fmt::format("'{}' must not be the zero vector", name));
+    diags_.error(DiagnosticCode::ValueOutOfRange, whole, fmt::format("'{}' must not be the zero vector", name));
     return fallback;
   }
   // Components are finite, but their length may still overflow (1e200 1e200 1e200).
   if (!std::isfinite(out.x * out.x + out.y * out.y + out.z * out.z)) {
-    diags_.error(whole, fmt::format("'{}' is too large", name));
+    diags_.error(DiagnosticCode::ValueTooLarge, whole, fmt::format("'{}' is too large", name));
     return fallback;
   }
   return out;
@@ -336,7 +336,7 @@ std::vector<double> PropertyReader::positive_numbers(std::string_view name) {
   const ast::Property* p = take(name);
   if (!p) return {};
   if (p->values.empty()) {
-    diags_.error(p->name_span, fmt::format("'{}' takes one or more numbers", name));
+    diags_.error(DiagnosticCode::WrongValueCount, p->name_span, fmt::format("'{}' takes one or more numbers", name));
     return {};
   }
   std::optional<std::vector<Component>> c = components(*p);
@@ -370,7 +370,7 @@ std::optional<PropertyReader::NumberAndAxis> PropertyReader::number_and_axis(std
   const ast::Property* p = take(name);
   if (!p) return std::nullopt;
   if (p->values.empty() || p->values.size() > 2) {
-    diags_.error(p->span, fmt::format("'{}' takes a number and optionally an axis (x, y or z)", name));
+    diags_.error(DiagnosticCode::WrongValueCount, p->span, fmt::format("'{}' takes a number and optionally an axis (x, y or z)", name));
     return std::nullopt;
   }
   int axis = default_axis;
@@ -378,7 +378,7 @@ std::optional<PropertyReader::NumberAndAxis> PropertyReader::number_and_axis(std
     const ast::Value& a = p->values[1];
     axis = a.kind == ast::Value::Kind::Name ? axis_index(a.name) : -1;
     if (axis < 0) {
-      diags_.error(a.span, fmt::format("'{}' axis must be x, y or z, found {}", name, describe_value(a)));
+      diags_.error(DiagnosticCode::InvalidChoice, a.span, fmt::format("'{}' axis must be x, y or z, found {}", name, describe_value(a)));
       return std::nullopt;
     }
   }
@@ -395,15 +395,15 @@ ir::Vec3 PropertyReader::axes(std::string_view name) {
   const ast::Property* p = take(name);
   if (!p) return {};
   double flags[3] = {0, 0, 0};
-  if (p->values.empty()) diags_.error(p->name_span, fmt::format("'{}' takes one or more axes: x, y, z", name));
+  if (p->values.empty()) diags_.error(DiagnosticCode::WrongValueCount, p->name_span, fmt::format("'{}' takes one or more axes: x, y, z", name));
   for (const ast::Value& v : p->values) {
     int axis = v.kind == ast::Value::Kind::Name ? axis_index(v.name) : -1;
     if (axis < 0) {
-      diags_.error(v.span, fmt::format("'{}' expects the axes x, y or z, found {}", name, describe_value(v)));
+      diags_.error(DiagnosticCode::InvalidChoice, v.span, fmt::format("'{}' expects the axes x, y or z, found {}", name, describe_value(v)));
       return {};
     }
     if (flags[axis] != 0) {
-      diags_.error(v.span, fmt::format("'{}' names the {} axis twice", name, v.name));
+      diags_.error(DiagnosticCode::InconsistentValues, v.span, fmt::format("'{}' names the {} axis twice", name, v.name));
       return {};
     }
     flags[axis] = 1;
@@ -416,7 +416,7 @@ bool PropertyReader::on_off(std::string_view name, bool fallback) {
   if (!p || !arity(*p, 1, "'on' or 'off'")) return fallback;
   const ast::Value& v = p->values[0];
   if (v.kind == ast::Value::Kind::Name && (v.name == "on" || v.name == "off")) return v.name == "on";
-  diags_.error(v.span, fmt::format("'{}' expects 'on' or 'off', found {}", name, describe_value(v)));
+  diags_.error(DiagnosticCode::InvalidChoice, v.span, fmt::format("'{}' expects 'on' or 'off', found {}", name, describe_value(v)));
   return fallback;
 }
 
@@ -429,7 +429,7 @@ std::size_t PropertyReader::choice(std::string_view name, std::size_t fallback, 
       if (choices[i] == v.name) return i;
   std::string list;
   for (std::size_t i = 0; i < choices.size(); ++i) list += fmt::format("{}'{}'", i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ", choices[i]);
-  diags_.error(v.span, fmt::format("'{}' expects {}, found {}", name, list, describe_value(v)));
+  diags_.error(DiagnosticCode::InvalidChoice, v.span, fmt::format("'{}' expects {}, found {}", name, list, describe_value(v)));
   return fallback;
 }
 
@@ -438,7 +438,7 @@ const ast::Value* PropertyReader::name(std::string_view name) {
   if (!p || !arity(*p, 1, "one name")) return nullptr;
   const ast::Value& v = p->values[0];
   if (v.kind != ast::Value::Kind::Name) {
-    diags_.error(v.span, fmt::format("'{}' expects a name, found {}", name, describe_value(v)));
+    diags_.error(DiagnosticCode::WrongValueKind, v.span, fmt::format("'{}' expects a name, found {}", name, describe_value(v)));
     return nullptr;
   }
   return &v;
@@ -448,12 +448,12 @@ void PropertyReader::finish() {
   for (std::size_t i = 0; i < props_.size(); ++i) {
     const ast::Property& p = props_[i];
     if (std::find(known_.begin(), known_.end(), p.name) == known_.end()) {
-      diags_.error(p.name_span, fmt::format("unknown property '{}' in {}{}", p.name, context_, did_you_mean(p.name, known_)));
+      diags_.error(DiagnosticCode::UnknownProperty, p.name_span, fmt::format("unknown property '{}' in {}{}", p.name, context_, did_you_mean(p.name, known_)));
       continue;
     }
     for (std::size_t j = 0; j < i; ++j)
       if (props_[j].name == p.name) {
-        diags_.error(p.name_span, fmt::format("'{}' is set more than once in {}", p.name, context_));
+        diags_.error(DiagnosticCode::DuplicateProperty, p.name_span, fmt::format("'{}' is set more than once in {}", p.name, context_));
         diags_.note(props_[j].name_span, "first set here");
         break;
       }

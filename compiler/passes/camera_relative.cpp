@@ -223,7 +223,7 @@ class Shifter {
     // Coarser than epsilon: the hit tolerance's float floor there exceeds it.
     double spacing = max_abs(c) * ir::kFloatSpacing;
     if (ir::kHitSpacings * spacing <= in_.settings.epsilon) return;
-    context_.diagnostics.warning(
+    context_.diagnostics.warning(DiagnosticCode::FloatPrecisionLoss, 
         origin, fmt::format("this {} is evaluated about {:.3g} units from its own origin, where 32-bit floats are {:.3g} apart, "
                             "coarser than epsilon {:.3g}: its surface and shading will be noisy; move its contents to its "
                             "origin and place the {} with 'position'",
@@ -258,7 +258,7 @@ ir::Module make_camera_relative(const ir::Module& module, PassContext& context) 
   if (is_zero(c) || !module.root.valid()) return module;
   // The shift is exact only as far as the scene file's own numbers are.
   if (double spacing = max_abs(c) * 0x1p-52; spacing > module.settings.epsilon)
-    context.diagnostics.warning(
+    context.diagnostics.warning(DiagnosticCode::FloatPrecisionLoss, 
         {}, fmt::format("the camera is {:.3g} from the origin, where even the scene file's double-precision numbers are {:.3g} "
                         "apart, coarser than epsilon {:.3g}: positions there cannot be placed that finely; move the scene "
                         "towards the origin",

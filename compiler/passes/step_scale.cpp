@@ -17,12 +17,12 @@ ir::Module set_step_scale(const ir::Module& module, PassContext& context) {
     double before = l.bound[i] / l.own_factor[i];
     Span at = module.origin(ir::NodeId{static_cast<std::uint32_t>(i)});
     if (!std::isfinite(l.own_factor[i])) {
-      context.diagnostics.warning(
+      context.diagnostics.warning(DiagnosticCode::UnboundedDistortion, 
           at, fmt::format("this {} acts on an unbounded shape, so its distortion of the distance field cannot be bounded; "
                           "the march uses step_scale {} (choose one with 'render {{ step_scale ... }}')",
                           ir::op_name(n.op), kUnboundedStepScale));
     } else if (l.bound[i] > kSlowLipschitz && before <= kSlowLipschitz) {
-      context.diagnostics.warning(at, fmt::format("this {} raises the distance field's Lipschitz bound to {:.3g}: "
+      context.diagnostics.warning(DiagnosticCode::SlowDistortion, at, fmt::format("this {} raises the distance field's Lipschitz bound to {:.3g}: "
                                                   "rays near it take steps {:.3g}x shorter and slow down accordingly",
                                                   ir::op_name(n.op), l.bound[i], l.bound[i]));
     }

@@ -26,11 +26,11 @@ Includes::Includes(SourceSet& sources, std::size_t max_bytes, bool enabled)
 
 std::optional<std::size_t> Includes::open(std::string_view path, Span at, std::size_t from, Diagnostics& diags) {
   if (!enabled_) {
-    diags.error(at, "'include' needs the scene to be a file (this one was compiled from memory)");
+    diags.error(DiagnosticCode::IncludeUnavailable, at, "'include' needs the scene to be a file (this one was compiled from memory)");
     return std::nullopt;
   }
   if (path.empty()) {
-    diags.error(at, "'include' needs a file name");
+    diags.error(DiagnosticCode::IncludeNotFound, at, "'include' needs a file name");
     return std::nullopt;
   }
   // Relative to the including file, as C's #include "..." and glslc's are.
@@ -48,27 +48,27 @@ std::optional<std::size_t> Includes::open(std::string_view path, Span at, std::s
   chain.insert(chain.end(), open_.begin(), open_.end());
   for (std::size_t i : chain)
     if (same_file(i)) {
-      diags.error(at, fmt::format("'{}' includes itself (an include cycle)", target.string()));
+      diags.error(DiagnosticCode::IncludeCycle, at, fmt::format("'{}' includes itself (an include cycle)", target.string()));
       for (auto it = chain.rbegin(); it != chain.rend(); ++it)
         if (auto where = sources_.included_at(*it)) diags.note(*where, fmt::format("'{}' was included here", sources_.file(*it).path()));
       return std::nullopt;
     }
   if (static_cast<int>(open_.size()) >= kMaxIncludeDepth) {
-    diags.error(at, fmt::format("includes nest more than {} deep", kMaxIncludeDepth));
+    diags.error(DiagnosticCode::IncludeTooDeep, at, fmt::format("includes nest more than {} deep", kMaxIncludeDepth));
     return std::nullopt;
   }
   if (fs::is_directory(target, ec)) {
-    diags.error(at, fmt::format("'{}' is a directory, not a scene file", target.string()));
+    diags.error(DiagnosticCode::IncludeNotFound, at, fmt::format("'{}' is a directory, not a scene file", target.string()));
     return std::nullopt;
   }
   std::ifstream in(target, std::ios::binary);
   if (!in) {
-    diags.error(at, fmt::format("cannot open included file '{}'", target.string()));
+    diags.error(DiagnosticCode::IncludeNotFound, at, fmt::format("cannot open included file '{}'", target.string()));
     return std::nullopt;
   }
   std::string text = read_at_most(in, max_bytes_);
   if (text.size() > max_bytes_) {
-    diags.error(at, fmt::format("'{}' is larger than {} MiB, the limit for a scene file", target.string(), max_bytes_ >> 20));
+    diags.error(DiagnosticCode::IncludeTooLarge, at, fmt::format("'{}' is larger than {} MiB, the limit for a scene file", target.string(), max_bytes_ >> 20));
     return std::nullopt;
   }
   std::size_t index = sources_.add(SourceFile(target.string(), std::move(text)), at);

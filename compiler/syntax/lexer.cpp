@@ -88,7 +88,7 @@ class Lexer {
       else if (*code < 0x80 && std::isprint(static_cast<int>(*code))) message = fmt::format("unexpected character '{}'", sequence);
       else if (*code < 0x80) message = fmt::format("unexpected control character U+{:04X}", static_cast<std::uint32_t>(*code));
       else message = fmt::format("unexpected character '{}' (U+{:04X}); names and numbers are ASCII", sequence, static_cast<std::uint32_t>(*code));
-      diags_.error(span(begin, pos_), message);
+      diags_.error(DiagnosticCode::UnexpectedCharacter, span(begin, pos_), message);
     }
   }
 
@@ -125,7 +125,7 @@ class Lexer {
     std::size_t begin = pos_++;
     while (pos_ < src_.size() && src_[pos_] != '"' && src_[pos_] != '\n') ++pos_;
     if (pos_ >= src_.size() || src_[pos_] != '"') {
-      diags_.error(span(begin, pos_), "this string is never closed (a '\"' before the end of the line)");
+      diags_.error(DiagnosticCode::UnterminatedString, span(begin, pos_), "this string is never closed (a '\"' before the end of the line)");
       emit(TokenKind::String, begin, pos_).invalid = true;
       return;
     }
@@ -158,13 +158,13 @@ class Lexer {
     std::size_t end = pos_;
     while (pos_ < src_.size() && (is_ident_char(src_[pos_]) || src_[pos_] == '.')) ++pos_;
     if (pos_ != end) {
-      diags_.error(span(begin, pos_), fmt::format("invalid number '{}'", src_.substr(begin, pos_ - begin)));
+      diags_.error(DiagnosticCode::InvalidNumber, span(begin, pos_), fmt::format("invalid number '{}'", src_.substr(begin, pos_ - begin)));
       emit(TokenKind::Number, begin, pos_).invalid = true;
       return;
     }
     std::string_view text = src_.substr(begin, end - begin);
     if (text == "." || text == "-." || text == "+.") {
-      diags_.error(span(begin, end), fmt::format("invalid number '{}'", text));
+      diags_.error(DiagnosticCode::InvalidNumber, span(begin, end), fmt::format("invalid number '{}'", text));
       emit(TokenKind::Number, begin, end).invalid = true;
       return;
     }
@@ -175,13 +175,13 @@ class Lexer {
       // from_chars reports underflow as out of range too; a tiny value is still a value.
       bool underflow = ec == std::errc::result_out_of_range && std::strtod(std::string(text).c_str(), nullptr) == 0.0;
       if (!underflow) {
-        diags_.error(span(begin, end), fmt::format("number '{}' is out of range", text));
+        diags_.error(DiagnosticCode::NumberOutOfRange, span(begin, end), fmt::format("number '{}' is out of range", text));
         emit(TokenKind::Number, begin, end).invalid = true;
         return;
       }
       value = 0.0;
     } else if (ec != std::errc() || ptr != text.data() + text.size()) {
-      diags_.error(span(begin, end), fmt::format("invalid number '{}'", text));
+      diags_.error(DiagnosticCode::InvalidNumber, span(begin, end), fmt::format("invalid number '{}'", text));
       emit(TokenKind::Number, begin, end).invalid = true;
       return;
     }

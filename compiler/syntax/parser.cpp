@@ -35,7 +35,7 @@ class Parser {
       skip_separators();
       if (at(TokenKind::EndOfFile)) break;
       if (at(TokenKind::RBrace)) {
-        diags_.error(peek().span, "unmatched '}'");
+        diags_.error(DiagnosticCode::UnmatchedCloseBrace, peek().span, "unmatched '}'");
         ++pos_;
         continue;
       }
@@ -57,7 +57,7 @@ class Parser {
   // item = block | property
   void item(std::vector<ast::Property>& properties, std::vector<ast::Block>& blocks) {
     if (at_include() || at_let() || at_shape()) {
-      diags_.error(peek().span, fmt::format("'{}' is allowed only at the top level of a file, outside every block", peek().text));
+      diags_.error(DiagnosticCode::NotAtTopLevel, peek().span, fmt::format("'{}' is allowed only at the top level of a file, outside every block", peek().text));
       if (at_shape()) {
         while (!at(TokenKind::LBrace) && !at(TokenKind::EndOfFile)) ++pos_;
         if (at(TokenKind::LBrace)) ++pos_, skip_to_closing_brace();
@@ -67,7 +67,7 @@ class Parser {
       return;
     }
     if (!at(TokenKind::Identifier)) {
-      diags_.error(peek().span, fmt::format("expected a name, found {}", describe(peek())));
+      diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected a name, found {}", describe(peek())));
       recover_line();
       return;
     }
@@ -91,7 +91,7 @@ class Parser {
       b.combine_span = peek().span;
       ++pos_;
       if (!at(TokenKind::Identifier)) {
-        diags_.error(peek().span, fmt::format("expected an object after '{}', found {}", ast::combine_keyword(*c), describe(peek())));
+        diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected an object after '{}', found {}", ast::combine_keyword(*c), describe(peek())));
         recover_line();
         return std::nullopt;
       }
@@ -105,7 +105,7 @@ class Parser {
       ++pos_;
     }
     if (!at(TokenKind::LBrace)) {
-      diags_.error(peek().span, fmt::format("expected '{{' after '{}', found {}", b.keyword, describe(peek())));
+      diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected '{{' after '{}', found {}", b.keyword, describe(peek())));
       recover_line();
       return std::nullopt;
     }
@@ -120,7 +120,7 @@ class Parser {
     // Deeper nesting is refused here, so no later stage (each recursive over
     // the tree) can run out of stack; the rest of the block is skipped.
     if (depth_ == kMaxNesting) {
-      diags_.error(b.keyword_span, fmt::format("blocks nest more than {} deep", kMaxNesting));
+      diags_.error(DiagnosticCode::NestingTooDeep, b.keyword_span, fmt::format("blocks nest more than {} deep", kMaxNesting));
       skip_to_closing_brace();
       b.refused = true;
       return;
@@ -138,7 +138,7 @@ class Parser {
         return;
       }
       if (at(TokenKind::EndOfFile)) {
-        diags_.error(open, fmt::format("'{{' of '{}' is never closed", b.keyword));
+        diags_.error(DiagnosticCode::UnclosedBlock, open, fmt::format("'{{' of '{}' is never closed", b.keyword));
         b.span = Span::cover(start, open);
         return;
       }
@@ -154,7 +154,7 @@ class Parser {
     expect_line_end("the include");
     if (path.invalid) return;
     if (!includes_) {
-      diags_.error(at_span, "'include' is not available here (the scene was compiled as a single file)");
+      diags_.error(DiagnosticCode::IncludeUnavailable, at_span, "'include' is not available here (the scene was compiled as a single file)");
       return;
     }
     std::string_view name = path.text.substr(1, path.text.size() - 2);
@@ -175,7 +175,7 @@ class Parser {
     l.values = values();
     l.span = l.values.empty() ? Span::cover(start, l.name_span) : Span::cover(start, l.values.back().span);
     if (l.values.empty() && at_value_end())
-      diags_.error(l.name_span, fmt::format("'let {} =' needs a value, e.g. 'let {} = 2'", l.name, l.name));
+      diags_.error(DiagnosticCode::MissingValue, l.name_span, fmt::format("'let {} =' needs a value, e.g. 'let {} = 2'", l.name, l.name));
     expect_line_end(fmt::format("'let {}'", l.name));
     return l;
   }
@@ -191,7 +191,7 @@ class Parser {
       ++pos_;
       while (!at(TokenKind::RParen)) {
         if (!at(TokenKind::Identifier)) {
-          diags_.error(peek().span, fmt::format("expected an argument name in shape '{}', found {}", sh.name, describe(peek())));
+          diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected an argument name in shape '{}', found {}", sh.name, describe(peek())));
           break;
         }
         ast::ShapeArgument a;
@@ -202,12 +202,12 @@ class Parser {
           ++pos_;
           a.default_values = values();
           if (a.default_values.empty())
-            diags_.error(peek().span, fmt::format("expected a default value for '{}', found {}", a.name, describe(peek())));
+            diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected a default value for '{}', found {}", a.name, describe(peek())));
         }
         sh.arguments.push_back(std::move(a));
         if (at(TokenKind::Comma)) ++pos_;
         else if (!at(TokenKind::RParen)) {
-          diags_.error(peek().span, fmt::format("expected ',' or ')' in the arguments of shape '{}', found {}", sh.name, describe(peek())));
+          diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected ',' or ')' in the arguments of shape '{}', found {}", sh.name, describe(peek())));
           break;
         }
       }
@@ -215,7 +215,7 @@ class Parser {
       if (at(TokenKind::RParen)) ++pos_;
     }
     if (!at(TokenKind::LBrace)) {
-      diags_.error(peek().span, fmt::format("expected '{{' after shape '{}', found {}", sh.name, describe(peek())));
+      diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected '{{' after shape '{}', found {}", sh.name, describe(peek())));
       recover_line();
       return;
     }
@@ -244,10 +244,10 @@ class Parser {
   }
   void expect_line_end(const std::string& what) {
     if (at(TokenKind::LBrace)) {
-      diags_.error(peek().span, fmt::format("unexpected '{{' after the values of {}", what));
+      diags_.error(DiagnosticCode::ExpectedLineEnd, peek().span, fmt::format("unexpected '{{' after the values of {}", what));
       recover_line();
     } else if (!at_value_end()) {
-      diags_.error(peek().span, fmt::format("expected end of line after {}, found {}", what, describe(peek())));
+      diags_.error(DiagnosticCode::ExpectedLineEnd, peek().span, fmt::format("expected end of line after {}, found {}", what, describe(peek())));
       recover_line();
     }
   }
@@ -291,7 +291,7 @@ class Parser {
 
   bool one_more_operator() {
     if (++operators_ <= kMaxExpressionOperators) return true;
-    diags_.error(peek().span, fmt::format("an expression has more than {} operators", kMaxExpressionOperators));
+    diags_.error(DiagnosticCode::TooManyOperators, peek().span, fmt::format("an expression has more than {} operators", kMaxExpressionOperators));
     return false;
   }
 
@@ -357,7 +357,7 @@ class Parser {
 
   bool deep_enough(int depth) {
     if (depth < kMaxExpressionDepth) return true;
-    diags_.error(peek().span, fmt::format("an expression nests more than {} deep", kMaxExpressionDepth));
+    diags_.error(DiagnosticCode::NestingTooDeep, peek().span, fmt::format("an expression nests more than {} deep", kMaxExpressionDepth));
     return false;
   }
 
@@ -389,7 +389,7 @@ class Parser {
         if (at(TokenKind::Comma)) {
           ++pos_;
         } else if (!at(TokenKind::RParen)) {
-          diags_.error(peek().span, fmt::format("expected ',' or ')' in the call of '{}', found {}", e.name, describe(peek())));
+          diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected ',' or ')' in the call of '{}', found {}", e.name, describe(peek())));
           return std::nullopt;
         }
       }
@@ -403,7 +403,7 @@ class Parser {
       std::vector<ast::Expr> items;
       while (!at(TokenKind::RParen)) {
         if (!at_value_start()) {
-          diags_.error(peek().span, fmt::format("expected a value or ')', found {}", describe(peek())));
+          diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected a value or ')', found {}", describe(peek())));
           diags_.note(open, "to match this '('");
           return std::nullopt;
         }
@@ -419,7 +419,7 @@ class Parser {
         return std::move(items[0]);
       }
       if (items.size() != 3) {
-        diags_.error(whole, fmt::format("parentheses hold one value or a vector of three (x y z), not {}", items.size()));
+        diags_.error(DiagnosticCode::WrongValueCount, whole, fmt::format("parentheses hold one value or a vector of three (x y z), not {}", items.size()));
         return std::nullopt;
       }
       e.kind = ast::Expr::Kind::Vector;
@@ -427,7 +427,7 @@ class Parser {
       e.args = std::move(items);
       return e;
     }
-    diags_.error(peek().span, fmt::format("expected a value, found {}", describe(peek())));
+    diags_.error(DiagnosticCode::UnexpectedToken, peek().span, fmt::format("expected a value, found {}", describe(peek())));
     return std::nullopt;
   }
 

@@ -4,6 +4,7 @@ add_executable(compiler_tests
   lower_test.cpp
   view_checks_test.cpp
   diagnostics_test.cpp
+  diagnostic_codes_test.cpp
   ir_test.cpp
   passes_test.cpp
   codegen_test.cpp

@@ -1,6 +1,7 @@
 #include "backend/interpreter/interpreter_shader.h"
 
 #include <map>
+#include <tuple>
 #include <mutex>
 #include <utility>
 
@@ -32,13 +33,13 @@ std::string interpreter_glsl(bool instrumented) {
   return out;
 }
 
-InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented) {
+InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented, backend::TargetEnv env) {
   static std::mutex mutex;
-  static std::map<std::pair<bool, bool>, backend::SpirvResult> cache;  // std::map: references stay valid
+  static std::map<std::tuple<bool, bool, backend::TargetEnv>, backend::SpirvResult> cache;  // std::map: references stay valid
   std::lock_guard lock(mutex);
-  auto key = std::make_pair(optimize, instrumented);
+  auto key = std::make_tuple(optimize, instrumented, env);
   if (auto it = cache.find(key); it != cache.end()) return {it->second, true};
-  auto [it, inserted] = cache.emplace(key, backend::glsl_to_spirv(interpreter_glsl(instrumented), {optimize}));
+  auto [it, inserted] = cache.emplace(key, backend::glsl_to_spirv(interpreter_glsl(instrumented), {optimize, env}));
   return {it->second, false};
 }
 

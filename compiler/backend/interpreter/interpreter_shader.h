@@ -20,6 +20,7 @@ struct InterpreterSpirv {
 
 // Compiled on first use for each combination of the flags and kept for the
 // process, so that only the first scene pays for glslang. Thread-safe.
-InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented);
+InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented = false,
+                                   backend::TargetEnv env = backend::kDefaultTargetEnv);
 
 }  // namespace sdfc::interp

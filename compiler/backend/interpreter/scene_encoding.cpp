@@ -89,7 +89,7 @@ class ProgramEncoder {
   }
 
   void fail(ir::NodeId at, std::string message) {
-    diags_.error(m_.origin(at), std::move(message));
+    diags_.error(DiagnosticCode::InterpreterLimit, m_.origin(at), std::move(message));
     failed_ = true;
   }
 

@@ -1,0 +1,168 @@
+#include "driver/reflection.h"
+
+#include <cmath>
+#include <cstddef>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "analysis/bounds.h"
+#include "driver/scene_sidecar.h"
+#include "interface.h"
+#include "ir/render_quality.h"
+
+namespace sdfc {
+
+namespace {
+
+using nlohmann::json;
+using PushConstants = iface::PushConstants;
+
+json vec3(const ir::Vec3& v) { return json::array({v.x, v.y, v.z}); }
+ir::Vec3 plus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+
+json member(std::string_view name, std::size_t offset, std::string_view type, std::size_t bytes, std::string_view meaning) {
+  return {{"name", name}, {"offset", offset}, {"type", type}, {"bytes", bytes}, {"meaning", meaning}};
+}
+
+// The push-constant block, member by member, with offsets from the C++ view
+// of interface.h (the block the shader declares from the same file).
+json push_constants() {
+  json members = json::array({
+      member("width", offsetof(PushConstants, width), "uint", sizeof(std::uint32_t), "image width in pixels"),
+      member("height", offsetof(PushConstants, height), "uint", sizeof(std::uint32_t), "image height in pixels"),
+      member("view_mode", offsetof(PushConstants, view_mode), "uint", sizeof(std::uint32_t), "what rgb holds: see view_modes"),
+      member("live_tan_half_fov", offsetof(PushConstants, live_tan_half_fov), "float", sizeof(float),
+             "> 0: live_right/up/forward replace the scene's camera (tan of half the vertical field of view); 0: the scene's own"),
+      member("params", offsetof(PushConstants, params), "float[16]", sizeof(float) * iface::kMaxParameters,
+             "the live parameters' values, by slot (see parameters)"),
+      member("live_right", offsetof(PushConstants, live_right), "vec4", sizeof(iface::vec4),
+             "live camera: unit screen-right in xyz, the position's x in w (shader coordinates: world minus world_origin)"),
+      member("live_up", offsetof(PushConstants, live_up), "vec4", sizeof(iface::vec4), "live camera: unit screen-up; the position's y in w"),
+      member("live_forward", offsetof(PushConstants, live_forward), "vec4", sizeof(iface::vec4),
+             "live camera: unit forward; the position's z in w"),
+  });
+  return {{"bytes", sizeof(PushConstants)}, {"members", std::move(members)}};
+}
+
+json output_binding() {
+  return {{"set", 0},
+          {"binding", iface::kOutputBinding},
+          {"name", "out_image"},
+          {"type", "storage_buffer"},
+          {"access", "read_write"},
+          {"header_words", iface::kOutputHeaderWords},
+          {"header", json::array({{{"word", iface::kStatPrimaryExhausted}, {"meaning", "primary rays that ran out of march steps"}},
+                                  {{"word", iface::kStatShadowExhausted}, {"meaning", "shadow rays that ran out of march steps"}}})},
+          {"header_zeroed_by_host", true},
+          {"pixels_offset", iface::kOutputHeaderWords * sizeof(std::uint32_t)},
+          {"pixel_stride", sizeof(iface::vec4)},
+          {"pixel_format", "vec4: rgb = linear colour, w = hit distance t (-1: the ray hit nothing)"},
+          {"pixel_order", "row-major, top row first"},
+          {"bytes_for_image", "pixels_offset + pixel_stride * width * height"}};
+}
+
+json scene_binding(const CompileOutput& out, const ReflectionFiles& files) {
+  json b = {{"set", 0},
+            {"binding", iface::kSceneBinding},
+            {"name", "scene"},
+            {"type", "storage_buffer"},
+            {"access", "read_only"},
+            {"bytes", out.scene_buffer.size()},
+            {"contents", "the bytes of the sidecar file after its header"}};
+  if (!files.sidecar.empty()) b["file"] = files.sidecar;
+  b["file_offset"] = kSidecarHeaderBytes;
+  return b;
+}
+
+json parameters(const ir::Module& m) {
+  json list = json::array();
+  for (std::size_t slot = 0; slot < m.parameters.size(); ++slot) {
+    const ir::Parameter& p = m.parameters[slot];
+    list.push_back({{"name", p.name},
+                    {"slot", slot},
+                    {"offset", offsetof(PushConstants, params) + slot * sizeof(float)},
+                    {"default", p.value},
+                    {"min", p.min},
+                    {"max", p.max}});
+  }
+  return list;
+}
+
+json materials(const ir::Module& m) {
+  json list = json::array();
+  for (std::size_t i = 0; i < m.materials.size(); ++i) {
+    const ir::Material& mat = m.materials[i];
+    list.push_back({{"index", i}, {"name", mat.name}, {"diffuse", vec3(mat.diffuse)}, {"specular", mat.specular},
+                    {"shininess", mat.shininess}});
+  }
+  return list;
+}
+
+// In world coordinates, as the scene file wrote them.
+json bounds(const ir::Module& m) {
+  json b = {{"bounded", false}};
+  if (!m.root.valid()) return b;
+  std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
+  const analysis::BoundingSphere& root = spheres[m.root.index];
+  if (!root.bounded()) return b;
+  ir::Vec3 c = plus(root.center, m.world_origin);
+  return {{"bounded", true}, {"center", vec3(c)}, {"radius", root.radius},
+          {"box_min", vec3({c.x - root.radius, c.y - root.radius, c.z - root.radius})},
+          {"box_max", vec3({c.x + root.radius, c.y + root.radius, c.z + root.radius})}};
+}
+
+json view_modes() {
+  return json::array({{{"value", iface::kViewShaded}, {"name", "shaded"}},
+                      {{"value", iface::kViewDistance}, {"name", "distance"}},
+                      {{"value", iface::kViewExhausted}, {"name", "exhausted"}},
+                      {{"value", iface::kViewNormal}, {"name", "normal"}},
+                      {{"value", iface::kViewSteps}, {"name", "steps"}},
+                      {{"value", iface::kViewEvaluations}, {"name", "evaluations"}}});
+}
+
+}  // namespace
+
+std::string reflection_json(const CompileOutput& out, const CompileOptions& options, const ReflectionFiles& files) {
+  const ir::Module& m = *out.module;
+  json bindings = json::array({output_binding()});
+  if (!out.scene_buffer.empty()) bindings.push_back(scene_binding(out, files));
+  const ir::RenderSettings& s = m.settings;
+  json doc = {
+      {"version", kReflectionVersion},
+      {"generator", "sdfc 0.1.0"},
+      {"shader", {{"file", files.shader},
+                  {"stage", "compute"},
+                  {"entry_point", "main"},
+                  {"backend", options.backend == Backend::Interpret ? "interpret" : "specialized"},
+                  {"target_env", backend::name_of(options.target_env)},
+                  {"spirv_version", fmt::format("{}.{}", backend::spirv_version(options.target_env) >> 16,
+                                                (backend::spirv_version(options.target_env) >> 8) & 0xff)},
+                  {"bytes", out.spirv.size() * sizeof(std::uint32_t)},
+                  {"needs_shader_float16", s.precision == ir::Precision::Fp16}}},
+      {"workgroup_size", json::array({iface::kWorkgroupSizeX, iface::kWorkgroupSizeY, 1})},
+      {"dispatch", "ceil(width / workgroup_size[0]) x ceil(height / workgroup_size[1]) x 1"},
+      {"bindings", std::move(bindings)},
+      {"push_constants", push_constants()},
+      {"view_modes", view_modes()},
+      {"parameters", parameters(m)},
+      {"materials", materials(m)},
+      {"camera", {{"position", vec3(plus(m.camera.position, m.world_origin))},
+                  {"target", vec3(plus(m.camera.target, m.world_origin))},
+                  {"up", vec3(m.camera.up)},
+                  {"fov_degrees", m.camera.fov_degrees}}},
+      {"world_origin", vec3(m.world_origin)},
+      {"bounds", bounds(m)},
+      {"render", {{"quality", ir::name_of(s.quality)},
+                  {"max_steps", s.max_steps},
+                  {"epsilon", s.epsilon},
+                  {"max_distance", s.max_distance},
+                  {"normals", ir::name_of(s.normals)},
+                  {"precision", ir::name_of(s.precision)},
+                  {"shadows", ir::name_of(s.shadows)},
+                  {"background", vec3(s.background)}}},
+  };
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace sdfc

@@ -1,0 +1,25 @@
+// Reflection: everything a host needs to dispatch a compiled scene with its
+// own Vulkan code and none of sdfc's headers, as JSON (schemas/reflection.schema.json):
+// the bindings and their layouts, the workgroup size, the push constants with
+// offsets, every live parameter with its slot and range, the materials, the
+// camera and the scene's bounds. Derived from shaders/interface.h and the
+// compiled module, the sources the shader itself was made from.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "driver/compile.h"
+
+namespace sdfc {
+
+inline constexpr int kReflectionVersion = 1;
+
+struct ReflectionFiles {
+  std::string shader;   // the .spv's name as written (may be empty: stdout)
+  std::string sidecar;  // its .scene, when the shader reads a scene buffer
+};
+
+// `out` must be a successful compile (out.ok, with its module).
+std::string reflection_json(const CompileOutput& out, const CompileOptions& options, const ReflectionFiles& files);
+
+}  // namespace sdfc
