@@ -55,6 +55,7 @@ add_subdirectory(reference)
 add_subdirectory(runtime)
 add_subdirectory(accuracy)
 add_subdirectory(viewer)
+include(cmake/Install.cmake)
 
 if(SDFC_BUILD_TESTS)
   enable_testing()

@@ -19,7 +19,7 @@ add_library(sdfc_ir STATIC
   analysis/lipschitz.cpp
   analysis/representable.cpp
 )
-target_include_directories(sdfc_ir PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(sdfc_ir PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(sdfc_ir PUBLIC fmt::fmt-header-only PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(sdfc_compiler STATIC
@@ -67,7 +67,9 @@ add_library(sdfc_compiler STATIC
   driver/view_checks.cpp
   api/api.cpp
 )
-target_include_directories(sdfc_compiler PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/include")
+# The public API header (<sdfc/sdfc.h>) is installed; the stages' headers are not.
+target_include_directories(sdfc_compiler PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+                                                "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(sdfc_compiler
   PUBLIC sdfc_ir fmt::fmt-header-only sdfc_reference
   PRIVATE Threads::Threads nlohmann_json::nlohmann_json sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

@@ -5,5 +5,5 @@ add_library(sdfc_reference STATIC
   tracer.cpp
   shading.cpp
   analytic.cpp)
-target_include_directories(sdfc_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(sdfc_reference PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(sdfc_reference PUBLIC sdfc_ir PRIVATE Threads::Threads)

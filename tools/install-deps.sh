@@ -11,7 +11,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libglfw3-dev libimgui-dev
   xvfb xauth
-  python3-matplotlib
+  python3-matplotlib python3-jsonschema
   clang libclang-rt-14-dev
 )
 

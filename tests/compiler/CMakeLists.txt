@@ -22,8 +22,9 @@ add_executable(compiler_tests
   scene_sidecar_test.cpp
   spirv_backend_test.cpp
   grid_test.cpp
+  api_test.cpp
   scene_helpers.cpp)
-target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main)
+target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main nlohmann_json::nlohmann_json SPIRV-Tools-static)
 target_compile_definitions(compiler_tests PRIVATE
   SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SDFC_BINARY="$<TARGET_FILE:sdfc>")

@@ -2,10 +2,12 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "scene_helpers.h"
 
@@ -222,6 +224,94 @@ TEST_F(Cli, SelectsAndListsPasses) {
   CliRun all = sdfc(path("s.sdf") + " --emit ir");
   EXPECT_EQ(all.out.find("= transform"), std::string::npos) << all.out;
   EXPECT_EQ(sdfc(path("s.sdf") + " --passes=nope").exit_code, 1);
+}
+
+// glslc's spellings: -E is --emit glsl; -mfmt=c and num are the words as text
+// (the same words as the binary); a bad -mfmt is a usage error (2).
+TEST_F(Cli, SpeaksGlslcsOutputFlags) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  CliRun glsl = sdfc(path("s.sdf") + " --emit glsl");
+  CliRun e = sdfc(path("s.sdf") + " -E");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_EQ(e.out, glsl.out);
+  EXPECT_NE(e.out.find("#version 450"), std::string::npos);
+  ASSERT_EQ(sdfc(path("s.sdf") + " -o " + path("s.spv")).exit_code, 0);
+  const std::string binary = test::read_file(path("s.spv"));
+  for (const char* format : {"c", "num"}) {
+    CliRun r = sdfc(path("s.sdf") + " -mfmt=" + format + " -o -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.front() == '{', std::string(format) == "c") << r.out.substr(0, 40);
+    std::string words;
+    for (std::size_t at = r.out.find("0x"); at != std::string::npos; at = r.out.find("0x", at + 2)) {
+      std::uint32_t w = static_cast<std::uint32_t>(std::stoul(r.out.substr(at, 10), nullptr, 16));
+      words.append(reinterpret_cast<const char*>(&w), 4);
+    }
+    EXPECT_EQ(words, binary) << format;
+  }
+  CliRun bad = sdfc(path("s.sdf") + " -mfmt=hex");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("-mfmt=hex"), std::string::npos) << bad.err;
+  EXPECT_EQ(sdfc(path("s.sdf") + " -mfmt=c --emit glsl").exit_code, 2) << "-mfmt formats SPIR-V only";
+}
+
+// --target-env picks the SPIR-V version glslc would: 1.0, 1.3, 1.5, 1.6.
+TEST_F(Cli, TargetEnvSetsTheSpirvVersion) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  const std::pair<const char*, std::uint32_t> envs[] = {
+      {"vulkan1.0", 0x00010000}, {"vulkan1.1", 0x00010300}, {"vulkan1.2", 0x00010500}, {"vulkan1.3", 0x00010600}};
+  for (const auto& [env, version] : envs) {
+    CliRun r = sdfc(path("s.sdf") + " --target-env=" + env + " -o " + path("s.spv"));
+    ASSERT_EQ(r.exit_code, 0) << env << r.err;
+    std::string bytes = test::read_file(path("s.spv"));
+    std::uint32_t word = 0;
+    std::memcpy(&word, bytes.data() + 4, 4);
+    EXPECT_EQ(word, version) << env;
+  }
+  EXPECT_EQ(sdfc(path("s.sdf") + " --target-env=vulkan9").exit_code, 2);
+}
+
+// Reflection: --emit reflection, a .json output name, or --reflection FILE
+// beside the shader (written with it, or not at all).
+TEST_F(Cli, WritesReflectionBesideTheShader) {
+  write("s.sdf", "param r { default 1; min 0.5; max 2 }\nsphere { radius r }\n");
+  CliRun emitted = sdfc(path("s.sdf") + " --emit reflection");
+  ASSERT_EQ(emitted.exit_code, 0) << emitted.err;
+  EXPECT_EQ(nlohmann::json::parse(emitted.out)["parameters"][0]["name"], "r");
+  ASSERT_EQ(sdfc(path("s.sdf") + " -o " + path("s.json")).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(test::read_file(path("s.json")))["version"], 1);
+  CliRun both = sdfc(path("s.sdf") + " -o " + path("s.spv") + " --reflection " + path("s.spv.json"));
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  nlohmann::json doc = nlohmann::json::parse(test::read_file(path("s.spv.json")));
+  EXPECT_EQ(doc["shader"]["file"], path("s.spv"));
+  EXPECT_EQ(doc["shader"]["bytes"], test::read_file(path("s.spv")).size());
+  // An unwritable reflection leaves the old shader in place.
+  CliRun blocked = sdfc(path("s.sdf") + " -o " + path("new.spv") + " --reflection " + path("no/such/dir/s.json"));
+  EXPECT_EQ(blocked.exit_code, 2);
+  EXPECT_FALSE(fs::exists(path("new.spv")));
+}
+
+// --diagnostics-format: JSON or SARIF on stderr, the exit status unchanged;
+// text stays the default. The exit statuses: 0, 1 (the scene's errors), 2
+// (usage, unreadable input).
+TEST_F(Cli, DiagnosticsAsJsonAndSarifWithTheSameExitStatus) {
+  write("bad.sdf", "sphere { radiu 1 }\n");
+  CliRun text = sdfc(path("bad.sdf"));
+  EXPECT_EQ(text.exit_code, 1);
+  EXPECT_NE(text.err.find("bad.sdf:1:10: error:"), std::string::npos) << text.err;
+  CliRun json = sdfc(path("bad.sdf") + " --diagnostics-format=json");
+  EXPECT_EQ(json.exit_code, 1);
+  nlohmann::json doc = nlohmann::json::parse(json.err);
+  ASSERT_EQ(doc["diagnostics"].size(), 1u);
+  EXPECT_EQ(doc["diagnostics"][0]["line"], 1);
+  EXPECT_EQ(doc["diagnostics"][0]["column"], 10);
+  EXPECT_EQ(doc["errors"], 1);
+  CliRun sarif = sdfc(path("bad.sdf") + " --diagnostics-format=sarif");
+  EXPECT_EQ(sarif.exit_code, 1);
+  EXPECT_EQ(nlohmann::json::parse(sarif.err)["runs"][0]["results"][0]["level"], "error");
+  CliRun missing = sdfc(path("missing.sdf") + " --diagnostics-format=json");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(nlohmann::json::parse(missing.err)["diagnostics"][0]["code"], "E701");
+  EXPECT_EQ(sdfc(path("bad.sdf") + " --diagnostics-format=xml").exit_code, 2);
 }
 
 }  // namespace

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# examples/consumer as its users build it: sdfc installed into a fresh prefix,
+# the consumer configured against that prefix alone, built, and run on the
+# Vulkan device (lavapipe here). Then the build's dependencies: touching the
+# scene's include rebuilds that scene's outputs and nothing else, and a second
+# build does nothing. Usage: tools/test-consumer.sh BUILD_DIR [WORK_DIR]
+set -euo pipefail
+build=$(cd "$1" && pwd)
+source_dir=$(cd "$(dirname "$0")/.." && pwd)
+work=${2:-$(mktemp -d)}
+mkdir -p "$work"
+rm -rf "$work/prefix" "$work/consumer" "$work/consumer-src"
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+test -x "$work/prefix/bin/sdfc" && test -f "$work/prefix/include/sdfc/sdfc.h" && test -f "$work/prefix/lib/cmake/sdfc/sdfcConfig.cmake"
+# A copy of the sources, so that touching its scenes leaves the repository alone.
+cp -r "$source_dir/examples/consumer" "$work/consumer-src"
+cmake -S "$work/consumer-src" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
+cmake --build "$work/consumer" > "$work/build.log"
+(cd "$work/consumer" && ./render_scenes && ./compile_at_runtime)
+test -s "$work/consumer/lantern.ppm" && test -s "$work/consumer/ring.ppm"
+
+# Nothing to do on a second build; the include touched: both scenes' outputs (they include it).
+if ninja -C "$work/consumer" -n | grep -q "sdfc "; then echo "FAIL: a second build recompiles a scene"; exit 1; fi
+sleep 1
+touch "$work/consumer-src/scenes/lib/palette.sdf"
+rebuilt=$(ninja -C "$work/consumer" -n | grep -c "sdfc " || true)
+[ "$rebuilt" -ge 3 ] || { echo "FAIL: touching the include rebuilt $rebuilt scene outputs, not 3"; exit 1; }
+cmake --build "$work/consumer" > /dev/null
+sleep 1
+touch "$work/consumer-src/scenes/ring.sdf"
+only_ring=$(ninja -C "$work/consumer" -n | grep "sdfc " || true)
+if echo "$only_ring" | grep -q lantern || ! echo "$only_ring" | grep -q ring; then
+  echo "FAIL: touching ring.sdf rebuilt: $only_ring"; exit 1
+fi
+echo "consumer: built from $work/prefix, rendered, and rebuilt only what changed"
