@@ -2,7 +2,6 @@
 # size over a fixed set of generated scenes (see README.md).
 add_executable(sdfc-bench
   bench_main.cpp
-  plot.cpp
   results.cpp
   targets.cpp
   scenes.cpp
@@ -17,9 +16,12 @@ target_link_libraries(sdfc-bench PRIVATE
 if(SDFC_BUILD_TESTS)
   # End to end on lavapipe with the validation layer: two small scenes, tiny
   # images, so the benchmark keeps working as the compiler changes.
+  # Then its plot, drawn by matplotlib from results.json.
   add_test(NAME bench_smoke
-           COMMAND sdfc-bench --quick --validation --device cpu --scenes seed,grid16 --sizes 64x48
-                   --out "${CMAKE_CURRENT_BINARY_DIR}/smoke")
+           COMMAND sh -c "$<TARGET_FILE:sdfc-bench> --quick --validation --device cpu --scenes seed,grid16 --sizes 64x48 \
+--out '${CMAKE_CURRENT_BINARY_DIR}/smoke' && rm -f '${CMAKE_CURRENT_BINARY_DIR}/smoke/gpu_time_vs_primitives.png' && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/bench/plot-bench.py' '${CMAKE_CURRENT_BINARY_DIR}/smoke/results.json' && \
+test -s '${CMAKE_CURRENT_BINARY_DIR}/smoke/gpu_time_vs_primitives.png'")
 endif()
 
 if(SDFC_BUILD_TESTS)

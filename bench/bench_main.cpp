@@ -29,7 +29,6 @@
 #include "image_output.h"
 #include "lists.h"
 #include "interface.h"
-#include "plot.h"
 #include "renderer.h"
 #include "results.h"
 #include "scenes.h"
@@ -133,19 +132,19 @@ std::string write_file(const fs::path& path, std::string_view text) {
 }
 
 // Per stage, the median over the repetitions.
-sdfc::CompileTimings median_timings(const std::vector<sdfc::CompileTimings>& runs) {
-  auto median_of = [&](double sdfc::CompileTimings::*member) {
+sdfc::api::Timings median_timings(const std::vector<sdfc::api::Timings>& runs) {
+  auto median_of = [&](double sdfc::api::Timings::*member) {
     std::vector<double> values;
     for (const auto& t : runs) values.push_back(t.*member);
     return rt::quantile(values, 0.5);
   };
-  sdfc::CompileTimings t;
-  t.frontend_ms = median_of(&sdfc::CompileTimings::frontend_ms);
-  t.passes_ms = median_of(&sdfc::CompileTimings::passes_ms);
-  t.codegen_ms = median_of(&sdfc::CompileTimings::codegen_ms);
-  t.glslang_ms = median_of(&sdfc::CompileTimings::glslang_ms);
-  t.spirv_opt_ms = median_of(&sdfc::CompileTimings::spirv_opt_ms);
-  t.spirv_val_ms = median_of(&sdfc::CompileTimings::spirv_val_ms);
+  sdfc::api::Timings t;
+  t.frontend_ms = median_of(&sdfc::api::Timings::frontend_ms);
+  t.passes_ms = median_of(&sdfc::api::Timings::passes_ms);
+  t.codegen_ms = median_of(&sdfc::api::Timings::codegen_ms);
+  t.glslang_ms = median_of(&sdfc::api::Timings::glslang_ms);
+  t.spirv_opt_ms = median_of(&sdfc::api::Timings::spirv_opt_ms);
+  t.spirv_val_ms = median_of(&sdfc::api::Timings::spirv_val_ms);
   return t;
 }
 
@@ -207,7 +206,7 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
 
   progress(fmt::format("{}: compiling", tag));
   std::optional<bench::PreparedShader> shader;
-  std::vector<sdfc::CompileTimings> timings;
+  std::vector<sdfc::api::Timings> timings;
   double compile_ms = 0;
   // Up to --compile-reps compiles, but no more once they took kCompileBudgetMs
   // together: the largest scenes take tens of seconds each at -O.
@@ -226,8 +225,8 @@ void measure(Run& run, const bench::Scene& scene, const bench::Variant& variant,
   if (!timings.empty())
     progress(fmt::format("{}: compiled in {:.1f} ms (median of {})", tag, base.compile->total_ms(), timings.size()));
   base.spirv_bytes = shader->spirv.size() * sizeof(std::uint32_t);
-  base.grid_build_ms = shader->grids.build_ms;
-  base.grid_bytes = shader->grids.bytes;
+  base.grid_build_ms = shader->grid_build_ms;
+  base.grid_bytes = shader->grid_bytes;
 
   try {
     std::optional<rt::ComputePipeline> pipeline;
@@ -313,38 +312,12 @@ void warm_up(const rt::VulkanContext& context, const std::vector<bench::Variant>
     }
 }
 
-bench::PlotSpec plot_spec(const bench::RunInfo& info, const std::vector<bench::Result>& results) {
-  bench::PlotSpec spec;
-  spec.title = "GPU time vs primitives (grid scenes)";
-  spec.subtitle = fmt::format("median of {} frames after {}+ warm-up frames (300 ms or more), shaded view - {} ({}) - {}",
-                              info.frames, info.warmup, info.device, info.device_type, info.started_at);
-  spec.x_label = "primitives in the scene (log)";
-  spec.y_label = "GPU time, ms (log)";
-  for (const std::string& size : info.sizes) {
-    bench::PlotPanel panel;
-    panel.title = size;
-    for (const std::string& variant : info.variants) {
-      bench::PlotSeries series;
-      series.name = variant;
-      for (const bench::Result& r : results)
-        if (r.ok && r.grid && r.variant == variant && fmt::format("{}x{}", r.width, r.height) == size)
-          series.points.emplace_back(r.primitives, r.gpu_ms.median);
-      panel.series.push_back(series);
-    }
-    spec.panels.push_back(panel);
-  }
-  return spec;
-}
-
-// results.json, results.csv and (with any grid results) the plot; the problems, if any.
+// results.json and results.csv (bench/plot-bench.py draws the plot from the JSON); the problems, if any.
 std::vector<std::string> write_outputs(const fs::path& out, const bench::RunInfo& info,
                                        const std::vector<bench::Result>& results) {
   std::vector<std::string> problems;
   if (auto m = bench::write_json(out / "results.json", info, results); !m.empty()) problems.push_back(m);
   if (auto m = bench::write_csv(out / "results.csv", results); !m.empty()) problems.push_back(m);
-  if (std::ranges::any_of(results, [](const bench::Result& r) { return r.grid && r.ok; }))
-    if (auto m = bench::write_plot(out / "gpu_time_vs_primitives.png", plot_spec(info, results)); !m.empty())
-      problems.push_back(m);
   return problems;
 }
 
@@ -443,8 +416,8 @@ int run(const Options& options) {
     const std::vector<std::string> problems = write_outputs(options.out, info, state.results);
     for (const std::string& m : problems) fmt::print(stderr, "error: {}\n", m);
     if (!problems.empty()) status = kInputError;
-    fmt::print("\nwrote {0}/results.json, {0}/results.csv, {0}/gpu_time_vs_primitives.png (grid scenes), "
-               "{0}/scenes/*.sdf, {0}/scenes/*.png\n",
+    fmt::print("\nwrote {0}/results.json, {0}/results.csv, {0}/scenes/*.sdf, {0}/scenes/*.png; "
+               "plot: bench/plot-bench.py {0}/results.json\n",
                options.out.string());
   } catch (...) {
     rt::report_validation(context);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace sdfc::bench {
 namespace {
@@ -18,25 +19,8 @@ std::string number(double value, int decimals, std::string_view missing) {
   return fmt::format("{:.{}f}", value, decimals);
 }
 
-std::string json_string(std::string_view text) {
-  std::string s = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': s += "\\\""; break;
-      case '\\': s += "\\\\"; break;
-      case '\n': s += "\\n"; break;
-      case '\t': s += "\\t"; break;
-      case '\r': s += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) s += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
-        else s += c;
-    }
-  }
-  return s + "\"";
-}
-
-// Shortest round-tripping form; null for NaN/Inf (JSON has neither).
-std::string json_number(double value) { return std::isfinite(value) ? fmt::format("{}", value) : "null"; }
+// JSON has no NaN or infinity: those are null.
+nlohmann::ordered_json json_number(double value) { return std::isfinite(value) ? nlohmann::ordered_json(value) : nullptr; }
 
 std::string csv_field(std::string_view text) {
   if (text.find_first_of(",\"\n") == std::string_view::npos) return std::string(text);
@@ -65,7 +49,7 @@ std::string write_text(const std::filesystem::path& path, const std::string& tex
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double stage(const std::optional<CompileTimings>& t, double CompileTimings::*member) {
+double stage(const std::optional<api::Timings>& t, double api::Timings::*member) {
   return t ? (*t).*member : kNaN;
 }
 
@@ -96,71 +80,63 @@ void print_table(std::FILE* out, const std::vector<Result>& results) {
                number(r.gpu_ms.min, 3, "n/a"), number(r.gpu_ms.p90, 3, "n/a"), number(r.evals_per_pixel, 1, "n/a"),
                number(r.bound_tests_per_pixel, 1, "n/a"),
                number(100 * r.hit_fraction, 1, "n/a"), number(100 * r.exhausted_fraction, 2, "n/a"),
-               number(stage(t, &CompileTimings::codegen_ms), 2, "-"),
-               number(stage(t, &CompileTimings::glslang_ms), 2, "-"),
-               number(stage(t, &CompileTimings::spirv_opt_ms), 2, "-"),
-               number(stage(t, &CompileTimings::spirv_val_ms), 2, "-"), number(r.pipeline_ms, 2, "-"),
+               number(stage(t, &api::Timings::codegen_ms), 2, "-"),
+               number(stage(t, &api::Timings::glslang_ms), 2, "-"),
+               number(stage(t, &api::Timings::spirv_opt_ms), 2, "-"),
+               number(stage(t, &api::Timings::spirv_val_ms), 2, "-"), number(r.pipeline_ms, 2, "-"),
                r.spirv_bytes, r.grid_bytes ? number(r.grid_build_ms, 2, "-") : "-",
                r.grid_bytes ? number(r.grid_bytes / 1024.0, 1, "-") : "-");
   }
 }
 
 std::string write_json(const std::filesystem::path& path, const RunInfo& info, const std::vector<Result>& results) {
-  auto string_list = [](const std::vector<std::string>& items) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + json_string(items[i]);
-    return s + "]";
+  using json = nlohmann::ordered_json;  // keys in the order written: the file reads top-down
+  json run = {
+      {"device", info.device},
+      {"device_type", info.device_type},
+      {"staged_output", info.staged_output},
+      {"timestamps", info.timestamps},
+      {"validation", info.validation},
+      {"frames", info.frames},
+      {"warmup_frames", info.warmup},
+      {"compile_repetitions", info.compile_repetitions},
+      {"sizes", info.sizes},
+      {"variants", info.variants},
+      {"warm_up_glslang_first_ms", json_number(info.first_glslang_ms)},
+      {"warm_up_glslang_warm_ms", json_number(info.warm_glslang_ms)},
+      {"started_at", info.started_at},
+      {"evals_per_pixel_view", "shaded (primary ray, normal, shadow rays); march_evals_per_pixel: distance view"},
   };
-  std::string s = "{\n";
-  s += "  \"run\": {\n";
-  s += fmt::format("    \"device\": {},\n", json_string(info.device));
-  s += fmt::format("    \"device_type\": {},\n", json_string(info.device_type));
-  s += fmt::format("    \"staged_output\": {},\n", info.staged_output);
-  s += fmt::format("    \"timestamps\": {},\n", info.timestamps);
-  s += fmt::format("    \"validation\": {},\n", info.validation);
-  s += fmt::format("    \"frames\": {},\n", info.frames);
-  s += fmt::format("    \"warmup_frames\": {},\n", info.warmup);
-  s += fmt::format("    \"compile_repetitions\": {},\n", info.compile_repetitions);
-  s += fmt::format("    \"sizes\": {},\n", string_list(info.sizes));
-  s += fmt::format("    \"variants\": {},\n", string_list(info.variants));
-  s += fmt::format("    \"warm_up_glslang_first_ms\": {},\n", json_number(info.first_glslang_ms));
-  s += fmt::format("    \"warm_up_glslang_warm_ms\": {},\n", json_number(info.warm_glslang_ms));
-  s += fmt::format("    \"started_at\": {},\n", json_string(info.started_at));
-  s += "    \"evals_per_pixel_view\": \"shaded (primary ray, normal, shadow rays); march_evals_per_pixel: distance view\"\n";
-  s += "  },\n  \"results\": [\n";
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const Result& r = results[i];
-    const auto& t = r.compile;
-    s += "    {";
-    s += fmt::format("\"scene\": {}, \"primitives\": {}, \"grid\": {}, \"variant\": {}, \"width\": {}, "
-                     "\"height\": {}, \"ok\": {}",
-                     json_string(r.scene), r.primitives, r.grid, json_string(r.variant), r.width, r.height, r.ok);
-    if (!r.ok) s += fmt::format(", \"error\": {}", json_string(r.error));
-    s += fmt::format(",\n     \"gpu_ms\": {{\"frames\": {}, \"median\": {}, \"min\": {}, \"p90\": {}, \"mean\": {}, "
-                     "\"max\": {}}}",
-                     r.gpu_ms.count, json_number(r.gpu_ms.median), json_number(r.gpu_ms.min),
-                     json_number(r.gpu_ms.p90), json_number(r.gpu_ms.mean), json_number(r.gpu_ms.max));
-    s += fmt::format(",\n     \"evals_per_pixel\": {}, \"march_evals_per_pixel\": {}, \"bound_tests_per_pixel\": {}, "
-                     "\"hit_fraction\": {}, \"non_finite\": {}, \"exhausted_primary_fraction\": {}, "
-                     "\"exhausted_shadow_rays\": {}",
-                     json_number(r.evals_per_pixel), json_number(r.march_evals_per_pixel),
-                     json_number(r.bound_tests_per_pixel), json_number(r.hit_fraction), r.non_finite,
-                     json_number(r.exhausted_fraction), r.exhausted_shadow);
-    if (t)
-      s += fmt::format(",\n     \"compile_ms\": {{\"frontend\": {}, \"passes\": {}, \"codegen\": {}, \"glslang\": {}, "
-                       "\"spirv_opt\": {}, \"spirv_val\": {}, \"total\": {}}}",
-                       json_number(t->frontend_ms), json_number(t->passes_ms), json_number(t->codegen_ms),
-                       json_number(t->glslang_ms), json_number(t->spirv_opt_ms), json_number(t->spirv_val_ms),
-                       json_number(t->total_ms()));
+  json rows = json::array();
+  for (const Result& r : results) {
+    json row = {{"scene", r.scene}, {"primitives", r.primitives}, {"grid", r.grid}, {"variant", r.variant},
+                {"width", r.width}, {"height", r.height},         {"ok", r.ok}};
+    if (!r.ok) row["error"] = r.error;
+    row["gpu_ms"] = {{"frames", r.gpu_ms.count},           {"median", json_number(r.gpu_ms.median)},
+                     {"min", json_number(r.gpu_ms.min)},   {"p90", json_number(r.gpu_ms.p90)},
+                     {"mean", json_number(r.gpu_ms.mean)}, {"max", json_number(r.gpu_ms.max)}};
+    row["evals_per_pixel"] = json_number(r.evals_per_pixel);
+    row["march_evals_per_pixel"] = json_number(r.march_evals_per_pixel);
+    row["bound_tests_per_pixel"] = json_number(r.bound_tests_per_pixel);
+    row["hit_fraction"] = json_number(r.hit_fraction);
+    row["non_finite"] = r.non_finite;
+    row["exhausted_primary_fraction"] = json_number(r.exhausted_fraction);
+    row["exhausted_shadow_rays"] = r.exhausted_shadow;
+    if (const auto& t = r.compile)
+      row["compile_ms"] = {{"frontend", json_number(t->frontend_ms)},   {"passes", json_number(t->passes_ms)},
+                           {"codegen", json_number(t->codegen_ms)},     {"glslang", json_number(t->glslang_ms)},
+                           {"spirv_opt", json_number(t->spirv_opt_ms)}, {"spirv_val", json_number(t->spirv_val_ms)},
+                           {"total", json_number(t->total_ms())}};
     else
-      s += ",\n     \"compile_ms\": null";
-    s += fmt::format(", \"compile_repetitions\": {}, \"pipeline_ms\": {}, \"spirv_bytes\": {}, \"grid_build_ms\": {}, "
-                     "\"grid_bytes\": {}}}",
-                     r.compile_repetitions, json_number(r.pipeline_ms), r.spirv_bytes, json_number(r.grid_build_ms), r.grid_bytes);
-    s += i + 1 < results.size() ? ",\n" : "\n";
+      row["compile_ms"] = nullptr;
+    row["compile_repetitions"] = r.compile_repetitions;
+    row["pipeline_ms"] = json_number(r.pipeline_ms);
+    row["spirv_bytes"] = r.spirv_bytes;
+    row["grid_build_ms"] = json_number(r.grid_build_ms);
+    row["grid_bytes"] = r.grid_bytes;
+    rows.push_back(std::move(row));
   }
-  s += "  ]\n}\n";
-  return write_text(path, s);
+  return write_text(path, json{{"run", std::move(run)}, {"results", std::move(rows)}}.dump(2) + "\n");
 }
 
 std::string write_csv(const std::filesystem::path& path, const std::vector<Result>& results) {
@@ -178,12 +154,12 @@ std::string write_csv(const std::filesystem::path& path, const std::vector<Resul
     s += fmt::format("{},{},{},{},{},", csv_number(r.evals_per_pixel), csv_number(r.march_evals_per_pixel),
                      csv_number(r.bound_tests_per_pixel), csv_number(r.hit_fraction), r.non_finite);
     s += fmt::format("{},{},", csv_number(r.exhausted_fraction), r.exhausted_shadow);
-    s += fmt::format("{},{},{},{},{},{},{},", csv_number(stage(t, &CompileTimings::frontend_ms)),
-                     csv_number(stage(t, &CompileTimings::passes_ms)),
-                     csv_number(stage(t, &CompileTimings::codegen_ms)),
-                     csv_number(stage(t, &CompileTimings::glslang_ms)),
-                     csv_number(stage(t, &CompileTimings::spirv_opt_ms)),
-                     csv_number(stage(t, &CompileTimings::spirv_val_ms)), csv_number(t ? t->total_ms() : kNaN));
+    s += fmt::format("{},{},{},{},{},{},{},", csv_number(stage(t, &api::Timings::frontend_ms)),
+                     csv_number(stage(t, &api::Timings::passes_ms)),
+                     csv_number(stage(t, &api::Timings::codegen_ms)),
+                     csv_number(stage(t, &api::Timings::glslang_ms)),
+                     csv_number(stage(t, &api::Timings::spirv_opt_ms)),
+                     csv_number(stage(t, &api::Timings::spirv_val_ms)), csv_number(t ? t->total_ms() : kNaN));
     s += fmt::format("{},{},{},{},{}\n", r.compile_repetitions, csv_number(r.pipeline_ms), r.spirv_bytes,
                      csv_number(r.grid_build_ms), r.grid_bytes);
   }

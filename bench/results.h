@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "driver/compile.h"
+#include <sdfc/sdfc.h>
 #include "timing_stats.h"
 
 namespace sdfc::bench {
@@ -32,7 +32,7 @@ struct Result {
   double exhausted_fraction = 0;        // primary rays of the read-back frame that ran out of steps
   std::uint32_t exhausted_shadow = 0;   // shadow rays of that frame that ran out of steps
 
-  std::optional<CompileTimings> compile;  // each stage the median over the compile repetitions
+  std::optional<api::Timings> compile;  // each stage the median over the compile repetitions
   int compile_repetitions = 0;
   double pipeline_ms = 0;               // ComputePipeline::creation_ms of the measured pipeline
   std::size_t spirv_bytes = 0;

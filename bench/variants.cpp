@@ -6,25 +6,26 @@ namespace {
 // `backend` Interpret: the generic shader is compiled once per process (and
 // per instrumentation flag), so a scene's compile time is its IR passes and
 // encoding; the first scene also reports the one-time glslang cost.
-Variant compiled(std::string name, bool optimize, Backend backend = Backend::Specialized,
-                 codegen::TableWalk scene_tables = codegen::TableWalk::Preorder,
-                 codegen::GridChoice scene_grids = codegen::GridChoice::Auto) {
+// Every variant compiles through the library API (<sdfc/sdfc.h>), as an embedder would.
+Variant compiled(std::string name, bool optimize, api::Backend backend = api::Backend::Specialized,
+                 api::SceneTables scene_tables = api::SceneTables::Preorder, api::SceneGrids scene_grids = api::SceneGrids::Auto) {
   return Variant{std::move(name),
                  [optimize, backend, scene_tables, scene_grids](const Scene& scene, bool instrumented) -> std::optional<PreparedShader> {
-                   CompileOptions options;
+                   api::Options options;
                    options.optimize = optimize;
                    options.scene_tables = scene_tables;
                    options.scene_grids = scene_grids;
-                   options.instrument_evaluations = instrumented;
+                   options.count_evaluations = instrumented;
                    options.backend = backend;
-                   CompileOutput out = compile_source(scene.name + ".sdf", scene.source, options);
+                   api::Result out = api::compile_source(scene.source, scene.name + ".sdf", options);
                    PreparedShader shader;
                    shader.ok = out.ok;
-                   shader.error = out.ok ? std::string() : out.diagnostics;
+                   shader.error = out.ok ? std::string() : out.diagnostics_text;
                    shader.spirv = std::move(out.spirv);
                    shader.scene_buffer = std::move(out.scene_buffer);
                    shader.timings = out.timings;
-                   shader.grids = std::move(out.grids);
+                   shader.grid_build_ms = out.grid_build_ms;
+                   shader.grid_bytes = out.grid_bytes;
                    return shader;
                  }};
 }
@@ -49,13 +50,13 @@ std::vector<std::string> known_variant_ids() {
 std::optional<Variant> make_variant(const std::string& id) {
   if (id == "O0") return compiled("-O0", false);
   if (id == "O") return compiled("-O", true);
-  if (id == "O-code") return compiled("-O code", true, Backend::Specialized, codegen::TableWalk::Off);
+  if (id == "O-code") return compiled("-O code", true, api::Backend::Specialized, api::SceneTables::Off);
   if (id == "O-nearest")
-    return compiled("-O nearest", true, Backend::Specialized, codegen::TableWalk::NearestFirst, codegen::GridChoice::Off);
-  if (id == "O-table") return compiled("-O table", true, Backend::Specialized, codegen::TableWalk::Preorder, codegen::GridChoice::Off);
-  if (id == "O-grid") return compiled("-O grid", true, Backend::Specialized, codegen::TableWalk::Preorder, codegen::GridChoice::Always);
-  if (id == "interpret") return compiled("interpret", false, Backend::Interpret);
-  if (id == "interpret-O") return compiled("interpret-O", true, Backend::Interpret);
+    return compiled("-O nearest", true, api::Backend::Specialized, api::SceneTables::NearestFirst, api::SceneGrids::Off);
+  if (id == "O-table") return compiled("-O table", true, api::Backend::Specialized, api::SceneTables::Preorder, api::SceneGrids::Off);
+  if (id == "O-grid") return compiled("-O grid", true, api::Backend::Specialized, api::SceneTables::Preorder, api::SceneGrids::Always);
+  if (id == "interpret") return compiled("interpret", false, api::Backend::Interpret);
+  if (id == "interpret-O") return compiled("interpret-O", true, api::Backend::Interpret);
   return std::nullopt;
 }
 

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "driver/compile.h"
+#include <sdfc/sdfc.h>
+
 #include "scenes.h"
 
 namespace sdfc::bench {
@@ -22,8 +23,9 @@ struct PreparedShader {
   std::vector<std::byte> scene_buffer;
   // The compile-time split; nullopt for a variant that compiles nothing per
   // scene (an interpreter compiles its one shader once).
-  std::optional<CompileTimings> timings;
-  codegen::GridSummary grids;  // the scene grids' build time and memory (none: zeros)
+  std::optional<api::Timings> timings;
+  double grid_build_ms = 0;    // the scene grids' build time and memory (none: zeros)
+  std::size_t grid_bytes = 0;
 };
 
 struct Variant {

@@ -40,6 +40,15 @@ codegen::GridChoice to_driver(SceneGrids grids) {
   return codegen::GridChoice::Auto;
 }
 
+codegen::TableWalk to_driver(SceneTables tables) {
+  switch (tables) {
+    case SceneTables::Preorder: return codegen::TableWalk::Preorder;
+    case SceneTables::NearestFirst: return codegen::TableWalk::NearestFirst;
+    case SceneTables::Off: return codegen::TableWalk::Off;
+  }
+  return codegen::TableWalk::Preorder;
+}
+
 Severity to_api(sdfc::Severity s) {
   switch (s) {
     case sdfc::Severity::Error: return Severity::Error;
@@ -64,6 +73,8 @@ std::string driver_options(const Options& in, CompileOptions& out) {
   out.backend = in.backend == Backend::Interpret ? sdfc::Backend::Interpret : sdfc::Backend::Specialized;
   out.target_env = to_driver(in.target_env);
   out.scene_grids = to_driver(in.scene_grids);
+  out.scene_tables = to_driver(in.scene_tables);
+  out.instrument_evaluations = in.count_evaluations;
   out.stop_after_glsl = in.glsl_only;
   out.camera_relative = in.camera_relative;
   out.includes = in.includes;
@@ -92,6 +103,8 @@ Result to_api(CompileOutput&& out, const CompileOptions& options, const Options&
   r.ir = std::move(out.ir_text);
   r.ir_dumps = std::move(out.ir_dumps);
   r.grid_report = std::move(out.grids.report);
+  r.grid_build_ms = out.grids.build_ms;
+  r.grid_bytes = out.grids.bytes;
   r.glsl = std::move(out.glsl);
   r.spirv = std::move(out.spirv);
   r.scene_buffer = std::move(out.scene_buffer);

@@ -32,6 +32,9 @@ enum class Backend {
 enum class TargetEnv { Vulkan1_0, Vulkan1_1, Vulkan1_2, Vulkan1_3 };
 // Large unions as a compile-time grid (README "Scene grids").
 enum class SceneGrids { Auto, Always, Off };
+// How a large union that gets no grid is walked as a scene table; Off keeps
+// every union straight-line code (the benchmark's measurement of the choice).
+enum class SceneTables { Preorder, NearestFirst, Off };
 enum class Severity { Error, Warning, Note };
 
 struct Options {
@@ -50,6 +53,10 @@ struct Options {
   std::vector<std::string> passes;          // only these optimization passes (empty: all)
   std::vector<std::string> print_ir_after;  // pass names, or "all": the IR into Result::ir_dumps
   std::size_t error_limit = 20;             // errors in diagnostics_text (0: all); `diagnostics` has all
+  SceneTables scene_tables = SceneTables::Preorder;
+  // A measurement build: the shader counts primitive evaluations and bounding
+  // tests per pixel and writes (evaluations, tests, 0, t) in place of the colour.
+  bool count_evaluations = false;
   // Names for the reflection's "file" fields: the .spv as the host will load it
   // (its scene buffer's sidecar is this + ".scene").
   std::string shader_file;
@@ -91,6 +98,8 @@ struct Result {
   std::string ir;            // the IR after the passes
   std::string ir_dumps;      // Options::print_ir_after
   std::string grid_report;   // the scene grids' cells, lists and memory ("" when none)
+  double grid_build_ms = 0;  // the time spent building them
+  std::size_t grid_bytes = 0;  // their share of scene_buffer
   Timings timings;
 };
 
