@@ -8,7 +8,7 @@
 #
 # What comes back under $OUT (the tool returns at most 8 files, 2 folders deep):
 #   bench.log                     everything printed (smoke run, progress, the table)
-#   bench/results.json, bench/results.csv, bench/gpu_time_vs_primitives.png
+#   bench/results.json, bench/results.csv (plot them here: bench/plot-bench.py)
 #   bench/scenes.tar              the scenes' .sdf files and PNGs
 set -u
 cd "$(dirname "$0")/.."
