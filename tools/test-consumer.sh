@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # examples/consumer as its users build it: sdfc installed into a fresh prefix,
 # the consumer configured against that prefix alone, built, and run on the
-# Vulkan device (lavapipe here). Then the build's dependencies: touching the
-# scene's include rebuilds that scene's outputs and nothing else, and a second
-# build does nothing. Usage: tools/test-consumer.sh BUILD_DIR [WORK_DIR]
+# Vulkan device (lavapipe here). Then the build's dependencies: a second build
+# does nothing; touching the include rebuilds the scenes that include it,
+# touching one scene only that one, and a new sdfc every scene. Usage: tools/test-consumer.sh BUILD_DIR [WORK_DIR]
 set -euo pipefail
 build=$(cd "$1" && pwd)
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,4 +32,10 @@ only_ring=$(ninja -C "$work/consumer" -n | grep "sdfc " || true)
 if echo "$only_ring" | grep -q lantern || ! echo "$only_ring" | grep -q ring; then
   echo "FAIL: touching ring.sdf rebuilt: $only_ring"; exit 1
 fi
+cmake --build "$work/consumer" > /dev/null
+# A new sdfc recompiles every scene.
+sleep 1
+touch "$work/prefix/bin/sdfc"
+rebuilt=$(ninja -C "$work/consumer" -n | grep -c "sdfc " || true)
+[ "$rebuilt" -ge 3 ] || { echo "FAIL: a new sdfc rebuilt $rebuilt scene outputs, not 3"; exit 1; }
 echo "consumer: built from $work/prefix, rendered, and rebuilt only what changed"
