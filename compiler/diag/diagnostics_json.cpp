@@ -43,15 +43,6 @@ void for_each_with_notes(std::span<const LocatedDiagnostic> all, Fn&& fn) {
   }
 }
 
-const char* sarif_level(Severity s) {
-  switch (s) {
-    case Severity::Error: return "error";
-    case Severity::Warning: return "warning";
-    case Severity::Note: return "note";
-  }
-  return "error";
-}
-
 json sarif_location(const LocatedDiagnostic& d) {
   json physical = {{"artifactLocation", {{"uri", d.file}}}};
   if (d.line > 0)
@@ -85,7 +76,7 @@ std::string diagnostics_sarif(std::span<const LocatedDiagnostic> diagnostics, st
   for_each_with_notes(diagnostics, [&](const LocatedDiagnostic& d, std::span<const LocatedDiagnostic> notes) {
     json result = {{"ruleId", info(d.code).id},
                    {"ruleIndex", static_cast<std::size_t>(d.code)},
-                   {"level", sarif_level(d.severity)},
+                   {"level", severity_name(d.severity)},  // SARIF's levels have the same names
                    {"message", {{"text", d.message}}}};
     if (!d.file.empty()) result["locations"] = json::array({sarif_location(d)});
     json related = json::array();

@@ -30,3 +30,23 @@ target_compile_definitions(compiler_tests PRIVATE
   SDFC_BINARY="$<TARGET_FILE:sdfc>")
 add_dependencies(compiler_tests sdfc)
 gtest_discover_tests(compiler_tests WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# The README's library-API example, cut from the README at configure time,
+# built and run as written: the documented code cannot rot.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/README.md")
+file(READ "${PROJECT_SOURCE_DIR}/README.md" readme)
+string(FIND "${readme}" "**The library API.**" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "README.md: no **The library API.** paragraph")
+endif()
+string(SUBSTRING "${readme}" ${at} -1 readme)
+string(FIND "${readme}" "```cpp\n" at)
+math(EXPR at "${at} + 7")
+string(SUBSTRING "${readme}" ${at} -1 readme)
+string(FIND "${readme}" "```" end)
+string(SUBSTRING "${readme}" 0 ${end} readme_example)
+# CONFIGURE writes only when the text changed (no rebuild on every configure).
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/readme_api_example.cpp" CONTENT "${readme_example}" @ONLY)
+add_executable(readme_api_example "${CMAKE_CURRENT_BINARY_DIR}/readme_api_example.cpp")
+target_link_libraries(readme_api_example PRIVATE sdfc_compiler)
+add_test(NAME readme_api_example_runs COMMAND readme_api_example)

@@ -98,7 +98,9 @@ void expect_reflection_matches_module(const api::Result& r, const std::string& w
   EXPECT_EQ(doc["shader"]["spirv_version"], version) << what;
   EXPECT_EQ(doc["shader"]["bytes"], r.spirv.size() * 4) << what;
   for (const json& b : doc["bindings"])
-    if (b["binding"] == 1) EXPECT_EQ(b["bytes"], r.scene_buffer.size()) << what;
+    if (b["binding"] == 1) {
+      EXPECT_EQ(b["bytes"], r.scene_buffer.size()) << what;
+    }
 }
 
 // A union big enough for a scene grid: the shader then reads binding 1.

@@ -21,26 +21,13 @@ struct CliRun {
   std::string out, err;
 };
 
-class Cli : public ::testing::Test {
+class Cli : public test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sdfc_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
-
   CliRun sdfc(const std::string& args) const {
     std::string cmd = std::string(SDFC_BINARY) + " " + args + " >" + path("stdout") + " 2>" + path("stderr");
     int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_file(path("stdout")), test::read_file(path("stderr"))};
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, CompilesToValidatedSpirv) {

@@ -71,8 +71,12 @@ void expect_classified(const std::vector<Diagnostic>& all, const std::string& wh
   for (const Diagnostic& d : all) {
     EXPECT_NE(d.code, DiagnosticCode::Unclassified) << where << ": " << describe(d);
     const char letter = info(d.code).id[0];
-    if (d.severity == Severity::Error) EXPECT_EQ(letter, 'E') << where << ": " << describe(d);
-    if (d.severity == Severity::Warning) EXPECT_EQ(letter, 'W') << where << ": " << describe(d);
+    if (d.severity == Severity::Error) {
+      EXPECT_EQ(letter, 'E') << where << ": " << describe(d);
+    }
+    if (d.severity == Severity::Warning) {
+      EXPECT_EQ(letter, 'W') << where << ": " << describe(d);
+    }
   }
 }
 
@@ -263,19 +267,7 @@ TEST(DiagnosticCodes, NotesShareTheCodeOfTheirDiagnostic) {
   EXPECT_EQ(all[1].code, DiagnosticCode::DuplicateProperty);
 }
 
-class DiagnosticCodesOfIncludes : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sdfc_codes_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
-  fs::path dir_;
-};
+using DiagnosticCodesOfIncludes = test::ScratchDirTest;
 
 TEST_F(DiagnosticCodesOfIncludes, MissingFileCycleAndNoIncludes) {
   write("scene.sdf", "include \"missing.sdf\"\nsphere { }\n");

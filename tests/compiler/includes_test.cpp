@@ -19,17 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using test::has;
 
-class Includes : public ::testing::Test {
+class Includes : public test::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sdfc_includes_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     fs::create_directories(dir_ / "lib");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
   CompileOutput compile(const std::string& name) const {
     CompileOptions options;
     options.stop_after_glsl = true;
@@ -40,7 +35,6 @@ class Includes : public ::testing::Test {
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  fs::path dir_;
 };
 
 TEST_F(Includes, SharedMaterialsAndShapesFromAnotherFile) {

@@ -145,7 +145,9 @@ TEST(UnionBvh, BuildsEachFirstOperandBeforeItsSecond) {
     if (n.op != ir::Op::Union) continue;
     ++unions;
     const ir::Node& second = bvh.node(n.operands[1]);
-    if (second.op == ir::Op::Union) EXPECT_LT(n.operands[0].index, n.operands[1].index) << "union %" << i;
+    if (second.op == ir::Op::Union) {
+      EXPECT_LT(n.operands[0].index, n.operands[1].index) << "union %" << i;
+    }
   }
   EXPECT_GT(unions, 60);
 }

@@ -1,5 +1,7 @@
 #include "scene_helpers.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -62,5 +64,17 @@ std::vector<std::string> example_names() {
   std::sort(names.begin(), names.end());
   return names;
 }
+
+void ScratchDirTest::SetUp() {
+  dir_ = std::filesystem::temp_directory_path() /
+         ("sdfc_test_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() +
+          "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir_);
+  std::filesystem::create_directories(dir_);
+}
+
+void ScratchDirTest::TearDown() { std::filesystem::remove_all(dir_); }
+
+void ScratchDirTest::write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
 
 }  // namespace sdfc::test

@@ -1,8 +1,11 @@
 // Shared by the compiler tests: scene text → tokens, AST, IR, diagnostics.
 #pragma once
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "diag/diagnostics.h"
 #include "ir/ir.h"
@@ -29,5 +32,16 @@ bool has(const std::string& text, const std::string& what);
 
 std::string read_file(const std::string& path);
 std::vector<std::string> example_names();  // examples/*.sdf stems, sorted
+
+// A fixture with a fresh directory of its own per test (removed after it),
+// for tests that write scenes and run the compiler on files.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const;
+  std::filesystem::path dir_;
+};
 
 }  // namespace sdfc::test
