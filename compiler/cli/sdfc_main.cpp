@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"spirv", "glsl", "ir", "spvasm", "reflection", "scene", "grid"}));
   app.add_flag("-E", preprocess, "write the generated GLSL (the same as --emit glsl), to stdout unless -o");
   app.add_option("--reflection", reflection_file, "also write the reflection JSON to FILE, with the shader (one commit of both)");
-  app.add_option("--target-env", target_env, "the Vulkan version the SPIR-V is for (SPIR-V 1.0, 1.3, 1.5, 1.6)")
+  app.add_option("--target-env", target_env, "the Vulkan version the SPIR-V is for (SPIR-V 1.0, 1.3, 1.5, 1.6; 'vulkan' is 1.0, as in glslc)")
       ->check(CLI::IsMember({"vulkan", "vulkan1.0", "vulkan1.1", "vulkan1.2", "vulkan1.3"}))
       ->capture_default_str();
   app.add_option("--diagnostics-format", diagnostics_format,
@@ -129,7 +129,8 @@ int main(int argc, char** argv) {
   options.camera_relative = !absolute;
   if (print_after_all) options.print_ir_after.push_back("all");
   options.scene_grids = grids == "always" ? api::SceneGrids::Always : grids == "off" ? api::SceneGrids::Off : api::SceneGrids::Auto;
-  options.target_env = target_env == "vulkan1.0"   ? api::TargetEnv::Vulkan1_0
+  // glslc's plain "vulkan" is Vulkan 1.0.
+  options.target_env = target_env == "vulkan1.0" || target_env == "vulkan" ? api::TargetEnv::Vulkan1_0
                        : target_env == "vulkan1.2" ? api::TargetEnv::Vulkan1_2
                        : target_env == "vulkan1.3" ? api::TargetEnv::Vulkan1_3
                                                    : api::TargetEnv::Vulkan1_1;

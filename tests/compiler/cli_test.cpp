@@ -245,7 +245,8 @@ TEST_F(Cli, SpeaksGlslcsOutputFlags) {
 TEST_F(Cli, TargetEnvSetsTheSpirvVersion) {
   write("s.sdf", "sphere { radius 1 }\n");
   const std::pair<const char*, std::uint32_t> envs[] = {
-      {"vulkan1.0", 0x00010000}, {"vulkan1.1", 0x00010300}, {"vulkan1.2", 0x00010500}, {"vulkan1.3", 0x00010600}};
+      {"vulkan", 0x00010000},    {"vulkan1.0", 0x00010000}, {"vulkan1.1", 0x00010300},
+      {"vulkan1.2", 0x00010500}, {"vulkan1.3", 0x00010600}};
   for (const auto& [env, version] : envs) {
     CliRun r = sdfc(path("s.sdf") + " --target-env=" + env + " -o " + path("s.spv"));
     ASSERT_EQ(r.exit_code, 0) << env << r.err;
