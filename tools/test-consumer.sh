@@ -17,14 +17,14 @@ cp -r "$source_dir/examples/consumer" "$work/consumer-src"
 cmake -S "$work/consumer-src" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 cmake --build "$work/consumer" > "$work/build.log"
 (cd "$work/consumer" && ./render_scenes && ./compile_at_runtime)
-test -s "$work/consumer/lantern.ppm" && test -s "$work/consumer/ring.ppm"
+test -s "$work/consumer/lantern.ppm" && test -s "$work/consumer/ring.ppm" && test -s "$work/consumer/field.ppm"
 
 # Nothing to do on a second build; the include touched: both scenes' outputs (they include it).
 if ninja -C "$work/consumer" -n | grep -q "sdfc "; then echo "FAIL: a second build recompiles a scene"; exit 1; fi
 sleep 1
 touch "$work/consumer-src/scenes/lib/palette.sdf"
 rebuilt=$(ninja -C "$work/consumer" -n | grep -c "sdfc " || true)
-[ "$rebuilt" -ge 3 ] || { echo "FAIL: touching the include rebuilt $rebuilt scene outputs, not 3"; exit 1; }
+[ "$rebuilt" -eq 4 ] || { echo "FAIL: touching the include rebuilt $rebuilt scene outputs, not 4 (lantern .spv and .inc, ring, field)"; exit 1; }
 cmake --build "$work/consumer" > /dev/null
 sleep 1
 touch "$work/consumer-src/scenes/ring.sdf"
@@ -37,5 +37,5 @@ cmake --build "$work/consumer" > /dev/null
 sleep 1
 touch "$work/prefix/bin/sdfc"
 rebuilt=$(ninja -C "$work/consumer" -n | grep -c "sdfc " || true)
-[ "$rebuilt" -ge 3 ] || { echo "FAIL: a new sdfc rebuilt $rebuilt scene outputs, not 3"; exit 1; }
+[ "$rebuilt" -eq 4 ] || { echo "FAIL: a new sdfc rebuilt $rebuilt scene outputs, not 4"; exit 1; }
 echo "consumer: built from $work/prefix, rendered, and rebuilt only what changed"

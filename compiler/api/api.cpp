@@ -106,8 +106,14 @@ Result to_api(CompileOutput&& out, const CompileOptions& options, const Options&
   r.grid_build_ms = out.grids.build_ms;
   r.grid_bytes = out.grids.bytes;
   r.glsl = std::move(out.glsl);
-  r.spirv = std::move(out.spirv);
   r.scene_buffer = std::move(out.scene_buffer);
+  if (!r.scene_buffer.empty() && !out.spirv.empty()) {
+    PairedOutputs paired = pair_with_sidecar(out.spirv, r.scene_buffer);
+    r.spirv = std::move(paired.spirv);
+    r.sidecar = std::move(paired.sidecar);
+  } else {
+    r.spirv = std::move(out.spirv);
+  }
   r.timings = {out.timings.frontend_ms, out.timings.passes_ms, out.timings.codegen_ms,
                out.timings.glslang_ms,  out.timings.spirv_opt_ms, out.timings.spirv_val_ms};
   if (r.ok && !api_options.glsl_only && out.module) {
@@ -176,12 +182,6 @@ std::string diagnostics_json(const Result& result) { return sdfc::diagnostics_js
 
 std::string diagnostics_sarif(const Result& result) {
   return sdfc::diagnostics_sarif(to_driver(result.diagnostics), kVersion);
-}
-
-ShaderFiles shader_files(const Result& result) {
-  if (result.scene_buffer.empty()) return {result.spirv, {}};
-  PairedOutputs paired = pair_with_sidecar(result.spirv, result.scene_buffer);
-  return {std::move(paired.spirv), std::move(paired.sidecar)};
 }
 
 bool is_spirv_format(std::string_view format) { return spirv_format_from_name(format).has_value(); }

@@ -183,12 +183,9 @@ int main(int argc, char** argv) {
   // The shader and, for a scene buffer (the interpreter's scene or a scene
   // table), its sidecar read beside the .spv, the reflection and the depfile:
   // all replaced, or none.
-  api::ShaderFiles shader;
   std::string text;
-  if (binary) {
-    shader = api::shader_files(result);
-    text = api::format_spirv(shader.spirv, spirv_format);
-  } else if (emit == "glsl") text = result.glsl;
+  if (binary) text = api::format_spirv(result.spirv, spirv_format);
+  else if (emit == "glsl") text = result.glsl;
   else if (emit == "ir") text = result.ir;
   else if (emit == "spvasm") text = api::spirv_assembly(result.spirv);
   else if (emit == "reflection") text = result.reflection;
@@ -199,7 +196,7 @@ int main(int argc, char** argv) {
   if (!depfile_path.empty()) error = stage(depfile_path, rule);
   if (error.empty() && !reflection_file.empty()) error = stage(reflection_file, result.reflection);
   if (error.empty() && output != "-") error = stage(output, text);
-  if (error.empty() && output != "-" && !shader.sidecar.empty()) error = stage(output + ".scene", shader.sidecar);
+  if (error.empty() && output != "-" && binary && !result.sidecar.empty()) error = stage(output + ".scene", result.sidecar);
   if (error.empty()) error = files.commit();
   if (!error.empty()) return usage_error(error);
   if (output == "-") std::fwrite(text.data(), 1, text.size(), stdout);

@@ -327,6 +327,7 @@ int main() {
     const Scene scenes[] = {
         {"lantern", std::vector<std::uint32_t>(std::begin(lantern_spirv), std::end(lantern_spirv)), LANTERN_SPIRV_REFLECTION},
         {"ring", read_words(RING_SPV), RING_REFLECTION},
+        {"field", read_words(FIELD_SPV), FIELD_REFLECTION},
     };
     // The embedded array is the .spv that sdfc_add_scene() wrote beside it, word for word.
     if (read_words(LANTERN_SPV) != scenes[0].spirv) throw std::runtime_error("lantern_spirv[] differs from lantern.spv");
@@ -339,9 +340,9 @@ int main() {
       Picture picture = dispatch(gpu, s.spirv, reflection, dir, 160, 120);
       int non_finite = 0;
       const double hit = write_ppm(picture, s.name + ".ppm", non_finite);
-      std::printf("%s: %zu parameters, SPIR-V %s, %.0f%% of pixels hit, %d non-finite values -> %s.ppm\n", s.name.c_str(),
-                  reflection["parameters"].size(), std::string(reflection["shader"]["spirv_version"]).c_str(), 100 * hit,
-                  non_finite, s.name.c_str());
+      std::printf("%s: %zu bindings, %zu parameters, SPIR-V %s, %.0f%% of pixels hit, %d non-finite values -> %s.ppm\n",
+                  s.name.c_str(), reflection["bindings"].size(), reflection["parameters"].size(),
+                  std::string(reflection["shader"]["spirv_version"]).c_str(), 100 * hit, non_finite, s.name.c_str());
       failures += non_finite > 0 || hit <= 0.05 || hit >= 1;
     }
     if (validation_messages > 0) std::fprintf(stderr, "%d validation messages\n", validation_messages);

@@ -86,12 +86,17 @@ struct Result {
   bool ok = false;
   bool unreadable_input = false;  // the file could not be read: an I/O error, not the scene's
   bool internal_error = false;    // a bug in sdfc: please report it
-  std::vector<std::uint32_t> spirv;   // validated by spirv-val for target_env
+  // Validated by spirv-val for target_env. With a scene buffer, tagged with
+  // the sidecar's checksum (an OpSourceExtension), so a host can tell a stale pair.
+  std::vector<std::uint32_t> spirv;
   std::string glsl;                   // the generated compute shader
   std::string reflection;             // JSON (schemas/reflection.schema.json); empty with glsl_only
   // The read-only storage buffer at binding 1 (the reflection says when a
   // shader reads one: big scenes' tables and grids, the interpreter's scene).
   std::vector<std::byte> scene_buffer;
+  // The file to write beside the .spv as <shader>.scene when scene_buffer is
+  // not empty (sdfr and sdfview read it): a header, then scene_buffer.
+  std::vector<char> sidecar;
   std::vector<Diagnostic> diagnostics;  // every one, in source order, notes after theirs
   std::string diagnostics_text;         // the same as clang-style text (file:line:col: error: ...)
   std::vector<std::string> dependencies;  // every file the scene included (for depfiles and watches)
@@ -114,14 +119,7 @@ int exit_status(const Result& result) noexcept;
 std::string diagnostics_json(const Result& result);
 std::string diagnostics_sarif(const Result& result);
 
-// The files to write for a compile: the .spv and, when the shader reads a
-// scene buffer, its sidecar (<shader>.scene: a header, then scene_buffer),
-// tagged so a host can tell a stale pair. `sidecar` is empty when none is needed.
-struct ShaderFiles {
-  std::vector<std::uint32_t> spirv;
-  std::vector<char> sidecar;
-};
-ShaderFiles shader_files(const Result& result);
+// The sidecar file (Result::sidecar) holds this header, then scene_buffer.
 inline constexpr std::size_t kSidecarHeaderBytes = 32;
 
 // glslc's -mfmt: "bin", "num" (comma-separated hex words) or "c" (the same in
