@@ -117,13 +117,10 @@ Result to_api(CompileOutput&& out, const CompileOptions& options, const Options&
   r.timings = {out.timings.frontend_ms, out.timings.passes_ms, out.timings.codegen_ms,
                out.timings.glslang_ms,  out.timings.spirv_opt_ms, out.timings.spirv_val_ms};
   if (r.ok && !api_options.glsl_only && out.module) {
-    CompileOutput view;  // what reflection reads: the module and the buffers' sizes
-    view.module = std::move(out.module);
-    view.spirv = r.spirv;
-    view.scene_buffer = r.scene_buffer;
     ReflectionFiles files{api_options.shader_file,
-                          r.scene_buffer.empty() || api_options.shader_file.empty() ? "" : api_options.shader_file + ".scene"};
-    r.reflection = reflection_json(view, options, files);
+                          r.scene_buffer.empty() || api_options.shader_file.empty() ? "" : api_options.shader_file + ".scene",
+                          r.spirv.size() * sizeof(std::uint32_t), r.scene_buffer.size()};
+    r.reflection = reflection_json(*out.module, options, files);
   }
   return r;
 }

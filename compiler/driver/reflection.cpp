@@ -62,13 +62,13 @@ json output_binding() {
           {"bytes_for_image", "pixels_offset + pixel_stride * width * height"}};
 }
 
-json scene_binding(const CompileOutput& out, const ReflectionFiles& files) {
+json scene_binding(const ReflectionFiles& files) {
   json b = {{"set", 0},
             {"binding", iface::kSceneBinding},
             {"name", "scene"},
             {"type", "storage_buffer"},
             {"access", "read_only"},
-            {"bytes", out.scene_buffer.size()},
+            {"bytes", files.scene_buffer_bytes},
             {"contents", "the bytes of the sidecar file after its header"}};
   if (!files.sidecar.empty()) b["file"] = files.sidecar;
   b["file_offset"] = kSidecarHeaderBytes;
@@ -123,10 +123,9 @@ json view_modes() {
 
 }  // namespace
 
-std::string reflection_json(const CompileOutput& out, const CompileOptions& options, const ReflectionFiles& files) {
-  const ir::Module& m = *out.module;
+std::string reflection_json(const ir::Module& m, const CompileOptions& options, const ReflectionFiles& files) {
   json bindings = json::array({output_binding()});
-  if (!out.scene_buffer.empty()) bindings.push_back(scene_binding(out, files));
+  if (files.scene_buffer_bytes > 0) bindings.push_back(scene_binding(files));
   const ir::RenderSettings& s = m.settings;
   json doc = {
       {"version", kReflectionVersion},
@@ -138,7 +137,7 @@ std::string reflection_json(const CompileOutput& out, const CompileOptions& opti
                   {"target_env", backend::name_of(options.target_env)},
                   {"spirv_version", fmt::format("{}.{}", backend::spirv_version(options.target_env) >> 16,
                                                 (backend::spirv_version(options.target_env) >> 8) & 0xff)},
-                  {"bytes", out.spirv.size() * sizeof(std::uint32_t)},
+                  {"bytes", files.shader_bytes},
                   {"needs_shader_float16", s.precision == ir::Precision::Fp16}}},
       {"workgroup_size", json::array({iface::kWorkgroupSizeX, iface::kWorkgroupSizeY, 1})},
       {"dispatch", "ceil(width / workgroup_size[0]) x ceil(height / workgroup_size[1]) x 1"},

@@ -5,6 +5,7 @@
 // camera and the scene's bounds. Derived from shaders/interface.h and the
 // compiled module, the sources the shader itself was made from.
 #pragma once
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -14,12 +15,15 @@ namespace sdfc {
 
 inline constexpr int kReflectionVersion = 1;
 
+// What the reflection describes besides the module: the outputs as written.
 struct ReflectionFiles {
   std::string shader;   // the .spv's name as written (may be empty: stdout)
   std::string sidecar;  // its .scene, when the shader reads a scene buffer
+  std::size_t shader_bytes = 0;
+  std::size_t scene_buffer_bytes = 0;  // 0: no scene buffer, no binding 1
 };
 
-// `out` must be a successful compile (out.ok, with its module).
-std::string reflection_json(const CompileOutput& out, const CompileOptions& options, const ReflectionFiles& files);
+// `module`: the IR the shader was made from (CompileOutput::module of a successful compile).
+std::string reflection_json(const ir::Module& module, const CompileOptions& options, const ReflectionFiles& files);
 
 }  // namespace sdfc
