@@ -55,6 +55,17 @@ std::string render_in(const Diagnostic& d, const SourceFile& file) {
   return out;
 }
 
+// The `include`s that brought file `i` in, outermost first.
+std::vector<IncludedFrom> include_chain(const SourceSet& sources, std::size_t i) {
+  std::vector<IncludedFrom> chain;
+  for (std::size_t f = i; sources.included_at(f);) {
+    Span at = *sources.included_at(f);
+    f = sources.file_at(at.begin);
+    chain.insert(chain.begin(), {sources.file(f).path(), sources.file(f).line_col(at.begin - sources.base(f)).line});
+  }
+  return chain;
+}
+
 // A copy with one file: the single-file overloads' set.
 SourceSet single(const SourceFile& file) { return SourceSet(SourceFile(file.path(), std::string(file.text()))); }
 
@@ -63,12 +74,8 @@ SourceSet single(const SourceFile& file) { return SourceSet(SourceFile(file.path
 std::string render(const Diagnostic& d, const SourceSet& sources) {
   std::size_t i = sources.file_at(d.span.begin);
   std::string chain;
-  for (std::size_t f = i; sources.included_at(f);) {
-    Span at = *sources.included_at(f);
-    f = sources.file_at(at.begin);
-    chain.insert(0, fmt::format("In file included from {}:{}:\n", sources.file(f).path(),
-                                sources.file(f).line_col(at.begin - sources.base(f)).line));
-  }
+  for (const IncludedFrom& at : include_chain(sources, i))
+    chain += fmt::format("In file included from {}:{}:\n", at.file, at.line);
   Diagnostic local = d;
   local.span = {d.span.begin - sources.base(i), std::max(d.span.end, d.span.begin) - sources.base(i)};
   return chain + render_in(local, sources.file(i));
@@ -107,12 +114,7 @@ LocatedDiagnostic locate(const Diagnostic& d, const SourceSet& sources) {
   out.column = begin.column;
   out.end_line = end.line;
   out.end_column = end.column;
-  for (std::size_t f = i; sources.included_at(f);) {
-    Span at = *sources.included_at(f);
-    f = sources.file_at(at.begin);
-    out.included_from.insert(out.included_from.begin(),
-                             {sources.file(f).path(), sources.file(f).line_col(at.begin - sources.base(f)).line});
-  }
+  out.included_from = include_chain(sources, i);
   return out;
 }
 
