@@ -86,29 +86,9 @@ rt::LiveCamera live_camera(const ir::Camera& camera, const ir::Vec3& world_origi
 }
 
 std::optional<analysis::BoundingSphere> scene_extent(const ir::Module& module) {
-  const std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(module);
-  std::vector<analysis::BoundingSphere> parts;
-  std::vector<ir::NodeId> stack{module.root};
-  while (!stack.empty()) {
-    const ir::NodeId id = stack.back();
-    stack.pop_back();
-    const analysis::BoundingSphere& sphere = spheres[id.index];
-    if (sphere.bounded()) {
-      parts.push_back(sphere);
-      continue;
-    }
-    const ir::Node& node = module.node(id);
-    if (node.op == ir::Op::Union)
-      for (int i = 0; i < ir::operand_count(node.op); ++i) stack.push_back(node.operands[i]);
-  }
-  if (parts.empty()) return std::nullopt;
-  // A sphere around all parts: centred on their centres' mean, wide enough for each.
-  glm::dvec3 centre{0};
-  for (const auto& p : parts) centre += to_glm(p.center);
-  centre /= double(parts.size());
-  double radius = 0;
-  for (const auto& p : parts) radius = std::max(radius, glm::length(to_glm(p.center) - centre) + p.radius);
-  return analysis::BoundingSphere{to_ir(centre + to_glm(module.world_origin)), radius};
+  std::optional<analysis::BoundingSphere> extent = analysis::bounded_part_extent(module);
+  if (extent) extent->center = to_ir(to_glm(extent->center) + to_glm(module.world_origin));
+  return extent;
 }
 
 }  // namespace sdfc::view

@@ -171,6 +171,33 @@ std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
   return s;
 }
 
+std::optional<BoundingSphere> bounded_part_extent(const ir::Module& m) {
+  if (!m.root.valid()) return std::nullopt;
+  const std::vector<BoundingSphere> spheres = bounding_spheres(m);
+  std::vector<BoundingSphere> parts;
+  std::vector<ir::NodeId> stack{m.root};
+  while (!stack.empty()) {
+    const ir::NodeId id = stack.back();
+    stack.pop_back();
+    if (spheres[id.index].bounded()) {
+      parts.push_back(spheres[id.index]);
+      continue;
+    }
+    const ir::Node& node = m.node(id);
+    if (node.op == ir::Op::Union)
+      for (int i = 0; i < ir::operand_count(node.op); ++i) stack.push_back(node.operands[i]);
+  }
+  if (parts.empty()) return std::nullopt;
+  // Centred on the parts' mean centre, wide enough for each.
+  ir::Vec3 centre{};
+  for (const BoundingSphere& p : parts) centre = {centre.x + p.center.x, centre.y + p.center.y, centre.z + p.center.z};
+  const double n = static_cast<double>(parts.size());
+  centre = {centre.x / n, centre.y / n, centre.z / n};
+  double radius = 0;
+  for (const BoundingSphere& p : parts) radius = std::max(radius, length(sub(p.center, centre)) + p.radius);
+  return BoundingSphere{centre, radius};
+}
+
 std::vector<double> bounding_radii(const ir::Module& module) {
   std::vector<double> r;
   for (const BoundingSphere& s : bounding_spheres(module)) r.push_back(s.bounded() ? length(s.center) + s.radius : INFINITY);

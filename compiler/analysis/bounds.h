@@ -1,6 +1,7 @@
 // Conservative extents of every node's shape, in the node's own frame: a
 // sphere that encloses it (radius infinity when unbounded).
 #pragma once
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,12 @@ std::vector<BoundingSphere> bounding_spheres(const ir::Module& module);
 // One node's sphere from its operands' (`computed` indexed by NodeId::index),
 // for passes that build nodes and need their bounds as they go.
 BoundingSphere node_bounding_sphere(const ir::Node& node, std::span<const BoundingSphere> computed);
+
+// A sphere around everything bounded in the scene, in the module's frame: the
+// root's union operands are taken one by one, so an infinite ground plane
+// leaves the objects on it framed; nullopt when nothing is bounded. What a
+// camera frames (the viewer's F key, the reflection's "framing").
+std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module);
 
 // Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);

@@ -99,17 +99,23 @@ json materials(const ir::Module& m) {
   return list;
 }
 
-// In world coordinates, as the scene file wrote them.
+// In world coordinates, as the scene file wrote them. "framing" encloses
+// the bounded objects only, so a scene on a ground plane can still be framed.
 json bounds(const ir::Module& m) {
+  auto world = [&](const ir::Vec3& v) { return plus(v, m.world_origin); };
   json b = {{"bounded", false}};
   if (!m.root.valid()) return b;
-  std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
-  const analysis::BoundingSphere& root = spheres[m.root.index];
+  if (const std::optional<analysis::BoundingSphere> part = analysis::bounded_part_extent(m))
+    b["framing"] = {{"center", vec3(world(part->center))}, {"radius", part->radius}};
+  const analysis::BoundingSphere& root = analysis::bounding_spheres(m)[m.root.index];
   if (!root.bounded()) return b;
-  ir::Vec3 c = plus(root.center, m.world_origin);
-  return {{"bounded", true}, {"center", vec3(c)}, {"radius", root.radius},
-          {"box_min", vec3({c.x - root.radius, c.y - root.radius, c.z - root.radius})},
-          {"box_max", vec3({c.x + root.radius, c.y + root.radius, c.z + root.radius})}};
+  const ir::Vec3 c = world(root.center);
+  b["bounded"] = true;
+  b["center"] = vec3(c);
+  b["radius"] = root.radius;
+  b["box_min"] = vec3({c.x - root.radius, c.y - root.radius, c.z - root.radius});
+  b["box_max"] = vec3({c.x + root.radius, c.y + root.radius, c.z + root.radius});
+  return b;
 }
 
 json view_modes() {

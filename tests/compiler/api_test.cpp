@@ -203,6 +203,19 @@ TEST(Api, ReflectionListsTheParametersMaterialsCameraAndBounds) {
   EXPECT_GE(doc["bounds"]["box_max"][0].get<double>(), 5.0 - 1e-9);
 }
 
+TEST(Api, ReflectionFramesTheObjectsOnAGroundPlane) {
+  api::Result r = api::compile_source("camera { position 1003 2 -10; target 1003 1 0 }\nplane { normal 0 1 0 }\nsphere { radius 1; position 1003 1 0 }\n", "floor.sdf");
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  const json bounds = json::parse(r.reflection)["bounds"];
+  EXPECT_FALSE(bounds["bounded"].get<bool>()) << "the plane is infinite";
+  ASSERT_TRUE(bounds.contains("framing"));
+  // In world coordinates: around the sphere at x = 1003, not the shader's shifted origin.
+  EXPECT_NEAR(bounds["framing"]["center"][0].get<double>(), 1003.0, 1e-6);
+  EXPECT_NEAR(bounds["framing"]["center"][1].get<double>(), 1.0, 1e-6);
+  EXPECT_GE(bounds["framing"]["radius"].get<double>(), 1.0 - 1e-9);
+  EXPECT_LE(bounds["framing"]["radius"].get<double>(), 2.0);
+}
+
 TEST(Api, SpirvAsNumbersAndCInitializerReadBackToTheSameWords) {
   api::Result r = api::compile_source("sphere { radius 1 }\n", "ball.sdf");
   ASSERT_TRUE(r.ok);

@@ -184,6 +184,23 @@ TEST(Bounds, SpheresEncloseEveryLeafOfTheHierarchy) {
   }
 }
 
+// A ground plane makes the scene unbounded, but not the objects standing on it.
+TEST(Bounds, BoundedPartExtentLeavesOutAnInfinitePlane) {
+  ir::Module m = module_from("plane { normal 0 1 0 }\nsphere { radius 1; position -4 1 0 }\nbox { size 1 2 1; position 5 2 0 }\n");
+  ASSERT_FALSE(analysis::bounding_spheres(m)[m.root.index].bounded());
+  std::optional<analysis::BoundingSphere> extent = analysis::bounded_part_extent(m);
+  ASSERT_TRUE(extent.has_value());
+  ASSERT_TRUE(extent->bounded());
+  // The objects' extreme points (the sphere's left and top, the box's far corners) lie inside.
+  for (ir::Vec3 p : {ir::Vec3{-5, 1, 0}, ir::Vec3{-4, 2, 0}, ir::Vec3{5.5, 3, 0.5}, ir::Vec3{4.5, 1, -0.5}}) {
+    const ir::Vec3 d{p.x - extent->center.x, p.y - extent->center.y, p.z - extent->center.z};
+    EXPECT_LE(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), extent->radius + 1e-9);
+  }
+  // And it does not reach far past them: no more than the width of the pair and the box's diagonal.
+  EXPECT_LT(extent->radius, 12.0);
+  EXPECT_FALSE(analysis::bounded_part_extent(module_from("plane { normal 0 1 0 }\n")).has_value());
+}
+
 // A union node's sphere is fitted to the farthest operand sphere of its whole
 // union tree, not to its two children's spheres (which compound at every level).
 TEST(Bounds, UnionSpheresAreFittedToTheirOperandsNotToTheirChildren) {
