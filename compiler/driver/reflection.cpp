@@ -107,7 +107,7 @@ json bounds(const ir::Module& m) {
   if (!m.root.valid()) return b;
   if (const std::optional<analysis::BoundingSphere> part = analysis::bounded_part_extent(m))
     b["framing"] = {{"center", vec3(world(part->center))}, {"radius", part->radius}};
-  const analysis::BoundingSphere& root = analysis::bounding_spheres(m)[m.root.index];
+  const analysis::BoundingSphere root = analysis::bounding_spheres(m)[m.root.index];
   if (!root.bounded()) return b;
   const ir::Vec3 c = world(root.center);
   b["bounded"] = true;
