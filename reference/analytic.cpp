@@ -4,18 +4,19 @@
 #include <cmath>
 #include <limits>
 
+#include "ir/affine.h"
+
 namespace sdfc::reference::analytic {
 
 namespace {
 
 double dot(ir::Vec3 a, ir::Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-ir::Vec3 sub(ir::Vec3 a, ir::Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
 }  // namespace
 
 double ray_sphere(ir::Vec3 origin, ir::Vec3 direction, ir::Vec3 center, double radius) {
   // |oc + t d|^2 = r^2  →  a t^2 + 2 b t + c = 0
-  ir::Vec3 oc = sub(origin, center);
+  ir::Vec3 oc = minus(origin, center);
   double a = dot(direction, direction), b = dot(oc, direction), c = dot(oc, oc) - radius * radius;
   if (c <= 0) return 0;
   double disc = b * b - a * c;

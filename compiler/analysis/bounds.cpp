@@ -12,12 +12,10 @@ namespace {
 
 constexpr BoundingSphere kUnbounded{{}, INFINITY};
 
-ir::Vec3 sub(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-
 // The smallest sphere enclosing both.
 BoundingSphere enclose(const BoundingSphere& a, const BoundingSphere& b) {
   if (!a.bounded() || !b.bounded()) return kUnbounded;
-  ir::Vec3 d = sub(b.center, a.center);
+  ir::Vec3 d = minus(b.center, a.center);
   double dist = length(d);
   if (dist + b.radius <= a.radius) return a;
   if (dist + a.radius <= b.radius) return b;
@@ -57,7 +55,7 @@ void tighten_union_spheres(const ir::Module& m, std::vector<BoundingSphere>& s) 
       continue;
     }
     double radius = 0;
-    for (std::uint32_t leaf : operands[i]) radius = std::max(radius, length(sub(s[leaf].center, s[i].center)) + s[leaf].radius);
+    for (std::uint32_t leaf : operands[i]) radius = std::max(radius, length(minus(s[leaf].center, s[i].center)) + s[leaf].radius);
     s[i].radius = std::min(s[i].radius, radius);
   }
 }
@@ -119,14 +117,14 @@ BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingS
       const double c[3] = {a.center.x, a.center.y, a.center.z};
       const int axis = static_cast<int>(k[1]);
       ir::Vec3 on_axis{axis == 0 ? c[0] : 0, axis == 1 ? c[1] : 0, axis == 2 ? c[2] : 0};
-      return {on_axis, length(sub(a.center, on_axis)) + a.radius};
+      return {on_axis, length(minus(a.center, on_axis)) + a.radius};
     }
     case ir::Op::Transform: {
       if (!a.bounded()) return kUnbounded;
       // q = L p + o, so the child's centre c is at L⁻¹(c - o) here; L⁻¹ stretches by at most 1/σmin(L).
       Mat3 l;
       for (int j = 0; j < 9; ++j) l[j] = k[j];
-      ir::Vec3 centre = mat_vec(inverse(l), sub(a.center, {k[9], k[10], k[11]}));
+      ir::Vec3 centre = mat_vec(inverse(l), minus(a.center, {k[9], k[10], k[11]}));
       return {centre, a.radius / singular_values(l).smallest};
     }
     default: return kUnbounded;
@@ -172,8 +170,11 @@ std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
 }
 
 std::optional<BoundingSphere> bounded_part_extent(const ir::Module& m) {
+  return m.root.valid() ? bounded_part_extent(m, bounding_spheres(m)) : std::nullopt;
+}
+
+std::optional<BoundingSphere> bounded_part_extent(const ir::Module& m, std::span<const BoundingSphere> spheres) {
   if (!m.root.valid()) return std::nullopt;
-  const std::vector<BoundingSphere> spheres = bounding_spheres(m);
   std::vector<BoundingSphere> parts;
   std::vector<ir::NodeId> stack{m.root};
   while (!stack.empty()) {
@@ -189,12 +190,12 @@ std::optional<BoundingSphere> bounded_part_extent(const ir::Module& m) {
   }
   if (parts.empty()) return std::nullopt;
   // Centred on the parts' mean centre, wide enough for each.
-  ir::Vec3 centre{};
-  for (const BoundingSphere& p : parts) centre = {centre.x + p.center.x, centre.y + p.center.y, centre.z + p.center.z};
+  ir::Vec3 sum{};
+  for (const BoundingSphere& p : parts) sum = plus(sum, p.center);
   const double n = static_cast<double>(parts.size());
-  centre = {centre.x / n, centre.y / n, centre.z / n};
+  const ir::Vec3 centre{sum.x / n, sum.y / n, sum.z / n};
   double radius = 0;
-  for (const BoundingSphere& p : parts) radius = std::max(radius, length(sub(p.center, centre)) + p.radius);
+  for (const BoundingSphere& p : parts) radius = std::max(radius, length(minus(p.center, centre)) + p.radius);
   return BoundingSphere{centre, radius};
 }
 

@@ -27,6 +27,8 @@ BoundingSphere node_bounding_sphere(const ir::Node& node, std::span<const Boundi
 // leaves the objects on it framed; nullopt when nothing is bounded. What a
 // camera frames (the viewer's F key, the reflection's "framing").
 std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module);
+// The same from the module's bounding_spheres(), for a caller that has them.
+std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module, std::span<const BoundingSphere> spheres);
 
 // Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);

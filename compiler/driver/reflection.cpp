@@ -8,6 +8,7 @@
 
 #include "analysis/bounds.h"
 #include "driver/scene_sidecar.h"
+#include "ir/affine.h"
 #include "interface.h"
 #include "ir/render_quality.h"
 
@@ -19,7 +20,6 @@ using nlohmann::json;
 using PushConstants = iface::PushConstants;
 
 json vec3(const ir::Vec3& v) { return json::array({v.x, v.y, v.z}); }
-ir::Vec3 plus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 
 json member(std::string_view name, std::size_t offset, std::string_view type, std::size_t bytes, std::string_view meaning) {
   return {{"name", name}, {"offset", offset}, {"type", type}, {"bytes", bytes}, {"meaning", meaning}};
@@ -105,9 +105,10 @@ json bounds(const ir::Module& m) {
   auto world = [&](const ir::Vec3& v) { return plus(v, m.world_origin); };
   json b = {{"bounded", false}};
   if (!m.root.valid()) return b;
-  if (const std::optional<analysis::BoundingSphere> part = analysis::bounded_part_extent(m))
+  const std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
+  if (const std::optional<analysis::BoundingSphere> part = analysis::bounded_part_extent(m, spheres))
     b["framing"] = {{"center", vec3(world(part->center))}, {"radius", part->radius}};
-  const analysis::BoundingSphere root = analysis::bounding_spheres(m)[m.root.index];
+  const analysis::BoundingSphere& root = spheres[m.root.index];
   if (!root.bounded()) return b;
   const ir::Vec3 c = world(root.center);
   b["bounded"] = true;

@@ -20,8 +20,6 @@ namespace {
 
 constexpr std::size_t kMaxWarningsPerKind = 8;  // a 1000-object scene says it 8 times, then counts
 
-ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-
 // The operands of the union tree at the root, in source order: the scene's
 // objects, each in the root's frame. An explicit stack: at -O0 the tree is a
 // chain as long as the object list.

@@ -80,6 +80,8 @@ SingularValues singular_values(const Mat3& m) {
 }
 
 double length(const ir::Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+ir::Vec3 plus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
 ir::Vec3 normalize(const ir::Vec3& v) {
   double l = length(v);

@@ -24,5 +24,7 @@ struct SingularValues {
 };
 SingularValues singular_values(const Mat3& m);
 double length(const ir::Vec3& v);
+ir::Vec3 plus(const ir::Vec3& a, const ir::Vec3& b);
+ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b);
 
 }  // namespace sdfc

@@ -16,7 +16,6 @@ namespace sdfc::passes {
 
 namespace {
 
-
 bool is_zero(const ir::Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 double component(const ir::Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
 void set_component(ir::Vec3& v, int axis, double value) { (axis == 0 ? v.x : axis == 1 ? v.y : v.z) = value; }
@@ -248,8 +247,6 @@ class Shifter {
   std::vector<bool> reduces_;       // an infinite repetition below can reduce a shift
   std::map<Key, ir::NodeId> shifted_;
 };
-
-ir::Vec3 minus(const ir::Vec3& a, const ir::Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
 }  // namespace
 
