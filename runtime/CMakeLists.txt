@@ -2,6 +2,7 @@
 add_library(sdfc_runtime STATIC
   compute_pipeline.cpp
   image_output.cpp
+  keep_libraries_loaded.cpp
   render_stats.cpp
   renderer.cpp
   spirv_file.cpp
@@ -13,7 +14,7 @@ target_compile_features(sdfc_runtime PUBLIC cxx_std_20)  # std::span in the publ
 # Header-only fmt: the binaries are carried to machines without libfmt.
 target_link_libraries(sdfc_runtime
   PUBLIC Vulkan::Vulkan
-  PRIVATE fmt::fmt-header-only sdfc_shader_files sdfc_io)
+  PRIVATE fmt::fmt-header-only sdfc_shader_files sdfc_io ${CMAKE_DL_LIBS})
 
 add_executable(sdfr sdfr_main.cpp)
 target_link_libraries(sdfr PRIVATE

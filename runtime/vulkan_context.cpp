@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "keep_libraries_loaded.h"
 #include "spirv_file.h"
 #include "vulkan_check.h"
 
@@ -210,6 +211,8 @@ void VulkanContext::create_instance(bool validation, const std::vector<std::stri
                       created);
   else
     VK_CHECK(created);
+  // The instance has loaded the driver and the layers: keep them for LeakSanitizer.
+  keep_loaded_libraries_resident();
 
   if (validation) {
     auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(

@@ -12,6 +12,9 @@ add_subdirectory(viewer)
 add_subdirectory(bench)
 add_subdirectory(editors)
 add_subdirectory(schemas)
+if(SDFC_SANITIZE)
+  add_subdirectory(sanitizers)
+endif()
 # examples/consumer built against sdfc installed into a fresh prefix, run on the
 # Vulkan device, and its incremental rebuilds checked (tools/test-consumer.sh).
 # Not in sanitizer builds: their libraries need the sanitizer runtime at every link.

@@ -20,6 +20,7 @@ fi
 cmake --build "$build" -j"$(nproc)" --target sdfc-fuzz-dictionary $(printf 'sdfc-fuzz-%s ' "${targets[@]}")
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tools/sanitizers/lsan.supp:print_suppressions=0}
 mkdir -p "$work"
 status=0
 for target in "${targets[@]}"; do

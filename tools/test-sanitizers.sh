@@ -14,5 +14,8 @@ export SDFC_DEVICE=${SDFC_DEVICE:-cpu}
 # Any report fails its test: UBSan stops at the first, LeakSanitizer checks every exit.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Leaks inside the Vulkan driver are suppressed by module name, nothing else
+# (tools/sanitizers/lsan.supp; tests/sanitizers/ checks it).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tools/sanitizers/lsan.supp:print_suppressions=0}
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 SANITIZER_BUILD_DIR="$build" ./tools/fuzz.sh "${FUZZ_SECONDS:-60}"

@@ -21,10 +21,3 @@ add_dependencies(viewer_window_tests sdfview sdfr)
 add_test(NAME viewer_window
          COMMAND xvfb-run -a -s "-screen 0 1024x768x24" $<TARGET_FILE:viewer_window_tests>)
 set_tests_properties(viewer_window PROPERTIES ENVIRONMENT "SDFC_DEVICE=cpu" TIMEOUT 600)
-if(SDFC_SANITIZE)
-  # Mesa's X11 presentation leaks two 56-byte blocks from a library the Vulkan
-  # loader has unloaded by exit, so LeakSanitizer has no stack to suppress by.
-  # Offscreen sdfview (the viewer tests above) and every other program keep
-  # leak checking; ASan and UBSan stay on here.
-  set_tests_properties(viewer_window PROPERTIES ENVIRONMENT "SDFC_DEVICE=cpu;ASAN_OPTIONS=detect_leaks=0")
-endif()
