@@ -8,10 +8,9 @@ set_target_properties(sdfc_compiler PROPERTIES EXPORT_NAME compiler)
 set_target_properties(sdfc PROPERTIES EXPORT_NAME sdfc)
 # The library's stages, as the static libraries it links.
 set_target_properties(sdfc_ir PROPERTIES EXPORT_NAME ir)
-set_target_properties(sdfc_reference PROPERTIES EXPORT_NAME reference)
 set_target_properties(sdfc_shader_files PROPERTIES EXPORT_NAME shader_files)
 
-install(TARGETS sdfc sdfc_compiler sdfc_ir sdfc_reference sdfc_shader_files
+install(TARGETS sdfc sdfc_compiler sdfc_ir sdfc_shader_files
         EXPORT sdfcTargets
         RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")

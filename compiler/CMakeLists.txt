@@ -1,6 +1,7 @@
 # The IR and what every stage shares: diagnostics, the IR with its verifier
-# and printer, and the analyses over it. The CPU reference builds on this
-# alone, so the compiler may use the reference (driver/view_checks.cpp).
+# and printer, and the analyses over it (the compiler's own field evaluator
+# among them). The CPU reference builds on this alone; no product code links
+# the reference: tests, accuracy/ and the bench do.
 add_library(sdfc_ir STATIC
   diag/source.cpp
   diag/codes.cpp
@@ -16,6 +17,7 @@ add_library(sdfc_ir STATIC
   ir/printer.cpp
   ir/verifier.cpp
   analysis/bounds.cpp
+  analysis/field.cpp
   analysis/lipschitz.cpp
   analysis/representable.cpp
 )
@@ -71,7 +73,7 @@ add_library(sdfc_compiler STATIC
 target_include_directories(sdfc_compiler PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
                                                 "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(sdfc_compiler
-  PUBLIC sdfc_ir fmt::fmt-header-only sdfc_reference
+  PUBLIC sdfc_ir fmt::fmt-header-only
   PRIVATE Threads::Threads nlohmann_json::nlohmann_json sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)
 

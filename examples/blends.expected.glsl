@@ -133,9 +133,10 @@ float smooth_min(float a, float b, float k) {
   return mix(b, a, h) - k * h * (1.0 - h);
 }
 
-// Union with n steps of total size r along the seam (hg_sdf's fOpUnionStairs).
-float stairs_union(float a, float b, float r, float n) {
-  float s = r / n;
+// Union with `steps` steps of total size r along the seam: hg_sdf's
+// fOpUnionStairs, whose n makes n - 1 steps, with n = steps + 1.
+float stairs_union(float a, float b, float r, float steps) {
+  float s = r / (steps + 1.0);
   float u = b - r;
   return min(min(a, b), 0.5 * (u + a + abs(mod(u - a + s, 2.0 * s) - s)));
 }
@@ -189,16 +190,14 @@ float scene_distance(vec3 p) {
         d2 = min(d2, d17);
       }
       if (length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179 < d2) {
-        if (length(p - vec3(2.3505888, -5.7852097, 13.78521)) - 1.7562178 < d2) {
-          vec3 p18 = p + vec3(0.0, 0.0, 0.0);  // line 36
-          vec3 p19 = p18 + vec3(-2.1, 6.0, -14.0);  // line 36
-          float d20 = sd_box(p19, vec3(0.7, 0.7, 0.7));  // line 16
-          vec3 p21 = p19 + vec3(-0.7, -0.6, 0.6);  // line 20
-          float d22 = sd_sphere(p21, 0.9);  // line 20
-          float d23 = chamfer_union(d20, d22, 0.3);  // line 40
-          float d24 = d23 * 0.70710677;
-          d2 = min(d2, d24);
-        }
+        vec3 p18 = p + vec3(0.0, 0.0, 0.0);  // line 36
+        vec3 p19 = p18 + vec3(-2.1, 6.0, -14.0);  // line 36
+        float d20 = sd_box(p19, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p21 = p19 + vec3(-0.7, -0.6, 0.6);  // line 20
+        float d22 = sd_sphere(p21, 0.9);  // line 20
+        float d23 = chamfer_union(d20, d22, 0.3);  // line 40
+        float d24 = d23 * 0.70710677;
+        d2 = min(d2, d24);
         if (length(p - vec3(4.4505887, -5.7852097, 13.78521)) - 2.1062179 < d2) {
           vec3 p25 = p + vec3(-4.2, 6.0, -14.0);  // line 43
           float d26 = sd_box(p25, vec3(0.7, 0.7, 0.7));  // line 16
@@ -251,17 +250,15 @@ Material scene_material(vec3 p) {
         if (d20 < d2) { d2 = d20; m3 = m21; }
       }
       if (length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179 < d2) {
-        if (length(p - vec3(2.3505888, -5.7852097, 13.78521)) - 1.7562178 < d2) {
-          vec3 p22 = p + vec3(0.0, 0.0, 0.0);  // line 36
-          vec3 p23 = p22 + vec3(-2.1, 6.0, -14.0);  // line 36
-          float d24 = sd_box(p23, vec3(0.7, 0.7, 0.7));  // line 16
-          vec3 p25 = p23 + vec3(-0.7, -0.6, 0.6);  // line 20
-          float d26 = sd_sphere(p25, 0.9);  // line 20
-          float d27 = chamfer_union(d24, d26, 0.3);  // line 40
-          Material m28 = d24 <= d26 ? kMaterial1 : kMaterial2;
-          float d29 = d27 * 0.70710677;
-          if (d29 < d2) { d2 = d29; m3 = m28; }
-        }
+        vec3 p22 = p + vec3(0.0, 0.0, 0.0);  // line 36
+        vec3 p23 = p22 + vec3(-2.1, 6.0, -14.0);  // line 36
+        float d24 = sd_box(p23, vec3(0.7, 0.7, 0.7));  // line 16
+        vec3 p25 = p23 + vec3(-0.7, -0.6, 0.6);  // line 20
+        float d26 = sd_sphere(p25, 0.9);  // line 20
+        float d27 = chamfer_union(d24, d26, 0.3);  // line 40
+        Material m28 = d24 <= d26 ? kMaterial1 : kMaterial2;
+        float d29 = d27 * 0.70710677;
+        if (d29 < d2) { d2 = d29; m3 = m28; }
         if (length(p - vec3(4.4505887, -5.7852097, 13.78521)) - 2.1062179 < d2) {
           vec3 p30 = p + vec3(-4.2, 6.0, -14.0);  // line 43
           float d31 = sd_box(p30, vec3(0.7, 0.7, 0.7));  // line 16

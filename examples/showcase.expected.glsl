@@ -180,18 +180,16 @@ float scene_distance(vec3 p) {
         float d8 = d7 - 0.05;  // line 39
         d2 = min(d2, d8);
       }
-      if (length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807 < d2) {
-        vec3 p9 = p + vec3(0.0, 0.0, 0.0);  // line 43
-        vec3 p10 = p9 + vec3(5.0, 4.1, -7.4);  // line 43
-        vec3 p11 = p10;
-        p11.xy = rotate2(p10.xy, (pc.params[1] * 0.017453292) * p10.x);
-        float d12 = sd_box(p11, vec3(1.5, 0.125, 0.125));  // line 43
-        float d13 = d12 - 0.05;  // line 43
-        float b14 = length(p10) - 1.5603807;
-        float d15 = b14 > 1.5603807 ? b14 : d13;
-        float d16 = d15 * 0.47430795;
-        d2 = min(d2, d16);
-      }
+      vec3 p9 = p + vec3(0.0, 0.0, 0.0);  // line 43
+      vec3 p10 = p9 + vec3(5.0, 4.1, -7.4);  // line 43
+      vec3 p11 = p10;
+      p11.yx = rotate2(p10.yx, (pc.params[1] * 0.017453292) * p10.x);
+      float d12 = sd_box(p11, vec3(1.5, 0.125, 0.125));  // line 43
+      float d13 = d12 - 0.05;  // line 43
+      float b14 = length(p10) - 1.5603807;
+      float d15 = b14 > 1.5603807 ? b14 : d13;
+      float d16 = d15 * 0.47430795;
+      d2 = min(d2, d16);
     }
     if (length(p - vec3(-5.0, -2.9544413, 10.966525)) - 3.2835512 < d2) {
       if (length(p - vec3(-5.0, -2.5804956, 9.946607)) - 2.197241 < d2) {
@@ -211,21 +209,19 @@ float scene_distance(vec3 p) {
         float d27 = smooth_min(d21, d24, 0.3);  // line 28
         d2 = min(d2, d27);
       }
-      if (length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078 < d2) {
-        vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 46
-        vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 46
-        vec3 p30 = p29;
-        p30.xz = rotate2(p29.xz, 0.7853982 * p29.y);
-        float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 46
-        vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 52
-        float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 52
-        float d34 = max(d31, -d33);  // line 52
-        float d35 = abs(d34) - 0.05;  // line 49
-        float b36 = length(p29) - 1.1177078;
-        float d37 = b36 > 1.1177078 ? b36 : d35;
-        float d38 = d37 * 0.45279816;
-        d2 = min(d2, d38);
-      }
+      vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 46
+      vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 46
+      vec3 p30 = p29;
+      p30.xz = rotate2(p29.xz, 0.7853982 * p29.y);
+      float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 46
+      vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 52
+      float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 52
+      float d34 = max(d31, -d33);  // line 52
+      float d35 = abs(d34) - 0.05;  // line 49
+      float b36 = length(p29) - 1.1177078;
+      float d37 = b36 > 1.1177078 ? b36 : d35;
+      float d38 = d37 * 0.45279816;
+      d2 = min(d2, d38);
     }
   }
   return d2;
@@ -248,18 +244,16 @@ Material scene_material(vec3 p) {
         float d9 = d8 - 0.05;  // line 39
         if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
       }
-      if (length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807 < d2) {
-        vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 43
-        vec3 p11 = p10 + vec3(5.0, 4.1, -7.4);  // line 43
-        vec3 p12 = p11;
-        p12.xy = rotate2(p11.xy, (pc.params[1] * 0.017453292) * p11.x);
-        float d13 = sd_box(p12, vec3(1.5, 0.125, 0.125));  // line 43
-        float d14 = d13 - 0.05;  // line 43
-        float b15 = length(p11) - 1.5603807;
-        float d16 = b15 > 1.5603807 ? b15 : d14;
-        float d17 = d16 * 0.47430795;
-        if (d17 < d2) { d2 = d17; m3 = kMaterial4; }
-      }
+      vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 43
+      vec3 p11 = p10 + vec3(5.0, 4.1, -7.4);  // line 43
+      vec3 p12 = p11;
+      p12.yx = rotate2(p11.yx, (pc.params[1] * 0.017453292) * p11.x);
+      float d13 = sd_box(p12, vec3(1.5, 0.125, 0.125));  // line 43
+      float d14 = d13 - 0.05;  // line 43
+      float b15 = length(p11) - 1.5603807;
+      float d16 = b15 > 1.5603807 ? b15 : d14;
+      float d17 = d16 * 0.47430795;
+      if (d17 < d2) { d2 = d17; m3 = kMaterial4; }
     }
     if (length(p - vec3(-5.0, -2.9544413, 10.966525)) - 3.2835512 < d2) {
       if (length(p - vec3(-5.0, -2.5804956, 9.946607)) - 2.197241 < d2) {
@@ -281,21 +275,19 @@ Material scene_material(vec3 p) {
         Material m30 = mix_material(m26, kMaterial1, smooth_weight(d22, d25, 0.3));
         if (d29 < d2) { d2 = d29; m3 = m30; }
       }
-      if (length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078 < d2) {
-        vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 46
-        vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 46
-        vec3 p33 = p32;
-        p33.xz = rotate2(p32.xz, 0.7853982 * p32.y);
-        float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 46
-        vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 52
-        float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 52
-        float d37 = max(d34, -d36);  // line 52
-        float d38 = abs(d37) - 0.05;  // line 49
-        float b39 = length(p32) - 1.1177078;
-        float d40 = b39 > 1.1177078 ? b39 : d38;
-        float d41 = d40 * 0.45279816;
-        if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
-      }
+      vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 46
+      vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 46
+      vec3 p33 = p32;
+      p33.xz = rotate2(p32.xz, 0.7853982 * p32.y);
+      float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 46
+      vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 52
+      float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 52
+      float d37 = max(d34, -d36);  // line 52
+      float d38 = abs(d37) - 0.05;  // line 49
+      float b39 = length(p32) - 1.1177078;
+      float d40 = b39 > 1.1177078 ? b39 : d38;
+      float d41 = d40 * 0.45279816;
+      if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
     }
   }
   return m3;

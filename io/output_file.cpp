@@ -19,6 +19,15 @@ bool written_in_place(const fs::file_status& status) {
   return fs::is_character_file(status) || fs::is_fifo(status);
 }
 
+}  // namespace
+
+bool is_device_or_pipe(const fs::path& path) {
+  std::error_code ec;
+  return written_in_place(fs::status(path, ec));
+}
+
+namespace {
+
 std::string write_bytes(const fs::path& path, std::span<const char> bytes, std::ios::openmode mode) {
   std::ofstream f(path, std::ios::binary | mode);
   if (!f) return fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno));

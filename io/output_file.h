@@ -16,6 +16,10 @@ namespace sdfc {
 // are written in place, never replaced).
 std::string check_output_path(const std::filesystem::path& output, std::span<const std::filesystem::path> inputs);
 
+// A character device or pipe (/dev/null, /dev/stdout): written in place, and
+// nothing belongs beside it (no sidecar, no default depfile).
+bool is_device_or_pipe(const std::filesystem::path& path);
+
 // Returns an error message, or empty on success. Leaves no temporary behind.
 std::string write_file_atomically(const std::filesystem::path& path, std::span<const char> bytes);
 

@@ -94,7 +94,7 @@ T& axis_of(Point<T>& p, int axis) {
   return axis == 0 ? p.x : axis == 1 ? p.y : p.z;
 }
 
-// The plane across an axis, as twist and polar repetition turn it: x: (y, z), y: (x, z), z: (x, y).
+// The plane across an axis, as polar repetition measures angles in it: x: (y, z), y: (x, z), z: (x, y).
 constexpr int plane_u(int axis) { return axis == 0 ? 1 : 0; }
 constexpr int plane_v(int axis) { return axis == 2 ? 1 : 2; }
 
@@ -155,17 +155,17 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
       v.distance = min(v.distance, (a.distance - T(k[0]) + b.distance) * T(std::sqrt(0.5)));
       return v;
     }
-    case ir::Op::StairsUnion: {  // hg_sdf fOpUnionStairs
+    case ir::Op::StairsUnion: {  // hg_sdf fOpUnionStairs, whose n = steps + 1 makes `steps` steps
       Value<T> v = a.distance <= b.distance ? a : b;
-      double s = k[0] / k[1];
+      double s = k[0] / (k[1] + 1);
       T u = b.distance - T(k[0]);
       v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
       return v;
     }
-    case ir::Op::ColumnsUnion: {  // hg_sdf fOpUnionColumns
+    case ir::Op::ColumnsUnion: {  // hg_sdf fOpUnionColumns, whose n = columns + 1 makes `columns` columns
       Value<T> v = a.distance <= b.distance ? a : b;
       if (!(a.distance < T(k[0]) && b.distance < T(k[0]))) return v;
-      double r = k[0], count = k[1];
+      double r = k[0], count = k[1] + 1;
       double column = r * std::sqrt(2.0) / ((count - 1) * 2 + std::sqrt(2.0));
       // (a, b) turned by 45°, moved onto the seam's diagonal, repeated along it.
       T x = (a.distance + b.distance) * T(std::sqrt(0.5)) + T(column * std::sqrt(2.0) - std::sqrt(0.5) * r);
@@ -251,15 +251,21 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
     case ir::Op::Elongate:  // the seed's q = p - clamp(p, -h, h)
       return child({p.x - clamp(p.x, T(-k[0]), T(k[0])), p.y - clamp(p.y, T(-k[1]), T(k[1])),
                     p.z - clamp(p.z, T(-k[2]), T(k[2]))});
-    case ir::Op::Twist: {  // rotate the plane across `axis` by rate × (coordinate along it)
+    case ir::Op::Twist: {
+      // The slice at coordinate c along `axis` is the child turned by rate·c
+      // about that axis, as `rotate` turns it: the child is read at the point
+      // turned back, R_axis(-rate·c) p.
       int axis = static_cast<int>(k[1]);
       Point<T> q = p;
-      rotate2(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), T(k[0]) * axis_of(q, axis));
+      const T back = -T(k[0]) * axis_of(q, axis);
+      if (axis == 0) rotate2(q.y, q.z, back);       // rotate about x: +y towards +z
+      else if (axis == 1) rotate2(q.z, q.x, back);  // about y: +z towards +x
+      else rotate2(q.x, q.y, back);                 // about z: +x towards +y
       return guarded(n, p, child(q));
     }
-    case ir::Op::Bend: {  // rotate the XY plane by rate × x
+    case ir::Op::Bend: {  // the slice at x turned by rate·x about z, as twist about z: a bar curves up
       Point<T> q = p;
-      rotate2(q.x, q.y, T(k[0]) * p.x);
+      rotate2(q.x, q.y, -T(k[0]) * p.x);
       return guarded(n, p, child(q));
     }
     case ir::Op::Repeat:

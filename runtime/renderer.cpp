@@ -224,8 +224,9 @@ void Renderer::ensure_output_buffer(VkDeviceSize size) {
                               VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
     // Cached when available: the CPU reads every pixel back, and uncached reads
     // are slow. Not device-local: a BAR window is host-visible but uncached.
-    readback_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, kHostCoherent,
-                                VK_MEMORY_PROPERTY_HOST_CACHED_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    // Also the source of a probe's points (upload_pixels in record()).
+    readback_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                kHostCoherent, VK_MEMORY_PROPERTY_HOST_CACHED_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   } else {
     output_ = allocate_buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               kHostCoherent, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
@@ -233,7 +234,8 @@ void Renderer::ensure_output_buffer(VkDeviceSize size) {
   write_descriptor(context_.device(), descriptor_set_, iface::kOutputBinding, output_.buffer.get(), size);
 }
 
-void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, bool read_back) {
+void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, bool read_back,
+                      bool upload_pixels) {
   const VkCommandBuffer cmd = command_buffer_.get();
   VK_CHECK(vkResetCommandBuffer(cmd, 0));
   const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -245,6 +247,10 @@ void Renderer::record(std::uint32_t width, std::uint32_t height, std::uint32_t v
                                                      VK_ACCESS_TRANSFER_WRITE_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
                        &reuse, 0, nullptr);
+  if (upload_pixels && staged_) {  // a probe's points, written by the host into the readback buffer
+    const VkBufferCopy body{kHeaderBytes, kHeaderBytes, output_.size - kHeaderBytes};
+    vkCmdCopyBuffer(cmd, readback_.buffer.get(), output_.buffer.get(), 1, &body);
+  }
   vkCmdFillBuffer(cmd, output_.buffer.get(), 0, kHeaderBytes, 0);
   const VkBufferMemoryBarrier zeroed = buffer_barrier(output_.buffer.get(), VK_ACCESS_TRANSFER_WRITE_BIT,
                                                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
@@ -353,6 +359,37 @@ Frame Renderer::render(std::uint32_t width, std::uint32_t height, std::uint32_t 
     std::memcpy(frame.pixels.data(), base + kHeaderBytes, floats * sizeof(float));
   }
   return frame;
+}
+
+std::vector<FieldSample> Renderer::probe(std::span<const std::array<float, 3>> points, float normal_step) {
+  if (points.empty()) return {};
+  // Points as the pixels of an image of rows of 256: two vec4 each (probe.glsl).
+  constexpr std::size_t kRow = 256;
+  const auto width = static_cast<std::uint32_t>(std::min(points.size(), kRow));
+  const auto height = static_cast<std::uint32_t>((points.size() + kRow - 1) / kRow);
+  constexpr std::size_t kFloatsPerPoint = 2 * kFloatsPerPixel;
+  const std::uint64_t bytes = kHeaderBytes + std::uint64_t{width} * height * kFloatsPerPoint * sizeof(float);
+  if (bytes > context_.limits().maxStorageBufferRange ||
+      group_count(height, iface::kWorkgroupSizeY) > context_.limits().maxComputeWorkGroupCount[1])
+    throw std::invalid_argument(fmt::format("{} points exceed {}'s buffer or workgroup limits", points.size(),
+                                            context_.device_name()));
+  ensure_output_buffer(bytes);
+  std::vector<float> queries(std::size_t{width} * height * kFloatsPerPoint, 0.0f);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::copy(points[i].begin(), points[i].end(), queries.begin() + i * kFloatsPerPoint);
+    queries[i * kFloatsPerPoint + 3] = normal_step;
+  }
+  auto* host = static_cast<std::byte*>(staged_ ? readback_.mapped : output_.mapped);
+  std::memcpy(host + kHeaderBytes, queries.data(), queries.size() * sizeof(float));
+  record(width, height, iface::kViewShaded, /*read_back=*/true, /*upload_pixels=*/true);
+  submit_and_wait();
+  std::memcpy(queries.data(), host + kHeaderBytes, queries.size() * sizeof(float));
+  std::vector<FieldSample> samples(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const float* q = &queries[i * kFloatsPerPoint];
+    samples[i] = {q[0], {q[1], q[2], q[3]}, {q[4], q[5], q[6]}, q[7]};
+  }
+  return samples;
 }
 
 void Renderer::set_parameters(std::span<const float> values) {

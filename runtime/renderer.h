@@ -87,6 +87,15 @@ BufferAllocation allocate_buffer(const VulkanContext& context, VkDeviceSize size
                                  VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0,
                                  VkMemoryPropertyFlags avoided = 0);
 
+// What a field-probe kernel (sdfc --kernel field, shaders/probe.glsl) gives
+// at one point.
+struct FieldSample {
+  float distance = 0;
+  std::array<float, 3> diffuse{};  // the material's
+  std::array<float, 3> normal{};   // unit: the scene's normal estimator, or its analytic gradient
+  float specular = 0;
+};
+
 class Renderer {
  public:
   // `context` and `pipeline` must outlive the renderer. A non-empty
@@ -121,10 +130,17 @@ class Renderer {
   Frame render(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, int frames = 1,
                bool read_back = true);
 
+  // For a pipeline compiled with the field-probe kernel: the field at each
+  // point, in the shader's coordinates (world minus the reflection's
+  // world_origin). `normal_step` > 0 is the normals' difference step; 0 lets
+  // the shader pick it per point. Throws as render() does.
+  std::vector<FieldSample> probe(std::span<const std::array<float, 3>> points, float normal_step = 0);
+
  private:
   void upload_scene(std::span<const std::byte> scene);
   void ensure_output_buffer(VkDeviceSize size);
-  void record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, bool read_back);
+  void record(std::uint32_t width, std::uint32_t height, std::uint32_t view_mode, bool read_back,
+              bool upload_pixels = false);
   void submit_and_wait();
   double read_gpu_ms() const;
 

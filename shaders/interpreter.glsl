@@ -133,11 +133,12 @@ vec3 interp_move_point(uvec4 head, uint at, vec3 p) {
     }
     case kOpPushElongate: q = p - clamp(p, -a.xyz, a.xyz); break;
     case kOpPushTwist:
-      if (head.z == 0u) q.yz = rotate2(p.yz, a.x * p.x);
+      // The planes of sdf_emitter.cpp: each slice turns as `rotate` turns it.
+      if (head.z == 0u) q.zy = rotate2(p.zy, a.x * p.x);
       else if (head.z == 1u) q.xz = rotate2(p.xz, a.x * p.y);
-      else q.xy = rotate2(p.xy, a.x * p.z);
+      else q.yx = rotate2(p.yx, a.x * p.z);
       break;
-    case kOpPushBend: q.xy = rotate2(p.xy, a.x * p.x); break;
+    case kOpPushBend: q.yx = rotate2(p.yx, a.x * p.x); break;
     case kOpPushRepeat: {
       vec4 n = scene_vec4(at + 1u);
       if (a.x != 0.0) q.x = n.x == 0.0 ? repeat_axis(p.x, a.x) : repeat_axis_limited(p.x, a.x, n.x);

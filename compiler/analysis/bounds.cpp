@@ -205,4 +205,15 @@ std::vector<double> bounding_radii(const ir::Module& module) {
   return r;
 }
 
+bool sphere_bounds_value(const ir::Module& module, ir::NodeId id) {
+  for (const ir::Node* n = &module.node(id); n->op == ir::Op::Transform; n = &module.node(n->operands[0])) {
+    const auto& k = n->params;
+    const bool only_moves = k[0] == 1 && k[1] == 0 && k[2] == 0 && k[3] == 0 && k[4] == 1 && k[5] == 0 && k[6] == 0 && k[7] == 0 &&
+                            k[8] == 1;
+    if (!only_moves) return true;  // a real scale: its factor keeps the value a distance
+    if (k[12] < 1) return false;
+  }
+  return true;
+}
+
 }  // namespace sdfc::analysis

@@ -75,6 +75,7 @@ std::string driver_options(const Options& in, CompileOptions& out) {
   out.scene_grids = to_driver(in.scene_grids);
   out.scene_tables = to_driver(in.scene_tables);
   out.instrument_evaluations = in.count_evaluations;
+  out.kernel = in.kernel == Kernel::FieldProbe ? codegen::Kernel::FieldProbe : codegen::Kernel::Render;
   out.stop_after_glsl = in.glsl_only;
   out.camera_relative = in.camera_relative;
   out.includes = in.includes;

@@ -73,6 +73,12 @@ int main(int argc, char** argv) {
                  "and the scene buffer written beside it as <output>.scene")
       ->check(CLI::IsMember({"specialized", "interpret"}))
       ->capture_default_str();
+  std::string kernel = "render";
+  app.add_option("--kernel", kernel,
+                 "render: sphere-trace and shade an image; field: the distance, material and normal at points "
+                 "the host writes into the output buffer (a mesher's or a collision query's kernel; see the reflection)")
+      ->check(CLI::IsMember({"render", "field"}))
+      ->capture_default_str();
   app.add_option("-O", opt_level, "optimization level: -O0 (none) or -O / -O1 (default)")
       ->expected(0, 1)
       ->default_str("1")
@@ -137,13 +143,16 @@ int main(int argc, char** argv) {
   options.glsl_only = emit == "glsl" || emit == "ir" || emit == "scene" || emit == "grid" || depfile.only_rule;
   const bool interpret = backend == "interpret";
   if (interpret) options.backend = api::Backend::Interpret;
+  if (kernel == "field") options.kernel = api::Kernel::FieldProbe;
   if (emit == "scene" && !interpret) return usage_error("--emit scene needs --backend interpret");
   const bool binary = emit == "spirv";
   // The interpreter's SPIR-V comes with its scene buffer, which needs a file of its own.
   if (interpret && binary && output == "-")
     return usage_error("--backend interpret writes the scene buffer beside the shader: give -o FILE, not -o -");
   if (output.empty()) output = binary ? std::filesystem::path(input).stem().string() + ".spv" : "-";
-  options.shader_file = binary && output != "-" ? output : "";
+  // Nothing is written beside a device or pipe (-o /dev/null): no sidecar, no default depfile.
+  const bool special_output = output != "-" && sdfc::is_device_or_pipe(output);
+  options.shader_file = binary && output != "-" && !special_output ? output : "";
 
   api::Result result = api::compile_file(input, options);
   std::cerr << result.ir_dumps;
@@ -177,8 +186,10 @@ int main(int argc, char** argv) {
     if (error.empty()) error = files.commit();
     return error.empty() ? sdfc::cli::kOk : usage_error(error);
   }
-  const std::string depfile_path = !depfile.with_compile ? "" : !depfile.file.empty() ? depfile.file : output == "-" ? "" : output + ".d";
-  if (depfile.with_compile && depfile_path.empty()) return usage_error("-MD with -o - needs -MF FILE for the depfile");
+  const std::string depfile_path =
+      !depfile.with_compile ? "" : !depfile.file.empty() ? depfile.file : output == "-" || special_output ? "" : output + ".d";
+  if (depfile.with_compile && depfile_path.empty())
+    return usage_error(fmt::format("-MD with -o {} needs -MF FILE for the depfile", output));
 
   // The shader and, for a scene buffer (the interpreter's scene or a scene
   // table), its sidecar read beside the .spv, the reflection and the depfile:
@@ -196,7 +207,8 @@ int main(int argc, char** argv) {
   if (!depfile_path.empty()) error = stage(depfile_path, rule);
   if (error.empty() && !reflection_file.empty()) error = stage(reflection_file, result.reflection);
   if (error.empty() && output != "-") error = stage(output, text);
-  if (error.empty() && output != "-" && binary && !result.sidecar.empty()) error = stage(output + ".scene", result.sidecar);
+  if (error.empty() && output != "-" && !special_output && binary && !result.sidecar.empty())
+    error = stage(output + ".scene", result.sidecar);
   if (error.empty()) error = files.commit();
   if (!error.empty()) return usage_error(error);
   if (output == "-") std::fwrite(text.data(), 1, text.size(), stdout);

@@ -201,6 +201,11 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   std::string note;
   std::string normals = normal_code(m, sdf, options, describe, note);
   out += std::string(embedded::file("tolerances.glsl")) + "\n";
+  if (options.kernel == Kernel::FieldProbe) {  // the field at given points: no lights, no march
+    out += normals;
+    out += embedded::file("probe.glsl");
+    return {std::move(out), std::move(sdf.table_data), std::move(sdf.grids), std::move(note), ""};
+  }
   out += std::string(embedded::file("relaxation.glsl")) + "\n";
   if (!m.lights.empty()) out += std::string(embedded::file("lighting/phong.glsl")) + "\n";
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });

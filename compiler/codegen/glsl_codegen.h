@@ -10,6 +10,12 @@
 
 namespace sdfc::codegen {
 
+// What the shader's entry point does.
+enum class Kernel {
+  Render,      // sphere-trace and shade an image (march.glsl)
+  FieldProbe,  // the distance, material and normal at given points (probe.glsl): no lights, no march
+};
+
 struct GlslOptions {
   const SourceSet* source = nullptr;  // for "line N" comments; optional
   bool instrument_evaluations = false; // count primitive evaluations (benchmarks)
@@ -23,6 +29,7 @@ struct GlslOptions {
   // instead of the baked one. Off, the camera stays constants the compiler
   // folds into the march.
   bool live_camera = false;
+  Kernel kernel = Kernel::Render;
 };
 
 struct GlslShader {

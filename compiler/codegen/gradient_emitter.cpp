@@ -118,10 +118,10 @@ class GradientEmitter {
       case ir::Op::Repeat: return node(n.operands[0], {define("vec3", "p", repeated_point(n, at.p)), at.jacobian});
       case ir::Op::Twist: {
         int axis = static_cast<int>(k[1]);
-        static constexpr std::array<std::array<int, 2>, 3> kPlane = {{{1, 2}, {0, 2}, {0, 1}}};
+        static constexpr std::array<std::array<int, 2>, 3> kPlane = {{{2, 1}, {0, 2}, {1, 0}}};  // as sdf_emitter.cpp's
         return rotate_plane(n, at, kPlane[axis][0], kPlane[axis][1], axis, float_literal(k[0]), k[2]);
       }
-      case ir::Op::Bend: return rotate_plane(n, at, 0, 1, 0, param_text(n, 0), k[1]);
+      case ir::Op::Bend: return rotate_plane(n, at, 1, 0, 0, param_text(n, 0), k[1]);  // (y, x), as sdf_emitter.cpp's
       case ir::Op::RepeatPolar: return repeat_polar(n, at);
       case ir::Op::Transform: return transform(n, at);
       default: break;

@@ -6,7 +6,7 @@
 #include <limits>
 #include <thread>
 
-#include "evaluator.h"
+#include "analysis/field.h"
 #include "ir/affine.h"
 #include "ir/primitives.h"
 
@@ -230,7 +230,7 @@ class Builder {
     }
     auto evaluate = [&](std::size_t k) {
       const GridOperand& o = g_.operands[candidates[k]];
-      const double d = reference::distance_of(m_, o.id, centre);
+      const double d = analysis::field_distance(m_, o.id, centre);
       lower_[k] = std::max(lower_[k], d - o.lipschitz * h);
       upper_[k] = d + o.lipschitz * h;
     };

@@ -23,13 +23,15 @@ std::string linear_part(const ir::Node& n) {
 }
 
 std::string transformed_point(const ir::Node& n, const std::string& p) {
-  const auto& k = n.params;
+  // The offset may be live (a param-driven position, rotated or not): its
+  // params then hold only a factor, so it is always written by param_text.
   if (linear_part_is_identity(n)) {
     const std::array<std::string, 3> o{param_text(n, 9), param_text(n, 10), param_text(n, 11)};  // in order (TableCapture)
     return fmt::format("{} + vec3({}, {}, {})", p, o[0], o[1], o[2]);
   }
   std::string a = linear_part(n);
-  return fmt::format("{} * {} + {}", a, p, vec3_literal(k[9], k[10], k[11]));
+  const std::array<std::string, 3> o{param_text(n, 9), param_text(n, 10), param_text(n, 11)};  // after the matrix (TableCapture)
+  return fmt::format("{} * {} + vec3({}, {}, {})", a, p, o[0], o[1], o[2]);
 }
 
 std::string repeated_point(const ir::Node& n, const std::string& p) {
@@ -55,7 +57,7 @@ std::string mirrored_point(const ir::Node& n, const std::string& p) {
 }
 
 const char* polar_plane(const ir::Node& n) {
-  static constexpr const char* kPlane[3] = {"yz", "xz", "xy"};  // as twist's
+  static constexpr const char* kPlane[3] = {"yz", "xz", "xy"};  // grammar/reference.md's repeat_polar angles
   return kPlane[static_cast<int>(n.params[1])];
 }
 

@@ -1,5 +1,6 @@
 #include "codegen/sdf_emitter.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -147,14 +148,18 @@ class Emitter {
       }
       case ir::Op::Twist: {
         snippets.insert("ops/rotate2.glsl");
-        static constexpr const char* kPlane[3] = {"yz", "xz", "xy"};
+        // The point turns by +angle in these planes, so each slice of the shape
+        // turns as `rotate` turns about the axis: x from +y towards +z, y from
+        // +z towards +x, z from +x towards +y (reference/evaluator.cpp's twist_plane).
+        static constexpr const char* kPlane[3] = {"zy", "xz", "yx"};
         static constexpr const char* kAxis[3] = {"x", "y", "z"};
         int axis = static_cast<int>(k[1]);
         return rotate_plane(n, p, kPlane[axis], fmt::format("{} * {}.{}", float_literal(k[0]), p, kAxis[axis]));
       }
       case ir::Op::Bend:
         snippets.insert("ops/rotate2.glsl");
-        return rotate_plane(n, p, "xy", fmt::format("{} * {}.x", value(n, 0), p));
+        // The slice at x turns by +rate·x from +x towards +y, as twist about z: a bar curves up.
+        return rotate_plane(n, p, "yx", fmt::format("{} * {}.x", value(n, 0), p));
       case ir::Op::Repeat:
         snippets.insert("ops/repeat.glsl");
         return domain_op(n, repeated_point(n, p));
@@ -211,7 +216,8 @@ class Emitter {
   void join_union(ir::NodeId id, const std::string& p, Running& acc, const std::string& comment) {
     const ir::Node& n = m_.node(id);
     const analysis::BoundingSphere& sphere = (*spheres_)[id.index];
-    bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_cheap_placed_primitive(m_, id);
+    bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_cheap_placed_primitive(m_, id) &&
+                 analysis::sphere_bounds_value(m_, id);
     if (guard) open_guard(sphere, p, acc.distance);
     if (guard && split_ && n.op == ir::Op::Union && !in_part_ && !in_table_ && union_leaves(id) <= kLeavesPerPart) {
       call_part(id, p, acc, comment);

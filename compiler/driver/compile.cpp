@@ -74,7 +74,7 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
                              ir::name_of(module.settings.precision)));
   if (!scene.ok()) return;
   out.scene_buffer = std::move(scene.bytes);
-  out.glsl = interp::interpreter_glsl(options.instrument_evaluations);
+  out.glsl = interp::interpreter_glsl(options.instrument_evaluations, options.kernel);
   out.timings.codegen_ms = ms_since(start);
   out.module = std::move(module);
   if (options.stop_after_glsl) {
@@ -83,7 +83,8 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
   }
   // The generic shader always goes through spirv-opt, as an engine would ship
   // it: -O0 / -O choose only what is done to the scene (IR passes, skips).
-  interp::InterpreterSpirv shader = interp::interpreter_spirv(/*optimize=*/true, options.instrument_evaluations, options.target_env);
+  interp::InterpreterSpirv shader =
+      interp::interpreter_spirv(/*optimize=*/true, options.instrument_evaluations, options.target_env, options.kernel);
   if (!shader.cached) {
     out.timings.glslang_ms = shader.result.glslang_ms;
     out.timings.spirv_opt_ms = shader.result.optimize_ms;
@@ -168,7 +169,7 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
   try {
     shader = codegen::generate_shader(piped.module, {&file, options.instrument_evaluations, options.optimize, options.scene_tables,
                                                      options.scene_grids, !options.camera_moves && camera_certainly_outside(piped.module),
-                                                     options.camera_moves});
+                                                     options.camera_moves, options.kernel});
   } catch (const codegen::NonFiniteLiteral& e) {
     out.internal_error = true;
     std::string_view what = e.what();

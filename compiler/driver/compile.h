@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "backend/spirv_backend.h"
+#include "codegen/glsl_codegen.h"
 #include "codegen/scene_grid.h"
 #include "codegen/scene_table.h"
 #include "diag/diagnostics.h"
@@ -63,6 +64,8 @@ struct CompileOptions {
   std::size_t error_limit = kDefaultErrorLimit;
   // The Vulkan version the SPIR-V is for (--target-env).
   backend::TargetEnv target_env = backend::kDefaultTargetEnv;
+  // Render an image, or probe the field at given points (--kernel field).
+  codegen::Kernel kernel = codegen::Kernel::Render;
 };
 
 struct CompileTimings {

@@ -45,7 +45,23 @@ json push_constants() {
   return {{"bytes", sizeof(PushConstants)}, {"members", std::move(members)}};
 }
 
-json output_binding() {
+json output_binding(codegen::Kernel kernel) {
+  if (kernel == codegen::Kernel::FieldProbe)  // shaders/probe.glsl
+    return {{"set", 0},
+            {"binding", iface::kOutputBinding},
+            {"name", "out_image"},
+            {"type", "storage_buffer"},
+            {"access", "read_write"},
+            {"header_words", iface::kOutputHeaderWords},
+            {"header_zeroed_by_host", true},
+            {"pixels_offset", iface::kOutputHeaderWords * sizeof(std::uint32_t)},
+            {"pixel_stride", 2 * sizeof(iface::vec4)},
+            {"pixel_format",
+             "two vec4 per point, point i = y * width + x: the host writes (x, y, z, normal step; <= 0: the shader's) in shader "
+             "coordinates (world minus world_origin) into the first; the shader replaces them with (distance, diffuse rgb) "
+             "and (unit normal xyz, specular)"},
+            {"pixel_order", "row-major, top row first"},
+            {"bytes_for_image", "pixels_offset + pixel_stride * width * height"}};
   return {{"set", 0},
           {"binding", iface::kOutputBinding},
           {"name", "out_image"},
@@ -131,7 +147,7 @@ json view_modes() {
 }  // namespace
 
 std::string reflection_json(const ir::Module& m, const CompileOptions& options, const ReflectionFiles& files) {
-  json bindings = json::array({output_binding()});
+  json bindings = json::array({output_binding(options.kernel)});
   if (files.scene_buffer_bytes > 0) bindings.push_back(scene_binding(files));
   const ir::RenderSettings& s = m.settings;
   json doc = {
@@ -141,6 +157,7 @@ std::string reflection_json(const ir::Module& m, const CompileOptions& options, 
                   {"stage", "compute"},
                   {"entry_point", "main"},
                   {"backend", options.backend == Backend::Interpret ? "interpret" : "specialized"},
+                  {"kernel", options.kernel == codegen::Kernel::FieldProbe ? "field_probe" : "render"},
                   {"target_env", backend::name_of(options.target_env)},
                   {"spirv_version", fmt::format("{}.{}", backend::spirv_version(options.target_env) >> 16,
                                                 (backend::spirv_version(options.target_env) >> 8) & 0xff)},

@@ -8,8 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/bounds.h"
-#include "evaluator.h"
-#include "tracer.h"
+#include "analysis/field.h"
 #include "ir/affine.h"
 #include "ir/camera_rays.h"
 #include "ir/op_info.h"
@@ -65,7 +64,7 @@ class Limited {
 
 void check_camera_position(const ir::Module& m, const std::vector<ir::NodeId>& objects, Diagnostics& diagnostics) {
   const ir::Vec3& eye = m.camera.position;
-  double d = reference::distance(m, eye);
+  double d = analysis::field_distance(m, eye);
   if (std::isfinite(d) && d >= m.settings.epsilon) return;
   // Blame the object the camera is deepest in, or (on a surface) nearest to.
   ir::NodeId blame = m.root;
@@ -73,7 +72,7 @@ void check_camera_position(const ir::Module& m, const std::vector<ir::NodeId>& o
   ir::Module one = m;  // one copy, re-rooted at each object: the evaluator reads module.root
   for (ir::NodeId id : objects) {
     one.root = id;
-    double own = reference::distance(one, eye);
+    double own = analysis::field_distance(one, eye);
     double score = d < 0 ? own : std::abs(own);
     if (score < best) best = score, blame = id;
   }
@@ -172,10 +171,10 @@ void check_horizons(const ir::Module& m, const std::vector<ir::NodeId>& objects,
     while (m.node(shape).op == ir::Op::Transform) shape = m.node(shape).operands[0];
     if (m.node(shape).op != ir::Op::Plane) continue;
     one.root = id;
-    reference::Sample at_eye = reference::evaluate(one, camera.position);
-    double h = std::abs(at_eye.distance);
+    double h = std::abs(analysis::field_distance(one, camera.position));
     if (!(h > s.epsilon)) continue;  // on the plane: the camera check says so
-    const ir::Vec3& n = at_eye.gradient;
+    // A plane's field is linear: differences give its normal exactly.
+    const ir::Vec3 n = analysis::field_gradient(one, camera.position, std::max(1e-3, 1e-6 * h));
     double towards = std::abs(camera.forward.x * n.x + camera.forward.y * n.y + camera.forward.z * n.z) / std::max(length(n), 1e-300);
     double half_fov = std::atan(camera.tan_half_fov);
     if (towards >= std::sin(half_fov)) continue;  // the horizon is out of view
@@ -212,10 +211,12 @@ void check_loop_budget(const ir::Module& m, Diagnostics& diagnostics) {
 bool camera_certainly_outside(const ir::Module& module) {
   if (!module.root.valid() || !module.parameters.empty()) return false;
   const ir::Vec3& eye = module.camera.position;
-  double d = reference::distance(module, eye);
-  // The first step's hit tolerance, there (large when coordinates are absolute).
+  double d = analysis::field_distance(module, eye);
+  // The first step's hit tolerance there (shaders/tolerances.glsl at t = 0;
+  // large when coordinates are absolute).
   double reach = std::max({std::abs(eye.x), std::abs(eye.y), std::abs(eye.z)});
-  return std::isfinite(d) && d > 2 * reference::hit_tolerance(module, reach);
+  double tolerance = std::max(module.settings.epsilon, reach * ir::kHitSpacings * ir::kFloatSpacing);
+  return std::isfinite(d) && d > 2 * tolerance;
 }
 
 void check_view(const ir::Module& module, Diagnostics& diagnostics) {

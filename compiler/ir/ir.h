@@ -73,8 +73,8 @@ enum class Op : std::uint8_t {
   // Twist and bend: beyond guard_radius from the origin, the distance to the
   // child's bounding sphere stands in (0 = no guard); set by the
   // distortion-guards pass, see analysis/bounds.h.
-  Twist,      // rotate about `axis` by rate·coordinate; params: rate (radians per unit), axis (0 x, 1 y, 2 z), guard_radius
-  Bend,       // rotate the XY plane by rate·x; params: rate (radians per unit), guard_radius
+  Twist,      // the slice at c along `axis` turned by rate·c as `rotate` turns; params: rate (radians per unit), axis (0 x, 1 y, 2 z), guard_radius
+  Bend,       // the slice at x turned by rate·x about z (a bar along x curves up); params: rate (radians per unit), guard_radius
   Repeat,     // params: period.xyz (0 = axis not repeated), count.xyz (0 = infinite)
   Mirror,     // p.axis = |p.axis| where flagged; params: flags.xyz (0 or 1)
   // hg_sdf's pModPolar: the plane across `axis` ((y, z) for x, (x, z) for y,
@@ -145,6 +145,10 @@ constexpr std::size_t kMaxLights = 1'024;  // each is straight-line shading code
 // The most sectors of one polar repetition (grammar/reference.md's limit): at
 // 1 024 a sector is 0.006 radians, past what a ring of objects needs.
 constexpr double kMaxPolarCount = 1'024;
+// The most copies `repeat_count` may ask for on one axis: repeat_axis_limited's
+// (n - 1) / 2 stays exact in a 32-bit float, and a million copies reach beyond
+// any view.
+constexpr double kMaxRepeatCount = 1'000'000;
 
 int operand_count(Op op);
 bool is_primitive(Op op);

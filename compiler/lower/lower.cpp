@@ -432,6 +432,12 @@ class Lowering {
       return {};
     }
     const bool body = b.keyword == "shape";  // a shape's own block, lowered for one instance
+    // Objects take no name, as camera and render take none: 'sphere radius { }'
+    // would otherwise read 'radius' as one and drop it. A shape's body carries
+    // its shape's name.
+    if (!body && !b.label.empty())
+      diags_.error(DiagnosticCode::BadBlockName, b.label_span,
+                   fmt::format("'{}' takes no name; its properties go inside the braces", b.keyword));
     auto shape_it = body ? shapes_.end() : shapes_.find(b.keyword);
     const ast::Shape* instance_of = shape_it == shapes_.end() ? nullptr : shape_it->second;
     PropertyReader r = reader(b.properties, body ? fmt::format("shape '{}'", b.label) : fmt::format("'{}'", b.keyword), scope);

@@ -158,8 +158,10 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
   if (r.has("repeat_count")) {
     const double c[3] = {count.x, count.y, count.z}, per[3] = {period.x, period.y, period.z};
     for (int axis = 0; axis < 3; ++axis) {
-      if (c[axis] != std::floor(c[axis]) || c[axis] > 1e6)
-        diags.error(DiagnosticCode::ValueOutOfRange, property_span(r, "repeat_count"), "'repeat_count' takes whole numbers (0 = repeat forever on that axis)");
+      if (c[axis] != std::floor(c[axis]) || c[axis] > ir::kMaxRepeatCount)
+        diags.error(DiagnosticCode::ValueOutOfRange, property_span(r, "repeat_count"),
+                    fmt::format("'repeat_count' takes whole numbers from 0 to {} (got {} on the {} axis; 0 = repeat forever on that axis)",
+                                static_cast<long long>(ir::kMaxRepeatCount), c[axis], "xyz"[axis]));
       else if (c[axis] > 0 && per[axis] == 0)
         diags.error(DiagnosticCode::MissingValue, property_span(r, "repeat_count"),
                     fmt::format("'repeat_count' on the {} axis needs a 'repeat' period on that axis", "xyz"[axis]));

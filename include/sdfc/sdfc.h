@@ -36,6 +36,11 @@ enum class SceneGrids { Auto, Always, Off };
 // every union straight-line code (the benchmark's measurement of the choice).
 enum class SceneTables { Preorder, NearestFirst, Off };
 enum class Severity { Error, Warning, Note };
+// What the shader's entry point does (README "The field probe").
+enum class Kernel {
+  Render,      // sphere-trace and shade an image (the default)
+  FieldProbe,  // the distance, material and normal at points the host writes into the output buffer
+};
 
 struct Options {
   bool optimize = true;  // -O (false: -O0)
@@ -57,6 +62,7 @@ struct Options {
   // A measurement build: the shader counts primitive evaluations and bounding
   // tests per pixel and writes (evaluations, tests, 0, t) in place of the colour.
   bool count_evaluations = false;
+  Kernel kernel = Kernel::Render;
   // Names for the reflection's "file" fields: the .spv as the host will load it
   // (its scene buffer's sidecar is this + ".scene").
   std::string shader_file;

@@ -2,7 +2,8 @@
 // repetition along the diagonal are linear in (a, b) with slope 1, so each
 // piece's gradient is the operands' combined as its value is. GLSL's min(x, y)
 // is y < x ? y : x: ties pick as the distance does.
-vec4 columns_union_gradient(vec4 a, vec4 b, float r, float n) {
+vec4 columns_union_gradient(vec4 a, vec4 b, float r, float count) {
+  float n = count + 1.0;  // as ops/columns.glsl
   if (a.x < r && b.x < r) {
     float column_radius = r * sqrt(2.0) / ((n - 1.0) * 2.0 + sqrt(2.0));
     vec4 px = (a + b) * sqrt(0.5);

@@ -82,6 +82,22 @@ TEST_F(Cli, ADeviceOutputIsWrittenNotReplaced) {
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
+// Nothing goes beside a device: -o /dev/null (here through a link to it, so
+// that a wrong sidecar lands in the scratch directory) writes no scene
+// buffer and no default depfile.
+TEST_F(Cli, NoSidecarOrDepfileBesideADevice) {
+  write("s.sdf", "sphere { radius 1 }\n");
+  fs::create_symlink("/dev/null", path("null"));
+  CliRun r = sdfc(path("s.sdf") + " --backend interpret -MD -o " + path("null"));
+  EXPECT_EQ(r.exit_code, 2) << "-MD beside a device needs -MF: " << r.err;
+  EXPECT_NE(r.err.find("-MD with -o " + path("null") + " needs -MF FILE"), std::string::npos) << r.err;
+  r = sdfc(path("s.sdf") + " --backend interpret -o " + path("null"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(path("null.scene")));
+  EXPECT_FALSE(fs::exists(path("null.d")));
+  EXPECT_TRUE(fs::is_character_file(path("null")));
+}
+
 TEST_F(Cli, ErrorsExitNonZeroAndWriteNothing) {
   write("bad.sdf", "sphere {\n  radius -1\n}\n");
   CliRun r = sdfc(path("bad.sdf") + " -o " + path("bad.spv"));

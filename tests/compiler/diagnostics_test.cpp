@@ -98,6 +98,9 @@ TEST(Diagnostics, InvalidValuesAreCompileErrors) {
       {"material a { }\nmaterial a { }\nsphere { material a }", "material 'a' is defined more than once"},
       {"union camera { }\nsphere { }", "'union' applies to objects, not to 'camera'"},
       {"sphere { position 1 2 }", "'position' takes three numbers (x y z), but 2 values were given"},
+      {"sphere radius { }", "'sphere' takes no name; its properties go inside the braces"},
+      {"group g { sphere { } }", "'group' takes no name"},
+      {"shape pillar { box { } }\npillar p { }", "'pillar' takes no name"},
   };
   for (const Case& c : cases) {
     std::string text = errors_of(c.source);

@@ -123,6 +123,19 @@ TEST(Expressions, LiveRemainderReadsThePushConstant) {
   EXPECT_TRUE(has(glsl, "pc.params[0] / 2.0")) << glsl;
 }
 
+// A rotated (or scaled) object's own live position: the offset after the
+// matrix is an expression of the param, not the factor its params hold.
+TEST(Expressions, ALivePositionUnderARotationStaysLive) {
+  const std::string scene = "param h { default 0.5; min 0; max 1 }\nbox { size 1; position 0 h 0; rotate 0 0 90 }\n";
+  for (const std::string& prefix : {std::string(), std::string("render { normals analytic }\n")})
+    for (bool optimize : {true, false}) {
+      const std::string glsl = glsl_of(prefix + scene, optimize);
+      EXPECT_TRUE(has(glsl, "0.0, 0.0, 1.0) * ")) << "the rotation is a matrix\n" << glsl;
+      EXPECT_TRUE(has(glsl, "+ vec3((-1.0 * pc.params[0]), 0.0, 0.0)")) << prefix << optimize << "\n" << glsl;
+      EXPECT_FALSE(has(glsl, "+ vec3(1.0, 0.0, 0.0)")) << "the live field's factor, not a value";
+    }
+}
+
 TEST(Expressions, SameExpressionIsOneLiveValue) {
   ir::Module m = module_from("param h { default 2; min 1; max 4 }\nsphere { radius h * 0.5 }\nbox { size h * 0.5 1 1; position 3 0 0 }\n");
   // h, 0.5 and h * 0.5: hash-consed, whichever property wrote it.

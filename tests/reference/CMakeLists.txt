@@ -9,7 +9,8 @@ add_executable(reference_tests
   analytic_test.cpp
   tracer_test.cpp
   operators_test.cpp
-  camera_relative_test.cpp)
+  camera_relative_test.cpp
+  analysis_field_test.cpp)
 target_link_libraries(reference_tests PRIVATE GTest::gtest_main sdfc_reference sdfc_compiler)
 gtest_discover_tests(reference_tests)
 target_compile_definitions(reference_tests PRIVATE SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

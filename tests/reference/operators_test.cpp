@@ -86,7 +86,7 @@ TEST(Operators, ChamferAndStairsFollowHgSdf) {
   for (const ir::Vec3& p : samples(300, 3)) {
     double a = box(p.x, p.y, p.z), b = box(p.x - 1.5, p.y - 1.5, p.z);
     EXPECT_NEAR(distance(c, p), std::min(std::min(a, b), (a - 0.3 + b) * std::sqrt(0.5)), 1e-12);
-    double r = 0.4, n = 3, st = r / n, u = b - r;
+    double r = 0.4, n = 3, st = r / (n + 1), u = b - r;  // hg_sdf's n - 1 steps, with its n = 4
     double m = std::fmod(u - a + st, 2 * st);
     if (m < 0) m += 2 * st;
     EXPECT_NEAR(distance(s, p), std::min(std::min(a, b), 0.5 * (u + a + std::abs(m - st))), 1e-9);
@@ -108,8 +108,8 @@ TEST(Operators, ColumnsOnlyAddNearTheSeamAndStandNOfThemAlongIt) {
     }
     // Along a line parallel to the seam's chamfer, at the columns' outer
     // edge, the empty stretches between solid ones are the gaps between the
-    // n columns and the two faces: n of them.
-    double column = r * std::sqrt(2.0) / ((n - 1) * 2 + std::sqrt(2.0));
+    // n columns and the two faces: n + 1 of them (hg_sdf's n is ours + 1).
+    double column = r * std::sqrt(2.0) / (n * 2 + std::sqrt(2.0));
     double sum = std::sqrt(2.0) * (0.9 * column - column * std::sqrt(2.0) + std::sqrt(0.5) * r);  // x + y on that line
     int gaps = 0;
     bool was_solid = true;
@@ -119,7 +119,29 @@ TEST(Operators, ColumnsOnlyAddNearTheSeamAndStandNOfThemAlongIt) {
       gaps += was_solid && !solid;
       was_solid = solid;
     }
-    EXPECT_EQ(gaps, n) << n << " columns";
+    EXPECT_EQ(gaps, n + 1) << n << " columns";
+  }
+}
+
+// The section of `blend stairs 1 N` across the seam of a floor and a wall,
+// walked along x: the solid's top drops N times, N - 1 times from tread to
+// tread and once from the last onto the floor. Counted, not computed.
+TEST(Operators, StairsMakeNStepsAlongTheSeam) {
+  for (int n = 1; n <= 6; ++n) {
+    ir::Module m = scene(std::string(kFloorAndWall) + fmt::format("blend stairs 1 {} }}", n));
+    auto top = [&](double x) {
+      for (int j = 600; j > 0; --j)
+        if (distance(m, {x, 1.5 * j / 600, 0}) < 0) return 1.5 * j / 600;
+      return 0.0;
+    };
+    int drops = 0;
+    double last = top(1.0 / 600);
+    for (int i = 2; i < 600; ++i) {
+      double t = top(i / 600.0);
+      drops += last - t > 0.25 / (n + 1);
+      last = t;
+    }
+    EXPECT_EQ(drops, n) << n << " steps";
   }
 }
 
@@ -201,11 +223,40 @@ TEST(Distortions, TwistRotatesEachSliceByRateTimesHeight) {
   for (const ir::Vec3& p : samples(100, 2)) EXPECT_NEAR(distance(twisted, p), distance(plain, p), 1e-12);
 }
 
+// Each slice of a twisted object, at c along the axis, is the object turned
+// by DEG * c with `rotate` (ir/affine's matrices, not the evaluator's rotate2):
+// the same field there, on every axis.
+TEST(Distortions, TwistTurnsEachSliceAsRotateTurnsAboutTheSameAxis) {
+  const char* axes = "xyz";
+  for (int axis = 0; axis < 3; ++axis)
+    for (double c : {-0.6, 0.3, 0.8}) {
+      ir::Module twisted = scene(fmt::format("box {{ size 0.4 1.2 2; twist 40 {} }}", axes[axis]));
+      double deg[3] = {0, 0, 0};
+      deg[axis] = 40 * c;
+      ir::Module rotated = scene(fmt::format("box {{ size 0.4 1.2 2; rotate {} {} {} }}", deg[0], deg[1], deg[2]));
+      for (ir::Vec3 p : samples(100, 1)) {  // inside the distortion guard (2 x 1.18 from the origin)
+        (axis == 0 ? p.x : axis == 1 ? p.y : p.z) = c;
+        EXPECT_NEAR(distance(twisted, p), distance(rotated, p), 1e-12) << "twist about " << axes[axis] << " at " << c;
+      }
+    }
+}
+
+// A bar along x with a positive bend curves up: both ends above y = 0.
+TEST(Distortions, PositiveBendCurvesABarUp) {
+  ir::Module m = scene("box { size 3 0.2 0.2; bend 60 }");
+  for (double x : {-0.9, 0.9}) {
+    EXPECT_LT(distance(m, {x, 1.13, 0}), 0) << x;  // the solid there spans y in (1.07, 1.2)
+    EXPECT_GT(distance(m, {x, -1.13, 0}), 0) << x;
+    EXPECT_GT(distance(m, {x, 0, 0}), 0) << x;
+  }
+  EXPECT_LT(distance(m, {0, 0, 0}), 0);
+}
+
 TEST(Distortions, BendRotatesTheXyPlaneByRateTimesX) {
   ir::Module m = scene("box { size 4 0.2 0.2; bend 30 }");
   for (const ir::Vec3& p : samples(300, 2)) {
-    double a = M_PI / 6 * p.x;
-    double x = std::cos(a) * p.x - std::sin(a) * p.y, y = std::sin(a) * p.x + std::cos(a) * p.y;
+    double a = M_PI / 6 * p.x;  // the point turned back by a: the slice turned by +a
+    double x = std::cos(a) * p.x + std::sin(a) * p.y, y = -std::sin(a) * p.x + std::cos(a) * p.y;
     double qx = std::abs(x) - 2, qy = std::abs(y) - 0.1, qz = std::abs(p.z) - 0.1;
     double box = len(std::max(qx, 0.0), std::max(qy, 0.0), std::max(qz, 0.0)) + std::min(std::max(qx, std::max(qy, qz)), 0.0);
     EXPECT_NEAR(distance(m, p), guarded(p, len(2, 0.1, 0.1), box), 1e-12);

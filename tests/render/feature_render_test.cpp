@@ -268,15 +268,17 @@ TEST(StepsView, CountsTheMarchStepsTheReferenceCounts) {
 namespace sdfc {
 namespace {
 
-// Live expressions (a size, a rotated group's live position, sin and mix of
-// params) drive the shader over their whole range: at each end and the
-// default the GPU matches the reference with the values bound on the CPU.
+// Live expressions (a size, a rotated group's live position, a rotated
+// object's own live position, sin and mix of params) drive the shader over
+// their whole range: at each end and the default the GPU matches the
+// reference with the values bound on the CPU.
 TEST(ParameterRender, LiveExpressionsMatchTheReferenceOverTheirRange) {
   CompileOutput out = compile(
       "camera { position 0 1.5 -5; target 0 0 0 }\nparam h { default 1; min 0.5; max 1.6 }\nparam a { default 0; min -1.5; max 1.5 }\n"
       "let base = 0.25\n"
       "sphere { radius base + 0.2 * h; position sin(a) h / 2 0 }\n"
-      "group { rotate 0 30 0; scale 0.8; blend smooth 0.05 + 0.1 * h\n box { size 2 * base mix(0.2, 1.2, h / 1.6) 0.5; position 1.2 + a / 3 0 0 } }\n");
+      "group { rotate 0 30 0; scale 0.8; blend smooth 0.05 + 0.1 * h\n box { size 2 * base mix(0.2, 1.2, h / 1.6) 0.5; position 1.2 + a / 3 0 0 } }\n"
+      "box { size 0.5 0.25 0.25; position -1.5 h - 1 a / 2; rotate 20 0 70 }\n");
   ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
   ASSERT_EQ(out.module->parameters.size(), 2u);
   rt::ComputePipeline pipeline(context(), out.spirv);

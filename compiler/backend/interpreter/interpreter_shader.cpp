@@ -11,7 +11,7 @@
 
 namespace sdfc::interp {
 
-std::string interpreter_glsl(bool instrumented) {
+std::string interpreter_glsl(bool instrumented, codegen::Kernel kernel) {
   std::string out = "#version 450\n#extension GL_EXT_control_flow_attributes : require\n// The sdfc scene interpreter: one shader for every scene, read from the scene buffer.\n\n";
   out += embedded::file("interface.h");
   out += "\n";
@@ -28,18 +28,20 @@ std::string interpreter_glsl(bool instrumented) {
     if (ir::is_primitive(info.op)) out += std::string(embedded::file(codegen::primitive_snippet(info.op))) + "\n";
   for (const char* snippet : {"interpreter.glsl", "tolerances.glsl", "relaxation.glsl", "normals/central.glsl", "normals/forward.glsl",
                               "normals/tetrahedral.glsl", "lighting/phong.glsl", "lighting/hard_shadow.glsl",
-                              "lighting/soft_shadow.glsl", "lighting/ambient_occlusion.glsl", "march.glsl"})
+                              "lighting/soft_shadow.glsl", "lighting/ambient_occlusion.glsl"})
     out += std::string(embedded::file(snippet)) + "\n";
+  out += std::string(embedded::file(kernel == codegen::Kernel::FieldProbe ? "probe.glsl" : "march.glsl")) + "\n";
   return out;
 }
 
-InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented, backend::TargetEnv env) {
+InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented, backend::TargetEnv env, codegen::Kernel kernel) {
   static std::mutex mutex;
-  static std::map<std::tuple<bool, bool, backend::TargetEnv>, backend::SpirvResult> cache;  // std::map: references stay valid
+  // std::map: references stay valid
+  static std::map<std::tuple<bool, bool, backend::TargetEnv, codegen::Kernel>, backend::SpirvResult> cache;
   std::lock_guard lock(mutex);
-  auto key = std::make_tuple(optimize, instrumented, env);
+  auto key = std::make_tuple(optimize, instrumented, env, kernel);
   if (auto it = cache.find(key); it != cache.end()) return {it->second, true};
-  auto [it, inserted] = cache.emplace(key, backend::glsl_to_spirv(interpreter_glsl(instrumented), {optimize, env}));
+  auto [it, inserted] = cache.emplace(key, backend::glsl_to_spirv(interpreter_glsl(instrumented, kernel), {optimize, env}));
   return {it->second, false};
 }
 

@@ -6,12 +6,14 @@
 #include <string>
 
 #include "backend/spirv_backend.h"
+#include "codegen/glsl_codegen.h"
 
 namespace sdfc::interp {
 
 // `instrumented`: count primitive evaluations (interface.h) like an
 // instrumented specialized build.
-std::string interpreter_glsl(bool instrumented);
+// `kernel`: render an image, or probe the field at given points (shaders/probe.glsl).
+std::string interpreter_glsl(bool instrumented, codegen::Kernel kernel = codegen::Kernel::Render);
 
 struct InterpreterSpirv {
   const backend::SpirvResult& result;  // lives as long as the process
@@ -21,6 +23,7 @@ struct InterpreterSpirv {
 // Compiled on first use for each combination of the flags and kept for the
 // process, so that only the first scene pays for glslang. Thread-safe.
 InterpreterSpirv interpreter_spirv(bool optimize, bool instrumented = false,
-                                   backend::TargetEnv env = backend::kDefaultTargetEnv);
+                                   backend::TargetEnv env = backend::kDefaultTargetEnv,
+                                   codegen::Kernel kernel = codegen::Kernel::Render);
 
 }  // namespace sdfc::interp

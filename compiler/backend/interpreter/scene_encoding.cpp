@@ -231,7 +231,8 @@ class ProgramEncoder {
   void join(ir::NodeId id, bool& have) {
     if (failed_) return;
     const ir::Node& n = m_.node(id);
-    bool guard = options_.early_outs && have && spheres_[id.index].bounded() && !ir::is_cheap_placed_primitive(m_, id);
+    bool guard = options_.early_outs && have && spheres_[id.index].bounded() && !ir::is_cheap_placed_primitive(m_, id) &&
+                 analysis::sphere_bounds_value(m_, id);
     std::size_t skip = 0;
     if (guard) skip = emit(kOpSkipUnlessCloser, 0, 0, {word(spheres_[id.index].center, spheres_[id.index].radius)});
     if (n.op == ir::Op::Union) {

@@ -1,0 +1,285 @@
+#include "differential.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "analysis/field.h"
+#include "compute_pipeline.h"
+#include "driver/compile.h"
+#include "driver/parameter_values.h"
+#include "evaluator.h"
+#include "image_agreement.h"
+#include "interface.h"
+#include "ir/camera_rays.h"
+#include "renderer.h"
+#include "tracer.h"
+#include "vulkan_context.h"
+
+namespace sdfc::differential {
+namespace {
+
+constexpr std::size_t kFailuresShownPerKind = 3;
+
+rt::VulkanContext& context() {
+  static auto ctx = std::make_unique<rt::VulkanContext>(rt::ContextOptions{rt::DevicePreference::Auto, true});
+  return *ctx;
+}
+
+struct Form {
+  const char* name;
+  Backend backend;
+  bool optimize;
+};
+constexpr Form kForms[] = {{"-O", Backend::Specialized, true},
+                           {"-O0", Backend::Specialized, false},
+                           {"interpret", Backend::Interpret, true}};
+
+CompileOutput compile(const std::string& source, const std::vector<std::string>& parameters, Backend backend, bool optimize,
+                      bool camera_relative, codegen::Kernel kernel) {
+  CompileOptions options;
+  options.backend = backend;
+  options.optimize = optimize;
+  options.camera_relative = camera_relative;
+  options.kernel = kernel;
+  options.parameter_values = parameters;
+  options.includes = false;
+  options.stop_after_glsl = false;
+  return compile_source("scene.sdf", source, options);
+}
+
+ir::Vec3 add(ir::Vec3 a, ir::Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+ir::Vec3 scaled(ir::Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double length(ir::Vec3 a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
+double dot(ir::Vec3 a, ir::Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+ir::Vec3 unit(ir::Vec3 a) {
+  double l = length(a);
+  return l > 0 ? scaled(a, 1 / l) : ir::Vec3{};
+}
+
+// A deterministic generator of its own (splitmix64): the points do not depend
+// on the standard library's distributions.
+struct Random {
+  std::uint64_t state;
+  double uniform() {  // [0, 1)
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return double((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+  double between(double a, double b) { return a + (b - a) * uniform(); }
+};
+
+// What the reference says around a point: the distance's range over p and
+// p ± delta on each axis, and whether gradient and material are steady there.
+struct ReferenceAt {
+  reference::Sample centre;
+  double low = 0, high = 0;
+  bool smooth_normal = false;   // the gradient is steady over twice the probe's step
+  bool steady_material = false; // the blended diffuse is steady over delta
+};
+
+ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta) {
+  ReferenceAt r;
+  r.centre = reference::evaluate(m, p);
+  r.low = r.high = r.centre.distance;
+  r.smooth_normal = length(r.centre.gradient) > 0.5;
+  r.steady_material = true;
+  const ir::Vec3 n0 = unit(r.centre.gradient);
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-1.0, 1.0}) {
+      ir::Vec3 e{};
+      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = side;
+      const reference::Sample s = reference::evaluate(m, add(p, scaled(e, delta)));
+      r.low = std::min(r.low, s.distance);
+      r.high = std::max(r.high, s.distance);
+      r.steady_material &= std::abs(s.blended.diffuse.x - r.centre.blended.diffuse.x) < 1e-4 &&
+                           std::abs(s.blended.diffuse.y - r.centre.blended.diffuse.y) < 1e-4 &&
+                           std::abs(s.blended.diffuse.z - r.centre.blended.diffuse.z) < 1e-4;
+      const reference::Sample far = reference::evaluate(m, add(p, scaled(e, 2.0 * kNormalStep)));
+      r.smooth_normal &= dot(unit(far.gradient), n0) > 0.9999;
+    }
+  return r;
+}
+
+double reach_of(ir::Vec3 p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
+
+// Points near the surfaces (the reference's hits, and a little off them
+// along the normal) and in a box around the camera's target.
+std::vector<ir::Vec3> sample_points(const ir::Module& m, const reference::TraceImage& image, std::size_t uniform,
+                                    std::uint64_t seed) {
+  std::vector<ir::Vec3> points;
+  const ir::CameraBasis cam = ir::camera_basis(m.camera);
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const std::size_t i = image.index(x, y);
+      if (image.depth[i] < 0) continue;
+      const ir::Vec3 hit = add(cam.position, scaled(ir::camera_ray(cam, x, y, image.width, image.height), image.depth[i]));
+      for (double off : {-0.02, 0.0, 0.02}) points.push_back(add(hit, scaled(image.normal[i], off)));
+    }
+  Random random{seed};
+  const double half = std::max(1.0, length(add(m.camera.position, scaled(m.camera.target, -1))));
+  for (std::size_t i = 0; i < uniform; ++i)
+    points.push_back(add(m.camera.target, {random.between(-half, half), random.between(-half, half), random.between(-half, half)}));
+  return points;
+}
+
+std::uint64_t hash_text(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+Outcome run_scene(const std::string& source, const std::vector<std::string>& parameters, const RunOptions& options) {
+  Outcome out;
+  // The reference's module: the front end and only the passes every form
+  // runs (the distortion guards, step scales), in world coordinates.
+  CompileOutput ref = compile(source, parameters, Backend::Specialized, false, false, codegen::Kernel::Render);
+  if (!ref.ok || !ref.module) {
+    out.compile_error = ref.diagnostics;
+    return out;
+  }
+  std::vector<double> values;
+  for (const ir::Parameter& p : ref.module->parameters) values.push_back(double(float(p.value)));
+  const ir::Module m = ir::bind_parameters(*ref.module, values);
+  const double lipschitz = m.settings.step_scale > 0 ? 1.0 / m.settings.step_scale : 1.0;
+
+  const reference::TraceImage image =
+      reference::trace(m, options.image_width, options.image_height, 0, reference::TraceOptions::converged());
+  const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source));
+  std::vector<ReferenceAt> expected;
+  expected.reserve(points.size());
+  for (const ir::Vec3& p : points) expected.push_back(reference_at(m, p, 1e-5 * (1 + reach_of(p))));
+
+  // The compiler's own evaluator (analysis/field.h, which prunes grid cells
+  // and checks the view) against the reference: both in double, so within
+  // rounding of each other.
+  {
+    FormReport report;
+    report.form = "analysis";
+    report.image_off_fraction = -1;
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ReferenceAt& r = expected[i];
+      const double d = analysis::field_distance(m, points[i]);
+      const double tolerance = kAnalysisTolerance * (1 + std::abs(r.centre.distance) + reach_of(points[i]));
+      const double error = std::isfinite(d) ? std::max({0.0, r.low - d, d - r.high}) : INFINITY;
+      ++report.points;
+      report.max_difference = std::max(report.max_difference, std::abs(d - r.centre.distance));
+      report.max_field_error = std::max(report.max_field_error, error);
+      report.max_field_error_scaled = std::max(report.max_field_error_scaled, error / tolerance);
+      if (!(error <= tolerance)) {
+        ++report.field_failures;
+        if (shown++ < kFailuresShownPerKind)
+          out.failures.push_back(fmt::format("analysis: distance at ({:.6g}, {:.6g}, {:.6g}) is {:.12g}, the reference's {:.12g}",
+                                             points[i].x, points[i].y, points[i].z, d, r.centre.distance));
+      }
+    }
+    out.forms.push_back(report);
+  }
+
+  std::vector<std::vector<rt::FieldSample>> fields;
+  for (const Form& form : kForms) {
+    CompileOutput probe = compile(source, parameters, form.backend, form.optimize, true, codegen::Kernel::FieldProbe);
+    CompileOutput render = compile(source, parameters, form.backend, form.optimize, true, codegen::Kernel::Render);
+    if (!probe.ok || !render.ok || !probe.module || !render.module) {
+      out.compile_error = fmt::format("{}: {}{}", form.name, probe.diagnostics, render.diagnostics);
+      return out;
+    }
+    FormReport report;
+    report.form = form.name;
+    const ir::Vec3 origin = probe.module->world_origin;
+    std::vector<std::array<float, 3>> shader_points;
+    for (const ir::Vec3& p : points)
+      shader_points.push_back({float(p.x - origin.x), float(p.y - origin.y), float(p.z - origin.z)});
+    {
+      rt::ComputePipeline pipeline(context(), probe.spirv, rt::bindings_for(probe.scene_buffer));
+      rt::Renderer renderer(context(), pipeline, probe.scene_buffer);
+      renderer.set_parameters(parameter_push_values(*probe.module));
+      fields.push_back(renderer.probe(shader_points, kNormalStep));
+    }
+    const std::vector<rt::FieldSample>& got = fields.back();
+    std::size_t shown[3] = {0, 0, 0};
+    auto fail = [&](int kind, std::string line) {
+      if (shown[kind]++ < kFailuresShownPerKind) out.failures.push_back(fmt::format("{}: {}", form.name, line));
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ReferenceAt& r = expected[i];
+      const rt::FieldSample& g = got[i];
+      const ir::Vec3& p = points[i];
+      ++report.points;
+      const double reach = reach_of({p.x - origin.x, p.y - origin.y, p.z - origin.z});
+      const double tolerance = kAbsolute + kRelative * lipschitz * (std::abs(r.centre.distance) + reach);
+      const double error = std::isfinite(g.distance)
+                               ? std::max({0.0, r.low - double(g.distance), double(g.distance) - r.high})
+                               : INFINITY;
+      if (std::isfinite(g.distance))
+        report.max_difference = std::max(report.max_difference, std::abs(double(g.distance) - r.centre.distance));
+      report.max_field_error = std::max(report.max_field_error, error);
+      report.max_field_error_scaled = std::max(report.max_field_error_scaled, error / tolerance);
+      if (!(error <= tolerance)) {
+        ++report.field_failures;
+        fail(0, fmt::format("distance at ({:.6g}, {:.6g}, {:.6g}) is {:.9g}, the reference's {:.9g} (range {:.9g} .. {:.9g}, "
+                            "tolerance {:.3g})",
+                            p.x, p.y, p.z, g.distance, r.centre.distance, r.low, r.high, tolerance));
+        continue;
+      }
+      if (r.smooth_normal && std::abs(r.centre.distance) < 0.1) {
+        ++report.normals_checked;
+        const ir::Vec3 n{g.normal[0], g.normal[1], g.normal[2]};
+        if (!(dot(n, unit(r.centre.gradient)) >= kNormalCosine)) {
+          ++report.normal_failures;
+          const ir::Vec3 e = unit(r.centre.gradient);
+          fail(1, fmt::format("normal at ({:.6g}, {:.6g}, {:.6g}) is ({:.4f}, {:.4f}, {:.4f}), the reference's ({:.4f}, {:.4f}, {:.4f})",
+                              p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z));
+        }
+      }
+      if (r.steady_material) {
+        ++report.materials_checked;
+        const ir::Vec3& e = r.centre.blended.diffuse;
+        if (std::abs(g.diffuse[0] - e.x) > kDiffuseTolerance || std::abs(g.diffuse[1] - e.y) > kDiffuseTolerance ||
+            std::abs(g.diffuse[2] - e.z) > kDiffuseTolerance) {
+          ++report.material_failures;
+          fail(2, fmt::format("diffuse at ({:.6g}, {:.6g}, {:.6g}) is ({:.4f}, {:.4f}, {:.4f}), the reference's ({:.4f}, {:.4f}, {:.4f})",
+                              p.x, p.y, p.z, g.diffuse[0], g.diffuse[1], g.diffuse[2], e.x, e.y, e.z));
+        }
+      }
+    }
+    report.image_off_fraction = -1;
+    if (options.images) {
+      rt::ComputePipeline pipeline(context(), render.spirv, rt::bindings_for(render.scene_buffer));
+      rt::Renderer renderer(context(), pipeline, render.scene_buffer);
+      renderer.set_parameters(parameter_push_values(*render.module));
+      const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
+      report.image_off_fraction = extremes::agree_with_reference(normals, image, m.settings.epsilon).fraction();
+      if (report.image_off_fraction > kImageOffFraction)
+        out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
+                                           form.name, 100 * report.image_off_fraction, options.image_width,
+                                           options.image_height));
+    }
+    if (report.field_failures > 0)
+      out.failures.push_back(fmt::format("{}: {} of {} distances disagree with the reference", form.name, report.field_failures,
+                                         report.points));
+    out.forms.push_back(report);
+  }
+  for (std::size_t a = 0; a < fields.size(); ++a)
+    for (std::size_t b = a + 1; b < fields.size(); ++b) {
+      double worst = 0;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        worst = std::max(worst, double(std::abs(fields[a][i].distance - fields[b][i].distance)));
+      out.pair_max_difference.push_back({fmt::format("{} vs {}", kForms[a].name, kForms[b].name), worst});
+    }
+  if (!context().validation_messages().empty())
+    out.failures.push_back("the validation layer reported: " + context().validation_messages().front());
+  out.compiled = true;
+  return out;
+}
+
+}  // namespace sdfc::differential
