@@ -201,11 +201,9 @@ float scene_distance(vec3 p) {
         vec3 p22 = p + vec3(5.0, 1.3, -10.0);  // line 28
         float d23 = sd_sphere(p22, pc.params[0]);  // line 28
         float d24 = d23;  // line 32
-        if (length(p22 - vec3(0.0, 0.0, -0.6)) - 0.42 < d24) {
-          vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 32
-          float d26 = sd_sphere(p25, 0.12);  // line 32
-          d24 = min(d24, d26);
-        }
+        vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 32
+        float d26 = sd_sphere(p25, 0.12);  // line 32
+        d24 = min(d24, d26);
         float d27 = smooth_min(d21, d24, 0.3);  // line 28
         d2 = min(d2, d27);
       }
@@ -266,11 +264,9 @@ Material scene_material(vec3 p) {
         float d24 = sd_sphere(p23, pc.params[0]);  // line 28
         float d25 = d24;  // line 32
         Material m26 = kMaterial1;
-        if (length(p23 - vec3(0.0, 0.0, -0.6)) - 0.42 < d25) {
-          vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 32
-          float d28 = sd_sphere(p27, 0.12);  // line 32
-          if (d28 < d25) { d25 = d28; m26 = kMaterial2; }
-        }
+        vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 32
+        float d28 = sd_sphere(p27, 0.12);  // line 32
+        if (d28 < d25) { d25 = d28; m26 = kMaterial2; }
         float d29 = smooth_min(d22, d25, 0.3);  // line 28
         Material m30 = mix_material(m26, kMaterial1, smooth_weight(d22, d25, 0.3));
         if (d29 < d2) { d2 = d29; m3 = m30; }

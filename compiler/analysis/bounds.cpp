@@ -206,14 +206,24 @@ std::vector<double> bounding_radii(const ir::Module& module) {
 }
 
 bool sphere_bounds_value(const ir::Module& module, ir::NodeId id) {
+  // A transform's value is s * child(L p): at least s * sigma_min(L) times
+  // the child's distance, so its sphere bounds its value when that factor is
+  // 1 (a move, a rotation, a uniform scale) and not otherwise (a non-uniform
+  // scale keeps only its smallest factor; local-step-scale's transforms only
+  // shrink the distance). L is a scaled rotation when its rows are
+  // orthogonal: sigma_min is then its shortest row. Otherwise no early-out.
+  double factor = 1;
   for (const ir::Node* n = &module.node(id); n->op == ir::Op::Transform; n = &module.node(n->operands[0])) {
     const auto& k = n->params;
-    const bool only_moves = k[0] == 1 && k[1] == 0 && k[2] == 0 && k[3] == 0 && k[4] == 1 && k[5] == 0 && k[6] == 0 && k[7] == 0 &&
-                            k[8] == 1;
-    if (!only_moves) return true;  // a real scale: its factor keeps the value a distance
-    if (k[12] < 1) return false;
+    const ir::Vec3 rows[3] = {{k[0], k[1], k[2]}, {k[3], k[4], k[5]}, {k[6], k[7], k[8]}};
+    auto dot = [](const ir::Vec3& a, const ir::Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+    double shortest = INFINITY, longest = 0;
+    for (const ir::Vec3& r : rows) shortest = std::min(shortest, std::sqrt(dot(r, r))), longest = std::max(longest, std::sqrt(dot(r, r)));
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(dot(rows[i], rows[(i + 1) % 3])) > 1e-9 * longest * longest) return false;
+    factor *= k[12] * shortest;
   }
-  return true;
+  return factor >= 1 - 1e-9;
 }
 
 }  // namespace sdfc::analysis

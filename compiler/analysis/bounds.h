@@ -31,12 +31,13 @@ std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module);
 std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module, std::span<const BoundingSphere> spheres);
 
 // Whether a union operand's value is at least the distance to its bounding
-// sphere, so that an early-out on the sphere changes no value: false for a
-// subtree whose distance the local-step-scale pass divided by its Lipschitz
-// bound (a transform that only scales the distance, by less than 1). The
-// code generator and the interpreter give such an operand no early-out;
-// skipping it would return more than the union's value (the differential
-// tester found -O disagreeing with -O0 there).
+// sphere, so that an early-out on the sphere changes no value: false under
+// a transform whose value is a smaller bound than its distance — a
+// non-uniform scale (only its smallest factor is kept), or the
+// local-step-scale pass's division by a Lipschitz bound. The code generator
+// and the interpreter give such an operand no early-out; skipping it would
+// return more than the union's value (the differential tester found -O
+// disagreeing with -O0 there: tests/differential/found/).
 bool sphere_bounds_value(const ir::Module& module, ir::NodeId id);
 
 // Radius of an origin-centred sphere enclosing each node's shape.

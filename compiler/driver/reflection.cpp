@@ -46,36 +46,29 @@ json push_constants() {
 }
 
 json output_binding(codegen::Kernel kernel) {
-  if (kernel == codegen::Kernel::FieldProbe)  // shaders/probe.glsl
-    return {{"set", 0},
+  json b = {{"set", 0},
             {"binding", iface::kOutputBinding},
             {"name", "out_image"},
             {"type", "storage_buffer"},
             {"access", "read_write"},
             {"header_words", iface::kOutputHeaderWords},
+            {"header", json::array({{{"word", iface::kStatPrimaryExhausted}, {"meaning", "primary rays that ran out of march steps"}},
+                                    {{"word", iface::kStatShadowExhausted}, {"meaning", "shadow rays that ran out of march steps"}}})},
             {"header_zeroed_by_host", true},
             {"pixels_offset", iface::kOutputHeaderWords * sizeof(std::uint32_t)},
-            {"pixel_stride", 2 * sizeof(iface::vec4)},
-            {"pixel_format",
-             "two vec4 per point, point i = y * width + x: the host writes (x, y, z, normal step; <= 0: the shader's) in shader "
-             "coordinates (world minus world_origin) into the first; the shader replaces them with (distance, diffuse rgb) "
-             "and (unit normal xyz, specular)"},
+            {"pixel_stride", sizeof(iface::vec4)},
+            {"pixel_format", "vec4: rgb = linear colour, w = hit distance t (-1: the ray hit nothing)"},
             {"pixel_order", "row-major, top row first"},
             {"bytes_for_image", "pixels_offset + pixel_stride * width * height"}};
-  return {{"set", 0},
-          {"binding", iface::kOutputBinding},
-          {"name", "out_image"},
-          {"type", "storage_buffer"},
-          {"access", "read_write"},
-          {"header_words", iface::kOutputHeaderWords},
-          {"header", json::array({{{"word", iface::kStatPrimaryExhausted}, {"meaning", "primary rays that ran out of march steps"}},
-                                  {{"word", iface::kStatShadowExhausted}, {"meaning", "shadow rays that ran out of march steps"}}})},
-          {"header_zeroed_by_host", true},
-          {"pixels_offset", iface::kOutputHeaderWords * sizeof(std::uint32_t)},
-          {"pixel_stride", sizeof(iface::vec4)},
-          {"pixel_format", "vec4: rgb = linear colour, w = hit distance t (-1: the ray hit nothing)"},
-          {"pixel_order", "row-major, top row first"},
-          {"bytes_for_image", "pixels_offset + pixel_stride * width * height"}};
+  if (kernel == codegen::Kernel::FieldProbe) {  // shaders/probe.glsl: points for pixels, no rays
+    b.erase("header");
+    b["pixel_stride"] = 2 * sizeof(iface::vec4);
+    b["pixel_format"] =
+        "two vec4 per point, point i = y * width + x: the host writes (x, y, z, normal step; <= 0: the shader's) in shader "
+        "coordinates (world minus world_origin) into the first; the shader replaces them with (distance, diffuse rgb) "
+        "and (unit normal xyz, specular)";
+  }
+  return b;
 }
 
 json scene_binding(const ReflectionFiles& files) {

@@ -42,7 +42,9 @@ void expect_probe_matches_reference(const std::string& source, Backend backend, 
   SCOPED_TRACE(source);
   CompileOutput out = compile_probe(source, backend);
   ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
-  if (backend == Backend::Specialized) EXPECT_EQ(out.glsl.find("phong("), std::string::npos) << "a probe shades nothing";
+  if (backend == Backend::Specialized) {
+    EXPECT_EQ(out.glsl.find("phong("), std::string::npos) << "a probe shades nothing";
+  }
   std::vector<double> values;  // the reference reads constants: live values bound as the GPU gets them
   for (const ir::Parameter& p : out.module->parameters) values.push_back(double(float(p.value)));
   const ir::Module bound = ir::bind_parameters(*out.module, values);
