@@ -150,7 +150,7 @@ class Emitter {
         snippets.insert("ops/rotate2.glsl");
         // The point turns by +angle in these planes, so each slice of the shape
         // turns as `rotate` turns about the axis: x from +y towards +z, y from
-        // +z towards +x, z from +x towards +y (reference/evaluator.cpp's twist_plane).
+        // +z towards +x, z from +x towards +y (the reference turns the point back by -angle).
         static constexpr const char* kPlane[3] = {"zy", "xz", "yx"};
         static constexpr const char* kAxis[3] = {"x", "y", "z"};
         int axis = static_cast<int>(k[1]);
