@@ -18,6 +18,7 @@
 #include "interface.h"
 #include "ir/camera_rays.h"
 #include "renderer.h"
+#include "scene_generator.h"
 #include "tracer.h"
 #include "vulkan_context.h"
 
@@ -136,6 +137,12 @@ std::uint64_t hash_text(const std::string& s) {
 }
 
 }  // namespace
+
+std::vector<std::string> parameter_bindings(const GeneratedScene& scene) {
+  std::vector<std::string> out;
+  for (const auto& [name, value] : scene.parameters) out.push_back(fmt::format("{}={:.9g}", name, value));
+  return out;
+}
 
 Outcome run_scene(const std::string& source, const std::vector<std::string>& parameters, const RunOptions& options) {
   Outcome out;

@@ -61,6 +61,10 @@ struct Outcome {
   bool ok() const { return compiled && failures.empty(); }
 };
 
+struct GeneratedScene;
+// A generated scene's `parameters` as the NAME=VALUE bindings run_scene and the compiler take.
+std::vector<std::string> parameter_bindings(const GeneratedScene& scene);
+
 // `parameters`: NAME=VALUE bindings for the scene's live params (inside their ranges).
 Outcome run_scene(const std::string& source, const std::vector<std::string>& parameters, const RunOptions& options = {});
 

@@ -25,17 +25,11 @@ std::uint64_t seed_count() {
   return text ? std::strtoull(text, nullptr, 10) : 24;
 }
 
-std::vector<std::string> bindings(const GeneratedScene& scene) {
-  std::vector<std::string> out;
-  for (const auto& [name, value] : scene.parameters) out.push_back(fmt::format("{}={:.9g}", name, value));
-  return out;
-}
-
 void save_failure(const GeneratedScene& scene, const Outcome& outcome) {
   std::filesystem::create_directories("differential-failures");
   std::ofstream file(fmt::format("differential-failures/seed-{}.sdf", scene.seed));
   file << "# sdfc-difftest --seed " << scene.seed;
-  for (const std::string& b : bindings(scene)) file << " --param " << b;
+  for (const std::string& b : parameter_bindings(scene)) file << " --param " << b;
   file << "\n";
   for (const std::string& f : outcome.failures) file << "# " << f << "\n";
   file << scene.source;
@@ -46,7 +40,7 @@ TEST(Differential, GeneratedScenesAgreeInEveryForm) {
   std::size_t failed = 0;
   for (std::uint64_t seed = 0; seed < seeds; ++seed) {
     const GeneratedScene scene = generate_scene(seed);
-    const Outcome outcome = run_scene(scene.source, bindings(scene));
+    const Outcome outcome = run_scene(scene.source, parameter_bindings(scene));
     SCOPED_TRACE(fmt::format("seed {}:\n{}", seed, scene.source));
     EXPECT_TRUE(outcome.compiled) << outcome.compile_error;
     for (const std::string& f : outcome.failures) ADD_FAILURE() << f;

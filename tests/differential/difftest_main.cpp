@@ -34,12 +34,6 @@ struct FormTotals {
   std::size_t scenes_failed = 0;
 };
 
-std::vector<std::string> bindings_of(const GeneratedScene& scene) {
-  std::vector<std::string> out;
-  for (const auto& [name, value] : scene.parameters) out.push_back(fmt::format("{}={:.9g}", name, value));
-  return out;
-}
-
 void write_text(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream(path) << text;
@@ -104,7 +98,7 @@ int main(int argc, char** argv) {
     }
     for (std::uint64_t s = first; s < last; ++s) {
       GeneratedScene g = generate_scene(s, {.invalid_share = invalid_share});
-      jobs.push_back({fmt::format("seed-{}", s), g.source, bindings_of(g), fmt::format("sdfc-difftest --seed {}", s),
+      jobs.push_back({fmt::format("seed-{}", s), g.source, parameter_bindings(g), fmt::format("sdfc-difftest --seed {}", s),
                       g.meant_valid});
     }
   }
