@@ -161,7 +161,7 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 7.0, -14.0);  // line 13
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
   float d2 = d1;  // line 43
-  if (length(p - vec3(0.37482643, -5.7971854, 13.797185)) - 6.1820154 < d2) {
+  if ((length(p - vec3(0.37482643, -5.7971854, 13.797185)) - 6.1820154) * 0.70710605 < max(d2, 0.0)) {
     if (length(p - vec3(-3.2498708, -5.7300634, 13.730063)) - 2.5600922 < d2) {
       if (length(p - vec3(-3.9494114, -5.7852097, 13.78521)) - 1.8562177 < d2) {
         vec3 p3 = p + vec3(4.2, 6.0, -14.0);  // line 16
@@ -180,7 +180,7 @@ float scene_distance(vec3 p) {
         d2 = min(d2, d12);
       }
     }
-    if (length(p - vec3(2.6690114, -5.839669, 13.839669)) - 3.8910608 < d2) {
+    if ((length(p - vec3(2.6690114, -5.839669, 13.839669)) - 3.8910608) * 0.70710605 < max(d2, 0.0)) {
       if (length(p - vec3(0.0, -6.0, 14.0)) - 1.2124356 < d2) {
         vec3 p13 = p + vec3(0.0, 6.0, -14.0);  // line 16
         float d14 = sd_box(p13, vec3(0.7, 0.7, 0.7));  // line 16
@@ -189,15 +189,17 @@ float scene_distance(vec3 p) {
         float d17 = -smooth_min(-d14, d16, 0.3);  // line 33
         d2 = min(d2, d17);
       }
-      if (length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179 < d2) {
-        vec3 p18 = p + vec3(0.0, 0.0, 0.0);  // line 36
-        vec3 p19 = p18 + vec3(-2.1, 6.0, -14.0);  // line 36
-        float d20 = sd_box(p19, vec3(0.7, 0.7, 0.7));  // line 16
-        vec3 p21 = p19 + vec3(-0.7, -0.6, 0.6);  // line 20
-        float d22 = sd_sphere(p21, 0.9);  // line 20
-        float d23 = chamfer_union(d20, d22, 0.3);  // line 40
-        float d24 = d23 * 0.70710677;
-        d2 = min(d2, d24);
+      if ((length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179) * 0.70710605 < max(d2, 0.0)) {
+        if ((length(p - vec3(2.3505888, -5.7852097, 13.78521)) - 1.7562178) * 0.70710605 < max(d2, 0.0)) {
+          vec3 p18 = p + vec3(0.0, 0.0, 0.0);  // line 36
+          vec3 p19 = p18 + vec3(-2.1, 6.0, -14.0);  // line 36
+          float d20 = sd_box(p19, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p21 = p19 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d22 = sd_sphere(p21, 0.9);  // line 20
+          float d23 = chamfer_union(d20, d22, 0.3);  // line 40
+          float d24 = d23 * 0.70710677;
+          d2 = min(d2, d24);
+        }
         if (length(p - vec3(4.4505887, -5.7852097, 13.78521)) - 2.1062179 < d2) {
           vec3 p25 = p + vec3(-4.2, 6.0, -14.0);  // line 43
           float d26 = sd_box(p25, vec3(0.7, 0.7, 0.7));  // line 16
@@ -218,7 +220,7 @@ Material scene_material(vec3 p) {
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 13
   float d2 = d1;  // line 43
   Material m3 = kMaterial0;
-  if (length(p - vec3(0.37482643, -5.7971854, 13.797185)) - 6.1820154 < d2) {
+  if ((length(p - vec3(0.37482643, -5.7971854, 13.797185)) - 6.1820154) * 0.70710605 < max(d2, 0.0)) {
     if (length(p - vec3(-3.2498708, -5.7300634, 13.730063)) - 2.5600922 < d2) {
       if (length(p - vec3(-3.9494114, -5.7852097, 13.78521)) - 1.8562177 < d2) {
         vec3 p4 = p + vec3(4.2, 6.0, -14.0);  // line 16
@@ -239,7 +241,7 @@ Material scene_material(vec3 p) {
         if (d14 < d2) { d2 = d14; m3 = m15; }
       }
     }
-    if (length(p - vec3(2.6690114, -5.839669, 13.839669)) - 3.8910608 < d2) {
+    if ((length(p - vec3(2.6690114, -5.839669, 13.839669)) - 3.8910608) * 0.70710605 < max(d2, 0.0)) {
       if (length(p - vec3(0.0, -6.0, 14.0)) - 1.2124356 < d2) {
         vec3 p16 = p + vec3(0.0, 6.0, -14.0);  // line 16
         float d17 = sd_box(p16, vec3(0.7, 0.7, 0.7));  // line 16
@@ -249,16 +251,18 @@ Material scene_material(vec3 p) {
         Material m21 = mix_material(kMaterial2, kMaterial1, smooth_weight(-d17, d19, 0.3));
         if (d20 < d2) { d2 = d20; m3 = m21; }
       }
-      if (length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179 < d2) {
-        vec3 p22 = p + vec3(0.0, 0.0, 0.0);  // line 36
-        vec3 p23 = p22 + vec3(-2.1, 6.0, -14.0);  // line 36
-        float d24 = sd_box(p23, vec3(0.7, 0.7, 0.7));  // line 16
-        vec3 p25 = p23 + vec3(-0.7, -0.6, 0.6);  // line 20
-        float d26 = sd_sphere(p25, 0.9);  // line 20
-        float d27 = chamfer_union(d24, d26, 0.3);  // line 40
-        Material m28 = d24 <= d26 ? kMaterial1 : kMaterial2;
-        float d29 = d27 * 0.70710677;
-        if (d29 < d2) { d2 = d29; m3 = m28; }
+      if ((length(p - vec3(3.5755887, -5.7852097, 13.78521)) - 2.9812179) * 0.70710605 < max(d2, 0.0)) {
+        if ((length(p - vec3(2.3505888, -5.7852097, 13.78521)) - 1.7562178) * 0.70710605 < max(d2, 0.0)) {
+          vec3 p22 = p + vec3(0.0, 0.0, 0.0);  // line 36
+          vec3 p23 = p22 + vec3(-2.1, 6.0, -14.0);  // line 36
+          float d24 = sd_box(p23, vec3(0.7, 0.7, 0.7));  // line 16
+          vec3 p25 = p23 + vec3(-0.7, -0.6, 0.6);  // line 20
+          float d26 = sd_sphere(p25, 0.9);  // line 20
+          float d27 = chamfer_union(d24, d26, 0.3);  // line 40
+          Material m28 = d24 <= d26 ? kMaterial1 : kMaterial2;
+          float d29 = d27 * 0.70710677;
+          if (d29 < d2) { d2 = d29; m3 = m28; }
+        }
         if (length(p - vec3(4.4505887, -5.7852097, 13.78521)) - 2.1062179 < d2) {
           vec3 p30 = p + vec3(-4.2, 6.0, -14.0);  // line 43
           float d31 = sd_box(p30, vec3(0.7, 0.7, 0.7));  // line 16

@@ -137,21 +137,25 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 3.4, -7.0);  // line 14
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 14
   float d2 = d1;  // line 23
-  vec3 p3 = p + vec3(0.0, 0.0, 0.0);  // line 16
-  vec3 p4 = p3 + vec3(1.5, 2.3, -7.0);  // line 16
-  vec3 p5 = p4;
-  p5.xz = rotate2(p4.xz, 1.2217305 * p4.y);
-  float d6 = sd_box(p5, vec3(0.4, 1.1, 0.4));  // line 16
-  float b7 = length(p4) - 1.2369317;
-  float d8 = b7 > 1.2369317 ? b7 : d6;
-  float d9 = d8 * 0.30090573;
-  d2 = min(d2, d9);
-  vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 23
-  vec3 p11 = p10 + vec3(-1.5, 2.3, -7.0);  // line 23
-  float d12 = sd_sphere(p11, 1.0);  // line 23
-  float d13 = d12 + 0.08 * (sin(9.0 * p11.x) * sin(9.0 * p11.y) * sin(9.0 * p11.z));  // line 25
-  float d14 = d13 * 0.5813953;
-  d2 = min(d2, d14);
+  if ((length(p - vec3(-1.5, -2.3, 7.0)) - 1.2369317) * 0.30090544 < max(d2, 0.0)) {
+    vec3 p3 = p + vec3(0.0, 0.0, 0.0);  // line 16
+    vec3 p4 = p3 + vec3(1.5, 2.3, -7.0);  // line 16
+    vec3 p5 = p4;
+    p5.xz = rotate2(p4.xz, 1.2217305 * p4.y);
+    float d6 = sd_box(p5, vec3(0.4, 1.1, 0.4));  // line 16
+    float b7 = length(p4) - 1.2369317;
+    float d8 = b7 > 1.2369317 ? b7 : d6;
+    float d9 = d8 * 0.30090573;
+    d2 = min(d2, d9);
+  }
+  if ((length(p - vec3(1.5, -2.3, 7.0)) - 1.08) * 0.5813948 < max(d2, 0.0)) {
+    vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 23
+    vec3 p11 = p10 + vec3(-1.5, 2.3, -7.0);  // line 23
+    float d12 = sd_sphere(p11, 1.0);  // line 23
+    float d13 = d12 + 0.08 * (sin(9.0 * p11.x) * sin(9.0 * p11.y) * sin(9.0 * p11.z));  // line 25
+    float d14 = d13 * 0.5813953;
+    d2 = min(d2, d14);
+  }
   return d2;
 }
 
@@ -161,21 +165,25 @@ Material scene_material(vec3 p) {
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 14
   float d2 = d1;  // line 23
   Material m3 = kMaterial0;
-  vec3 p4 = p + vec3(0.0, 0.0, 0.0);  // line 16
-  vec3 p5 = p4 + vec3(1.5, 2.3, -7.0);  // line 16
-  vec3 p6 = p5;
-  p6.xz = rotate2(p5.xz, 1.2217305 * p5.y);
-  float d7 = sd_box(p6, vec3(0.4, 1.1, 0.4));  // line 16
-  float b8 = length(p5) - 1.2369317;
-  float d9 = b8 > 1.2369317 ? b8 : d7;
-  float d10 = d9 * 0.30090573;
-  if (d10 < d2) { d2 = d10; m3 = kMaterial1; }
-  vec3 p11 = p + vec3(0.0, 0.0, 0.0);  // line 23
-  vec3 p12 = p11 + vec3(-1.5, 2.3, -7.0);  // line 23
-  float d13 = sd_sphere(p12, 1.0);  // line 23
-  float d14 = d13 + 0.08 * (sin(9.0 * p12.x) * sin(9.0 * p12.y) * sin(9.0 * p12.z));  // line 25
-  float d15 = d14 * 0.5813953;
-  if (d15 < d2) { d2 = d15; m3 = kMaterial2; }
+  if ((length(p - vec3(-1.5, -2.3, 7.0)) - 1.2369317) * 0.30090544 < max(d2, 0.0)) {
+    vec3 p4 = p + vec3(0.0, 0.0, 0.0);  // line 16
+    vec3 p5 = p4 + vec3(1.5, 2.3, -7.0);  // line 16
+    vec3 p6 = p5;
+    p6.xz = rotate2(p5.xz, 1.2217305 * p5.y);
+    float d7 = sd_box(p6, vec3(0.4, 1.1, 0.4));  // line 16
+    float b8 = length(p5) - 1.2369317;
+    float d9 = b8 > 1.2369317 ? b8 : d7;
+    float d10 = d9 * 0.30090573;
+    if (d10 < d2) { d2 = d10; m3 = kMaterial1; }
+  }
+  if ((length(p - vec3(1.5, -2.3, 7.0)) - 1.08) * 0.5813948 < max(d2, 0.0)) {
+    vec3 p11 = p + vec3(0.0, 0.0, 0.0);  // line 23
+    vec3 p12 = p11 + vec3(-1.5, 2.3, -7.0);  // line 23
+    float d13 = sd_sphere(p12, 1.0);  // line 23
+    float d14 = d13 + 0.08 * (sin(9.0 * p12.x) * sin(9.0 * p12.y) * sin(9.0 * p12.z));  // line 25
+    float d15 = d14 * 0.5813953;
+    if (d15 < d2) { d2 = d15; m3 = kMaterial2; }
+  }
   return m3;
 }
 

@@ -164,16 +164,18 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 4.0, 0.0);  // line 16
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 16
   float d2 = d1;  // line 35
-  if (length(p - vec3(-1.0506043, -3.5321953, 8.0)) - 4.749948 < d2) {
-    vec3 p3 = p + vec3(0.0, 0.0, 0.0);  // line 19
-    vec3 p4 = p3 + vec3(2.9, 4.0, -8.0);  // line 19
-    vec3 p5 = p4 + vec3(-0.2, -0.2, 0.0);  // line 22
-    float d6 = sd_box(p5, vec3(1.0, 0.2, 1.0));  // line 22
-    vec3 p7 = p4 + vec3(0.6, -1.1, 0.0);  // line 23
-    float d8 = sd_box(p7, vec3(0.2, 1.1, 1.0));  // line 23
-    float d9 = columns_union(d6, d8, 0.6, 4.0);  // line 23
-    float d10 = d9 * 0.70710677;
-    d2 = min(d2, d10);
+  if ((length(p - vec3(-1.0506043, -3.5321953, 8.0)) - 4.749948) * 0.70710605 < max(d2, 0.0)) {
+    if ((length(p - vec3(-3.1238222, -3.3232, 8.0)) - 2.6662226) * 0.70710605 < max(d2, 0.0)) {
+      vec3 p3 = p + vec3(0.0, 0.0, 0.0);  // line 19
+      vec3 p4 = p3 + vec3(2.9, 4.0, -8.0);  // line 19
+      vec3 p5 = p4 + vec3(-0.2, -0.2, 0.0);  // line 22
+      float d6 = sd_box(p5, vec3(1.0, 0.2, 1.0));  // line 22
+      vec3 p7 = p4 + vec3(0.6, -1.1, 0.0);  // line 23
+      float d8 = sd_box(p7, vec3(0.2, 1.1, 1.0));  // line 23
+      float d9 = columns_union(d6, d8, 0.6, 4.0);  // line 23
+      float d10 = d9 * 0.70710677;
+      d2 = min(d2, d10);
+    }
     if (length(p - vec3(1.11, -3.75, 8.0)) - 2.5783932 < d2) {
       if (length(p - vec3(-0.1, -3.75, 8.0)) - 1.3683932 < d2) {
         vec3 p11 = p + vec3(0.1, 3.75, -8.0);  // line 27
@@ -200,16 +202,18 @@ Material scene_material(vec3 p) {
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 16
   float d2 = d1;  // line 35
   Material m3 = kMaterial0;
-  if (length(p - vec3(-1.0506043, -3.5321953, 8.0)) - 4.749948 < d2) {
-    vec3 p4 = p + vec3(0.0, 0.0, 0.0);  // line 19
-    vec3 p5 = p4 + vec3(2.9, 4.0, -8.0);  // line 19
-    vec3 p6 = p5 + vec3(-0.2, -0.2, 0.0);  // line 22
-    float d7 = sd_box(p6, vec3(1.0, 0.2, 1.0));  // line 22
-    vec3 p8 = p5 + vec3(0.6, -1.1, 0.0);  // line 23
-    float d9 = sd_box(p8, vec3(0.2, 1.1, 1.0));  // line 23
-    float d10 = columns_union(d7, d9, 0.6, 4.0);  // line 23
-    float d11 = d10 * 0.70710677;
-    if (d11 < d2) { d2 = d11; m3 = kMaterial1; }
+  if ((length(p - vec3(-1.0506043, -3.5321953, 8.0)) - 4.749948) * 0.70710605 < max(d2, 0.0)) {
+    if ((length(p - vec3(-3.1238222, -3.3232, 8.0)) - 2.6662226) * 0.70710605 < max(d2, 0.0)) {
+      vec3 p4 = p + vec3(0.0, 0.0, 0.0);  // line 19
+      vec3 p5 = p4 + vec3(2.9, 4.0, -8.0);  // line 19
+      vec3 p6 = p5 + vec3(-0.2, -0.2, 0.0);  // line 22
+      float d7 = sd_box(p6, vec3(1.0, 0.2, 1.0));  // line 22
+      vec3 p8 = p5 + vec3(0.6, -1.1, 0.0);  // line 23
+      float d9 = sd_box(p8, vec3(0.2, 1.1, 1.0));  // line 23
+      float d10 = columns_union(d7, d9, 0.6, 4.0);  // line 23
+      float d11 = d10 * 0.70710677;
+      if (d11 < d2) { d2 = d11; m3 = kMaterial1; }
+    }
     if (length(p - vec3(1.11, -3.75, 8.0)) - 2.5783932 < d2) {
       if (length(p - vec3(-0.1, -3.75, 8.0)) - 1.3683932 < d2) {
         vec3 p12 = p + vec3(0.1, 3.75, -8.0);  // line 27

@@ -169,17 +169,17 @@ float scene_distance(vec3 p) {
   vec3 p0 = p + vec3(0.0, 4.5, 0.0);  // line 21
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
   float d2 = d1;  // line 46
-  if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+  if ((length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215) * 0.47430748 < max(d2, 0.0)) {
     if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
-      if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
-        vec3 p3 = p + vec3(5.0, 0.0, 0.0);  // line 38
-        vec3 p4 = vec3(abs(p3.x), p3.y, p3.z);
-        vec3 p5 = p4 + vec3(-3.0, 3.0, -10.0);  // line 39
-        vec3 p6 = vec3(p5.x, p5.y, repeat_axis_limited(p5.z, 2.0, 4.0));
-        float d7 = sd_box(p6, vec3(0.2, 1.5, 0.2));  // line 39
-        float d8 = d7 - 0.05;  // line 39
-        d2 = min(d2, d8);
-      }
+      vec3 p3 = p + vec3(5.0, 0.0, 0.0);  // line 38
+      vec3 p4 = vec3(abs(p3.x), p3.y, p3.z);
+      vec3 p5 = p4 + vec3(-3.0, 3.0, -10.0);  // line 39
+      vec3 p6 = vec3(p5.x, p5.y, repeat_axis_limited(p5.z, 2.0, 4.0));
+      float d7 = sd_box(p6, vec3(0.2, 1.5, 0.2));  // line 39
+      float d8 = d7 - 0.05;  // line 39
+      d2 = min(d2, d8);
+    }
+    if ((length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807) * 0.47430748 < max(d2, 0.0)) {
       vec3 p9 = p + vec3(0.0, 0.0, 0.0);  // line 43
       vec3 p10 = p9 + vec3(5.0, 4.1, -7.4);  // line 43
       vec3 p11 = p10;
@@ -191,36 +191,36 @@ float scene_distance(vec3 p) {
       float d16 = d15 * 0.47430795;
       d2 = min(d2, d16);
     }
-    if (length(p - vec3(-5.0, -2.9544413, 10.966525)) - 3.2835512 < d2) {
-      if (length(p - vec3(-5.0, -2.5804956, 9.946607)) - 2.197241 < d2) {
-        vec3 p17 = p + vec3(5.0, 3.6, -10.0);  // line 26
-        float d18 = sd_sphere(p17, 1.0);  // line 26
-        vec3 p19 = p + vec3(5.0, 2.3, -10.0);  // line 27
-        float d20 = sd_sphere(p19, 0.7);  // line 27
-        float d21 = smooth_min(d18, d20, 0.4);  // line 27
-        vec3 p22 = p + vec3(5.0, 1.3, -10.0);  // line 28
-        float d23 = sd_sphere(p22, pc.params[0]);  // line 28
-        float d24 = d23;  // line 32
-        vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 32
-        float d26 = sd_sphere(p25, 0.12);  // line 32
-        d24 = min(d24, d26);
-        float d27 = smooth_min(d21, d24, 0.3);  // line 28
-        d2 = min(d2, d27);
-      }
-      vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 46
-      vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 46
-      vec3 p30 = p29;
-      p30.xz = rotate2(p29.xz, 0.7853982 * p29.y);
-      float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 46
-      vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 52
-      float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 52
-      float d34 = max(d31, -d33);  // line 52
-      float d35 = abs(d34) - 0.05;  // line 49
-      float b36 = length(p29) - 1.1177078;
-      float d37 = b36 > 1.1177078 ? b36 : d35;
-      float d38 = d37 * 0.45279816;
-      d2 = min(d2, d38);
-    }
+  }
+  vec3 p17 = p + vec3(5.0, 3.6, -10.0);  // line 26
+  float d18 = sd_sphere(p17, 1.0);  // line 26
+  vec3 p19 = p + vec3(5.0, 2.3, -10.0);  // line 27
+  float d20 = sd_sphere(p19, 0.7);  // line 27
+  float d21 = smooth_min(d18, d20, 0.4);  // line 27
+  vec3 p22 = p + vec3(5.0, 1.3, -10.0);  // line 28
+  float d23 = sd_sphere(p22, pc.params[0]);  // line 28
+  float d24 = d23;  // line 32
+  if ((length(p22 - vec3(0.0, 0.0, -0.6)) - 0.42) * 0.285714 < max(d24, 0.0)) {
+    vec3 p25 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p22 + vec3(0.0, 0.0, 0.17142858);  // line 32
+    float d26 = sd_sphere(p25, 0.12);  // line 32
+    d24 = min(d24, d26);
+  }
+  float d27 = smooth_min(d21, d24, 0.3);  // line 28
+  d2 = min(d2, d27);
+  if ((length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078) * 0.4527977 < max(d2, 0.0)) {
+    vec3 p28 = p + vec3(0.0, 0.0, 0.0);  // line 46
+    vec3 p29 = p28 + vec3(5.0, 3.7, -13.0);  // line 46
+    vec3 p30 = p29;
+    p30.xz = rotate2(p29.xz, 0.7853982 * p29.y);
+    float d31 = sd_box(p30, vec3(0.5, 0.8, 0.5));  // line 46
+    vec3 p32 = p30 + vec3(0.0, -0.8, 0.0);  // line 52
+    float d33 = sd_box(p32, vec3(1.0, 0.25, 1.0));  // line 52
+    float d34 = max(d31, -d33);  // line 52
+    float d35 = abs(d34) - 0.05;  // line 49
+    float b36 = length(p29) - 1.1177078;
+    float d37 = b36 > 1.1177078 ? b36 : d35;
+    float d38 = d37 * 0.45279816;
+    d2 = min(d2, d38);
   }
   return d2;
 }
@@ -231,17 +231,17 @@ Material scene_material(vec3 p) {
   float d1 = sd_plane(p0, vec3(0.0, 1.0, 0.0));  // line 21
   float d2 = d1;  // line 46
   Material m3 = kMaterial0;
-  if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
+  if ((length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215) * 0.47430748 < max(d2, 0.0)) {
     if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
-      if (length(p - vec3(-5.0, 0.0, 0.0)) - 15.439215 < d2) {
-        vec3 p4 = p + vec3(5.0, 0.0, 0.0);  // line 38
-        vec3 p5 = vec3(abs(p4.x), p4.y, p4.z);
-        vec3 p6 = p5 + vec3(-3.0, 3.0, -10.0);  // line 39
-        vec3 p7 = vec3(p6.x, p6.y, repeat_axis_limited(p6.z, 2.0, 4.0));
-        float d8 = sd_box(p7, vec3(0.2, 1.5, 0.2));  // line 39
-        float d9 = d8 - 0.05;  // line 39
-        if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
-      }
+      vec3 p4 = p + vec3(5.0, 0.0, 0.0);  // line 38
+      vec3 p5 = vec3(abs(p4.x), p4.y, p4.z);
+      vec3 p6 = p5 + vec3(-3.0, 3.0, -10.0);  // line 39
+      vec3 p7 = vec3(p6.x, p6.y, repeat_axis_limited(p6.z, 2.0, 4.0));
+      float d8 = sd_box(p7, vec3(0.2, 1.5, 0.2));  // line 39
+      float d9 = d8 - 0.05;  // line 39
+      if (d9 < d2) { d2 = d9; m3 = kMaterial3; }
+    }
+    if ((length(p - vec3(-5.0, -4.1, 7.4)) - 1.5603807) * 0.47430748 < max(d2, 0.0)) {
       vec3 p10 = p + vec3(0.0, 0.0, 0.0);  // line 43
       vec3 p11 = p10 + vec3(5.0, 4.1, -7.4);  // line 43
       vec3 p12 = p11;
@@ -253,38 +253,38 @@ Material scene_material(vec3 p) {
       float d17 = d16 * 0.47430795;
       if (d17 < d2) { d2 = d17; m3 = kMaterial4; }
     }
-    if (length(p - vec3(-5.0, -2.9544413, 10.966525)) - 3.2835512 < d2) {
-      if (length(p - vec3(-5.0, -2.5804956, 9.946607)) - 2.197241 < d2) {
-        vec3 p18 = p + vec3(5.0, 3.6, -10.0);  // line 26
-        float d19 = sd_sphere(p18, 1.0);  // line 26
-        vec3 p20 = p + vec3(5.0, 2.3, -10.0);  // line 27
-        float d21 = sd_sphere(p20, 0.7);  // line 27
-        float d22 = smooth_min(d19, d21, 0.4);  // line 27
-        vec3 p23 = p + vec3(5.0, 1.3, -10.0);  // line 28
-        float d24 = sd_sphere(p23, pc.params[0]);  // line 28
-        float d25 = d24;  // line 32
-        Material m26 = kMaterial1;
-        vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 32
-        float d28 = sd_sphere(p27, 0.12);  // line 32
-        if (d28 < d25) { d25 = d28; m26 = kMaterial2; }
-        float d29 = smooth_min(d22, d25, 0.3);  // line 28
-        Material m30 = mix_material(m26, kMaterial1, smooth_weight(d22, d25, 0.3));
-        if (d29 < d2) { d2 = d29; m3 = m30; }
-      }
-      vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 46
-      vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 46
-      vec3 p33 = p32;
-      p33.xz = rotate2(p32.xz, 0.7853982 * p32.y);
-      float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 46
-      vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 52
-      float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 52
-      float d37 = max(d34, -d36);  // line 52
-      float d38 = abs(d37) - 0.05;  // line 49
-      float b39 = length(p32) - 1.1177078;
-      float d40 = b39 > 1.1177078 ? b39 : d38;
-      float d41 = d40 * 0.45279816;
-      if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
-    }
+  }
+  vec3 p18 = p + vec3(5.0, 3.6, -10.0);  // line 26
+  float d19 = sd_sphere(p18, 1.0);  // line 26
+  vec3 p20 = p + vec3(5.0, 2.3, -10.0);  // line 27
+  float d21 = sd_sphere(p20, 0.7);  // line 27
+  float d22 = smooth_min(d19, d21, 0.4);  // line 27
+  vec3 p23 = p + vec3(5.0, 1.3, -10.0);  // line 28
+  float d24 = sd_sphere(p23, pc.params[0]);  // line 28
+  float d25 = d24;  // line 32
+  Material m26 = kMaterial1;
+  if ((length(p23 - vec3(0.0, 0.0, -0.6)) - 0.42) * 0.285714 < max(d25, 0.0)) {
+    vec3 p27 = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.2857143) * p23 + vec3(0.0, 0.0, 0.17142858);  // line 32
+    float d28 = sd_sphere(p27, 0.12);  // line 32
+    if (d28 < d25) { d25 = d28; m26 = kMaterial2; }
+  }
+  float d29 = smooth_min(d22, d25, 0.3);  // line 28
+  Material m30 = mix_material(m26, kMaterial1, smooth_weight(d22, d25, 0.3));
+  if (d29 < d2) { d2 = d29; m3 = m30; }
+  if ((length(p - vec3(-5.0, -3.7, 13.0)) - 1.1177078) * 0.4527977 < max(d2, 0.0)) {
+    vec3 p31 = p + vec3(0.0, 0.0, 0.0);  // line 46
+    vec3 p32 = p31 + vec3(5.0, 3.7, -13.0);  // line 46
+    vec3 p33 = p32;
+    p33.xz = rotate2(p32.xz, 0.7853982 * p32.y);
+    float d34 = sd_box(p33, vec3(0.5, 0.8, 0.5));  // line 46
+    vec3 p35 = p33 + vec3(0.0, -0.8, 0.0);  // line 52
+    float d36 = sd_box(p35, vec3(1.0, 0.25, 1.0));  // line 52
+    float d37 = max(d34, -d36);  // line 52
+    float d38 = abs(d37) - 0.05;  // line 49
+    float b39 = length(p32) - 1.1177078;
+    float d40 = b39 > 1.1177078 ? b39 : d38;
+    float d41 = d40 * 0.45279816;
+    if (d41 < d2) { d2 = d41; m3 = kMaterial3; }
   }
   return m3;
 }

@@ -174,6 +174,17 @@ float interp_unary(uint op, float d, vec4 k, vec3 p) {
 
 // The distance at p: the program run on a stack machine. The top of the value
 // stack lives in `top`; values[] holds the ones below it.
+// kOpSkipUnlessCloser: whether the operands it guards may beat `best` at p.
+// A second word is a value floor f < 1 (analysis/bounds.h): their value is
+// at least f times the sphere's distance outside it, as in the specialized
+// shader's early-outs (codegen/point_expressions.cpp, sphere_may_beat).
+bool sphere_may_beat(uvec4 head, uint at, vec3 p, float best) {
+  vec4 s = scene_vec4(at);
+  float d = length(p - s.xyz) - s.w;
+  if (head.y < 2u) return d < best;
+  return d * scene_vec4(at + 1u).x < max(best, 0.0);
+}
+
 float scene_distance(vec3 p) {
   float values[kValueStackSize];
   vec3 points[kPointStackSize];
@@ -235,11 +246,10 @@ float scene_distance(vec3 p) {
         top = interp_unary(op, top, scene_vec4(at), p);
         break;
       case kOpSkipUnlessCloser: {
-        vec4 s = scene_vec4(at);
 #ifdef SDFC_INSTRUMENTED
         g_bound_tests += 1u;
 #endif
-        if (!(length(p - s.xyz) - s.w < top)) pc = head.z;
+        if (!sphere_may_beat(head, at, p, top)) pc = head.z;
         break;
       }
     }
@@ -315,8 +325,7 @@ Material scene_material(vec3 p) {
         top = interp_unary(op, top, scene_vec4(at), p);
         break;
       case kOpSkipUnlessCloser: {
-        vec4 s = scene_vec4(at);
-        if (!(length(p - s.xyz) - s.w < top)) pc = head.z;
+        if (!sphere_may_beat(head, at, p, top)) pc = head.z;
         break;
       }
     }

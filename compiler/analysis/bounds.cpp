@@ -205,25 +205,67 @@ std::vector<double> bounding_radii(const ir::Module& module) {
   return r;
 }
 
-bool sphere_bounds_value(const ir::Module& module, ir::NodeId id) {
-  // A transform's value is s * child(L p): at least s * sigma_min(L) times
-  // the child's distance, so its sphere bounds its value when that factor is
-  // 1 (a move, a rotation, a uniform scale) and not otherwise (a non-uniform
-  // scale keeps only its smallest factor; local-step-scale's transforms only
-  // shrink the distance). L is a scaled rotation when its rows are
-  // orthogonal: sigma_min is then its shortest row. Otherwise no early-out.
-  double factor = 1;
-  for (const ir::Node* n = &module.node(id); n->op == ir::Op::Transform; n = &module.node(n->operands[0])) {
-    const auto& k = n->params;
-    const ir::Vec3 rows[3] = {{k[0], k[1], k[2]}, {k[3], k[4], k[5]}, {k[6], k[7], k[8]}};
-    auto dot = [](const ir::Vec3& a, const ir::Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
-    double shortest = INFINITY, longest = 0;
-    for (const ir::Vec3& r : rows) shortest = std::min(shortest, std::sqrt(dot(r, r))), longest = std::max(longest, std::sqrt(dot(r, r)));
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(dot(rows[i], rows[(i + 1) % 3])) > 1e-9 * longest * longest) return false;
-    factor *= k[12] * shortest;
+std::vector<double> sphere_value_floors(const ir::Module& m) {
+  std::vector<double> f(m.nodes().size(), 0.0);
+  // Operands precede users, so one forward sweep sees every operand first.
+  for (std::size_t i = 0; i < m.nodes().size(); ++i) {
+    const ir::Node& n = m.nodes()[i];
+    if (ir::is_primitive(n.op)) {
+      f[i] = ir::primitive_facts(n.op).sphere_value_floor;
+      continue;
+    }
+    const double a = f[n.operands[0].index];
+    const double b = ir::operand_count(n.op) == 2 ? f[n.operands[1].index] : 0.0;
+    switch (n.op) {
+      // min(a, b) and max(a, b) are at least the smaller operand's bound, and
+      // the node's sphere is no nearer than either operand's (union) or is one of them.
+      case ir::Op::Union:
+      case ir::Op::Intersect:
+      case ir::Op::SmoothIntersect: f[i] = std::min(a, b); break;
+      // At least the first operand, whose sphere is the node's.
+      case ir::Op::Subtract:
+      case ir::Op::SmoothSubtract:
+      case ir::Op::GrooveSubtract: f[i] = a; break;
+      // The value falls by at most a constant c and the sphere grew by c:
+      // value >= f D' + f c - c with D' the grown sphere's distance, which is
+      // >= D' only when f = 1.
+      case ir::Op::SmoothUnion:
+      case ir::Op::ChamferUnion:
+      case ir::Op::StairsUnion:
+      case ir::Op::ColumnsUnion: f[i] = a == 1 && b == 1 ? 1.0 : 0.0; break;
+      case ir::Op::TongueUnion:
+      case ir::Op::Round:
+      case ir::Op::Onion:
+      case ir::Op::Displace: f[i] = a == 1 ? 1.0 : 0.0; break;
+      // The child at a point no farther from the child's sphere than this
+      // one is from the node's (elongation moves it by at most |h|, which the
+      // sphere grew by; the others keep the distance to the sphere's centre,
+      // which lies on the mirror planes or the axis; twist and bend beyond
+      // their guard radius stand in the distance to the child's sphere).
+      case ir::Op::Elongate:
+      case ir::Op::Twist:
+      case ir::Op::Bend:
+      case ir::Op::Repeat:
+      case ir::Op::Mirror:
+      case ir::Op::RepeatPolar: f[i] = a; break;
+      // s * child(L p + o): the child's sphere distance at L p + o is at
+      // least sigma_min(L) times this node's (see node_bounding_sphere).
+      case ir::Op::Transform: {
+        Mat3 l;
+        for (int j = 0; j < 9; ++j) l[j] = n.params[j];
+        f[i] = std::clamp(n.params[12] * singular_values(l).smallest * a, 0.0, 1.0);
+        // Rounding: a rotation's sigma_min is 1 to within an ulp or two.
+        if (f[i] > 1 - 1e-9) f[i] = 1;
+        break;
+      }
+      case ir::Op::Sphere: case ir::Op::Box: case ir::Op::RoundBox: case ir::Op::BoxFrame: case ir::Op::Torus:
+      case ir::Op::CappedTorus: case ir::Op::Link: case ir::Op::InfiniteCylinder: case ir::Op::Cylinder:
+      case ir::Op::RoundedCylinder: case ir::Op::Cone: case ir::Op::CappedCone: case ir::Op::RoundCone:
+      case ir::Op::Plane: case ir::Op::HexPrism: case ir::Op::TriPrism: case ir::Op::Capsule:
+      case ir::Op::Ellipsoid: case ir::Op::Octahedron: case ir::Op::Pyramid: break;  // above
+    }
   }
-  return factor >= 1 - 1e-9;
+  return f;
 }
 
 }  // namespace sdfc::analysis

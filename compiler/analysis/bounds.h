@@ -30,15 +30,17 @@ std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module);
 // The same from the module's bounding_spheres(), for a caller that has them.
 std::optional<BoundingSphere> bounded_part_extent(const ir::Module& module, std::span<const BoundingSphere> spheres);
 
-// Whether a union operand's value is at least the distance to its bounding
-// sphere, so that an early-out on the sphere changes no value: false under
-// a transform whose value is a smaller bound than its distance — a
-// non-uniform scale (only its smallest factor is kept), or the
-// local-step-scale pass's division by a Lipschitz bound. The code generator
-// and the interpreter give such an operand no early-out; skipping it would
-// return more than the union's value (the differential tester found -O
-// disagreeing with -O0 there: tests/differential/found/).
-bool sphere_bounds_value(const ir::Module& module, ir::NodeId id);
+// Per node, the factor f in [0, 1] with value(p) >= f * (distance from p to
+// the node's bounding sphere) wherever p is outside that sphere; 0 where no
+// such factor follows. An early-out on the sphere is sound when it skips an
+// operand only where f times that distance is at least the union's minimum
+// so far: f = 1 is the plain test; a non-uniform scale (which keeps only its
+// smallest factor), local-step-scale's division by a Lipschitz bound and a
+// prism's planes make f < 1; a blend, rounding or displacement over such an
+// operand (whose sphere grew by a constant) has no factor. The differential
+// tester found -O returning more than the union's value where the plain test
+// skipped such operands (tests/differential/found/).
+std::vector<double> sphere_value_floors(const ir::Module& module);
 
 // Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);

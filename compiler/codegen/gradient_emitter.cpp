@@ -30,7 +30,7 @@ class GradientEmitter {
  public:
   GradientEmitter(const ir::Module& m, const std::function<std::string(ir::NodeId)>& describe, const GradientOptions& options)
       : m_(m), describe_(describe), options_(options) {
-    if (options.early_outs) spheres_ = analysis::bounding_spheres(m);
+    if (options.early_outs) spheres_ = analysis::bounding_spheres(m), floors_ = analysis::sphere_value_floors(m);
   }
 
   GradientFunction function() {
@@ -157,10 +157,11 @@ class GradientEmitter {
   void join_union(ir::NodeId id, const Point& at, std::string& acc) {
     const ir::Node& n = m_.node(id);
     const analysis::BoundingSphere& sphere = spheres_[id.index];
-    bool guard = !acc.empty() && sphere.bounded() && !ir::is_cheap_placed_primitive(m_, id);
+    const double floor = floors_[id.index];
+    bool guard = !acc.empty() && sphere.bounded() && floor > 0 && !ir::is_cheap_placed_primitive(m_, id);
     if (guard) {
       if (options_.instrument) line("g_bound_tests += 1u;");
-      line(fmt::format("if ({} < {}.x) {{", sphere_distance(sphere, at.p), acc));
+      line(fmt::format("if ({}) {{", sphere_may_beat(sphere, floor, at.p, acc + ".x")));
       saved_memo_.push_back(memo_);  // values made inside the block are not visible after it
       indent_ += "  ";
     }
@@ -291,6 +292,7 @@ class GradientEmitter {
   const std::function<std::string(ir::NodeId)>& describe_;
   GradientOptions options_;
   std::vector<analysis::BoundingSphere> spheres_;  // per node, for the union early-outs
+  std::vector<double> floors_;                     // analysis::sphere_value_floors
   std::map<std::pair<std::uint32_t, std::string>, std::string> memo_;
   std::vector<std::map<std::pair<std::uint32_t, std::string>, std::string>> saved_memo_;
   std::set<std::string> snippets_{"gradients/box_field.glsl"};

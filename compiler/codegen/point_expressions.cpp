@@ -72,4 +72,13 @@ std::string sphere_distance(const analysis::BoundingSphere& s, const std::string
   return fmt::format("length({}) - {}", from_centre, float_literal(s.radius));
 }
 
+std::string sphere_may_beat(const analysis::BoundingSphere& s, double floor, const std::string& p, const std::string& best) {
+  if (floor >= 1) return fmt::format("{} < {}", sphere_distance(s, p), best);
+  // value >= floor * distance holds outside the sphere only, where the
+  // product is >= 0: a best so far below 0 is beaten by no point outside, and
+  // a point inside is always evaluated. The floor rounds down a little so
+  // that float rounding of it cannot overstate it.
+  return fmt::format("({}) * {} < max({}, 0.0)", sphere_distance(s, p), float_literal(floor * (1 - 1e-6)), best);
+}
+
 }  // namespace sdfc::codegen

@@ -28,5 +28,8 @@ std::string polar_turn(const ir::Node& repeat_polar, const std::string& p);
 std::string elongation(const ir::Node& elongate);
 // `length(p - centre) - radius`: the distance from p to the sphere (a lower bound of what it holds).
 std::string sphere_distance(const analysis::BoundingSphere& sphere, const std::string& p);
+// The early-out's test: whether an operand with that sphere and value floor
+// (analysis::sphere_value_floors) may have a value below `best` at p.
+std::string sphere_may_beat(const analysis::BoundingSphere& sphere, double floor, const std::string& p, const std::string& best);
 
 }  // namespace sdfc::codegen

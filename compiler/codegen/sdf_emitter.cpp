@@ -41,9 +41,11 @@ class Emitter {
 
   std::set<std::string> snippets;
   void instrument() { instrument_ = true; }
-  void early_outs(std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres) {
+  void early_outs(std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres,
+                  std::shared_ptr<const std::vector<double>> floors) {
     early_outs_ = true;
     spheres_ = std::move(spheres);
+    floors_ = std::move(floors);
   }
   // Large unions go to `table` (scene_table.h) instead of straight-line code,
   // and the largest to `grids` (scene_grid.h) as `choice` says.
@@ -63,6 +65,7 @@ class Emitter {
     leaf.instrument_ = instrument_;
     leaf.early_outs_ = early_outs_;
     leaf.spheres_ = spheres_;
+    leaf.floors_ = floors_;
     union_leaves(id);  // allocates the counts, which the leaf's emitter then shares
     leaf.leaves_ = leaves_;
     leaf.in_table_ = true;
@@ -187,18 +190,24 @@ class Emitter {
     // the table: as a table leaf, that union would be one function of
     // straight-line code (blend10000: 61 s to compile), as code it gets its own table.
     auto kept_out = [this](ir::NodeId leaf) { return holds_large_union(leaf); };
+    // So do, from a table, operands whose value may be less than their
+    // sphere's distance: the table's walk tests spheres plainly. (A grid
+    // evaluates each cell's operands, pruned by grid_build's own bounds.)
+    auto kept_out_of_table = [&](ir::NodeId leaf) { return kept_out(leaf) || (*floors_)[leaf.index] < 1; };
     const int leaves = union_leaves(root);
     const bool as_grid = grids_ && !in_table_ && leaves > (grid_choice_ == GridChoice::Always ? kAlwaysGridAbove : kGridAbove);
     const bool as_table = table_ && !in_table_ && leaves > kTableAbove;
-    std::vector<ir::NodeId> kept;
-    if (as_grid || as_table) collect_operands(root, kept_out, kept);
-    if ((as_grid || as_table) && kept.size() < static_cast<std::size_t>(leaves)) {
+    std::vector<ir::NodeId> kept, kept_from_table;
+    if (as_grid) collect_operands(root, kept_out, kept);
+    if (as_grid && kept.size() < static_cast<std::size_t>(leaves)) {
       std::string comment = comment_;
-      if (as_grid)
-        if (std::optional<Value> v = grid_union(root, p, kept_out, kept, comment)) return *v;
-      // A grid's operands of several materials: its material stays code (in parts).
-      if (as_table && (!grids_ || !grids_->grid_of(root)))
-        if (std::optional<Value> v = table_union(root, p, kept_out, kept, comment)) return *v;
+      if (std::optional<Value> v = grid_union(root, p, kept_out, kept, comment)) return *v;
+    }
+    if (as_table) collect_operands(root, kept_out_of_table, kept_from_table);
+    // A grid's operands of several materials: its material stays code (in parts).
+    if (as_table && kept_from_table.size() < static_cast<std::size_t>(leaves) && (!grids_ || !grids_->grid_of(root))) {
+      std::string comment = comment_;
+      if (std::optional<Value> v = table_union(root, p, kept_out_of_table, kept_from_table, comment)) return *v;
     }
     std::string comment = comment_;
     Running acc;
@@ -216,9 +225,9 @@ class Emitter {
   void join_union(ir::NodeId id, const std::string& p, Running& acc, const std::string& comment) {
     const ir::Node& n = m_.node(id);
     const analysis::BoundingSphere& sphere = (*spheres_)[id.index];
-    bool guard = !acc.distance.empty() && sphere.bounded() && !ir::is_cheap_placed_primitive(m_, id) &&
-                 analysis::sphere_bounds_value(m_, id);
-    if (guard) open_guard(sphere, p, acc.distance);
+    const double floor = (*floors_)[id.index];
+    bool guard = !acc.distance.empty() && sphere.bounded() && floor > 0 && !ir::is_cheap_placed_primitive(m_, id);
+    if (guard) open_guard(sphere, floor, p, acc.distance);
     if (guard && split_ && n.op == ir::Op::Union && !in_part_ && !in_table_ && union_leaves(id) <= kLeavesPerPart) {
       call_part(id, p, acc, comment);
     } else if (n.op == ir::Op::Union) {
@@ -369,9 +378,9 @@ class Emitter {
                 : fmt::format("{}({}, {});", part, p, acc.distance));
   }
 
-  void open_guard(const analysis::BoundingSphere& s, const std::string& p, const std::string& best) {
+  void open_guard(const analysis::BoundingSphere& s, double floor, const std::string& p, const std::string& best) {
     if (instrument_ && !track_) line("g_bound_tests += 1u;");
-    line(fmt::format("if ({} < {}) {{", sphere_distance(s, p), best));
+    line(fmt::format("if ({}) {{", sphere_may_beat(s, floor, p, best)));
     saved_memo_.push_back(memo_);  // values made inside the block are not visible after it
     indent_ += "  ";
   }
@@ -485,6 +494,7 @@ class Emitter {
   bool instrument_ = false;
   bool early_outs_ = false;
   std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres_;  // per node, for the union early-outs
+  std::shared_ptr<const std::vector<double>> floors_;                     // analysis::sphere_value_floors
   SceneTable* table_ = nullptr;
   bool in_table_ = false;            // emitting a table leaf: no tables inside
   SceneGrids* grids_ = nullptr;
@@ -514,14 +524,17 @@ SdfFunctions emit_sdf_functions(const ir::Module& module, const std::function<st
                                 const std::function<std::string(std::uint32_t)>& material_name, const SdfOptions& options) {
   SdfFunctions out;
   std::shared_ptr<const std::vector<analysis::BoundingSphere>> spheres;
-  if (options.early_outs)
+  std::shared_ptr<const std::vector<double>> floors;
+  if (options.early_outs) {
     spheres = std::make_shared<const std::vector<analysis::BoundingSphere>>(analysis::bounding_spheres(module));
+    floors = std::make_shared<const std::vector<double>>(analysis::sphere_value_floors(module));
+  }
   std::optional<SceneTable> table;
   std::optional<SceneGrids> grids;
   if (options.early_outs && options.tables != TableWalk::Off) table.emplace(module, *spheres);
   if (table && options.grids != GridChoice::Off) grids.emplace(module, *spheres);
   auto use_layouts = [&](Emitter& e) {
-    if (options.early_outs) e.early_outs(spheres);
+    if (options.early_outs) e.early_outs(spheres, floors);
     if (table) e.use_table(&*table);
     if (grids) e.use_grids(&*grids, options.grids);
   };

@@ -47,28 +47,32 @@ double unbounded(const Node&) { return kUnbounded; }
 // Quilez's catalogue. The two bounds are 1-Lipschitz: the triangular prism is
 // a maximum of unit-normal planes, and the ellipsoid is not Quilez's
 // k0(k0-1)/k1 (whose gradient is unbounded: see shaders/sdf/ellipsoid.glsl).
+// The prism's planes fall short of the distance off its edges and corners:
+// at a corner of the triangle and a cap, by the cosine between the nearest
+// direction and the closest of the three face normals, at worst 1/sqrt(5)
+// (0.447); the ellipsoid's bound is at least the distance to its sphere.
 // tests/reference/primitive_catalogue_test.cpp checks every number here.
 constexpr PrimitiveFacts kFacts[] = {
-    {Op::Sphere, true, 1, sphere_radius, true},
-    {Op::Box, true, 1, box_radius, true},
-    {Op::RoundBox, true, 1, round_box_radius, true},
-    {Op::BoxFrame, true, 1, box_radius, false},
-    {Op::Torus, true, 1, torus_radius, true},
-    {Op::CappedTorus, true, 1, torus_radius, false},
-    {Op::Link, true, 1, link_radius, false},
-    {Op::InfiniteCylinder, true, 1, unbounded, true},
-    {Op::Cylinder, true, 1, cylinder_radius, true},
-    {Op::RoundedCylinder, true, 1, rounded_cylinder_radius, false},
-    {Op::Cone, true, 1, cone_radius, false},
-    {Op::CappedCone, true, 1, capped_cone_radius, false},
-    {Op::RoundCone, true, 1, round_cone_radius, false},
-    {Op::Plane, true, 1, unbounded, true},
-    {Op::HexPrism, true, 1, hex_prism_radius, false},
-    {Op::TriPrism, false, 1, tri_prism_radius, false},
-    {Op::Capsule, true, 1, capsule_radius, true},
-    {Op::Ellipsoid, false, 1, ellipsoid_radius, false},
-    {Op::Octahedron, true, 1, octahedron_radius, true},
-    {Op::Pyramid, true, 1, pyramid_radius, false},
+    {Op::Sphere, true, 1, sphere_radius, true, 1},
+    {Op::Box, true, 1, box_radius, true, 1},
+    {Op::RoundBox, true, 1, round_box_radius, true, 1},
+    {Op::BoxFrame, true, 1, box_radius, false, 1},
+    {Op::Torus, true, 1, torus_radius, true, 1},
+    {Op::CappedTorus, true, 1, torus_radius, false, 1},
+    {Op::Link, true, 1, link_radius, false, 1},
+    {Op::InfiniteCylinder, true, 1, unbounded, true, 1},
+    {Op::Cylinder, true, 1, cylinder_radius, true, 1},
+    {Op::RoundedCylinder, true, 1, rounded_cylinder_radius, false, 1},
+    {Op::Cone, true, 1, cone_radius, false, 1},
+    {Op::CappedCone, true, 1, capped_cone_radius, false, 1},
+    {Op::RoundCone, true, 1, round_cone_radius, false, 1},
+    {Op::Plane, true, 1, unbounded, true, 1},
+    {Op::HexPrism, true, 1, hex_prism_radius, false, 1},
+    {Op::TriPrism, false, 1, tri_prism_radius, false, 0.44},
+    {Op::Capsule, true, 1, capsule_radius, true, 1},
+    {Op::Ellipsoid, false, 1, ellipsoid_radius, false, 1},
+    {Op::Octahedron, true, 1, octahedron_radius, true, 1},
+    {Op::Pyramid, true, 1, pyramid_radius, false, 1},
 };
 
 constexpr bool in_enum_order() {

@@ -17,6 +17,11 @@ struct PrimitiveFacts {
   // Its distance costs about what a bounding-sphere test does (a length or
   // two): not worth testing a sphere first when it is only translated.
   bool cheap;
+  // The factor f in (0, 1] with value(p) >= f * (distance from p to the
+  // bounding sphere) wherever p is outside it: 1 for an exact distance; a
+  // bound that falls short of the distance far off (a maximum of planes)
+  // has less. What makes an early-out on the sphere sound (analysis/bounds.h).
+  double sphere_value_floor;
 };
 
 const PrimitiveFacts& primitive_facts(Op op);

@@ -1,12 +1,15 @@
 // The Lipschitz analysis, the bounding radii it relies on, and the step-scale
 // pass that turns them into the march's step factor and warnings.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "analysis/bounds.h"
+#include "analysis/field.h"
 #include "analysis/lipschitz.h"
 #include "driver/compile.h"
+#include "passes/pipeline.h"
 #include "passes/step_scale.h"
 #include "scene_helpers.h"
 
@@ -88,6 +91,57 @@ CompileOutput compile(const std::string& source, bool optimize = true) {
   options.optimize = optimize;
   options.stop_after_glsl = true;
   return compile_source("t.sdf", source, options);
+}
+
+// The early-outs' premise, held against the compiler's own evaluator (which
+// shares no formula with the floor rules): outside each node's bounding
+// sphere its value is at least its floor times the distance to the sphere,
+// after every pass (-O: local-step-scale's divisions, fused transforms).
+// And the floors say what they should: 1 for rigid motions of exact shapes,
+// below 1 under a non-uniform scale however deep, none under a blend of one.
+TEST(Bounds, ValueFloorsBoundEveryNodeOutsideItsSphere) {
+  const char* scenes[] = {
+      "group { repeat 3.4 3.14 0; repeat_count 2 1 0; scale 0.25\n capped_cone { scale 1 0.9 1.6 } }",
+      "group { scale 0.5\n box { size 1 2 0.5; scale 2 1 0.5; mirror x; position 2 0 0 } }",
+      "torus { radius 1.2; tube 0.2; twist 40 }\nsphere { radius 0.4; scale 1 3 1; bend 30; position 2 0 0 }",
+      "tri_prism { radius 1; height 0.3; rotate 10 20 30 }\nellipsoid { size 1 0.2 0.5; position 0 2 0 }",
+      "sphere { scale 2 1 1; round 0.2 }\nbox { size 0.5; scale 1 2 1; position 3 0 0; blend smooth 0.3 }",
+      "octahedron { size 1; elongate 0.5 0 0; scale 0.3 1 1; repeat_polar 5 }",
+  };
+  for (const char* source : scenes) {
+    passes::PipelineResult r = passes::run_pipeline(module_from(source), {});
+    const ir::Module& m = r.module;
+    const std::vector<analysis::BoundingSphere> spheres = analysis::bounding_spheres(m);
+    const std::vector<double> floors = analysis::sphere_value_floors(m);
+    std::vector<ir::Vec3> dirs;
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> g;
+    while (dirs.size() < 400) {
+      const ir::Vec3 v{g(rng), g(rng), g(rng)};
+      const double l = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+      if (l > 1e-6) dirs.push_back({v.x / l, v.y / l, v.z / l});
+    }
+    for (std::uint32_t i = 0; i < m.nodes().size(); ++i) {
+      if (!spheres[i].bounded() || floors[i] == 0) continue;
+      for (const ir::Vec3& u : dirs)
+        for (double out : {0.01, 0.3, 2.0, 20.0}) {
+          const double to_sphere = out * spheres[i].radius;
+          const ir::Vec3 p{spheres[i].center.x + u.x * (spheres[i].radius + to_sphere), spheres[i].center.y + u.y * (spheres[i].radius + to_sphere),
+                           spheres[i].center.z + u.z * (spheres[i].radius + to_sphere)};
+          const double value = analysis::field_distance(m, ir::NodeId{i}, p);
+          ASSERT_GE(value, floors[i] * to_sphere * (1 - 1e-9) - 1e-12)
+              << source << "\n%" << i << " (floor " << floors[i] << ") at " << p.x << " " << p.y << " " << p.z;
+        }
+    }
+  }
+  auto root_floor = [](const std::string& source) {
+    passes::PipelineResult r = passes::run_pipeline(module_from(source), {});
+    return analysis::sphere_value_floors(r.module)[r.module.root.index];
+  };
+  EXPECT_EQ(root_floor("box { size 1 2 3; rotate 10 20 30; scale 2; position 1 2 3; mirror x; repeat 3 0 0; repeat_count 2 0 0 }"), 1.0);
+  EXPECT_NEAR(root_floor("group { repeat 4 0 0; repeat_count 3 0 0; scale 0.25\n sphere { scale 1 0.9 1.6 } }"), 0.9 / 1.6, 1e-9);
+  EXPECT_EQ(root_floor("group { sphere { scale 2 1 1 }\n box { position 3 0 0; blend smooth 0.2 } }"), 0.0);
+  EXPECT_NEAR(root_floor("tri_prism { }"), 0.44, 1e-12);
 }
 
 TEST(StepScale, IsOneOverTheRootBoundAtEveryOptLevel) {

@@ -110,19 +110,22 @@ ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta) {
 
 double reach_of(ir::Vec3 p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
 
-// Points near the surfaces (the reference's hits, and a little off them
-// along the normal) and in a box around the camera's target.
+// Points on the surfaces (the reference's hits: the first `hits`), a little
+// off them along the normal, and in a box around the camera's target.
 std::vector<ir::Vec3> sample_points(const ir::Module& m, const reference::TraceImage& image, std::size_t uniform,
-                                    std::uint64_t seed) {
-  std::vector<ir::Vec3> points;
+                                    std::uint64_t seed, std::size_t& hits) {
+  std::vector<ir::Vec3> points, off_surface;
   const ir::CameraBasis cam = ir::camera_basis(m.camera);
   for (std::uint32_t y = 0; y < image.height; ++y)
     for (std::uint32_t x = 0; x < image.width; ++x) {
       const std::size_t i = image.index(x, y);
       if (image.depth[i] < 0) continue;
       const ir::Vec3 hit = add(cam.position, scaled(ir::camera_ray(cam, x, y, image.width, image.height), image.depth[i]));
-      for (double off : {-0.02, 0.0, 0.02}) points.push_back(add(hit, scaled(image.normal[i], off)));
+      points.push_back(hit);
+      for (double off : {-0.02, 0.02}) off_surface.push_back(add(hit, scaled(image.normal[i], off)));
     }
+  hits = points.size();
+  points.insert(points.end(), off_surface.begin(), off_surface.end());
   Random random{seed};
   const double half = std::max(1.0, length(add(m.camera.position, scaled(m.camera.target, -1))));
   for (std::size_t i = 0; i < uniform; ++i)
@@ -137,6 +140,17 @@ std::uint64_t hash_text(const std::string& s) {
 }
 
 }  // namespace
+
+std::set<std::string> Outcome::signature() const {
+  std::set<std::string> out;
+  for (const FormReport& r : forms) {
+    if (r.field_failures > 0) out.insert(r.form + ":field");
+    if (r.normal_failures > 0) out.insert(r.form + ":normal");
+    if (r.material_failures > 0) out.insert(r.form + ":material");
+    if (r.image_off_fraction > kImageOffFraction) out.insert(r.form + ":image");
+  }
+  return out;
+}
 
 std::vector<std::string> parameter_bindings(const GeneratedScene& scene) {
   std::vector<std::string> out;
@@ -160,7 +174,8 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
 
   const reference::TraceImage image =
       reference::trace(m, options.image_width, options.image_height, 0, reference::TraceOptions::converged());
-  const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source));
+  std::size_t hits = 0;
+  const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source), hits);
   std::vector<ReferenceAt> expected;
   expected.reserve(points.size());
   for (const ir::Vec3& p : points) expected.push_back(reference_at(m, p, 1e-5 * (1 + reach_of(p))));
@@ -213,6 +228,13 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       fields.push_back(renderer.probe(shader_points, kNormalStep));
     }
     const std::vector<rt::FieldSample>& got = fields.back();
+    // -O's local-step-scale pass divides operands' distances by their
+    // Lipschitz bounds (each at most the whole scene's) instead of the march
+    // dividing every step: the same surfaces, a field nearer 0 by at most
+    // the factor by which this form's step scale exceeds the reference's.
+    // Min, max and the transforms keep that order, so the form's value lies
+    // between the reference's and the reference's over that factor.
+    const double divided_by = std::max(1.0, probe.module->settings.step_scale / m.settings.step_scale);
     std::size_t shown[3] = {0, 0, 0};
     auto fail = [&](int kind, std::string line) {
       if (shown[kind]++ < kFailuresShownPerKind) out.failures.push_back(fmt::format("{}: {}", form.name, line));
@@ -224,8 +246,9 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       ++report.points;
       const double reach = reach_of({p.x - origin.x, p.y - origin.y, p.z - origin.z});
       const double tolerance = kAbsolute + kRelative * lipschitz * (std::abs(r.centre.distance) + reach);
+      const double low = r.low > 0 ? r.low / divided_by : r.low, high = r.high < 0 ? r.high / divided_by : r.high;
       const double error = std::isfinite(g.distance)
-                               ? std::max({0.0, r.low - double(g.distance), double(g.distance) - r.high})
+                               ? std::max({0.0, low - double(g.distance), double(g.distance) - high})
                                : INFINITY;
       if (std::isfinite(g.distance))
         report.max_difference = std::max(report.max_difference, std::abs(double(g.distance) - r.centre.distance));
@@ -235,10 +258,14 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
         ++report.field_failures;
         fail(0, fmt::format("distance at ({:.6g}, {:.6g}, {:.6g}) is {:.9g}, the reference's {:.9g} (range {:.9g} .. {:.9g}, "
                             "tolerance {:.3g})",
-                            p.x, p.y, p.z, g.distance, r.centre.distance, r.low, r.high, tolerance));
+                            p.x, p.y, p.z, g.distance, r.centre.distance, low, high, tolerance));
         continue;
       }
-      if (r.smooth_normal && std::abs(r.centre.distance) < 0.1) {
+      // A divided field keeps the surfaces, not the places off them where
+      // one operand overtakes another: normals and materials are then held
+      // to the reference only on the surfaces (the hits), where shading reads them.
+      const bool shading_point = divided_by == 1 || i < hits;
+      if (r.smooth_normal && std::abs(r.centre.distance) < 0.1 && shading_point) {
         ++report.normals_checked;
         const ir::Vec3 n{g.normal[0], g.normal[1], g.normal[2]};
         if (!(dot(n, unit(r.centre.gradient)) >= kNormalCosine)) {
@@ -248,7 +275,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
                               p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z));
         }
       }
-      if (r.steady_material) {
+      if (r.steady_material && shading_point) {
         ++report.materials_checked;
         const ir::Vec3& e = r.centre.blended.diffuse;
         if (std::abs(g.diffuse[0] - e.x) > kDiffuseTolerance || std::abs(g.diffuse[1] - e.y) > kDiffuseTolerance ||
@@ -265,7 +292,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       rt::Renderer renderer(context(), pipeline, render.scene_buffer);
       renderer.set_parameters(parameter_push_values(*render.module));
       const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
-      report.image_off_fraction = extremes::agree_with_reference(normals, image, m.settings.epsilon).fraction();
+      report.image_off_fraction = extremes::agree_with_reference(normals, image, m).fraction();
       if (report.image_off_fraction > kImageOffFraction)
         out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
                                            form.name, 100 * report.image_off_fraction, options.image_width,

@@ -11,13 +11,16 @@
 // which absorbs a field that jumps, as repetition's cells do) widened by
 //   tolerance = kAbsolute + kRelative * L * (|d| + reach),
 // with L the scene's Lipschitz bound (1 / step_scale) and reach the point's
-// largest shader coordinate, where 32-bit rounding lives. Normals are
+// largest shader coordinate, where 32-bit rounding lives. Where -O's
+// local-step-scale pass divided operands by their Lipschitz bounds, the
+// range reaches towards 0 by the factor its step scale gained. Normals are
 // compared where the reference's gradient is smooth over twice the
 // difference step, materials where the reference's blend is steady around
 // the point. Images compare in the normal view with the extremes suite's
 // tolerances (tests/extremes/image_agreement.h).
 #pragma once
 #include <cstddef>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +62,9 @@ struct Outcome {
   std::vector<std::pair<std::string, double>> pair_max_difference;
   std::vector<std::string> failures;  // one line each, at most a few per form and kind
   bool ok() const { return compiled && failures.empty(); }
+  // What failed, as "form:kind" (kind: field, normal, material, image):
+  // the reducer keeps a step only when the bug it chases is still the one seen.
+  std::set<std::string> signature() const;
 };
 
 struct GeneratedScene;

@@ -144,10 +144,15 @@ int main(int argc, char** argv) {
       for (const std::string& f : outcome.failures) std::printf("  %s\n", f.c_str());
       if (!outcome.compiled) std::printf("  %s", outcome.compile_error.c_str());
       if (reduce) {
+        // The same bug: it still compiles, still fails, and fails only in
+        // (form, kind)s that failed before -- a step that makes -O0 fail too
+        // has found another bug, not shrunk this one.
+        const std::set<std::string> seen = outcome.signature();
         auto still_fails = [&](const std::string& text) {
           Outcome o = run_scene(text, job.params);
-          // The same kind of failure: a scene that no longer compiles is not a reduction.
-          return o.compiled && !o.failures.empty();
+          if (!o.compiled || o.failures.empty()) return false;
+          const std::set<std::string> now = o.signature();
+          return !now.empty() && std::includes(seen.begin(), seen.end(), now.begin(), now.end());
         };
         Reduction r = reduce_scene(job.source, still_fails, 400);
         const fs::path reduced = fs::path(out_dir) / (job.name + ".reduced.sdf");

@@ -88,9 +88,8 @@ TEST_P(Extreme, MeetsItsBoundOrSaysWhy) {
   reference::TraceImage cpu =
       reference::trace(*before.module, kSize, kSize, 0, reference::TraceOptions::converged());
   row.reference_exhausted = cpu.exhausted;
-  const double epsilon = after.module->settings.epsilon;
-  row.off_reference = agree_with_reference(normals, cpu, epsilon).fraction();
-  row.off_reference_before = agree_with_reference(normals_before, cpu, epsilon).fraction();
+  row.off_reference = agree_with_reference(normals, cpu, *after.module).fraction();
+  row.off_reference_before = agree_with_reference(normals_before, cpu, *after.module).fraction();
   if (!c.same_as.empty()) {
     const rt::Frame& origin = shaded_of(c.same_as);
     row.off_origin = agree_in_colour(shaded, origin).fraction();

@@ -24,7 +24,9 @@ bool near_agreement(std::uint32_t width, std::uint32_t height, std::uint32_t x, 
 
 }  // namespace
 
-Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage& cpu, double epsilon) {
+Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage& cpu, const ir::Module& module) {
+  const double angle = reference::pixel_angle(module, cpu.height);
+  const double reach = reference::camera_reach(module, module.camera.position);
   Agreement a;
   a.pixels = std::size_t{gpu.width} * gpu.height;
   for (std::uint32_t y = 0; y < gpu.height; ++y)
@@ -36,7 +38,7 @@ Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage
         double t = cpu.depth[j];
         if ((t >= 0) != hit) return false;
         if (!hit) return true;
-        if (std::abs(g[3] - t) > 0.01 * t + 4 * epsilon) return false;
+        if (std::abs(g[3] - t) > 0.01 * t + 4 * reference::hit_tolerance(module, reach + t, t, angle)) return false;
         const ir::Vec3& r = cpu.normal[j];
         return n[0] * r.x + n[1] * r.y + n[2] * r.z >= kNormalCosine;
       });

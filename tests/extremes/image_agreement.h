@@ -17,9 +17,11 @@ struct Agreement {
 };
 
 // A GPU frame in the normal view (rgb = 0.5 n + 0.5, w = t) against the
-// converged reference: hit or miss alike, depth within 1 % + 4 epsilon, and
+// converged reference traced from `module`: hit or miss alike, depth within
+// 1 % + 4 hit tolerances (the module's, at that depth: epsilon_pixels grows
+// it with t, so a hit anywhere in the wider band is the same surface), and
 // normals within 18 degrees.
-Agreement agree_with_reference(const rt::Frame& normals, const reference::TraceImage& cpu, double epsilon);
+Agreement agree_with_reference(const rt::Frame& normals, const reference::TraceImage& cpu, const ir::Module& module);
 
 // Two shaded GPU frames: hit or miss alike and every colour channel within 0.05.
 Agreement agree_in_colour(const rt::Frame& a, const rt::Frame& b);

@@ -312,6 +312,28 @@ TEST_P(Catalogue, BoundingRadiusEnclosesTheShapeTightly) {
   }
 }
 
+// The early-outs' premise (analysis::sphere_value_floors): outside the
+// bounding sphere, value >= floor * (distance to the sphere), on rays out of
+// the shape's edges and corners as well as at random, near and far. A floor
+// below 1 must also be needed: somewhere the plain test would be wrong.
+TEST_P(Catalogue, ValueFloorHoldsOutsideTheBoundingSphere) {
+  const double radius = facts.bounding_radius(node);
+  if (!std::isfinite(radius)) return;
+  double worst = INFINITY;
+  for (const ir::Vec3& u : random_directions(4000, 11))
+    for (double out : {1.0001, 1.01, 1.2, 2.0, 5.0, 40.0}) {
+      const ir::Vec3 p = radius * out * u;
+      const double to_sphere = norm(p) - radius;
+      const double got = distance(module, p);
+      worst = std::min(worst, got / to_sphere);
+      ASSERT_GE(got, facts.sphere_value_floor * to_sphere * (1 - 1e-9)) << "at " << p.x << " " << p.y << " " << p.z;
+    }
+  if (facts.sphere_value_floor < 1) {
+    EXPECT_LT(worst, 1) << "a floor below 1 that no point needs";
+  }
+  EXPECT_GE(facts.sphere_value_floor, std::min(worst, 1.0) - 0.05) << "the floor is loose: it could be " << worst;
+}
+
 INSTANTIATE_TEST_SUITE_P(Primitives, Catalogue, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
 

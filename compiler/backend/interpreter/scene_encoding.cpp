@@ -63,7 +63,7 @@ class ProgramEncoder {
  public:
   ProgramEncoder(const ir::Module& m, const EncodeOptions& options, uint first_word, Diagnostics& diags)
       : m_(m), options_(options), first_word_(first_word), diags_(diags) {
-    if (options.early_outs) spheres_ = analysis::bounding_spheres(m);
+    if (options.early_outs) spheres_ = analysis::bounding_spheres(m), floors_ = analysis::sphere_value_floors(m);
   }
 
   bool encode() {
@@ -231,10 +231,15 @@ class ProgramEncoder {
   void join(ir::NodeId id, bool& have) {
     if (failed_) return;
     const ir::Node& n = m_.node(id);
-    bool guard = options_.early_outs && have && spheres_[id.index].bounded() && !ir::is_cheap_placed_primitive(m_, id) &&
-                 analysis::sphere_bounds_value(m_, id);
+    const double floor = options_.early_outs ? floors_[id.index] : 0.0;
+    bool guard = options_.early_outs && have && spheres_[id.index].bounded() && floor > 0 && !ir::is_cheap_placed_primitive(m_, id);
     std::size_t skip = 0;
-    if (guard) skip = emit(kOpSkipUnlessCloser, 0, 0, {word(spheres_[id.index].center, spheres_[id.index].radius)});
+    if (guard) {
+      // A second word carries a value floor below 1 (point_expressions.h, sphere_may_beat).
+      std::vector<uvec4> sphere{word(spheres_[id.index].center, spheres_[id.index].radius)};
+      if (floor < 1) sphere.push_back(word(floor * (1 - 1e-6)));
+      skip = emit(kOpSkipUnlessCloser, 0, 0, sphere);
+    }
     if (n.op == ir::Op::Union) {
       join(n.operands[0], have);
       join(n.operands[1], have);
@@ -254,6 +259,7 @@ class ProgramEncoder {
   uint first_word_;  // where the program starts in words[]
   Diagnostics& diags_;
   std::vector<analysis::BoundingSphere> spheres_;
+  std::vector<double> floors_;  // analysis::sphere_value_floors
   uint values_ = 0, points_ = 0;
   bool failed_ = false, value_overflow_reported_ = false, point_overflow_reported_ = false;
 };
