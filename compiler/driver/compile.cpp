@@ -139,6 +139,7 @@ static CompileOutput compile_on_this_thread(std::string_view path, std::string_v
   pipeline_options.print_ir_after = options.print_ir_after;
   pipeline_options.only = options.passes;
   pipeline_options.camera_relative = options.camera_relative;
+  pipeline_options.divide_locally = options.divide_locally;
   passes::PipelineResult piped = passes::run_pipeline(std::move(*lowered), pipeline_options);
   out.timings.passes_ms = ms_since(start);
   out.ir_dumps = std::move(piped.dumps);

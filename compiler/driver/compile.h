@@ -35,6 +35,9 @@ struct CompileOptions {
   bool stop_after_glsl = false;              // skip glslang (for --emit glsl|ir)
   // The camera-relative pass (passes/camera_relative.h); off only to measure it.
   bool camera_relative = true;
+  // The local-step-scale pass (passes/pipeline.h, divide_locally); off for a
+  // field as written (the differential tester's reference).
+  bool divide_locally = true;
   // A viewer moves the camera: the shader reads it from the push constants
   // (interface.h's live camera) and keeps the code for rays that start
   // inside a solid, whatever the scene's own camera sees. (The interpreter's

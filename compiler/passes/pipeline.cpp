@@ -25,6 +25,7 @@ ir::Module no_context(const ir::Module& m, PassContext&) {
 }
 
 constexpr const char* kCameraRelative = "camera-relative";
+constexpr const char* kLocalStepScale = "local-step-scale";
 
 constexpr Pass kPipeline[] = {
     {kCameraRelative, "move the origin to the camera (in double precision) so the shader's coordinates are small", make_camera_relative, true},
@@ -34,7 +35,7 @@ constexpr Pass kPipeline[] = {
     {"eliminate-dead-subtrees", "drop subtractions whose cutter cannot reach the shape", no_context<eliminate_dead_subtrees>},
     {"union-bvh", "regroup chains of unions into a balanced bounding-sphere hierarchy", no_context<build_union_bvh>},
     {"distortion-guards", "give twists and bends the bounding-sphere guard that bounds their stretch", no_context<set_distortion_guards>, true},
-    {"local-step-scale", "divide a distorted subtree's distance by its Lipschitz bound where it joins a hard operator", no_context<reduce_steps_locally>, true},
+    {kLocalStepScale, "divide a distorted subtree's distance by its Lipschitz bound where it joins a hard operator", no_context<reduce_steps_locally>, true},
     {"step-scale", "bound the field's Lipschitz constant L and march with steps d / L", set_step_scale, true},
 };
 
@@ -60,6 +61,7 @@ PipelineResult run_pipeline(ir::Module module, const PipelineOptions& options) {
   }
   auto selected = [&](const Pass& pass) {
     if (std::string_view(pass.name) == kCameraRelative) return options.camera_relative;
+    if (std::string_view(pass.name) == kLocalStepScale) return options.divide_locally;
     if (pass.always) return true;
     if (!options.optimize) return false;
     return options.only.empty() || std::find(options.only.begin(), options.only.end(), pass.name) != options.only.end();

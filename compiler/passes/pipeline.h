@@ -29,6 +29,10 @@ struct PipelineOptions {
   // Off: the shader works in world coordinates (to measure what the
   // camera-relative pass buys; sdfc --absolute-coordinates).
   bool camera_relative = true;
+  // Off: no local-step-scale, so the field is the scene's as written and
+  // every step is divided by the whole scene's bound instead (the
+  // differential tester's reference; a way to measure the pass).
+  bool divide_locally = true;
 };
 
 struct PipelineResult {

@@ -42,8 +42,9 @@ constexpr Form kForms[] = {{"-O", Backend::Specialized, true},
                            {"interpret", Backend::Interpret, true}};
 
 CompileOutput compile(const std::string& source, const std::vector<std::string>& parameters, Backend backend, bool optimize,
-                      bool camera_relative, codegen::Kernel kernel) {
+                      bool camera_relative, codegen::Kernel kernel, bool divide_locally = true) {
   CompileOptions options;
+  options.divide_locally = divide_locally;
   options.backend = backend;
   options.optimize = optimize;
   options.camera_relative = camera_relative;
@@ -161,8 +162,10 @@ std::vector<std::string> parameter_bindings(const GeneratedScene& scene) {
 Outcome run_scene(const std::string& source, const std::vector<std::string>& parameters, const RunOptions& options) {
   Outcome out;
   // The reference's module: the front end and only the passes every form
-  // runs (the distortion guards, step scales), in world coordinates.
-  CompileOutput ref = compile(source, parameters, Backend::Specialized, false, false, codegen::Kernel::Render);
+  // runs (the distortion guards, the step scale), in world coordinates, and
+  // the field as written (no local-step-scale: every form divides it its own
+  // way, see divided_by below).
+  CompileOutput ref = compile(source, parameters, Backend::Specialized, false, false, codegen::Kernel::Render, false);
   if (!ref.ok || !ref.module) {
     out.compile_error = ref.diagnostics;
     return out;
@@ -172,8 +175,18 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
   const ir::Module m = ir::bind_parameters(*ref.module, values);
   const double lipschitz = m.settings.step_scale > 0 ? 1.0 / m.settings.step_scale : 1.0;
 
-  const reference::TraceImage image =
-      reference::trace(m, options.image_width, options.image_height, 0, reference::TraceOptions::converged());
+  // The picture, though, is what the scene means with the passes every form
+  // runs, local-step-scale included: a divided field reaches the hit
+  // tolerance sooner, so rays that graze a divided object within L times the
+  // tolerance hit it in every form. The reference traces that field
+  // (world coordinates, -O0's tree), converged.
+  CompileOutput traced = compile(source, parameters, Backend::Specialized, false, false, codegen::Kernel::Render);
+  if (!traced.ok || !traced.module) {
+    out.compile_error = traced.diagnostics;
+    return out;
+  }
+  const reference::TraceImage image = reference::trace(ir::bind_parameters(*traced.module, values), options.image_width,
+                                                       options.image_height, 0, reference::TraceOptions::converged());
   std::size_t hits = 0;
   const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source), hits);
   std::vector<ReferenceAt> expected;
@@ -228,13 +241,21 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       fields.push_back(renderer.probe(shader_points, kNormalStep));
     }
     const std::vector<rt::FieldSample>& got = fields.back();
-    // -O's local-step-scale pass divides operands' distances by their
-    // Lipschitz bounds (each at most the whole scene's) instead of the march
-    // dividing every step: the same surfaces, a field nearer 0 by at most
+    // The local-step-scale pass (every form runs it; -O on its balanced
+    // union tree, -O0 on the chain as written) divides operands' distances
+    // by their Lipschitz bounds (each at most the whole scene's) instead of
+    // the march dividing every step: the same surfaces, a field nearer 0 by at most
     // the factor by which this form's step scale exceeds the reference's.
     // Min, max and the transforms keep that order, so the form's value lies
     // between the reference's and the reference's over that factor.
     const double divided_by = std::max(1.0, probe.module->settings.step_scale / m.settings.step_scale);
+    // `precision fp16` evaluates the field in half precision (the interpreter
+    // ignores it): the tolerance is in half-precision spacings, and normals
+    // and materials, which a difference step of 1e-3 and the nearest
+    // operand's choice make noise at that precision, are not compared (the
+    // sweep measures fp16's shading error: grammar/reference.md).
+    const bool half = form.backend == Backend::Specialized && probe.module->settings.precision == ir::Precision::Fp16;
+    const double relative = half ? kHalfRelative : kRelative;
     std::size_t shown[3] = {0, 0, 0};
     auto fail = [&](int kind, std::string line) {
       if (shown[kind]++ < kFailuresShownPerKind) out.failures.push_back(fmt::format("{}: {}", form.name, line));
@@ -245,7 +266,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       const ir::Vec3& p = points[i];
       ++report.points;
       const double reach = reach_of({p.x - origin.x, p.y - origin.y, p.z - origin.z});
-      const double tolerance = kAbsolute + kRelative * lipschitz * (std::abs(r.centre.distance) + reach);
+      const double tolerance = kAbsolute + relative * lipschitz * (std::abs(r.centre.distance) + reach);
       const double low = r.low > 0 ? r.low / divided_by : r.low, high = r.high < 0 ? r.high / divided_by : r.high;
       const double error = std::isfinite(g.distance)
                                ? std::max({0.0, low - double(g.distance), double(g.distance) - high})
@@ -264,7 +285,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       // A divided field keeps the surfaces, not the places off them where
       // one operand overtakes another: normals and materials are then held
       // to the reference only on the surfaces (the hits), where shading reads them.
-      const bool shading_point = divided_by == 1 || i < hits;
+      const bool shading_point = !half && (divided_by == 1 || i < hits);
       if (r.smooth_normal && std::abs(r.centre.distance) < 0.1 && shading_point) {
         ++report.normals_checked;
         const ir::Vec3 n{g.normal[0], g.normal[1], g.normal[2]};
@@ -292,7 +313,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       rt::Renderer renderer(context(), pipeline, render.scene_buffer);
       renderer.set_parameters(parameter_push_values(*render.module));
       const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
-      report.image_off_fraction = extremes::agree_with_reference(normals, image, m).fraction();
+      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module).fraction();
       if (report.image_off_fraction > kImageOffFraction)
         out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
                                            form.name, 100 * report.image_off_fraction, options.image_width,

@@ -3,7 +3,7 @@
 // field-probe kernel and rendered, and the compiler's own double evaluator
 // (analysis/field.h) — held against the CPU double-precision reference,
 // which evaluates the scene straight from the front end (-O0 IR in world
-// coordinates: none of the passes under test).
+// coordinates, the field as written: none of the passes under test).
 //
 // Fields are compared at a few thousand points near the surfaces and away
 // from them. A form's distance at p passes when it lies within the
@@ -11,9 +11,12 @@
 // which absorbs a field that jumps, as repetition's cells do) widened by
 //   tolerance = kAbsolute + kRelative * L * (|d| + reach),
 // with L the scene's Lipschitz bound (1 / step_scale) and reach the point's
-// largest shader coordinate, where 32-bit rounding lives. Where -O's
-// local-step-scale pass divided operands by their Lipschitz bounds, the
-// range reaches towards 0 by the factor its step scale gained. Normals are
+// largest shader coordinate, where 32-bit rounding lives. The reference's
+// field is the one written (no local-step-scale); where a form's pass
+// divided operands by their Lipschitz bounds, the range reaches towards 0 by
+// the factor its step scale gained; a form in
+// half precision (render { precision fp16 }) has kHalfRelative for
+// kRelative, and no normal or material comparison. Normals are
 // compared where the reference's gradient is smooth over twice the
 // difference step, materials where the reference's blend is steady around
 // the point. Images compare in the normal view with the extremes suite's
@@ -29,6 +32,7 @@ namespace sdfc::differential {
 
 inline constexpr double kAbsolute = 1e-4;
 inline constexpr double kRelative = 1e-4;
+inline constexpr double kHalfRelative = 16.0 / 2048;  // 16 spacings of half precision's 11-bit significand
 inline constexpr double kNormalCosine = 0.995;        // about 5.7 degrees
 inline constexpr double kDiffuseTolerance = 2e-3;     // per channel
 inline constexpr double kImageOffFraction = 0.01;     // pixels more than one pixel off the reference
