@@ -36,6 +36,7 @@ add_library(sdfc_compiler STATIC
   passes/rewrite.cpp
   passes/fuse_transforms.cpp
   passes/zero_blends.cpp
+  passes/fit_to_view.cpp
   passes/camera_relative.cpp
   passes/local_step_scale.cpp
   passes/step_scale.cpp

@@ -85,11 +85,11 @@ static_assert(sizeof(PushConstants) == 128);  // the 128 bytes every device offe
 // Scene constants, baked in.
 const uint kMaxSteps = 512u;
 const uint kShadowSteps = 512u;
-const float kEpsilon = 0.001;
+const float kEpsilon = 0.00297192;
 const float kEpsilonPixels = 0.0;
 const float kOverRelaxation = 1.0;
-const float kMaxDistance = 100.0;
-const float kNormalDelta = 0.001;
+const float kMaxDistance = 297.192;
+const float kNormalDelta = 0.00297192;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
 const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);

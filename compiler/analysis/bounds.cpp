@@ -64,7 +64,10 @@ void tighten_union_spheres(const ir::Module& m, std::vector<BoundingSphere>& s) 
 
 bool BoundingSphere::bounded() const { return std::isfinite(radius); }
 
-BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingSphere> computed) {
+namespace {
+
+// A node without live values.
+BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const BoundingSphere> computed) {
   const auto& k = n.params;
   if (ir::is_primitive(n.op)) {
     double r = ir::primitive_facts(n.op).bounding_radius(n);
@@ -134,7 +137,7 @@ BoundingSphere node_bounding_sphere(const ir::Node& n, std::span<const BoundingS
 // A live value is taken where it makes the shape largest: sizes at the end of
 // their range with the larger magnitude; a live translation at the middle of
 // its range, with the sphere grown by half the distance it can travel.
-static BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& m, std::span<const BoundingSphere> computed) {
+BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& m, std::span<const BoundingSphere> computed) {
   ir::Node fixed = n;
   double travel2 = 0;
   for (int i = 0; i < ir::kMaxParams; ++i) {
@@ -157,14 +160,20 @@ static BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& 
     for (int j = 0; j < 9; ++j) l[j] = n.params[j];
     travel /= singular_values(l).smallest;
   }
-  return grow(node_bounding_sphere(fixed, computed), travel);
+  return grow(fixed_bounding_sphere(fixed, computed), travel);
+}
+
+}  // namespace
+
+BoundingSphere node_bounding_sphere(const ir::Module& m, const ir::Node& n, std::span<const BoundingSphere> computed) {
+  return n.has_parameters() ? live_bounding_sphere(n, m, computed) : fixed_bounding_sphere(n, computed);
 }
 
 std::vector<BoundingSphere> bounding_spheres(const ir::Module& m) {
   std::vector<BoundingSphere> s;
   s.reserve(m.nodes().size());
   // Operands precede users, so one forward sweep sees every operand first.
-  for (const ir::Node& n : m.nodes()) s.push_back(n.has_parameters() ? live_bounding_sphere(n, m, s) : node_bounding_sphere(n, s));
+  for (const ir::Node& n : m.nodes()) s.push_back(node_bounding_sphere(m, n, s));
   tighten_union_spheres(m, s);
   return s;
 }

@@ -20,7 +20,11 @@ std::vector<BoundingSphere> bounding_spheres(const ir::Module& module);
 
 // One node's sphere from its operands' (`computed` indexed by NodeId::index),
 // for passes that build nodes and need their bounds as they go.
-BoundingSphere node_bounding_sphere(const ir::Node& node, std::span<const BoundingSphere> computed);
+// Live values are taken over their ranges (the module's parameters): a pass
+// that drops or regroups nodes by their spheres needs the module, or it
+// reads a live field's factor as its value (the differential tester found
+// eliminate-dead-subtrees dropping a cutter from a live-placed shape).
+BoundingSphere node_bounding_sphere(const ir::Module& module, const ir::Node& node, std::span<const BoundingSphere> computed);
 
 // A sphere around everything bounded in the scene, in the module's frame: the
 // root's union operands are taken one by one, so an infinite ground plane

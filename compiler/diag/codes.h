@@ -81,7 +81,8 @@ namespace sdfc {
   X(UnboundedDistortion, "W108", "a distortion of an unbounded shape cannot be bounded; the march uses a fixed step scale") \
   X(SlowDistortion, "W109", "a distortion raises the Lipschitz bound, so rays near it take shorter, slower steps") \
   X(InterpreterPrecision, "W701", "the interpreter backend ignores the scene's precision")          \
-  X(ShaderNote, "W702", "a note from code generation (e.g. a fallback it took)")
+  X(ShaderNote, "W702", "a note from code generation (e.g. a fallback it took)")                     \
+  X(InterpreterNormals, "W703", "the interpreter backend differences normals ('normals analytic' is for the specialized shader)")
 
 enum class DiagnosticCode : std::uint16_t {
 #define SDFC_CODE_ENUM(name, code, summary) name,

@@ -72,6 +72,10 @@ void interpret(std::string_view path, const SourceSet& file, ir::Module module, 
     report_plain(out, path, Severity::Warning, DiagnosticCode::InterpreterPrecision,
                  fmt::format("the interpreter backend computes in fp32 ('precision {}' is for the specialized shader)",
                              ir::name_of(module.settings.precision)));
+  if (module.settings.normals == ir::NormalEstimator::Analytic)
+    report_plain(out, path, Severity::Warning, DiagnosticCode::InterpreterNormals,
+                 "the interpreter backend estimates normals by central differences ('normals analytic' is for the "
+                 "specialized shader; at a crease within the difference step they average the faces)");
   if (!scene.ok()) return;
   out.scene_buffer = std::move(scene.bytes);
   out.glsl = interp::interpreter_glsl(options.instrument_evaluations, options.kernel);

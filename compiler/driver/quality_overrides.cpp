@@ -91,18 +91,18 @@ std::string set_quality_knob(QualityOverrides& o, const std::string& name, const
 
 std::string apply_quality_overrides(ir::RenderSettings& s, const QualityOverrides& o) {
   if (o.quality) ir::apply_preset(s, *o.quality);
-  if (o.epsilon) s.epsilon = *o.epsilon;
+  if (o.epsilon) s.epsilon = *o.epsilon, s.epsilon_from_user = true;
   if (o.epsilon_pixels) s.epsilon_pixels = *o.epsilon_pixels;
   if (o.max_steps) s.max_steps = *o.max_steps;
   if (o.shadow_steps) s.shadow_steps = *o.shadow_steps;
-  if (o.max_distance) s.max_distance = *o.max_distance;
+  if (o.max_distance) s.max_distance = *o.max_distance, s.max_distance_from_user = true;
   if (o.omega) s.omega = *o.omega;
   if (o.normals) s.normals = *o.normals;
   if (o.precision) s.precision = *o.precision;
   if (o.shadows) s.shadows = *o.shadows;
   if (o.softness) s.softness = *o.softness;
   if (o.ao_samples) s.ao_samples = *o.ao_samples;
-  if (o.ao_distance) s.ao_distance = *o.ao_distance;
+  if (o.ao_distance) s.ao_distance = *o.ao_distance, s.ao_distance_from_user = true;
   if (s.epsilon >= s.max_distance) return "'epsilon' must be smaller than 'max_distance'";
   return "";
 }

@@ -207,6 +207,9 @@ struct RenderSettings {
   // field), set by the lipschitz pass unless the user chose one.
   double step_scale = 1;
   bool step_scale_from_user = false;
+  // Set by the file's render {} or a flag; otherwise the fit-to-view pass
+  // scales the preset's value to the viewing distance (passes/fit_to_view.h).
+  bool epsilon_from_user = false, max_distance_from_user = false, ao_distance_from_user = false;
   Vec3 background{0.05, 0.05, 0.08};
 };
 

@@ -33,6 +33,7 @@ void apply_preset(RenderSettings& s, Quality q) {
   QualityKnobs k = preset_knobs(q);
   s.quality = q;
   s.epsilon = k.epsilon;
+  s.epsilon_from_user = false;  // the preset's, fitted to the view
   s.epsilon_pixels = k.epsilon_pixels;
   s.max_steps = k.max_steps;
   s.shadow_steps = k.shadow_steps;

@@ -234,6 +234,9 @@ class Lowering {
     } else {
       r.number("step_scale", 1);
     }
+    s.epsilon_from_user = r.has("epsilon");
+    s.max_distance_from_user = r.has("max_distance");
+    s.ao_distance_from_user = r.has("ao_distance");
     r.finish();
     if (s.epsilon >= s.max_distance) diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
   }

@@ -8,6 +8,7 @@
 #include "ir/verifier.h"
 #include "passes/camera_relative.h"
 #include "passes/distortion_guards.h"
+#include "passes/fit_to_view.h"
 #include "passes/fuse_transforms.h"
 #include "passes/local_step_scale.h"
 #include "passes/simplify.h"
@@ -28,6 +29,7 @@ constexpr const char* kCameraRelative = "camera-relative";
 constexpr const char* kLocalStepScale = "local-step-scale";
 
 constexpr Pass kPipeline[] = {
+    {"fit-to-view", "scale the hit tolerance, max_distance and occlusion reach the scene leaves unset to its viewing distance", no_context<fit_to_view>, true},
     {kCameraRelative, "move the origin to the camera (in double precision) so the shader's coordinates are small", make_camera_relative, true},
     {"lower-zero-blends", "smooth operators with k = 0 become the exact hard operators", no_context<lower_zero_blends>},
     {"fuse-transforms", "merge chains of transforms into one affine map; drop identities", no_context<fuse_transforms>},

@@ -59,7 +59,7 @@ ir::Module eliminate_dead_subtrees(const ir::Module& module) {
   return rewrite(module, [&](ir::Module& out, const ir::Node& node, Span origin) {
     ir::NodeId result;
     if (node.op == ir::Op::Subtract) {
-      while (out_spheres.size() < out.nodes().size()) out_spheres.push_back(analysis::node_bounding_sphere(out.nodes()[out_spheres.size()], out_spheres));
+      while (out_spheres.size() < out.nodes().size()) out_spheres.push_back(analysis::node_bounding_sphere(out, out.nodes()[out_spheres.size()], out_spheres));
       const auto& a = out_spheres[node.operands[0].index];
       const auto& b = out_spheres[node.operands[1].index];
       if (a.bounded() && b.bounded()) {

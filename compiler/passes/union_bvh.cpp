@@ -22,7 +22,7 @@ class BvhBuilder {
  private:
   ir::NodeId add(const ir::Node& n, Span origin) {
     ir::NodeId id = out_.add(n, origin);
-    while (spheres_.size() < out_.nodes().size()) spheres_.push_back(analysis::node_bounding_sphere(out_.nodes()[spheres_.size()], spheres_));
+    while (spheres_.size() < out_.nodes().size()) spheres_.push_back(analysis::node_bounding_sphere(out_, out_.nodes()[spheres_.size()], spheres_));
     return id;
   }
 

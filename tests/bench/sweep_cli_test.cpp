@@ -67,7 +67,9 @@ TEST(SdfrStats, PrintsThePerPixelCosts) {
   EXPECT_NE(r.output.find("rays: 3072 pixels, "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("march steps per pixel: mean "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("primitive evaluations per pixel: mean "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("quality balanced: epsilon 0.001, 512/512 steps"), std::string::npos) << r.output;
+  // The preset's epsilon fitted to the scene's view (passes/fit_to_view.h).
+  EXPECT_NE(r.output.find("quality balanced: epsilon 0.00"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(", 512/512 steps"), std::string::npos) << r.output;
 }
 
 TEST(SdfrQualityFlags, ABadValueIsAUsageError) {

@@ -286,6 +286,19 @@ TEST(DeadSubtrees, DisjointSubtractionIsDropped) {
     EXPECT_EQ(reference::distance(far, {x, 0.1, 0}) <= 0, reference::distance(passes::eliminate_dead_subtrees(far), {x, 0.1, 0}) <= 0);
 }
 
+// A live position is a range, not the live field's factor (1): a cutter the
+// shape reaches at some value of the parameter stays (generator seed 109).
+TEST(DeadSubtrees, ALivePlacedShapeKeepsACutterItCanReach) {
+  const char* scene = "param h { default 0.2; min 0; max 0.45 }\ncapsule { position h 0 1; rotate -168 -12.5 4 }\n"
+                      "subtract ellipsoid { scale 2.44 }";
+  ir::Module m = module_from(scene);
+  EXPECT_EQ(passes::eliminate_dead_subtrees(m).node(passes::eliminate_dead_subtrees(m).root).op, ir::Op::Subtract);
+  // The same shape with the cutter out of reach over the whole range is dropped.
+  ir::Module away = module_from("param h { default 0.2; min 0; max 0.45 }\ncapsule { position h 0 1 }\n"
+                                "subtract sphere { radius 0.3; position 0 0 -3 }");
+  EXPECT_NE(passes::eliminate_dead_subtrees(away).node(passes::eliminate_dead_subtrees(away).root).op, ir::Op::Subtract);
+}
+
 }  // namespace
 }  // namespace sdfc
 

@@ -20,9 +20,11 @@ TEST(ViewChecks, CameraInsideOrOnASurface) {
 }
 
 TEST(ViewChecks, ObjectsBeyondMaxDistance) {
-  std::string far = errors_of("sphere { }\nbox { position 0 0 300 }\n");
-  EXPECT_TRUE(has(far, "test.sdf:2:1: warning: this box is at least 304 from the camera, beyond max_distance 100")) << far;
+  std::string far = errors_of("render { max_distance 100 }\nsphere { }\nbox { position 0 0 300 }\n");
+  EXPECT_TRUE(has(far, "test.sdf:3:1: warning: this box is at least 304 from the camera, beyond max_distance 100")) << far;
   EXPECT_FALSE(has(errors_of("render { max_distance 400 }\nsphere { }\nbox { position 0 0 300 }\n"), "warning"));
+  // Unset, max_distance reaches past everything bounded (passes/fit_to_view.h).
+  EXPECT_FALSE(has(errors_of("sphere { }\nbox { position 0 0 300 }\n"), "warning"));
 }
 
 TEST(ViewChecks, FeaturesUnderTenEpsilon) {
@@ -37,15 +39,15 @@ TEST(ViewChecks, FeaturesUnderTenEpsilon) {
 }
 
 TEST(ViewChecks, ObjectsWhereFloatsAreCoarserThanEpsilon) {
-  std::string coarse = errors_of("camera { position 0 0 -100000; target 0 0 0 }\nrender { max_distance 200000 }\nsphere { radius 10 }\n");
+  std::string coarse = errors_of("camera { position 0 0 -100000; target 0 0 0 }\nrender { epsilon 0.001; max_distance 200000 }\nsphere { radius 10 }\n");
   EXPECT_TRUE(has(coarse, "test.sdf:3:1: warning: this sphere reaches 1e+05 from the camera, where 32-bit floats are")) << coarse;
 }
 
 TEST(ViewChecks, HorizonsThatNeedMoreThanMaxSteps) {
   const char* level = "camera { position 0 0.3 0; target 0 0.3 10 }\nplane { }\n";
-  std::string low = errors_of(level);
-  EXPECT_TRUE(has(low, "test.sdf:2:1: warning: rays towards this plane's horizon need about 1901 steps")) << low;
-  EXPECT_FALSE(has(errors_of(std::string("render { max_steps 2000 }\n") + level), "warning"));
+  std::string low = errors_of(std::string("render { epsilon 0.001; max_distance 100 }\n") + level);
+  EXPECT_TRUE(has(low, "test.sdf:3:1: warning: rays towards this plane's horizon need about 1901 steps")) << low;
+  EXPECT_FALSE(has(errors_of(std::string("render { epsilon 0.001; max_distance 100; max_steps 2000 }\n") + level), "warning"));
   // Looking down at the plane, the horizon is out of view.
   EXPECT_FALSE(has(errors_of("camera { position 0 0.3 0; target 0 -10 1 }\nplane { }\n"), "warning"));
 }

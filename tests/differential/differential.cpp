@@ -86,11 +86,13 @@ struct ReferenceAt {
   bool steady_material = false; // the blended diffuse is steady over delta
 };
 
-ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta) {
+// `min_gradient`: below it the gradient counts as vanishing (a centre, a
+// crease); a divided field's gradient is shorter by its division.
+ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta, double min_gradient = 0.5) {
   ReferenceAt r;
   r.centre = reference::evaluate(m, p);
   r.low = r.high = r.centre.distance;
-  r.smooth_normal = length(r.centre.gradient) > 0.5;
+  r.smooth_normal = length(r.centre.gradient) > min_gradient;
   r.steady_material = true;
   const ir::Vec3 n0 = unit(r.centre.gradient);
   for (int axis = 0; axis < 3; ++axis)
@@ -111,27 +113,52 @@ ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta) {
 
 double reach_of(ir::Vec3 p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
 
-// Points on the surfaces (the reference's hits: the first `hits`), a little
-// off them along the normal, and in a box around the camera's target.
+// Points on the surfaces (the reference's hits), a little off them along
+// the normal, and in a box around the camera's target.
 std::vector<ir::Vec3> sample_points(const ir::Module& m, const reference::TraceImage& image, std::size_t uniform,
-                                    std::uint64_t seed, std::size_t& hits) {
-  std::vector<ir::Vec3> points, off_surface;
+                                    std::uint64_t seed) {
+  std::vector<ir::Vec3> points;
   const ir::CameraBasis cam = ir::camera_basis(m.camera);
   for (std::uint32_t y = 0; y < image.height; ++y)
     for (std::uint32_t x = 0; x < image.width; ++x) {
       const std::size_t i = image.index(x, y);
       if (image.depth[i] < 0) continue;
       const ir::Vec3 hit = add(cam.position, scaled(ir::camera_ray(cam, x, y, image.width, image.height), image.depth[i]));
-      points.push_back(hit);
-      for (double off : {-0.02, 0.02}) off_surface.push_back(add(hit, scaled(image.normal[i], off)));
+      for (double off : {-0.02, 0.0, 0.02}) points.push_back(add(hit, scaled(image.normal[i], off)));
     }
-  hits = points.size();
-  points.insert(points.end(), off_surface.begin(), off_surface.end());
   Random random{seed};
   const double half = std::max(1.0, length(add(m.camera.position, scaled(m.camera.target, -1))));
   for (std::size_t i = 0; i < uniform; ++i)
     points.push_back(add(m.camera.target, {random.between(-half, half), random.between(-half, half), random.between(-half, half)}));
   return points;
+}
+
+// Per pixel, whether the reference's normal at the hit is steady over the
+// shaders' difference step there (surface_delta: at least epsilon and a
+// tenth of the pixel footprint): at a crease within it (the edge of a stair
+// step) a differenced normal is an average of the faces, as it is meant to
+// be, and an analytic one is either face's.
+std::vector<bool> normals_defined(const ir::Module& m, const reference::TraceImage& image) {
+  std::vector<bool> out(image.depth.size(), true);
+  const ir::CameraBasis cam = ir::camera_basis(m.camera);
+  const double angle = reference::pixel_angle(m, image.height);
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const std::size_t i = image.index(x, y);
+      const double t = image.depth[i];
+      if (t < 0) continue;
+      const ir::Vec3 hit = add(cam.position, scaled(ir::camera_ray(cam, x, y, image.width, image.height), t));
+      const double step = 2 * std::max({m.settings.epsilon, 0.1 * t * angle,
+                                        reference::hit_tolerance(m, reference::camera_reach(m, hit), t, angle)});
+      const ir::Vec3 n = unit(reference::evaluate(m, hit).gradient);
+      for (int axis = 0; axis < 3 && out[i]; ++axis)
+        for (double side : {-1.0, 1.0}) {
+          ir::Vec3 e{};
+          (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = side * step;
+          if (dot(unit(reference::evaluate(m, add(hit, e)).gradient), n) < 0.95) out[i] = false;
+        }
+    }
+  return out;
 }
 
 std::uint64_t hash_text(const std::string& s) {
@@ -185,10 +212,11 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
     out.compile_error = traced.diagnostics;
     return out;
   }
-  const reference::TraceImage image = reference::trace(ir::bind_parameters(*traced.module, values), options.image_width,
-                                                       options.image_height, 0, reference::TraceOptions::converged());
-  std::size_t hits = 0;
-  const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source), hits);
+  const ir::Module traced_bound = ir::bind_parameters(*traced.module, values);
+  const reference::TraceImage image =
+      reference::trace(traced_bound, options.image_width, options.image_height, 0, reference::TraceOptions::converged());
+  const std::vector<bool> normal_defined = normals_defined(traced_bound, image);
+  const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source));
   std::vector<ReferenceAt> expected;
   expected.reserve(points.size());
   for (const ir::Vec3& p : points) expected.push_back(reference_at(m, p, 1e-5 * (1 + reach_of(p))));
@@ -260,6 +288,12 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
     auto fail = [&](int kind, std::string line) {
       if (shown[kind]++ < kFailuresShownPerKind) out.failures.push_back(fmt::format("{}: {}", form.name, line));
     };
+    // A divided field keeps the surfaces, not the places off them where one
+    // operand overtakes another: a divided form's normals and materials are
+    // held to the reference evaluating the form's own IR (its frame, its
+    // divisions), which tests the code generator for them.
+    const bool own_shading = divided_by > 1 && !half;
+    const ir::Module own = own_shading ? ir::bind_parameters(*probe.module, values) : ir::Module{};
     for (std::size_t i = 0; i < points.size(); ++i) {
       const ReferenceAt& r = expected[i];
       const rt::FieldSample& g = got[i];
@@ -282,23 +316,21 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
                             p.x, p.y, p.z, g.distance, r.centre.distance, low, high, tolerance));
         continue;
       }
-      // A divided field keeps the surfaces, not the places off them where
-      // one operand overtakes another: normals and materials are then held
-      // to the reference only on the surfaces (the hits), where shading reads them.
-      const bool shading_point = !half && (divided_by == 1 || i < hits);
-      if (r.smooth_normal && std::abs(r.centre.distance) < 0.1 && shading_point) {
+      if (half) continue;
+      const ReferenceAt shading = own_shading ? reference_at(own, {p.x - origin.x, p.y - origin.y, p.z - origin.z}, 1e-5 * (1 + reach), 0.5 / divided_by) : r;
+      if (shading.smooth_normal && std::abs(shading.centre.distance) < 0.1) {
         ++report.normals_checked;
         const ir::Vec3 n{g.normal[0], g.normal[1], g.normal[2]};
-        if (!(dot(n, unit(r.centre.gradient)) >= kNormalCosine)) {
+        if (!(dot(n, unit(shading.centre.gradient)) >= kNormalCosine)) {
           ++report.normal_failures;
-          const ir::Vec3 e = unit(r.centre.gradient);
+          const ir::Vec3 e = unit(shading.centre.gradient);
           fail(1, fmt::format("normal at ({:.6g}, {:.6g}, {:.6g}) is ({:.4f}, {:.4f}, {:.4f}), the reference's ({:.4f}, {:.4f}, {:.4f})",
                               p.x, p.y, p.z, n.x, n.y, n.z, e.x, e.y, e.z));
         }
       }
-      if (r.steady_material && shading_point) {
+      if (shading.steady_material) {
         ++report.materials_checked;
-        const ir::Vec3& e = r.centre.blended.diffuse;
+        const ir::Vec3& e = shading.centre.blended.diffuse;
         if (std::abs(g.diffuse[0] - e.x) > kDiffuseTolerance || std::abs(g.diffuse[1] - e.y) > kDiffuseTolerance ||
             std::abs(g.diffuse[2] - e.z) > kDiffuseTolerance) {
           ++report.material_failures;
@@ -313,7 +345,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       rt::Renderer renderer(context(), pipeline, render.scene_buffer);
       renderer.set_parameters(parameter_push_values(*render.module));
       const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
-      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module).fraction();
+      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module, normal_defined).fraction();
       if (report.image_off_fraction > kImageOffFraction)
         out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
                                            form.name, 100 * report.image_off_fraction, options.image_width,

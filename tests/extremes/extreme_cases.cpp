@@ -62,8 +62,9 @@ std::vector<ExtremeCase> extreme_cases() {
   for (double scale : {1e-4, 1e-2, 1e2, 1e4}) {
     std::string render = fmt::format("epsilon {}; max_distance {}", 1e-3 * scale, 100 * scale);
     cases.push_back({"scale_" + number_name(scale) + "_settings_scaled", "scales", small_scene(0, scale, render)});
-    cases.push_back({"scale_" + number_name(scale) + "_settings_default", "scales", small_scene(0, scale), Expect::Warn,
-                     scale < 1 ? "under 10 x epsilon" : "beyond max_distance"});
+    // Unset, the length knobs follow the view (passes/fit_to_view.h): the
+    // same picture as the scaled settings, with no warning.
+    cases.push_back({"scale_" + number_name(scale) + "_settings_default", "scales", small_scene(0, scale)});
   }
   // Smooth blends: k towards 0 is the hard union; a huge k swallows the scene.
   for (double k : {1e-7, 1e-30}) {

@@ -24,7 +24,8 @@ bool near_agreement(std::uint32_t width, std::uint32_t height, std::uint32_t x, 
 
 }  // namespace
 
-Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage& cpu, const ir::Module& module) {
+Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage& cpu, const ir::Module& module,
+                               const std::vector<bool>& normal_defined) {
   const double angle = reference::pixel_angle(module, cpu.height);
   const double reach = reference::camera_reach(module, module.camera.position);
   Agreement a;
@@ -39,6 +40,7 @@ Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage
         if ((t >= 0) != hit) return false;
         if (!hit) return true;
         if (std::abs(g[3] - t) > 0.01 * t + 4 * reference::hit_tolerance(module, reach + t, t, angle)) return false;
+        if (!normal_defined.empty() && !normal_defined[j]) return true;
         const ir::Vec3& r = cpu.normal[j];
         return n[0] * r.x + n[1] * r.y + n[2] * r.z >= kNormalCosine;
       });

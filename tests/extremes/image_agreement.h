@@ -4,6 +4,7 @@
 // difference, and anything worse is.
 #pragma once
 #include <cstddef>
+#include <vector>
 
 #include "renderer.h"
 #include "tracer.h"
@@ -21,7 +22,11 @@ struct Agreement {
 // 1 % + 4 hit tolerances (the module's, at that depth: epsilon_pixels grows
 // it with t, so a hit anywhere in the wider band is the same surface), and
 // normals within 18 degrees.
-Agreement agree_with_reference(const rt::Frame& normals, const reference::TraceImage& cpu, const ir::Module& module);
+// `normal_defined`, when not empty, is per pixel whether the reference's
+// normal is steady at the estimator's scale: elsewhere (a crease within the
+// difference step) only the hit and the depth are compared.
+Agreement agree_with_reference(const rt::Frame& normals, const reference::TraceImage& cpu, const ir::Module& module,
+                               const std::vector<bool>& normal_defined = {});
 
 // Two shaded GPU frames: hit or miss alike and every colour channel within 0.05.
 Agreement agree_in_colour(const rt::Frame& a, const rt::Frame& b);

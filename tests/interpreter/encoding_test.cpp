@@ -168,6 +168,33 @@ TEST(SceneEncoding, EarlyOutsSkipToAnInstructionAfterTheOperand) {
   EXPECT_EQ(interp::check_scene_buffer(o1.scene_buffer), "");  // every skip lands on an instruction
 }
 
+// An operand whose value may be less than its sphere's distance (a
+// non-uniform scale keeps its smallest factor) carries its value floor in a
+// second word; a rigid one has the plain test (analysis::sphere_value_floors).
+TEST(SceneEncoding, ASkipOverAShrunkValueCarriesItsFloor) {
+  CompileOutput rigid = compile_interpreted("sphere { position -3 0 0 }\nbox { position 3 0 0; rotate 0 30 0 }\n", true);
+  CompileOutput squashed = compile_interpreted("sphere { position -3 0 0 }\nbox { position 3 0 0; scale 1 0.5 2 }\n", true);
+  auto skip_words = [](const CompileOutput& o) {
+    const std::string text = interp::disassemble_scene(o.scene_buffer);
+    const std::size_t at = text.find("skip_unless_closer");
+    EXPECT_NE(at, std::string::npos) << text;
+    const std::string line = text.substr(at, text.find('\n', at) - at);
+    return std::count(line.begin(), line.end(), '(');
+  };
+  EXPECT_EQ(skip_words(rigid), 1);
+  EXPECT_EQ(skip_words(squashed), 2);
+  EXPECT_EQ(interp::check_scene_buffer(squashed.scene_buffer), "");
+}
+
+// The interpreter has one normal estimator: it says so for 'normals analytic'.
+TEST(SceneEncoding, AnalyticNormalsWarnThatTheInterpreterDifferences) {
+  CompileOutput o = compile_interpreted("render { normals analytic }\nsphere { }\n", true);
+  EXPECT_TRUE(o.ok) << o.diagnostics;
+  EXPECT_NE(o.diagnostics.find("warning: the interpreter backend estimates normals by central differences"), std::string::npos)
+      << o.diagnostics;
+  EXPECT_EQ(compile_interpreted("sphere { }\n", true).diagnostics.find("normals by central differences"), std::string::npos);
+}
+
 TEST(SceneEncoding, IsDeterministic) {
   for (const std::string& name : examples()) {
     std::string source = read(std::string(SDFC_SOURCE_DIR) + "/examples/" + name + ".sdf");

@@ -156,7 +156,7 @@ TEST(Render, SceneGridRendersLikeTheReferenceAndLikeO0) {
 TEST(Render, ScatteredSceneGridWithOcclusionRendersLikeO0) {
   std::string scene =
       "camera { position 1 3 -9; target 0 1 4; fov 60 }\n"
-      "render { max_steps 300; ambient_occlusion 4; ao_distance 0.6 }\n"
+      "render { max_steps 300; max_distance 100; ambient_occlusion 4; ao_distance 0.6 }\n"
       "directional_light { direction -0.3 -1 0.4; shadows on }\n"
       "material red { diffuse 0.9 0.2 0.2 }\nmaterial blue { diffuse 0.2 0.3 0.9 }\nplane { }\n";
   for (int i = 0; i < 70; ++i) {
