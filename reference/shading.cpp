@@ -27,22 +27,49 @@ struct Shader {
   double epsilon() const { return options.epsilon > 0 ? options.epsilon : m.settings.epsilon; }
   std::uint32_t shadow_steps() const { return options.max_steps ? options.max_steps : m.settings.shadow_steps; }
 
-  // The light reaching p from direction l within max_t: 1 or 0 (hard), the
-  // penumbra estimate min softness·d/t (soft); exhausted marches count as lit.
-  // As the GPU, the shadow ray hits at the primary ray's tolerance at its hit (hit_t).
+  // The light reaching p from direction l within max_t: 1 or 0 (hard); for
+  // soft shadows the penumbra's definition itself, min over the whole ray of
+  // softness·d(t)/t, found by brute force rather than by the GPU's estimate
+  // at its march points: steps of a quarter of the safe distance (so no
+  // occluder is stepped over and every dip of d/t is bracketed), each local
+  // minimum of d/t refined by golden-section search to 1e-9 of t.
+  // Exhausted marches count as lit. As the GPU, the shadow ray hits at the
+  // primary ray's tolerance at its hit (hit_t).
   double shadow(Vec3 origin, Vec3 l, double max_t, double hit_t, std::size_t& exhausted) const {
     const ir::RenderSettings& s = m.settings;
+    const bool soft = s.shadows == ir::ShadowKind::Soft;
     const double reach = camera_reach(m, origin);
+    const double fraction = soft ? 0.25 : 1.0;
+    auto ratio = [&](double t) { return distance(m, add(origin, scaled(l, t))) / t; };
     double t = 0, lit = 1;
-    for (std::uint32_t i = 0; i < shadow_steps(); ++i) {
-      double d = distance(m, add(origin, scaled(l, t)));
+    double before = INFINITY, at = INFINITY, t_before = 0, t_at = 0;  // the last two samples of d/t
+    const std::uint32_t steps = soft ? 4 * shadow_steps() + 64 : shadow_steps();
+    for (std::uint32_t i = 0; i < steps; ++i) {
+      const double d = distance(m, add(origin, scaled(l, t)));
       if (d < hit_tolerance(m, reach + t, hit_t, pixel_angle, options)) return 0;
-      if (s.shadows == ir::ShadowKind::Soft && t > 0) lit = std::min(lit, s.softness * d / t);
-      t += d * s.step_scale;
-      if (t >= max_t) return lit;
+      if (soft && t > 0) {
+        const double now = d / t;
+        if (at <= before && at <= now && t_before > 0) lit = std::min(lit, s.softness * refined_minimum(ratio, t_before, t));
+        lit = std::min(lit, s.softness * now);
+        before = at, at = now, t_before = t_at, t_at = t;
+      }
+      if (t >= max_t) return std::min(lit, 1.0);
+      t = std::min(t + fraction * d * s.step_scale, max_t);  // the ray's end is a sample
     }
     ++exhausted;
-    return lit;
+    return std::min(lit, 1.0);
+  }
+
+  // The minimum of f over [a, b] by golden-section search (f unimodal there).
+  template <class F>
+  static double refined_minimum(const F& f, double a, double b) {
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
+    while (b - a > 1e-9 * b) {
+      if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+      else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+    }
+    return std::min(fc, fd);
   }
 
   // As shaders/lighting/ambient_occlusion.glsl: the weighted shortfall of the field along n.
