@@ -98,9 +98,19 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
     case ir::Op::Displace: return grow(a, std::abs(k[0]));
     // Rotations about axes through the origin and reflections keep |p|:
     // the origin-centred sphere through the child's farthest point encloses them.
-    case ir::Op::Twist:
-    case ir::Op::Bend:
     case ir::Op::Mirror: return a.bounded() ? BoundingSphere{{}, length(a.center) + a.radius} : kUnbounded;
+    // So do twists and bends; beyond their guard the distance to a sphere of
+    // guard / 2 stands in, set when the child's sphere was taken over its
+    // live values' ranges: with the values bound (the interpreter bakes
+    // them), the child's sphere can be smaller than that stand-in's, which
+    // the node's sphere must still enclose — or an early-out on it skips a
+    // value below its distance (the differential tester, seed 225).
+    case ir::Op::Twist:
+    case ir::Op::Bend: {
+      if (!a.bounded()) return kUnbounded;
+      const double guard = k[n.op == ir::Op::Twist ? 2 : 1];
+      return BoundingSphere{{}, std::max(length(a.center) + a.radius, guard / distortion_guard_radius(1.0))};
+    }
     case ir::Op::Repeat: {
       double span2 = 0;
       bool infinite = false;
