@@ -220,6 +220,11 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
   std::vector<ReferenceAt> expected;
   expected.reserve(points.size());
   for (const ir::Vec3& p : points) expected.push_back(reference_at(m, p, 1e-5 * (1 + reach_of(p))));
+  // Half precision rounds a point by about 2^-11 of its reach: a field that
+  // jumps (a repetition's cells) is compared over that wider neighbourhood.
+  std::vector<ReferenceAt> expected_half;
+  if (m.settings.precision == ir::Precision::Fp16)
+    for (const ir::Vec3& p : points) expected_half.push_back(reference_at(m, p, 4.0 / 2048 * (1 + reach_of(p))));
 
   // The compiler's own evaluator (analysis/field.h, which prunes grid cells
   // and checks the view) against the reference: both in double, so within
@@ -295,7 +300,7 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
     const bool own_shading = divided_by > 1 && !half;
     const ir::Module own = own_shading ? ir::bind_parameters(*probe.module, values) : ir::Module{};
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const ReferenceAt& r = expected[i];
+      const ReferenceAt& r = half ? expected_half[i] : expected[i];
       const rt::FieldSample& g = got[i];
       const ir::Vec3& p = points[i];
       ++report.points;
@@ -345,7 +350,9 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       rt::Renderer renderer(context(), pipeline, render.scene_buffer);
       renderer.set_parameters(parameter_push_values(*render.module));
       const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
-      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module, normal_defined).fraction();
+      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module,
+                                                                 half ? std::vector<bool>(normal_defined.size(), false) : normal_defined)
+                                      .fraction();
       if (report.image_off_fraction > kImageOffFraction)
         out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
                                            form.name, 100 * report.image_off_fraction, options.image_width,

@@ -1,5 +1,5 @@
 // A bounded differential pass for CI: generated scenes (scene_generator.h),
-// seeds [0, SDFC_DIFFERENTIAL_SEEDS) (default 24), each in every form against
+// seeds [0, SDFC_DIFFERENTIAL_SEEDS) (default 48), each in every form against
 // the reference (differential.h); then a share of deliberately invalid
 // scenes, which must get a diagnostic and never an internal error. A failing
 // scene is written to differential-failures/ in the working directory with
@@ -22,7 +22,7 @@ namespace {
 
 std::uint64_t seed_count() {
   const char* text = std::getenv("SDFC_DIFFERENTIAL_SEEDS");
-  return text ? std::strtoull(text, nullptr, 10) : 24;
+  return text ? std::strtoull(text, nullptr, 10) : 48;
 }
 
 void save_failure(const GeneratedScene& scene, const Outcome& outcome) {
