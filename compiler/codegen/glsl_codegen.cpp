@@ -81,8 +81,13 @@ std::string normal_function(ir::NormalEstimator e) {
 std::string normal_code(const ir::Module& m, const SdfFunctions& sdf, const GlslOptions& options,
                         const std::function<std::string(ir::NodeId)>& describe, std::string& note) {
   ir::NormalEstimator e = m.settings.normals;
-  if (e != ir::NormalEstimator::Analytic) return normal_function(e) + "\n";
-  if (!sdf.table.empty()) {
+  // Ambient occlusion samples along the nearest surface's own normal (the
+  // analytic gradient) whichever estimator shades: at a concave crease a
+  // differenced normal is the faces' bisector, along which the field reads
+  // less occluded than beside it — a white speck on every contact line.
+  const bool occlusion_gradient = m.settings.ao_samples > 0 && sdf.table.empty();
+  if (e != ir::NormalEstimator::Analytic && !occlusion_gradient) return normal_function(e) + "\n";
+  if (e == ir::NormalEstimator::Analytic && !sdf.table.empty()) {
     note = "analytic normals are not derived for a union of more than 128 objects (a scene table): tetrahedral normals instead";
     return "// Analytic normals: not derived for a scene table; the tetrahedral estimate.\n" +
            normal_function(ir::NormalEstimator::Tetrahedral) + "\n";
@@ -93,10 +98,17 @@ std::string normal_code(const ir::Module& m, const SdfFunctions& sdf, const Glsl
   for (const std::string& snippet : gradient.snippets)
     if (snippet != "gradients/box_field.glsl") out += std::string(embedded::file(snippet)) + "\n";
   out += "// The distance and its gradient by the chain rule (codegen/gradient_emitter.h).\n" + gradient.text + "\n";
+  if (e != ir::NormalEstimator::Analytic) out += std::string(embedded::file("normals/analytic.glsl")) + "\n";
   return out + normal_function(e) + "\n";
 }
 
-std::string shade_function(const ir::Module& m) {
+// The direction ambient occlusion samples along (normal_code says why).
+std::string occlusion_direction(const ir::Module& m, const SdfFunctions& sdf, const std::string& shading_normal) {
+  if (m.settings.normals == ir::NormalEstimator::Analytic || !sdf.table.empty()) return shading_normal;
+  return "normal_analytic(p, h)";
+}
+
+std::string shade_function(const ir::Module& m, const SdfFunctions& sdf) {
   // h: the normal step and shadow offset at p (tolerances.glsl); side: -1 for
   // a ray that started inside a solid, whose normal then faces the viewer.
   // Such a ray casts no shadow rays: inside matter every one would be
@@ -113,7 +125,7 @@ std::string shade_function(const ir::Module& m) {
   if (m.settings.ao_samples > 0) {
     // Inside a solid the field is negative all around: no occlusion estimate.
     out += fmt::format("  float occlusion = side > 0.0 ? ambient_occlusion(p, {}) : 1.0;\n",
-                       m.lights.empty() ? "scene_normal(p, h)" : "n");
+                       occlusion_direction(m, sdf, m.lights.empty() ? "scene_normal(p, h)" : "n"));
     out += fmt::format("  vec3 color = occlusion * {} * mat.diffuse;\n", vec3_literal(m.ambient));
   } else {
     out += fmt::format("  vec3 color = {} * mat.diffuse;\n", vec3_literal(m.ambient));
@@ -213,7 +225,7 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
     out += fmt::format("{}\n", embedded::file(fmt::format("lighting/{}.glsl", shadow_function(m.settings.shadows))));
   if (m.settings.ao_samples > 0) out += std::string(embedded::file("lighting/ambient_occlusion.glsl")) + "\n";
   out += normals;
-  out += shade_function(m) + "\n";
+  out += shade_function(m, sdf) + "\n";
   out += embedded::file("march.glsl");
   return {std::move(out), std::move(sdf.table_data), std::move(sdf.grids), std::move(note), ""};
 }

@@ -203,7 +203,13 @@ TEST(QualityCodegen, SoftShadowsAndOcclusionOnlyWhereChosen) {
   EXPECT_FALSE(has(soft, "float hard_shadow("));
   EXPECT_TRUE(has(soft, "const float kSoftness = 5.0;"));
   EXPECT_TRUE(has(soft, "const uint kAoSamples = 3u;"));
-  EXPECT_TRUE(has(soft, "ambient_occlusion(p, n)"));
+  // Occlusion samples along the nearest surface's own normal, not the
+  // differenced one, which at a concave crease is the faces' bisector.
+  EXPECT_TRUE(has(soft, "ambient_occlusion(p, normal_analytic(p, h))"));
+  EXPECT_TRUE(has(soft, "vec4 scene_gradient("));
+  EXPECT_TRUE(has(glsl_of("render { ambient_occlusion 3; normals analytic }\n" + lit), "ambient_occlusion(p, n)"));
+  // Without occlusion, no gradient unless the normals are analytic.
+  EXPECT_FALSE(has(hard, "scene_gradient("));
 }
 
 TEST(QualityCodegen, KnobsAreBakedConstants) {
