@@ -72,18 +72,25 @@ struct Shader {
     return std::min(fc, fd);
   }
 
-  // As shaders/lighting/ambient_occlusion.glsl: the weighted shortfall of the field along n.
+  // What shaders/lighting/ambient_occlusion.glsl's N samples estimate, by
+  // brute force: the shortfall of the field along the normal,
+  // clamp((h - d(p + n h)) / h, 0, 1), integrated over the heights
+  // (0, ao_distance] with the weight 2^(-h N / ao_distance) that halves from
+  // one of the GPU's samples to the next, at 64 N midpoints. The GPU's sum
+  // at h = i ao_distance / N is that integral's coarse Riemann sum.
   double occlusion(Vec3 p, Vec3 n) const {
     const ir::RenderSettings& s = m.settings;
-    double occluded = 0, weight = 1, total = 0;
-    for (std::uint32_t i = 1; i <= s.ao_samples; ++i) {
-      double h = s.ao_distance * i / s.ao_samples;
-      double d = distance(m, add(p, scaled(n, h)));
+    if (s.ao_samples == 0) return 1;
+    const std::uint32_t steps = 64 * s.ao_samples;
+    double occluded = 0, total = 0;
+    for (std::uint32_t i = 0; i < steps; ++i) {
+      const double h = s.ao_distance * (i + 0.5) / steps;
+      const double weight = std::exp2(-h * s.ao_samples / s.ao_distance);
+      const double d = distance(m, add(p, scaled(n, h)));
       occluded += weight * std::clamp((h - d) / h, 0.0, 1.0);
       total += weight;
-      weight *= 0.5;
     }
-    return total > 0 ? 1 - occluded / total : 1;
+    return 1 - occluded / total;
   }
 
   Vec3 color(Vec3 origin, Vec3 rd, const TraceResult& hit, std::size_t& exhausted) const {
