@@ -221,6 +221,14 @@ std::optional<BoundingSphere> bounded_part_extent(const ir::Module& m, std::span
 std::vector<double> bounding_radii(const ir::Module& module) {
   std::vector<double> r;
   for (const BoundingSphere& s : bounding_spheres(module)) r.push_back(s.bounded() ? length(s.center) + s.radius : INFINITY);
+  // A union's radius is its farthest operand's: no larger than its sphere's
+  // reach, and the same however the union tree is grouped, so -O's balanced
+  // tree and -O0's chain give a twist or bend the same guard (and the same
+  // field beyond it: the differential tester, seed 824).
+  for (std::size_t i = 0; i < module.nodes().size(); ++i) {
+    const ir::Node& n = module.nodes()[i];
+    if (n.op == ir::Op::Union) r[i] = std::min(r[i], std::max(r[n.operands[0].index], r[n.operands[1].index]));
+  }
   return r;
 }
 
