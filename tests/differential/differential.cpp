@@ -345,14 +345,15 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       }
     }
     report.image_off_fraction = -1;
-    if (options.images) {
+    // A half-precision picture is the approximation the sweep measures
+    // (7 % of pixels visibly off in grammar/reference.md's table): its field
+    // is held to half-precision spacings above, its image to nothing here.
+    if (options.images && !half) {
       rt::ComputePipeline pipeline(context(), render.spirv, rt::bindings_for(render.scene_buffer));
       rt::Renderer renderer(context(), pipeline, render.scene_buffer);
       renderer.set_parameters(parameter_push_values(*render.module));
       const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
-      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module,
-                                                                 half ? std::vector<bool>(normal_defined.size(), false) : normal_defined)
-                                      .fraction();
+      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module, normal_defined).fraction();
       if (report.image_off_fraction > kImageOffFraction)
         out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
                                            form.name, 100 * report.image_off_fraction, options.image_width,

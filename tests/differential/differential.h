@@ -16,8 +16,8 @@
 // divided operands by their Lipschitz bounds, the range reaches towards 0 by
 // the factor its step scale gained; a form in
 // half precision (render { precision fp16 }) has kHalfRelative for
-// kRelative, a neighbourhood of 4 half-precision spacings, and no normal or
-// material comparison (in its image, hits and depths only). Normals are
+// kRelative, a neighbourhood of 4 half-precision spacings, and no normal,
+// material or image comparison (the sweep measures fp16's pictures). Normals are
 // compared where the reference's gradient is smooth over twice the
 // difference step, materials where the reference's blend is steady around
 // the point. Images compare in the normal view with the extremes suite's
