@@ -4,13 +4,12 @@
 #include <cmath>
 
 #include "analysis/bounds.h"
-#include "ir/affine.h"
 
 namespace sdfc::passes {
 
 namespace {
 
-double distance(const ir::Vec3& a, const ir::Vec3& b) { return length(minus(a, b)); }
+double distance(const ir::Vec3& a, const ir::Vec3& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
 
 }  // namespace
 
