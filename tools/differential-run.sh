@@ -7,6 +7,8 @@
 # OUT/failures/ with the command that reproduces each.
 #   tools/differential-run.sh                 # seeds 0-10000 into differential-run/
 #   tools/differential-run.sh 0-2000 out/     # a shorter one
+# DIFFTEST=path runs that sdfc-difftest binary instead of building one (a
+# snapshot, so that rebuilding the tree during a long run changes nothing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 range=${1:-0-10000}
@@ -15,13 +17,14 @@ build=${BUILD_DIR:-build}
 first=${range%-*}
 last=${range#*-}
 chunk=500
-cmake --build "$build" --target sdfc-difftest >/dev/null
+difftest=${DIFFTEST:-$build/tests/differential/sdfc-difftest}
+[[ -n "${DIFFTEST:-}" ]] || cmake --build "$build" --target sdfc-difftest >/dev/null
 mkdir -p "$out"
 for ((a = first; a < last; a += chunk)); do
   b=$((a + chunk < last ? a + chunk : last))
   [[ -s "$out/chunk-$a-$b.json" ]] && continue
   echo "seeds $a-$b" >&2
-  "$build/tests/differential/sdfc-difftest" --seeds "$a-$b" --out "$out/failures" \
+  "$difftest" --seeds "$a-$b" --out "$out/failures" \
     --json "$out/chunk-$a-$b.json" --csv "$out/chunk-$a-$b.csv" >"$out/chunk-$a-$b.txt" || true
 done
 python3 - "$out" <<'PY'
