@@ -12,8 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sdfc/sdfc.h>
 
-#include "cli/quality_flags.h"
 #include "compute_pipeline.h"
 #include "exit_codes.h"
 #include "driver/compile.h"
@@ -47,7 +47,7 @@ struct SweepOptions {
   double reference_epsilon = 1e-6;
   unsigned threads = 0;
   bool validation = false;
-  // knob name → its values, in kQualityFlags order (the order of the product)
+  // knob name → its values; the product runs in the knob table's order
   std::map<std::string, std::vector<std::string>> axes;
 };
 
@@ -73,14 +73,14 @@ struct Reference {
 // Every combination of the axes' values, the last axis varying fastest.
 std::vector<QualityOverrides> combinations(const SweepOptions& options, std::string& error) {
   std::vector<QualityOverrides> combos{QualityOverrides{}};
-  for (const cli::QualityFlag& flag : cli::kQualityFlags) {
-    auto axis = options.axes.find(flag.knob);
+  for (const ir::KnobInfo& knob : ir::kKnobs) {
+    auto axis = options.axes.find(std::string(knob.name));
     if (axis == options.axes.end()) continue;
     std::vector<QualityOverrides> next;
     for (const QualityOverrides& base : combos)
       for (const std::string& value : axis->second) {
         QualityOverrides o = base;
-        if (std::string e = set_quality_knob(o, flag.knob, value); !e.empty()) {
+        if (std::string e = set_quality_knob(o, std::string(knob.name), value); !e.empty()) {
           error = e;
           return {};
         }
@@ -122,13 +122,10 @@ nlohmann::json row_json(const Row& r, std::size_t index) {
   j["index"] = index;
   j["knobs"] = r.knobs.describe();
   const ir::RenderSettings& s = r.settings;
-  j["settings"] = {{"quality", ir::name_of(s.quality)},   {"epsilon", s.epsilon},
-                   {"epsilon_pixels", s.epsilon_pixels},   {"max_steps", s.max_steps},
-                   {"shadow_steps", s.shadow_steps},       {"max_distance", s.max_distance},
-                   {"omega", s.omega},                     {"step_scale", s.step_scale},
-                   {"normals", ir::name_of(s.normals)},    {"shadows", ir::name_of(s.shadows)},
-                   {"softness", s.softness},               {"ambient_occlusion", s.ao_samples},
-                   {"ao_distance", s.ao_distance}};
+  for (const ir::KnobInfo& k : ir::kKnobs) {
+    if (k.kind == ir::KnobKind::Choice) j["settings"][std::string(k.name)] = ir::knob_value_text(r.settings, k.knob);
+    else j["settings"][std::string(k.name)] = ir::knob_value(r.settings, k.knob);
+  }
   if (!r.error.empty()) {
     j["error"] = r.error;
     return j;
@@ -378,11 +375,10 @@ int sweep_main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--threads", options.threads, "CPU threads for the reference (0: all)")->capture_default_str();
   app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 4");
-  for (const cli::QualityFlag& flag : cli::kQualityFlags) {
-    std::string knob = flag.knob;
+  for (const api::QualityKnob& knob : api::quality_knobs()) {
     app.add_option_function<std::string>(
-           flag.flag, [&options, knob](const std::string& list) { options.axes[knob] = split(list, ','); },
-           fmt::format("{} (comma-separated values)", flag.help))
+           knob.flag, [&options, name = knob.name](const std::string& list) { options.axes[name] = split(list, ','); },
+           fmt::format("{} (comma-separated values)", knob.help))
         ->group("Knobs to sweep");
   }
   try {

@@ -289,7 +289,9 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", options.stats,
                "report march steps and primitive evaluations per pixel (mean, p99), rays out of steps and rays that "
                "left max_distance (renders a steps-view frame and an instrumented build)");
-  sdfc::cli::add_quality_flags(app, options.quality);
+  sdfc::cli::add_quality_flags(app, [&options](const std::string& knob, const std::string& value) {
+    return sdfc::set_quality_knob(options.quality, knob, value);
+  });
   app.add_option("-O", options.opt_level, "-O0 skips spirv-opt when compiling a .sdf")
       ->capture_default_str()
       ->check(CLI::Range(0, 1));

@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
   app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 4");
-  sdfc::cli::add_quality_flags(app, options.quality);
+  sdfc::cli::add_quality_flags(app, [&options](const std::string& knob, const std::string& value) {
+    return sdfc::set_quality_knob(options.quality, knob, value);
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -237,7 +237,7 @@ void Viewer::take_compiles() {
 void Viewer::set_quality(int choice) {
   controls_.quality = choice;
   QualityOverrides quality = options_.quality;
-  if (choice > 0) quality.quality = static_cast<ir::Quality>(choice - 1);
+  if (choice > 0) quality.set(ir::Knob::quality, choice - 1);
   compiler_->set_quality(std::move(quality));
   // As after a save: wait-compile waits for the version this starts.
   generation_at_write_ = std::max(latest_generation_, generation_at_write_.value_or(0));
@@ -440,8 +440,11 @@ void Viewer::write_status(const std::filesystem::path& path) const {
   j["exhausted_primary"] = frame_.exhausted_primary;
   if (showing_ && showing_->scene.module) {
     const ir::RenderSettings& s = showing_->scene.module->settings;
-    j["quality"] = {{"preset", ir::name_of(s.quality)}, {"summary", ir::quality_summary(s)}, {"max_steps", s.max_steps},
-                    {"omega", s.omega}, {"normals", ir::name_of(s.normals)}};
+    j["quality"] = {{"preset", ir::name_of(s.quality)}, {"summary", ir::quality_summary(s)}};
+    for (const ir::KnobInfo& k : ir::kKnobs) {  // every knob as compiled
+      if (k.kind == ir::KnobKind::Choice) j["quality"][std::string(k.name)] = ir::knob_value_text(s, k.knob);
+      else j["quality"][std::string(k.name)] = ir::knob_value(s, k.knob);
+    }
   }
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, choice] : parameter_choices_) params[name] = choice.value;

@@ -4,6 +4,8 @@
 
 #include <exception>
 
+#include <fmt/format.h>
+
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "diag/diagnostics_json.h"
@@ -195,6 +197,24 @@ std::string scene_buffer_text(const Result& result) { return interp::disassemble
 
 std::string depfile_rule(std::string_view target, std::string_view scene, const std::vector<std::string>& dependencies) {
   return make_depfile(target, scene, dependencies);
+}
+
+std::vector<QualityKnob> quality_knobs() {
+  std::vector<QualityKnob> out;
+  const ir::RenderSettings defaults;
+  for (const ir::KnobInfo& k : ir::kKnobs) {
+    QualityKnob q{std::string(k.name), std::string(k.flag), "", ir::knob_range_text(k), {}, ir::knob_value_text(defaults, k.knob)};
+    for (std::string_view c : k.choices) q.choices.emplace_back(c);
+    // The help's range in plain text: choices as "a | b", no backquotes.
+    std::string range = q.range;
+    if (!q.choices.empty()) {
+      range.clear();
+      for (const std::string& c : q.choices) range += (range.empty() ? "" : " | ") + c;
+    }
+    q.help = fmt::format("{}: {}", range, k.help);
+    out.push_back(std::move(q));
+  }
+  return out;
 }
 
 std::string check_quality_knob(const std::string& name, const std::string& value) {

@@ -137,6 +137,19 @@ json view_modes() {
                       {{"value", iface::kViewEvaluations}, {"name", "evaluations"}}});
 }
 
+// Every quality knob of the table, then the look.
+json render(const ir::RenderSettings& s) {
+  json out = json::object();
+  for (const ir::KnobInfo& k : ir::kKnobs) {
+    const double v = ir::knob_value(s, k.knob);
+    if (k.kind == ir::KnobKind::Choice) out[std::string(k.name)] = ir::knob_value_text(s, k.knob);
+    else if (k.kind == ir::KnobKind::Count) out[std::string(k.name)] = static_cast<std::uint32_t>(v);
+    else out[std::string(k.name)] = v;
+  }
+  out["background"] = vec3(s.background);
+  return out;
+}
+
 }  // namespace
 
 std::string reflection_json(const ir::Module& m, const CompileOptions& options, const ReflectionFiles& files) {
@@ -169,14 +182,7 @@ std::string reflection_json(const ir::Module& m, const CompileOptions& options, 
                   {"fov_degrees", m.camera.fov_degrees}}},
       {"world_origin", vec3(m.world_origin)},
       {"bounds", bounds(m)},
-      {"render", {{"quality", ir::name_of(s.quality)},
-                  {"max_steps", s.max_steps},
-                  {"epsilon", s.epsilon},
-                  {"max_distance", s.max_distance},
-                  {"normals", ir::name_of(s.normals)},
-                  {"precision", ir::name_of(s.precision)},
-                  {"shadows", ir::name_of(s.shadows)},
-                  {"background", vec3(s.background)}}},
+      {"render", render(s)},
   };
   return doc.dump(2) + "\n";
 }

@@ -183,35 +183,24 @@ struct Camera {
 
 // The defaults are the `balanced` preset's (ir/render_quality.cpp).
 struct RenderSettings {
-  Quality quality = Quality::Balanced;  // the preset the knobs below started from
-  std::uint32_t max_steps = 512;
-  std::uint32_t shadow_steps = 512;  // march steps of each shadow ray
-  double epsilon = 0.001;
-  // A hit also when d < epsilon_pixels · t · (the pixel's angle): the
-  // tolerance grows with the pixel footprint along the ray. 0 = off.
-  double epsilon_pixels = 0;
-  double max_distance = 100;
-  // Over-relaxed sphere tracing (Keinert et al. 2014): each step is omega ×
-  // the safe one, falling back to the safe step where consecutive spheres stop
-  // overlapping. 1 = plain sphere tracing.
-  double omega = 1;
-  NormalEstimator normals = NormalEstimator::Central;
-  Precision precision = Precision::Fp32;
-  ShadowKind shadows = ShadowKind::Hard;
-  double softness = 16;  // soft shadows: larger is sharper (the k of min k·d/t)
-  // Ambient occlusion: this many field samples along the normal, up to
-  // ao_distance from the surface; 0 = none.
-  std::uint32_t ao_samples = 0;
-  double ao_distance = 0.5;
-  // Each march step is distance × step_scale: 1 / (the Lipschitz bound of the
-  // field), set by the lipschitz pass unless the user chose one.
-  double step_scale = 1;
-  bool step_scale_from_user = false;
-  // Set by the file's render {} or a flag; otherwise the fit-to-view pass
-  // scales the preset's value to the viewing distance (passes/fit_to_view.h).
-  bool epsilon_from_user = false, max_distance_from_user = false, ao_distance_from_user = false;
+  // The quality knobs (ir/render_quality.h, SDFC_QUALITY_KNOBS), at their
+  // defaults: the `balanced` preset's. `quality` is the preset the knobs
+  // started from. Hits: d < max(epsilon, epsilon_pixels · t · (the pixel's
+  // angle)). `omega`: over-relaxed sphere tracing (Keinert et al. 2014), each
+  // step omega × the safe one. `ao_samples` field samples along the normal up
+  // to `ao_distance`. `step_scale`: each march step is distance × step_scale,
+  // 1 / (the Lipschitz bound of the field) unless the user chose one.
+#define SDFC_KNOB_MEMBER(member, name, type, fallback, ...) type member = fallback;
+  SDFC_QUALITY_KNOBS(SDFC_KNOB_MEMBER)
+#undef SDFC_KNOB_MEMBER
+  // The knobs the file's render {} or a flag set (bit i: Knob i); an unset
+  // length follows the view (passes/fit_to_view.h), an unset step_scale the
+  // Lipschitz bound.
+  std::uint32_t set_by_user_bits = 0;
+  bool set_by_user(Knob k) const { return set_by_user_bits >> static_cast<unsigned>(k) & 1; }
   Vec3 background{0.05, 0.05, 0.08};
 };
+static_assert(kKnobCount <= 32, "RenderSettings::set_by_user_bits holds a bit per knob");
 
 // Where a node first came from, for diagnostics and generated-code comments.
 struct NodeOrigin {

@@ -33,12 +33,10 @@ std::string print(const Module& m) {
   out += fmt::format("camera position {} target {} up {} fov {}\n", vec(c.position), vec(c.target), vec(c.up), c.fov_degrees);
   if (m.world_origin != Vec3{}) out += fmt::format("world_origin {}\n", vec(m.world_origin));
   const RenderSettings& s = m.settings;
-  out += fmt::format("render max_steps {} epsilon {} max_distance {} step_scale {}{} background {}\n", s.max_steps, s.epsilon,
-                     s.max_distance, s.step_scale, s.step_scale_from_user ? " (user)" : "", vec(s.background));
-  out += fmt::format("quality {} shadow_steps {} epsilon_pixels {} omega {} normals {} shadows {} softness {} "
-                     "ambient_occlusion {} ao_distance {} precision {}\n",
-                     name_of(s.quality), s.shadow_steps, s.epsilon_pixels, s.omega, name_of(s.normals), name_of(s.shadows),
-                     s.softness, s.ao_samples, s.ao_distance, name_of(s.precision));
+  out += "render";  // every quality knob of the table, then the look
+  for (const KnobInfo& k : kKnobs)
+    out += fmt::format(" {} {}{}", k.name, knob_value_text(s, k.knob), s.set_by_user(k.knob) ? " (user)" : "");
+  out += fmt::format(" background {}\n", vec(s.background));
   out += fmt::format("ambient {}\n", vec(m.ambient));
   for (std::size_t i = 0; i < m.materials.size(); ++i) {
     const Material& mat = m.materials[i];

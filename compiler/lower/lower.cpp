@@ -211,32 +211,20 @@ class Lowering {
   void render(const ast::Block& b) {
     PropertyReader r = reader(b.properties, "render", scene_scope_);
     ir::RenderSettings& s = module_.settings;
-    // The preset first: the knobs set beside it override its values.
-    ir::apply_preset(s, static_cast<ir::Quality>(r.choice("quality", static_cast<std::size_t>(s.quality), ir::kQualityNames)));
-    s.max_steps = r.integer_in("max_steps", s.max_steps, 1, 10000);
-    // Without its own cap, a shadow ray gets the primary rays' when the scene sets that.
-    s.shadow_steps = r.integer_in("shadow_steps", r.has("max_steps") ? s.max_steps : s.shadow_steps, 1, 10000);
-    s.epsilon = r.number("epsilon", s.epsilon, Constraint::Positive);
-    s.epsilon_pixels = r.number("epsilon_pixels", s.epsilon_pixels, Constraint::NonNegative);
-    s.max_distance = r.number("max_distance", s.max_distance, Constraint::Positive);
-    s.omega = r.number_in("omega", s.omega, 1, ir::kMaxOmega, false, false);
-    s.normals = static_cast<ir::NormalEstimator>(
-        r.choice("normals", static_cast<std::size_t>(s.normals), ir::kNormalEstimatorNames));
-    s.precision = static_cast<ir::Precision>(r.choice("precision", static_cast<std::size_t>(s.precision), ir::kPrecisionNames));
-    s.shadows = static_cast<ir::ShadowKind>(r.choice("shadows", static_cast<std::size_t>(s.shadows), ir::kShadowKindNames));
-    s.softness = r.number_in("softness", s.softness, 0, 1e6, true, false);
-    s.ao_samples = r.integer_in("ambient_occlusion", s.ao_samples, 0, 64);
-    s.ao_distance = r.number("ao_distance", s.ao_distance, Constraint::Positive);
-    s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
-    if (r.has("step_scale")) {
-      s.step_scale = r.number_in("step_scale", 1, 0, 1, true, false);
-      s.step_scale_from_user = true;
-    } else {
-      r.number("step_scale", 1);
+    // Every quality knob from the one table, in its order: the preset first,
+    // so the knobs set beside it override it wherever they stand.
+    for (const ir::KnobInfo& k : ir::kKnobs) {
+      std::optional<double> value;
+      if (k.kind == ir::KnobKind::Choice) {
+        const std::size_t index = r.choice(k.name, static_cast<std::size_t>(ir::knob_value(s, k.knob)), k.choices);
+        if (r.has(k.name)) value = static_cast<double>(index);
+      } else {
+        value = r.checked_number(k.name, k.kind == ir::KnobKind::Count ? "one whole number" : "one number",
+                                 [&k](double v) { return ir::knob_value_problem(k, v); });
+      }
+      if (value) ir::set_knob(s, k.knob, *value);
     }
-    s.epsilon_from_user = r.has("epsilon");
-    s.max_distance_from_user = r.has("max_distance");
-    s.ao_distance_from_user = r.has("ao_distance");
+    s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
     r.finish();
     if (s.epsilon >= s.max_distance) diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
   }

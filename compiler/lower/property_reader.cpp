@@ -145,8 +145,8 @@ std::optional<std::vector<PropertyReader::Component>> PropertyReader::exactly(co
 
 bool PropertyReader::check_constant(double v, Span at, std::string_view property, Constraint c) {
   // Every value ends up in a 32-bit float on the GPU: keep far from its limits.
-  if (std::abs(v) > 1e30) {
-    diags_.error(DiagnosticCode::ValueTooLarge, at, fmt::format("'{}' value {} is too large (the GPU computes in 32-bit floats; keep |value| <= 1e30)", property, v));
+  if (std::abs(v) > ir::kMaxLength) {
+    diags_.error(DiagnosticCode::ValueTooLarge, at, ir::too_large_message(property, v));
     return false;
   }
   const char* problem = nullptr;
@@ -154,7 +154,7 @@ bool PropertyReader::check_constant(double v, Span at, std::string_view property
     case Constraint::Any: break;
     case Constraint::Positive:
       if (!(v > 0)) problem = "must be greater than 0";
-      else if (v < 1e-30) problem = "is too small for the GPU's 32-bit floats (keep it >= 1e-30)";
+      else if (v < ir::kMinLength) problem = "is too small for the GPU's 32-bit floats (keep it >= 1e-30)";
       break;
     case Constraint::NonNegative: if (!(v >= 0)) problem = "must not be negative"; break;
     case Constraint::NonZero: if (v == 0) problem = "must not be 0"; break;
@@ -256,35 +256,35 @@ double PropertyReader::number(std::string_view name, double fallback, Constraint
   return constant((*c)[0], name, constraint).value_or(fallback);
 }
 
+std::optional<double> PropertyReader::checked_number(std::string_view name, std::string_view what,
+                                                    const std::function<std::string(double)>& problem) {
+  const ast::Property* p = take(name);
+  if (!p) return std::nullopt;
+  auto c = exactly(*p, 1, what);
+  if (!c) return std::nullopt;
+  std::optional<double> v = constant((*c)[0], name, Constraint::Any);
+  if (!v) return std::nullopt;
+  if (std::string wrong = problem(*v); !wrong.empty()) {
+    diags_.error(DiagnosticCode::ValueOutOfRange, (*c)[0].span, fmt::format("'{}' {} (got {})", name, wrong, *v));
+    return std::nullopt;
+  }
+  return v;
+}
+
 double PropertyReader::number_in(std::string_view name, double fallback, double low, double high, bool low_open,
                                  bool high_open) {
-  const ast::Property* p = take(name);
-  if (!p) return fallback;
-  auto c = exactly(*p, 1, "one number");
-  if (!c) return fallback;
-  std::optional<double> v = constant((*c)[0], name, Constraint::Any);
-  if (!v) return fallback;
-  bool ok = (low_open ? *v > low : *v >= low) && (high_open ? *v < high : *v <= high);
-  if (!ok) {
-    diags_.error(DiagnosticCode::ValueOutOfRange, (*c)[0].span, fmt::format("'{}' must be in {}{}, {}{} (got {})", name, low_open ? "(" : "[", low, high,
-                                           high_open ? ")" : "]", *v));
-    return fallback;
-  }
-  return *v;
+  return checked_number(name, "one number", [&](double v) -> std::string {
+           if ((low_open ? v > low : v >= low) && (high_open ? v < high : v <= high)) return "";
+           return fmt::format("must be in {}{}, {}{}", low_open ? "(" : "[", low, high, high_open ? ")" : "]");
+         }).value_or(fallback);
 }
 
 std::uint32_t PropertyReader::integer_in(std::string_view name, std::uint32_t fallback, std::uint32_t low, std::uint32_t high) {
-  const ast::Property* p = take(name);
-  if (!p) return fallback;
-  auto c = exactly(*p, 1, "one whole number");
-  if (!c) return fallback;
-  std::optional<double> v = constant((*c)[0], name, Constraint::Any);
-  if (!v) return fallback;
-  if (*v != std::floor(*v) || *v < low || *v > high) {
-    diags_.error(DiagnosticCode::ValueOutOfRange, (*c)[0].span, fmt::format("'{}' must be a whole number from {} to {} (got {})", name, low, high, *v));
-    return fallback;
-  }
-  return static_cast<std::uint32_t>(*v);
+  std::optional<double> v = checked_number(name, "one whole number", [&](double v) -> std::string {
+    if (v == std::floor(v) && v >= low && v <= high) return "";
+    return fmt::format("must be a whole number from {} to {}", low, high);
+  });
+  return v ? static_cast<std::uint32_t>(*v) : fallback;
 }
 
 ir::Vec3 PropertyReader::vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint, bool allow_single) {
@@ -427,9 +427,8 @@ std::size_t PropertyReader::choice(std::string_view name, std::size_t fallback, 
   if (v.kind == ast::Value::Kind::Name)
     for (std::size_t i = 0; i < choices.size(); ++i)
       if (choices[i] == v.name) return i;
-  std::string list;
-  for (std::size_t i = 0; i < choices.size(); ++i) list += fmt::format("{}'{}'", i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ", choices[i]);
-  diags_.error(DiagnosticCode::InvalidChoice, v.span, fmt::format("'{}' expects {}, found {}", name, list, describe_value(v)));
+  diags_.error(DiagnosticCode::InvalidChoice, v.span,
+               fmt::format("'{}' expects {}, found {}", name, ir::quoted_choices(choices), describe_value(v)));
   return fallback;
 }
 

@@ -2,6 +2,7 @@
 // a property as known; finish() reports the rest as unknown, with a suggestion.
 #pragma once
 #include <array>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -50,6 +51,10 @@ class PropertyReader {
   double number(std::string_view name, double fallback, Constraint constraint = Constraint::Any);
   double number_in(std::string_view name, double fallback, double low, double high, bool low_open, bool high_open);
   std::uint32_t integer_in(std::string_view name, std::uint32_t fallback, std::uint32_t low, std::uint32_t high);
+  // One constant number that `problem` accepts (it returns "" or what is
+  // wrong: "'NAME' PROBLEM (got VALUE)"); nullopt when absent or wrong.
+  std::optional<double> checked_number(std::string_view name, std::string_view what,
+                                       const std::function<std::string(double)>& problem);
   // Three numbers; with `allow_single`, one number n means (n, n, n).
   ir::Vec3 vec3(std::string_view name, ir::Vec3 fallback, Constraint constraint = Constraint::Any, bool allow_single = false);
   bool on_off(std::string_view name, bool fallback);

@@ -24,9 +24,9 @@ ir::Module fit_to_view(const ir::Module& module) {
   const double view = distance(module.camera.position, module.camera.target);
   if (!(view > 0) || !std::isfinite(view)) return out;  // lowering refuses such a camera
   const double factor = view / unit_view_distance();
-  if (!s.epsilon_from_user) s.epsilon *= factor;
-  if (!s.ao_distance_from_user) s.ao_distance *= factor;
-  if (!s.max_distance_from_user) {
+  if (!s.set_by_user(ir::Knob::epsilon)) s.epsilon *= factor;
+  if (!s.set_by_user(ir::Knob::ao_distance)) s.ao_distance *= factor;
+  if (!s.set_by_user(ir::Knob::max_distance)) {
     s.max_distance *= factor;
     if (std::optional<analysis::BoundingSphere> extent = analysis::bounded_part_extent(module)) {
       const double far_side = distance(module.camera.position, extent->center) + extent->radius;

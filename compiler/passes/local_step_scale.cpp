@@ -42,7 +42,7 @@ ir::Node distance_scale(ir::NodeId operand, double factor) {
 }  // namespace
 
 ir::Module reduce_steps_locally(const ir::Module& module) {
-  if (module.settings.step_scale_from_user || !module.root.valid()) return module;
+  if (module.settings.set_by_user(ir::Knob::step_scale) || !module.root.valid()) return module;
   // The bound each node has once the hard operators below it are reduced:
   // those are 1, everything else follows the analysis' rule from its
   // (reduced) operands. Parameters at their extremes, as the analysis does.

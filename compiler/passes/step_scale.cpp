@@ -27,7 +27,7 @@ ir::Module set_step_scale(const ir::Module& module, PassContext& context) {
                                                   ir::op_name(n.op), l.bound[i], l.bound[i]));
     }
   }
-  if (!out.settings.step_scale_from_user) {
+  if (!out.settings.set_by_user(ir::Knob::step_scale)) {
     double root = l.bound[module.root.index];
     out.settings.step_scale = std::isfinite(root) ? std::min(1.0, 1.0 / root) : kUnboundedStepScale;
   }

@@ -141,6 +141,18 @@ std::string depfile_rule(std::string_view target, std::string_view scene, const 
 // "" when `value` is one the quality knob `name` accepts, else why not.
 std::string check_quality_knob(const std::string& name, const std::string& value);
 
+// The quality knobs, from the compiler's one table of them: what a tool needs
+// to offer each as a flag that accepts exactly what `render { }` does.
+struct QualityKnob {
+  std::string name;                  // in `render { }` and Options::quality: "epsilon"
+  std::string flag;                  // "--epsilon"
+  std::string help;                  // one line, its range included
+  std::string range;                 // "number > 0", "whole number 1–10000", "`hard` or `soft`"
+  std::vector<std::string> choices;  // a choice's names; empty for a number
+  std::string default_value;         // before presets and the view: "0.001", "central"
+};
+std::vector<QualityKnob> quality_knobs();
+
 struct PassInfo {
   std::string name, description;
   bool always = false;  // part of the meaning: runs at -O0 too

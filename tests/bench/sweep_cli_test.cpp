@@ -57,7 +57,7 @@ TEST(SweepCli, ABadKnobValueIsAnErrorBeforeAnythingRuns) {
   Finished r = run(std::string(SDFC_BENCH) + " sweep " + kScene + " --device cpu --omega 1,7 --out " +
               (fs::temp_directory_path() / "sdfc-sweep-bad").string());
   EXPECT_EQ(r.status, 2);  // a usage error
-  EXPECT_NE(r.output.find("'omega' expects a number in [1, 2], got '7'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'omega' must be in [1, 2] (got 7)"), std::string::npos) << r.output;
 }
 
 TEST(SdfrStats, PrintsThePerPixelCosts) {
@@ -75,7 +75,7 @@ TEST(SdfrStats, PrintsThePerPixelCosts) {
 TEST(SdfrQualityFlags, ABadValueIsAUsageError) {
   Finished r = run(std::string(SDFR) + " " + kScene + " -o /dev/null --omega 9");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("'omega' expects a number in [1, 2], got '9'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'omega' must be in [1, 2] (got 9)"), std::string::npos) << r.output;
 }
 
 // sdfr refuses to draw over its input before rendering anything.

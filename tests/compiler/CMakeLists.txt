@@ -23,12 +23,18 @@ add_executable(compiler_tests
   spirv_backend_test.cpp
   grid_test.cpp
   api_test.cpp
+  knob_table_test.cpp
   scene_helpers.cpp)
 target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main nlohmann_json::nlohmann_json SPIRV-Tools-static)
+target_include_directories(compiler_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 target_compile_definitions(compiler_tests PRIVATE
   SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SDFC_BINARY="$<TARGET_FILE:sdfc>")
-add_dependencies(compiler_tests sdfc)
+  SDFC_BINARY="$<TARGET_FILE:sdfc>"
+  SDFR_BINARY="$<TARGET_FILE:sdfr>"
+  SDFVIEW_BINARY="$<TARGET_FILE:sdfview>"
+  SDFC_BENCH_BINARY="$<TARGET_FILE:sdfc-bench>")
+# knob_table_test runs every tool's flag parser.
+add_dependencies(compiler_tests sdfc sdfr sdfview sdfc-bench)
 gtest_discover_tests(compiler_tests WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
 # The README's library-API example, cut from the README at configure time,

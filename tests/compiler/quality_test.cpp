@@ -74,8 +74,9 @@ TEST(Quality, BadValuesAreErrorsAtTheValue) {
 
 TEST(QualityOverrides, FlagsParseAsTheLanguageDoes) {
   QualityOverrides o;
-  EXPECT_EQ(set_quality_knob(o, "normals", "tetra"), "");
-  EXPECT_EQ(*o.normals, ir::NormalEstimator::Tetrahedral);
+  EXPECT_EQ(set_quality_knob(o, "normals", "tetrahedral"), "");
+  EXPECT_EQ(o.get(ir::Knob::normals), static_cast<double>(ir::NormalEstimator::Tetrahedral));
+  EXPECT_NE(set_quality_knob(o, "normals", "tetra"), "");  // not a name render { } takes
   EXPECT_NE(set_quality_knob(o, "omega", "3"), "");
   EXPECT_NE(set_quality_knob(o, "epsilon", "0"), "");
   EXPECT_NE(set_quality_knob(o, "max_steps", "1.5"), "");

@@ -111,7 +111,7 @@ TEST(LocalStepScale, SameSurfaceAndAValidBound) {
            camera + "box { size 0.8 2 0.8; twist 70\n sphere { position 1.2 0 0; blend smooth 0.4 } }",
        }) {
     ir::Module local = compiled(objects, true), unreduced = compiled_with(objects, "step_scale 1");
-    EXPECT_TRUE(unreduced.settings.step_scale_from_user);
+    EXPECT_TRUE(unreduced.settings.set_by_user(ir::Knob::step_scale));
     std::size_t checked = 0;
     for (const ir::Vec3& p : random_points(1200, 3, 11)) {
       ir::Vec3 q = p + ir::Vec3{0, 0, 6.5};  // around the objects (camera-relative: they are ~6 in front)

@@ -127,7 +127,7 @@ TEST_F(LiveCompilerTest, AQualityChoiceRecompilesAndTheCommandLineKnobsStillWin)
   EXPECT_EQ(first.back().module->settings.omega, 1.2);
   EXPECT_EQ(first.back().module->settings.quality, ir::Quality::Balanced);
   QualityOverrides draft = from_command_line;
-  draft.quality = ir::Quality::Draft;
+  draft.set(ir::Knob::quality, static_cast<double>(ir::Quality::Draft));
   compiler.set_quality(draft);
   std::vector<CompiledScene> again = wait_for(compiler, 2, ShaderKind::Specialized);
   ASSERT_TRUE(again.back().ok) << again.back().diagnostics;
