@@ -64,6 +64,20 @@ void tighten_union_spheres(const ir::Module& m, std::vector<BoundingSphere>& s) 
 
 bool BoundingSphere::bounded() const { return std::isfinite(radius); }
 
+double union_growth(const ir::Node& n) {
+  const double k = n.params[0];
+  switch (n.op) {
+    case ir::Op::Union: return 0;
+    // A blend lowers the distance by at most k/4 (the polynomial's peak).
+    case ir::Op::SmoothUnion: return k / 4;
+    case ir::Op::ChamferUnion: return k / 2;
+    case ir::Op::StairsUnion: return k;
+    // The columns stand where both operands are nearer than r.
+    case ir::Op::ColumnsUnion: return k;
+    default: return INFINITY;
+  }
+}
+
 namespace {
 
 // A node without live values.
@@ -76,14 +90,11 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
   const BoundingSphere& a = computed[n.operands[0].index];
   const BoundingSphere& b = ir::operand_count(n.op) == 2 ? computed[n.operands[1].index] : kUnbounded;
   switch (n.op) {
-    case ir::Op::Union: return enclose(a, b);
-    // A blend lowers the distance by at most k/4 (the polynomial's peak), so
-    // the surface grows by at most that much.
-    case ir::Op::SmoothUnion: return grow(enclose(a, b), k[0] / 4);
-    case ir::Op::ChamferUnion: return grow(enclose(a, b), k[0] / 2);
-    case ir::Op::StairsUnion: return grow(enclose(a, b), k[0]);
-    // The columns stand where both operands are nearer than r.
-    case ir::Op::ColumnsUnion: return grow(enclose(a, b), k[0]);
+    case ir::Op::Union:
+    case ir::Op::SmoothUnion:
+    case ir::Op::ChamferUnion:
+    case ir::Op::StairsUnion:
+    case ir::Op::ColumnsUnion: return grow(enclose(a, b), union_growth(n));
     // A groove only removes from the first operand; a tongue adds at most its height to it.
     case ir::Op::GrooveSubtract: return a;
     case ir::Op::TongueUnion: return grow(a, k[0]);
@@ -224,10 +235,14 @@ std::vector<double> bounding_radii(const ir::Module& module) {
   // A union's radius is its farthest operand's: no larger than its sphere's
   // reach, and the same however the union tree is grouped, so -O's balanced
   // tree and -O0's chain give a twist or bend the same guard (and the same
-  // field beyond it: the differential tester, seed 824).
+  // field beyond it: the differential tester, seeds 824 and 228).
+  // A blended union's is that plus how far the blend grows the surface, so a
+  // blend with k = 0 (kept at -O0, a union at -O) gets the union's.
   for (std::size_t i = 0; i < module.nodes().size(); ++i) {
     const ir::Node& n = module.nodes()[i];
-    if (n.op == ir::Op::Union) r[i] = std::min(r[i], std::max(r[n.operands[0].index], r[n.operands[1].index]));
+    const double growth = union_growth(n);
+    if (std::isfinite(growth) && !n.has_parameters())
+      r[i] = std::min(r[i], std::max(r[n.operands[0].index], r[n.operands[1].index]) + growth);
   }
   return r;
 }

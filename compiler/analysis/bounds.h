@@ -48,6 +48,9 @@ std::vector<double> sphere_value_floors(const ir::Module& module);
 
 // Radius of an origin-centred sphere enclosing each node's shape.
 std::vector<double> bounding_radii(const ir::Module& module);
+// How far a union or blended union's surface can reach beyond its operands'
+// (0 for a union, k/4 for a smooth one, ...); infinity for any other op.
+double union_growth(const ir::Node& n);
 
 // Parameter-driven values are taken at their extremes (ir::extreme_parameter_values),
 // so the bounds hold for every value a parameter can take.
