@@ -95,6 +95,7 @@ ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta, double m
   r.smooth_normal = length(r.centre.gradient) > min_gradient;
   r.steady_material = true;
   const ir::Vec3 n0 = unit(r.centre.gradient);
+  ir::Vec3 differenced{};  // the reference's own central difference at the probe's step
   for (int axis = 0; axis < 3; ++axis)
     for (double side : {-1.0, 1.0}) {
       ir::Vec3 e{};
@@ -107,7 +108,16 @@ ReferenceAt reference_at(const ir::Module& m, ir::Vec3 p, double delta, double m
                            std::abs(s.blended.diffuse.z - r.centre.blended.diffuse.z) < 1e-4;
       const reference::Sample far = reference::evaluate(m, add(p, scaled(e, 2.0 * kNormalStep)));
       r.smooth_normal &= dot(unit(far.gradient), n0) > 0.9999;
+      (axis == 0 ? differenced.x : axis == 1 ? differenced.y : differenced.z) +=
+          side * reference::evaluate(m, add(p, scaled(e, double(kNormalStep)))).distance;
     }
+  // A jump in the value within the step leaves the gradient steady on both
+  // sides but not the difference the probe takes across it: at a polar
+  // sector's edge, a copy that does not sit symmetrically in its sector meets
+  // its neighbour's mirror image at another distance (seed 5302: a torus off
+  // its sector's centre line, the point at 49.1°, the edge between 32.7° and
+  // 65.5°). Every form and the reference agree on the value there.
+  r.smooth_normal &= dot(unit(differenced), n0) > 0.9999;
   return r;
 }
 
