@@ -29,6 +29,9 @@ find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# A switch over an enum lists every value, with no `default:`: adding an op or
+# a knob then fails to compile in every switch that must handle it.
+add_compile_options(-Werror=switch)
 if(SDFC_STATIC_RUNTIME)
   add_link_options(-static-libstdc++ -static-libgcc)
 endif()

@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "evaluator.h"
 
 #include <array>
@@ -113,11 +114,10 @@ void polar_fold(T& u, T& v, double sectors) {
 // child's bounding sphere (analysis::distortion_guard_radius), as the GPU does.
 template <class T>
 Value<T> guarded(const ir::Node& n, const Point<T>& p, Value<T> v) {
-  double guard = n.params[n.op == ir::Op::Twist ? 2 : 1];
-  if (guard == 0) return v;
-  double radius = guard / analysis::distortion_guard_radius(1.0);
-  T outside = length(p) - T(radius);
-  if (outside > T(guard - radius)) v.distance = outside;
+  const ir::DistortionGuard g = ir::guard(n);
+  if (!g.active()) return v;
+  T outside = length(p) - T(g.sphere_radius);
+  if (outside > T(g.threshold())) v.distance = outside;
   return v;
 }
 
@@ -185,7 +185,7 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
       v.distance = min(a.distance, max(a.distance - T(k[0]), abs(b.distance) - T(k[1])));
       return v;
     }
-    default:
+    SDFC_PRIMITIVE_CASES SDFC_UNARY_CASES
       throw std::logic_error(fmt::format("reference: '{}' is not a binary operator", ir::op_name(n.op)));
   }
 }
@@ -279,13 +279,15 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
       return child(q);
     }
     case ir::Op::Transform: {
-      Point<T> q{k[0] * p.x + k[1] * p.y + k[2] * p.z + k[9], k[3] * p.x + k[4] * p.y + k[5] * p.z + k[10],
-                 k[6] * p.x + k[7] * p.y + k[8] * p.z + k[11]};
+      const Mat3 l = ir::transform_linear(n);
+      const ir::Vec3 o = ir::transform_offset(n);
+      Point<T> q{l[0] * p.x + l[1] * p.y + l[2] * p.z + o.x, l[3] * p.x + l[4] * p.y + l[5] * p.z + o.y,
+                 l[6] * p.x + l[7] * p.y + l[8] * p.z + o.z};
       Value<T> v = child(q);
-      v.distance = v.distance * T(k[12]);
+      v.distance = v.distance * T(ir::transform_scale(n));
       return v;
     }
-    default: break;
+    SDFC_PRIMITIVE_CASES SDFC_BINARY_CASES break;
   }
   assert(false && "op without a reference evaluation");
   return {T(0), 0, {}};

@@ -200,7 +200,7 @@ T primitive_distance(const ir::Node& n, const Point<T>& p) {
       T to_base = box(q, w, 0, w);  // a flat box: the square
       return min(to_base, min(to_side_x, to_side_z));
     }
-    default: break;
+    SDFC_BINARY_CASES SDFC_UNARY_CASES break;
   }
   assert(false && "primitive without a reference formula");
   return T(0);

@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "analysis/bounds.h"
 
 #include <algorithm>
@@ -65,7 +66,7 @@ void tighten_union_spheres(const ir::Module& m, std::vector<BoundingSphere>& s) 
 bool BoundingSphere::bounded() const { return std::isfinite(radius); }
 
 double union_growth(const ir::Node& n) {
-  const double k = n.params[0];
+  const double k = n.params[ir::kBlendK];
   switch (n.op) {
     case ir::Op::Union: return 0;
     // A blend lowers the distance by at most k/4 (the polynomial's peak).
@@ -74,7 +75,8 @@ double union_growth(const ir::Node& n) {
     case ir::Op::StairsUnion: return k;
     // The columns stand where both operands are nearer than r.
     case ir::Op::ColumnsUnion: return k;
-    default: return INFINITY;
+    SDFC_PRIMITIVE_CASES case ir::Op::Intersect: case ir::Op::Subtract: case ir::Op::SmoothIntersect:
+    case ir::Op::SmoothSubtract: case ir::Op::GrooveSubtract: case ir::Op::TongueUnion: SDFC_UNARY_CASES return INFINITY;
   }
 }
 
@@ -105,7 +107,7 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
     case ir::Op::SmoothSubtract: return a;
     case ir::Op::Round:
     case ir::Op::Onion: return grow(a, k[0]);
-    case ir::Op::Elongate: return grow(a, length({k[0], k[1], k[2]}));
+    case ir::Op::Elongate: return grow(a, length(ir::vec3_at(n, ir::kElongateH)));
     case ir::Op::Displace: return grow(a, std::abs(k[0]));
     // Rotations about axes through the origin and reflections keep |p|:
     // the origin-centred sphere through the child's farthest point encloses them.
@@ -119,16 +121,15 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
     case ir::Op::Twist:
     case ir::Op::Bend: {
       if (!a.bounded()) return kUnbounded;
-      const double guard = k[n.op == ir::Op::Twist ? 2 : 1];
-      return BoundingSphere{{}, std::max(length(a.center) + a.radius, guard / distortion_guard_radius(1.0))};
+      return BoundingSphere{{}, std::max(length(a.center) + a.radius, ir::guard(n).sphere_radius)};
     }
     case ir::Op::Repeat: {
       double span2 = 0;
       bool infinite = false;
       for (int axis = 0; axis < 3; ++axis) {
         if (k[axis] == 0) continue;
-        if (k[3 + axis] == 0) infinite = true;
-        double half = k[axis] * (k[3 + axis] - 1) / 2;
+        if (k[ir::kRepeatCount + axis] == 0) infinite = true;
+        double half = k[ir::kRepeatPeriod + axis] * (k[ir::kRepeatCount + axis] - 1) / 2;
         span2 += half * half;
       }
       // Each copy is the child's cell content, within |c| + r of its cell centre.
@@ -139,7 +140,7 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
     case ir::Op::RepeatPolar: {
       if (!a.bounded()) return kUnbounded;
       const double c[3] = {a.center.x, a.center.y, a.center.z};
-      const int axis = static_cast<int>(k[1]);
+      const int axis = static_cast<int>(k[ir::kPolarAxis]);
       ir::Vec3 on_axis{axis == 0 ? c[0] : 0, axis == 1 ? c[1] : 0, axis == 2 ? c[2] : 0};
       return {on_axis, length(minus(a.center, on_axis)) + a.radius};
     }
@@ -147,11 +148,11 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
       if (!a.bounded()) return kUnbounded;
       // q = L p + o, so the child's centre c is at L⁻¹(c - o) here; L⁻¹ stretches by at most 1/σmin(L).
       Mat3 l;
-      for (int j = 0; j < 9; ++j) l[j] = k[j];
-      ir::Vec3 centre = mat_vec(inverse(l), minus(a.center, {k[9], k[10], k[11]}));
+      l = ir::transform_linear(n);
+      ir::Vec3 centre = mat_vec(inverse(l), minus(a.center, ir::transform_offset(n)));
       return {centre, a.radius / singular_values(l).smallest};
     }
-    default: return kUnbounded;
+    SDFC_PRIMITIVE_CASES return kUnbounded;
   }
 }
 
@@ -178,7 +179,7 @@ BoundingSphere live_bounding_sphere(const ir::Node& n, const ir::Module& m, std:
   // at most 1/σmin(L) as far (a scale below 1 moves it further).
   if (n.op == ir::Op::Transform && travel > 0) {
     Mat3 l;
-    for (int j = 0; j < 9; ++j) l[j] = n.params[j];
+    l = ir::transform_linear(n);
     travel /= singular_values(l).smallest;
   }
   return grow(fixed_bounding_sphere(fixed, computed), travel);
@@ -294,8 +295,8 @@ std::vector<double> sphere_value_floors(const ir::Module& m) {
       // least sigma_min(L) times this node's (see node_bounding_sphere).
       case ir::Op::Transform: {
         Mat3 l;
-        for (int j = 0; j < 9; ++j) l[j] = n.params[j];
-        f[i] = std::clamp(n.params[12] * singular_values(l).smallest * a, 0.0, 1.0);
+        l = ir::transform_linear(n);
+        f[i] = std::clamp(ir::transform_scale(n) * singular_values(l).smallest * a, 0.0, 1.0);
         // Rounding: a rotation's sigma_min is 1 to within an ulp or two.
         if (f[i] > 1 - 1e-9) f[i] = 1;
         break;

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "ir/node_fields.h"
 #include "ir/ir.h"
 
 namespace sdfc::analysis {
@@ -59,6 +60,6 @@ double union_growth(const ir::Node& n);
 // their field is only evaluated within this radius of a child with bounding
 // radius r; beyond it the distance to the bounding sphere (a true lower bound)
 // stands in. That keeps their Lipschitz bound finite: see lipschitz.cpp.
-inline double distortion_guard_radius(double child_radius) { return 2 * child_radius; }
+inline double distortion_guard_radius(double child_radius) { return ir::kGuardPerReach * child_radius; }
 
 }  // namespace sdfc::analysis

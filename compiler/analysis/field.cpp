@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "analysis/field.h"
 
 #include <algorithm>
@@ -157,7 +158,7 @@ double primitive(const ir::Node& n, V3 p) {
       const double sides = std::sqrt((d2 + r.z * r.z) / m2) * sign(r.z);
       return w * std::max(sides, -q.y);
     }
-    default: break;
+    SDFC_BINARY_CASES SDFC_UNARY_CASES break;
   }
   throw std::logic_error(fmt::format("internal compiler error: no field for primitive '{}'", ir::op_name(n.op)));
 }
@@ -194,7 +195,7 @@ double binary(const ir::Node& n, double a, double b) {
     }
     case ir::Op::GrooveSubtract: return std::max(a, std::min(a + k[0], k[1] - std::abs(b)));
     case ir::Op::TongueUnion: return std::min(a, std::max(a - k[0], std::abs(b) - k[1]));
-    default: break;
+    SDFC_PRIMITIVE_CASES SDFC_UNARY_CASES break;
   }
   throw std::logic_error(fmt::format("internal compiler error: '{}' is not a binary operator", ir::op_name(n.op)));
 }
@@ -237,11 +238,10 @@ double evaluate_chain(const ir::Module& m, ir::NodeId top, V3 p) {
 // Twist and bend beyond their guard: the distance to the child's bounding
 // sphere (sdf_emitter.cpp's rotate_plane).
 double guarded(const ir::Node& n, V3 p, double inner) {
-  const double guard = n.params[n.op == ir::Op::Twist ? 2 : 1];
-  if (guard == 0) return inner;
-  const double radius = guard / distortion_guard_radius(1.0);
-  const double outside = length(p) - radius;
-  return outside > guard - radius ? outside : inner;
+  const ir::DistortionGuard g = ir::guard(n);
+  if (!g.active()) return inner;
+  const double outside = length(p) - g.sphere_radius;
+  return outside > g.threshold() ? outside : inner;
 }
 
 double evaluate(const ir::Module& m, ir::NodeId id, V3 p) {
@@ -282,11 +282,13 @@ double evaluate(const ir::Module& m, ir::NodeId id, V3 p) {
       return child(q);
     }
     case ir::Op::Transform: {  // q = L p + o, the distance times s
-      const V3 q{k[0] * p.x + k[1] * p.y + k[2] * p.z + k[9], k[3] * p.x + k[4] * p.y + k[5] * p.z + k[10],
-                 k[6] * p.x + k[7] * p.y + k[8] * p.z + k[11]};
-      return child(q) * k[12];
+      const Mat3 l = ir::transform_linear(n);
+      const ir::Vec3 o = ir::transform_offset(n);
+      const V3 q{l[0] * p.x + l[1] * p.y + l[2] * p.z + o.x, l[3] * p.x + l[4] * p.y + l[5] * p.z + o.y,
+                 l[6] * p.x + l[7] * p.y + l[8] * p.z + o.z};
+      return child(q) * ir::transform_scale(n);
     }
-    default: break;
+    SDFC_PRIMITIVE_CASES SDFC_BINARY_CASES break;
   }
   throw std::logic_error(fmt::format("internal compiler error: no field for '{}'", ir::op_name(n.op)));
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ir/node_fields.h"
 #include "analysis/bounds.h"
 #include "ir/affine.h"
 #include "ir/primitives.h"
@@ -52,16 +53,16 @@ NodeLipschitz node_lipschitz(const ir::Node& n, double a, double b, double child
     case ir::Op::Bend: {
       // Within the guard radius the stretch is at most that at the guard;
       // beyond it the 1-Lipschitz bounding-sphere distance is used.
-      double own = std::isfinite(child_radius) ? rotation_rate_stretch(k[0], distortion_guard_radius(child_radius)) : INFINITY;
+      double own = std::isfinite(child_radius) ? rotation_rate_stretch(k[n.op == ir::Op::Twist ? ir::kTwistRate : ir::kBendRate], distortion_guard_radius(child_radius)) : INFINITY;
       return {a * own, own};
     }
     case ir::Op::Transform: {
       Mat3 l;
-      for (int j = 0; j < 9; ++j) l[j] = k[j];
-      double own = k[12] * singular_values(l).largest;
+      l = ir::transform_linear(n);
+      double own = ir::transform_scale(n) * singular_values(l).largest;
       return {a * own, own};
     }
-    default: return {INFINITY, INFINITY};
+    SDFC_PRIMITIVE_CASES return {INFINITY, INFINITY};
   }
 }
 

@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "codegen/gradient_emitter.h"
 
 #include <array>
@@ -117,14 +118,14 @@ class GradientEmitter {
       // Repetition moves the point by whole periods: its Jacobian stays.
       case ir::Op::Repeat: return node(n.operands[0], {define("vec3", "p", repeated_point(n, at.p)), at.jacobian});
       case ir::Op::Twist: {
-        int axis = static_cast<int>(k[1]);
+        int axis = ir::twist_axis(n);
         static constexpr std::array<std::array<int, 2>, 3> kPlane = {{{2, 1}, {0, 2}, {1, 0}}};  // as sdf_emitter.cpp's
-        return rotate_plane(n, at, kPlane[axis][0], kPlane[axis][1], axis, float_literal(k[0]), k[2]);
+        return rotate_plane(n, at, kPlane[axis][0], kPlane[axis][1], axis, float_literal(k[ir::kTwistRate]));
       }
-      case ir::Op::Bend: return rotate_plane(n, at, 1, 0, 0, param_text(n, 0), k[1]);  // (y, x), as sdf_emitter.cpp's
+      case ir::Op::Bend: return rotate_plane(n, at, 1, 0, 0, param_text(n, ir::kBendRate));  // (y, x), as sdf_emitter.cpp's
       case ir::Op::RepeatPolar: return repeat_polar(n, at);
       case ir::Op::Transform: return transform(n, at);
-      default: break;
+      SDFC_PRIMITIVE_CASES break;
     }
     throw std::logic_error(fmt::format("internal compiler error: no gradient GLSL for '{}'", ir::op_name(n.op)));
   }
@@ -210,7 +211,7 @@ class GradientEmitter {
   // Twist and bend: the plane (u, v) turned by angle = rate * p[w], as
   // ops/rotate2.glsl turns it, and bounded by the same guard as sdf_emitter.cpp.
   // d q / d p: the rotation, plus rate * (-q_v, q_u) in column w.
-  std::string rotate_plane(const ir::Node& n, const Point& at, int u, int v, int w, const std::string& rate, double guard) {
+  std::string rotate_plane(const ir::Node& n, const Point& at, int u, int v, int w, const std::string& rate) {
     static constexpr const char* kAxis = "xyz";
     std::string angle = fmt::format("{} * {}.{}", rate, at.p, kAxis[w]);
     std::string c = define("float", "c", fmt::format("cos({})", angle));
@@ -222,12 +223,12 @@ class GradientEmitter {
     l[u][w] = fmt::format("{} - {} * {}.{}", l[u][w], rate, q, kAxis[v]);
     l[v][w] = fmt::format("{} + {} * {}.{}", l[v][w], rate, q, kAxis[u]);
     std::string value = node(n.operands[0], {q, compose(mat3_text(l), at.jacobian)});
-    if (guard == 0) return value;
-    double radius = guard / analysis::distortion_guard_radius(1.0);
+    const ir::DistortionGuard g = ir::guard(n);
+    if (!g.active()) return value;
     std::string outside =
-        define("vec4", "g", fmt::format("vec4(length({0}) - {1}, {2})", at.p, float_literal(radius),
+        define("vec4", "g", fmt::format("vec4(length({0}) - {1}, {2})", at.p, float_literal(g.sphere_radius),
                                         to_world(fmt::format("unit_or_zero({})", at.p), at.jacobian)));
-    return define("vec4", "g", fmt::format("{0}.x > {1} ? {0} : {2}", outside, float_literal(guard - radius), value));
+    return define("vec4", "g", fmt::format("{0}.x > {1} ? {0} : {2}", outside, float_literal(g.threshold()), value));
   }
 
   // Polar repetition turns p by whole sectors (ops/polar.glsl, spliced with
@@ -248,8 +249,8 @@ class GradientEmitter {
     std::string q = define("vec3", "p", transformed_point(n, at.p), comment);
     std::string jacobian = linear_part_is_identity(n) ? at.jacobian : compose(linear_part(n), at.jacobian);
     std::string inner = node(n.operands[0], {q, jacobian});
-    if (n.params[12] == 1) return inner;
-    return define("vec4", "g", fmt::format("{} * {}", inner, float_literal(n.params[12])));
+    if (ir::transform_scale(n) == 1) return inner;
+    return define("vec4", "g", fmt::format("{} * {}", inner, float_literal(ir::transform_scale(n))));
   }
 
   using Rows = std::array<std::array<std::string, 3>, 3>;  // a matrix's entries, [row][column]

@@ -6,6 +6,7 @@
 #include <limits>
 #include <thread>
 
+#include "ir/node_fields.h"
 #include "analysis/field.h"
 #include "ir/affine.h"
 #include "ir/primitives.h"
@@ -60,14 +61,17 @@ std::vector<double> sphere_slacks(const ir::Module& m) {
         // A rotation with a uniform scale σ and s = 1/σ moves distances and
         // spheres alike; any other matrix shrinks some distances more.
         Mat3 l;
-        for (int j = 0; j < 9; ++j) l[j] = n.params[j];
+        l = ir::transform_linear(n);
         const SingularValues sv = singular_values(l);
-        const double s = n.params[12];
+        const double s = ir::transform_scale(n);
         if (sv.smallest > 0 && sv.largest <= sv.smallest * (1 + 1e-9) && std::abs(s * sv.smallest - 1) <= 1e-9)
           slack[i] = s * of(0);
         break;
       }
-      default: break;
+      SDFC_PRIMITIVE_CASES case ir::Op::ChamferUnion: case ir::Op::StairsUnion: case ir::Op::ColumnsUnion:
+      case ir::Op::GrooveSubtract: case ir::Op::TongueUnion: case ir::Op::Elongate: case ir::Op::Displace:
+      case ir::Op::Twist: case ir::Op::Bend: case ir::Op::Repeat: case ir::Op::Mirror:
+      case ir::Op::RepeatPolar: break;
     }
   }
   return slack;

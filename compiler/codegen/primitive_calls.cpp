@@ -44,7 +44,7 @@ std::string primitive_call(const ir::Node& n, std::string_view p) {
     case ir::Op::Ellipsoid: return fmt::format("sd_ellipsoid({}, {})", p, v3(0));
     case ir::Op::Octahedron: return fmt::format("sd_octahedron({}, {})", p, f(0));
     case ir::Op::Pyramid: return fmt::format("sd_pyramid({}, {}, {})", p, f(0), f(1));
-    default: break;
+    SDFC_BINARY_CASES SDFC_UNARY_CASES break;
   }
   throw std::logic_error(fmt::format("internal compiler error: no GLSL for primitive '{}'", ir::op_name(n.op)));
 }
@@ -68,7 +68,9 @@ const char* gradient_snippet(ir::Op op) {
     case ir::Op::RoundedCylinder: return "gradients/rounded_cylinder.glsl";
     case ir::Op::Plane: return "gradients/plane.glsl";
     case ir::Op::Capsule: return "gradients/capsule.glsl";
-    default: return nullptr;
+    case ir::Op::BoxFrame: case ir::Op::CappedTorus: case ir::Op::Cone: case ir::Op::CappedCone:
+    case ir::Op::RoundCone: case ir::Op::HexPrism: case ir::Op::TriPrism: case ir::Op::Ellipsoid:
+    case ir::Op::Octahedron: case ir::Op::Pyramid: SDFC_BINARY_CASES SDFC_UNARY_CASES return nullptr;
   }
 }
 

@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "codegen/sdf_emitter.h"
 
 #include <algorithm>
@@ -156,13 +157,13 @@ class Emitter {
         // +z towards +x, z from +x towards +y (the reference turns the point back by -angle).
         static constexpr const char* kPlane[3] = {"zy", "xz", "yx"};
         static constexpr const char* kAxis[3] = {"x", "y", "z"};
-        int axis = static_cast<int>(k[1]);
-        return rotate_plane(n, p, kPlane[axis], fmt::format("{} * {}.{}", float_literal(k[0]), p, kAxis[axis]));
+        int axis = ir::twist_axis(n);
+        return rotate_plane(n, p, kPlane[axis], fmt::format("{} * {}.{}", float_literal(k[ir::kTwistRate]), p, kAxis[axis]));
       }
       case ir::Op::Bend:
         snippets.insert("ops/rotate2.glsl");
         // The slice at x turns by +rate·x from +x towards +y, as twist about z: a bar curves up.
-        return rotate_plane(n, p, "yx", fmt::format("{} * {}.x", value(n, 0), p));
+        return rotate_plane(n, p, "yx", fmt::format("{} * {}.x", value(n, ir::kBendRate), p));
       case ir::Op::Repeat:
         snippets.insert("ops/repeat.glsl");
         return domain_op(n, repeated_point(n, p));
@@ -176,7 +177,7 @@ class Emitter {
         return node(n.operands[0], q);
       }
       case ir::Op::Transform: return transform(n, p);
-      default: break;
+      SDFC_PRIMITIVE_CASES break;
     }
     throw std::logic_error(fmt::format("internal compiler error: no GLSL for '{}'", ir::op_name(n.op)));
   }
@@ -453,11 +454,10 @@ class Emitter {
     std::string q = define("vec3", "p", p);
     line(fmt::format("{q}.{s} = rotate2({p}.{s}, {a});", fmt::arg("q", q), fmt::arg("s", plane), fmt::arg("p", p), fmt::arg("a", angle)));
     Value v = node(n.operands[0], q);
-    double guard = n.params[n.op == ir::Op::Twist ? 2 : 1];
-    if (guard == 0) return v;  // unbounded child: no guard (the step-scale pass warned)
-    double radius = guard / analysis::distortion_guard_radius(1.0);
-    std::string outside = define("float", "b", fmt::format("length({}) - {}", p, float_literal(radius)));
-    v.distance = define("float", "d", fmt::format("{} > {} ? {} : {}", outside, float_literal(guard - radius), outside, v.distance));
+    const ir::DistortionGuard g = ir::guard(n);
+    if (!g.active()) return v;  // unbounded child: no guard (the step-scale pass warned)
+    std::string outside = define("float", "b", fmt::format("length({}) - {}", p, float_literal(g.sphere_radius)));
+    v.distance = define("float", "d", fmt::format("{} > {} ? {} : {}", outside, float_literal(g.threshold()), outside, v.distance));
     return v;
   }
 
@@ -465,8 +465,8 @@ class Emitter {
     std::string comment = comment_;
     std::string q = define("vec3", "p", transformed_point(n, p), comment);
     Value inner = node(n.operands[0], q);
-    if (n.params[12] == 1) return inner;
-    return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(n.params[12]))), inner.material};
+    if (ir::transform_scale(n) == 1) return inner;
+    return {define("float", "d", fmt::format("{} * {}", inner.distance, float_literal(ir::transform_scale(n)))), inner.material};
   }
 
   // params[i] as GLSL: a literal, or the live parameter times its factor.

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "ir/node_fields.h"
 #include "analysis/bounds.h"
 #include "analysis/field.h"
 #include "ir/affine.h"
@@ -123,7 +124,7 @@ void check_features(const ir::Module& m, Diagnostics& diagnostics) {
     double inner = scale;
     if (n.op == ir::Op::Transform) {
       Mat3 l;
-      for (int i = 0; i < 9; ++i) l[i] = n.params[i];
+      l = ir::transform_linear(n);
       inner = scale / singular_values(l).largest;
     }
     for (int k = ir::operand_count(n.op); k-- > 0;) stack.emplace_back(n.operands[k], inner);

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cassert>
 
+#include "ir/node_fields.h"
 #include "ir/op_info.h"
 #include "ir/primitives.h"
 
@@ -104,8 +105,8 @@ bool is_cheap_placed_primitive(const Module& m, NodeId id) {
   while (m.node(id).op == Op::Transform) {
     const Node& t = m.node(id);
     for (int i = 0; i < 9; ++i)
-      if (t.params[i] != (i % 4 == 0 ? 1 : 0) || t.live[i] != kNotLive) return false;
-    if (t.params[12] != 1) return false;
+      if (t.live[kTransformLinear + i] != kNotLive) return false;
+    if (transform_linear(t) != identity3() || transform_scale(t) != 1) return false;
     id = t.operands[0];
   }
   return is_primitive(m.node(id).op) && primitive_facts(m.node(id).op).cheap;

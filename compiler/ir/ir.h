@@ -28,64 +28,95 @@ struct Vec3 {
   friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
+// THE TABLE of IR ops, by kind: X(Op, IR text name, parameter fields).
+// The fields (ir/op_info.h) are runs of Node::params with names; the enum,
+// the op table (ir/op_info.h), the named field offsets (ir/node_fields.h)
+// and the case groups below are generated from these lists. No switch over
+// ops has a `default:`: adding an op fails to compile (-Werror=switch) in
+// every switch that must handle it.
+//
+// Primitives (leaves), in local coordinates. Parameter layouts and exactness
+// are in ir/primitives.cpp, the one table of them; names are also the DSL's keywords.
+#define SDFC_PRIMITIVE_OPS(X)                              \
+  X(Sphere, "sphere", kSphereFields)                       \
+  X(Box, "box", kBoxFields)                                \
+  X(RoundBox, "round_box", kRoundBoxFields)                \
+  X(BoxFrame, "box_frame", kBoxFrameFields)                \
+  X(Torus, "torus", kTorusFields)                          \
+  X(CappedTorus, "capped_torus", kCappedTorusFields)       \
+  X(Link, "link", kLinkFields)                             \
+  X(InfiniteCylinder, "infinite_cylinder", kInfiniteCylinderFields) \
+  X(Cylinder, "cylinder", kCylinderFields)                 \
+  X(RoundedCylinder, "rounded_cylinder", kRoundedCylinderFields) \
+  X(Cone, "cone", kConeFields)                             \
+  X(CappedCone, "capped_cone", kCappedConeFields)          \
+  X(RoundCone, "round_cone", kRoundConeFields)             \
+  X(Plane, "plane", kPlaneFields)                          \
+  X(HexPrism, "hex_prism", kPrismFields)                   \
+  X(TriPrism, "tri_prism", kPrismFields)                   \
+  X(Capsule, "capsule", kCapsuleFields)                    \
+  X(Ellipsoid, "ellipsoid", kEllipsoidFields)              \
+  X(Octahedron, "octahedron", kOctahedronFields)           \
+  X(Pyramid, "pyramid", kPyramidFields)
+// Binary CSG: operands[0] is the shape so far, operands[1] the joining one.
+// Blends take k (0: the hard operator); chamfer a radius r; stairs and
+// columns r and a count; hg_sdf's fOpGroove and fOpTongue follow
+// operands[1]'s surface across operands[0], which alone stays.
+#define SDFC_HARD_BINARY_OPS(X)                            \
+  X(Union, "union", kNoFields)                             \
+  X(Intersect, "intersect", kNoFields)                     \
+  X(Subtract, "subtract", kNoFields)
+#define SDFC_BLEND_BINARY_OPS(X)                           \
+  X(SmoothUnion, "smooth_union", kBlendFields)             \
+  X(SmoothIntersect, "smooth_intersect", kBlendFields)     \
+  X(SmoothSubtract, "smooth_subtract", kBlendFields)       \
+  X(ChamferUnion, "chamfer_union", kChamferFields)         \
+  X(StairsUnion, "stairs_union", kStairsFields)            \
+  X(ColumnsUnion, "columns_union", kColumnsFields)         \
+  X(GrooveSubtract, "groove_subtract", kGrooveFields)      \
+  X(TongueUnion, "tongue_union", kTongueFields)
+#define SDFC_BINARY_OPS(X) SDFC_HARD_BINARY_OPS(X) SDFC_BLEND_BINARY_OPS(X)
+// Unary: operands[0] is the shape being altered.
+//   Round: d - r. Onion: |d| - t. Elongate: the child at p - clamp(p, -h, h).
+//   Displace: d + a·sin(f x)·sin(f y)·sin(f z).
+//   Twist: the slice at c along `axis` turned by rate·c as `rotate` turns.
+//   Bend: the slice at x turned by rate·x about z (a bar along x curves up).
+//   Twist and bend: beyond guard_radius from the origin, the distance to the
+//   child's bounding sphere stands in (0 = no guard); set by the
+//   distortion-guards pass (analysis/bounds.h; ir/node_fields.h, guard()).
+//   Repeat: period.xyz (0 = axis not repeated), count.xyz (0 = infinite).
+//   Mirror: p.axis = |p.axis| where flagged.
+//   RepeatPolar: hg_sdf's pModPolar, the plane across `axis` ((y, z) for x,
+//   (x, z) for y, (x, y) for z) cut into `count` equal sectors, the point
+//   turned into the one centred on the plane's first axis (angle 0).
+//   Transform: operands[0] at q = L p + o, its distance multiplied by s; a
+//   non-uniform scale keeps s conservative (the smallest scale), so the
+//   result is a distance bound.
+#define SDFC_UNARY_OPS(X)                                  \
+  X(Round, "round", kRoundingFields)                       \
+  X(Onion, "onion", kThicknessFields)                      \
+  X(Elongate, "elongate", kElongateFields)                 \
+  X(Displace, "displace", kDisplaceFields)                 \
+  X(Twist, "twist", kTwistFields)                          \
+  X(Bend, "bend", kBendFields)                             \
+  X(Repeat, "repeat", kRepeatFields)                       \
+  X(Mirror, "mirror", kMirrorFields)                       \
+  X(RepeatPolar, "repeat_polar", kRepeatPolarFields)       \
+  X(Transform, "transform", kTransformFields)
+#define SDFC_OPS(X) SDFC_PRIMITIVE_OPS(X) SDFC_BINARY_OPS(X) SDFC_UNARY_OPS(X)
+
 enum class Op : std::uint8_t {
-  // ---- Primitives (leaves), in local coordinates. Parameter layouts and
-  // exactness are in ir/primitives.cpp, the one table of them.
-  Sphere,
-  Box,
-  RoundBox,
-  BoxFrame,
-  Torus,
-  CappedTorus,
-  Link,
-  InfiniteCylinder,
-  Cylinder,
-  RoundedCylinder,
-  Cone,
-  CappedCone,
-  RoundCone,
-  Plane,
-  HexPrism,
-  TriPrism,
-  Capsule,
-  Ellipsoid,
-  Octahedron,
-  Pyramid,
-  // ---- Binary CSG: operands[0] is the shape so far, operands[1] the joining one.
-  Union,
-  Intersect,
-  Subtract,
-  SmoothUnion,      // params: k (blend radius > 0)
-  SmoothIntersect,  // params: k
-  SmoothSubtract,   // params: k
-  ChamferUnion,     // params: r
-  StairsUnion,      // params: r, n (number of steps)
-  // hg_sdf's fOpUnionColumns, fOpGroove and fOpTongue. Groove and tongue
-  // follow operands[1]'s surface across operands[0], which alone stays.
-  ColumnsUnion,     // params: r, n (number of columns)
-  GrooveSubtract,   // params: depth, half_width
-  TongueUnion,      // params: height, half_width
-  // ---- Unary: operands[0] is the shape being altered.
-  Round,      // d - r; params: r
-  Onion,      // |d| - t; params: t
-  Elongate,   // child at p - clamp(p, -h, h); params: h.xyz
-  Displace,   // d + a·sin(f x)·sin(f y)·sin(f z); params: a, f
-  // Twist and bend: beyond guard_radius from the origin, the distance to the
-  // child's bounding sphere stands in (0 = no guard); set by the
-  // distortion-guards pass, see analysis/bounds.h.
-  Twist,      // the slice at c along `axis` turned by rate·c as `rotate` turns; params: rate (radians per unit), axis (0 x, 1 y, 2 z), guard_radius
-  Bend,       // the slice at x turned by rate·x about z (a bar along x curves up); params: rate (radians per unit), guard_radius
-  Repeat,     // params: period.xyz (0 = axis not repeated), count.xyz (0 = infinite)
-  Mirror,     // p.axis = |p.axis| where flagged; params: flags.xyz (0 or 1)
-  // hg_sdf's pModPolar: the plane across `axis` ((y, z) for x, (x, z) for y,
-  // (x, y) for z) cut into `count` equal sectors, the point turned into the
-  // one centred on the plane's first axis (angle 0).
-  RepeatPolar,  // params: count (a whole number >= 2), axis (0 x, 1 y, 2 z)
-  // operands[0] evaluated at q = L p + o, its distance multiplied by s.
-  // params: L row-major [0..8], o [9..11], s [12]. A non-uniform scale keeps s
-  // conservative (the smallest scale), so the result is a distance bound.
-  Transform,
+#define SDFC_OP_ENUM(op, ...) op,
+  SDFC_OPS(SDFC_OP_ENUM)
+#undef SDFC_OP_ENUM
 };
+
+// Case labels for every op of a kind, for switches that treat them alike:
+//   switch (n.op) { SDFC_PRIMITIVE_CASES return leaf(n); ... }
+#define SDFC_OP_CASE(op, ...) case ::sdfc::ir::Op::op:
+#define SDFC_PRIMITIVE_CASES SDFC_PRIMITIVE_OPS(SDFC_OP_CASE)
+#define SDFC_BINARY_CASES SDFC_BINARY_OPS(SDFC_OP_CASE)
+#define SDFC_UNARY_CASES SDFC_UNARY_OPS(SDFC_OP_CASE)
 
 constexpr int kMaxParams = 13;
 

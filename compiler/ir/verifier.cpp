@@ -121,7 +121,13 @@ class Verifier {
         if (n.live[0] != kNotLive) fail(fmt::format("%{}: the number of sectors cannot be a live parameter", i));
         if (p[1] != 0 && p[1] != 1 && p[1] != 2) fail(fmt::format("%{}: polar repetition axis must be 0, 1 or 2", i));
         break;
-      default: break;
+      case Op::Sphere: case Op::Box: case Op::RoundBox: case Op::BoxFrame: case Op::Torus:
+      case Op::CappedTorus: case Op::Link: case Op::InfiniteCylinder: case Op::Cylinder:
+      case Op::RoundedCylinder: case Op::Cone: case Op::CappedCone: case Op::RoundCone: case Op::HexPrism:
+      case Op::TriPrism: case Op::Capsule: case Op::Ellipsoid: case Op::Octahedron: case Op::Pyramid:
+      case Op::Union: case Op::Intersect: case Op::Subtract: case Op::ChamferUnion: case Op::StairsUnion:
+      case Op::GrooveSubtract: case Op::TongueUnion: case Op::Round: case Op::Onion: case Op::Elongate:
+      case Op::Displace: case Op::Bend: case Op::Transform: break;
     }
     if (is_primitive(n.op) && n.material >= m_.materials.size()) fail(fmt::format("%{}: material #{} does not exist", i, n.material));
   }

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "ir/node_fields.h"
 #include "ir/affine.h"
 #include "passes/rewrite.h"
 
@@ -29,7 +30,8 @@ bool is_distance_op(ir::Op op) {
     case ir::Op::ColumnsUnion: case ir::Op::GrooveSubtract: case ir::Op::TongueUnion:
     case ir::Op::Round: case ir::Op::Onion:
       return true;
-    default: return false;
+    SDFC_PRIMITIVE_CASES case ir::Op::Elongate: case ir::Op::Displace: case ir::Op::Twist: case ir::Op::Bend:
+    case ir::Op::Repeat: case ir::Op::Mirror: case ir::Op::RepeatPolar: case ir::Op::Transform: return false;
   }
 }
 
@@ -41,22 +43,23 @@ AxisShift axis_shift(const ir::Node& n, int axis) {
   switch (n.op) {
     case ir::Op::Repeat:
       if (k[axis] == 0) return AxisShift::Through;
-      return k[3 + axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::AboveModulo : AxisShift::Above;
+      return k[ir::kRepeatCount + axis] == 0 && n.live[ir::kRepeatPeriod + axis] == ir::kNotLive ? AxisShift::AboveModulo : AxisShift::Above;
     case ir::Op::Mirror: return k[axis] == 0 ? AxisShift::Through : AxisShift::Above;
     // A turn about the axis: a shift along it commutes, one across it does not.
-    case ir::Op::RepeatPolar: return axis == static_cast<int>(k[1]) ? AxisShift::Through : AxisShift::Above;
+    case ir::Op::RepeatPolar: return axis == static_cast<int>(k[ir::kPolarAxis]) ? AxisShift::Through : AxisShift::Above;
     case ir::Op::Elongate:
       return k[axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::Through : AxisShift::Above;
-    default: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters
+    SDFC_PRIMITIVE_CASES SDFC_BINARY_CASES case ir::Op::Round: case ir::Op::Onion: case ir::Op::Displace:
+    case ir::Op::Twist: case ir::Op::Bend: case ir::Op::Transform: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters
   }
 }
 
 // The shift a (constant) transform's operand sees: q = L (p + c) + o = L p + (L c + o).
 ir::Vec3 shift_through_transform(const ir::Node& n, const ir::Vec3& c) {
   Mat3 l;
-  for (int i = 0; i < 9; ++i) l[i] = n.params[i];
+  l = ir::transform_linear(n);
   ir::Vec3 lc = mat_vec(l, c);
-  return {lc.x + n.params[9], lc.y + n.params[10], lc.z + n.params[11]};
+  return plus(lc, ir::transform_offset(n));
 }
 
 // Iterative (an explicit stack): a scene of tens of thousands of objects is
@@ -153,7 +156,7 @@ class Shifter {
       double ca = component(c, axis);
       switch (axis_shift(n, axis)) {
         case AxisShift::Through: set_component(below, axis, ca); break;
-        case AxisShift::AboveModulo: set_component(above, axis, std::fmod(ca, n.params[axis])); break;
+        case AxisShift::AboveModulo: set_component(above, axis, std::fmod(ca, n.params[ir::kRepeatPeriod + axis])); break;
         case AxisShift::Above: set_component(above, axis, ca); break;
       }
     }
@@ -182,15 +185,13 @@ class Shifter {
       // transform keeps only its linear part.
       const ir::Vec3 inner = shift_through_transform(n, c);
       if (!reduces_[n.operands[0].index]) {
-        rebuilt.params[9] = inner.x, rebuilt.params[10] = inner.y, rebuilt.params[11] = inner.z;
+        ir::set_vec3_at(rebuilt, ir::kTransformOffset, inner);
         rebuilt.operands[0] = copied_[n.operands[0].index];
         return out_.add(rebuilt, origin);
       }
-      rebuilt.params[9] = rebuilt.params[10] = rebuilt.params[11] = 0;
+      ir::set_vec3_at(rebuilt, ir::kTransformOffset, {});
       rebuilt.operands[0] = result(n.operands[0], inner);
-      Mat3 l;
-      for (int i = 0; i < 9; ++i) l[i] = n.params[i];
-      if (l == identity3() && n.params[12] == 1) return rebuilt.operands[0];
+      if (ir::transform_linear(n) == identity3() && ir::transform_scale(n) == 1) return rebuilt.operands[0];
       return out_.add(rebuilt, origin);
     }
     // Operators that look at the point: along the axes they pass through
@@ -233,9 +234,7 @@ class Shifter {
     if (is_zero(c)) return inner;
     ir::Node t;
     t.op = ir::Op::Transform;
-    t.params[0] = t.params[4] = t.params[8] = 1;
-    t.params[9] = c.x, t.params[10] = c.y, t.params[11] = c.z;
-    t.params[12] = 1;
+    ir::set_transform(t, identity3(), c, 1);
     t.operands[0] = inner;
     return out_.add(t, origin);
   }

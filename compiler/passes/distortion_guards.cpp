@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "passes/distortion_guards.h"
 
 #include <cmath>
@@ -12,7 +13,7 @@ ir::Module set_distortion_guards(const ir::Module& module) {
   out.rebind_nodes([&](ir::Node& n) {
     if (n.op != ir::Op::Twist && n.op != ir::Op::Bend) return;
     double r = radii[n.operands[0].index];
-    n.params[n.op == ir::Op::Twist ? 2 : 1] = std::isfinite(r) ? analysis::distortion_guard_radius(r) : 0;
+    ir::set_guard(n, std::isfinite(r) ? analysis::distortion_guard_radius(r) : 0);
   });
   return out;
 }

@@ -1,6 +1,7 @@
 #include "passes/fuse_transforms.h"
 
 #include "ir/affine.h"
+#include "ir/node_fields.h"
 #include "passes/rewrite.h"
 
 namespace sdfc::passes {
@@ -8,10 +9,7 @@ namespace sdfc::passes {
 namespace {
 
 bool is_identity(const ir::Node& t) {
-  static const Mat3 kIdentity = identity3();
-  for (int i = 0; i < 9; ++i)
-    if (t.params[i] != kIdentity[i]) return false;
-  return t.params[9] == 0 && t.params[10] == 0 && t.params[11] == 0 && t.params[12] == 1;
+  return ir::transform_linear(t) == identity3() && ir::transform_offset(t) == ir::Vec3{} && ir::transform_scale(t) == 1;
 }
 
 }  // namespace
@@ -24,15 +22,9 @@ ir::Module fuse_transforms(const ir::Module& module) {
     // A live (parameter-driven) offset stays its own transform.
     if (inner.op == ir::Op::Transform && !node.has_parameters() && !inner.has_parameters()) {
       // outer maps p → q = La p + oa; inner maps q → Lb q + ob.
-      Mat3 la, lb;
-      for (int i = 0; i < 9; ++i) la[i] = node.params[i], lb[i] = inner.params[i];
-      Mat3 l = multiply(lb, la);
-      ir::Vec3 o = mat_vec(lb, {node.params[9], node.params[10], node.params[11]});
-      for (int i = 0; i < 9; ++i) fused.params[i] = l[i];
-      fused.params[9] = o.x + inner.params[9];
-      fused.params[10] = o.y + inner.params[10];
-      fused.params[11] = o.z + inner.params[11];
-      fused.params[12] = node.params[12] * inner.params[12];
+      const Mat3 la = ir::transform_linear(node), lb = ir::transform_linear(inner);
+      ir::set_transform(fused, multiply(lb, la), plus(mat_vec(lb, ir::transform_offset(node)), ir::transform_offset(inner)),
+                        ir::transform_scale(node) * ir::transform_scale(inner));
       fused.operands[0] = inner.operands[0];
     }
     if (!fused.has_parameters() && is_identity(fused)) return fused.operands[0];

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ir/node_fields.h"
 #include "analysis/bounds.h"
 #include "analysis/lipschitz.h"
 #include "passes/rewrite.h"
@@ -20,10 +21,14 @@ bool is_hard_csg(ir::Op op) { return op == ir::Op::Union || op == ir::Op::Inters
 bool keeps_zero_set(ir::Op op) {
   switch (op) {
     case ir::Op::Union: case ir::Op::Intersect: case ir::Op::Subtract:
-    case ir::Op::Transform: case ir::Op::Repeat: case ir::Op::RepeatPolar: case ir::Op::Mirror: case ir::Op::Elongate:
+    case ir::Op::Elongate: case ir::Op::Repeat: case ir::Op::Mirror: case ir::Op::RepeatPolar:
+    case ir::Op::Transform:
     case ir::Op::Twist: case ir::Op::Bend:
       return true;
-    default: return false;
+    SDFC_PRIMITIVE_CASES case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect: case ir::Op::SmoothSubtract:
+    case ir::Op::ChamferUnion: case ir::Op::StairsUnion: case ir::Op::ColumnsUnion:
+    case ir::Op::GrooveSubtract: case ir::Op::TongueUnion: case ir::Op::Round: case ir::Op::Onion:
+    case ir::Op::Displace: return false;
   }
 }
 
@@ -33,8 +38,7 @@ bool needs_reduction(double bound) { return std::isfinite(bound) && bound > 1 + 
 ir::Node distance_scale(ir::NodeId operand, double factor) {
   ir::Node t;
   t.op = ir::Op::Transform;
-  t.params[0] = t.params[4] = t.params[8] = 1;
-  t.params[12] = factor;
+  ir::set_transform(t, identity3(), {}, factor);
   t.operands[0] = operand;
   return t;
 }

@@ -1,5 +1,6 @@
 #include "passes/simplify.h"
 
+#include "ir/node_fields.h"
 #include "analysis/bounds.h"
 #include "ir/affine.h"
 #include "passes/rewrite.h"
@@ -10,12 +11,10 @@ namespace {
 
 // s when the transform is q = p / s (no rotation, no translation), else 0.
 double pure_uniform_scale(const ir::Node& t) {
-  const auto& k = t.params;
-  double inv = k[0];
-  bool diagonal = k[1] == 0 && k[2] == 0 && k[3] == 0 && k[5] == 0 && k[6] == 0 && k[7] == 0;
-  bool uniform = k[4] == inv && k[8] == inv;
-  bool centred = k[9] == 0 && k[10] == 0 && k[11] == 0;
-  return diagonal && uniform && centred && inv > 0 && k[12] * inv == 1 ? k[12] : 0;
+  const Mat3 l = ir::transform_linear(t);
+  const double inv = l[0], s = ir::transform_scale(t);
+  const Mat3 uniform{inv, 0, 0, 0, inv, 0, 0, 0, inv};
+  return l == uniform && ir::transform_offset(t) == ir::Vec3{} && inv > 0 && s * inv == 1 ? s : 0;
 }
 
 }  // namespace
@@ -47,7 +46,11 @@ ir::Module fold_constants(const ir::Module& module) {
         }
         break;
       }
-      default: break;
+      SDFC_PRIMITIVE_CASES case ir::Op::Subtract: case ir::Op::SmoothUnion: case ir::Op::SmoothIntersect:
+      case ir::Op::SmoothSubtract: case ir::Op::ChamferUnion: case ir::Op::StairsUnion:
+      case ir::Op::ColumnsUnion: case ir::Op::GrooveSubtract: case ir::Op::TongueUnion: case ir::Op::Onion:
+      case ir::Op::Elongate: case ir::Op::Displace: case ir::Op::Twist: case ir::Op::Bend: case ir::Op::Repeat:
+      case ir::Op::Mirror: case ir::Op::RepeatPolar: break;
     }
     return out.add(n, origin);
   });

@@ -1,3 +1,4 @@
+#include "ir/node_fields.h"
 #include "backend/interpreter/scene_encoding.h"
 
 #include <algorithm>
@@ -141,14 +142,14 @@ class ProgramEncoder {
       case ir::Op::Onion: return unary(n, kOpOnion, word(k[0]));
       case ir::Op::Displace: return unary(n, kOpDisplace, word(k[0], k[1]));
       case ir::Op::Elongate: return domain(n, id, kOpPushElongate, 0, {word(k[0], k[1], k[2])});
-      case ir::Op::Twist: return distortion(n, id, kOpPushTwist, static_cast<uint>(k[1]), k[0], k[2]);
-      case ir::Op::Bend: return distortion(n, id, kOpPushBend, 0, k[0], k[1]);
+      case ir::Op::Twist: return distortion(n, id, kOpPushTwist, static_cast<uint>(ir::twist_axis(n)), k[ir::kTwistRate]);
+      case ir::Op::Bend: return distortion(n, id, kOpPushBend, 0, k[ir::kBendRate]);
       case ir::Op::Repeat: return domain(n, id, kOpPushRepeat, 0, {word(k[0], k[1], k[2]), word(k[3], k[4], k[5])});
       case ir::Op::Mirror:
         return domain(n, id, kOpPushMirror, 0, {word(k[0] != 0 ? 1 : 0, k[1] != 0 ? 1 : 0, k[2] != 0 ? 1 : 0)});
       case ir::Op::RepeatPolar: return domain(n, id, kOpPushPolar, static_cast<uint>(k[1]), {word(k[0])});
       case ir::Op::Transform: return transform(id, n);
-      default: break;
+      SDFC_PRIMITIVE_CASES break;
     }
     throw std::logic_error(fmt::format("internal compiler error: the interpreter has no instruction for '{}'", ir::op_name(n.op)));
   }
@@ -186,34 +187,35 @@ class ProgramEncoder {
   }
 
   // Twist and bend, with their bounding-sphere guard (as sdf_emitter.cpp's rotate_plane).
-  void distortion(const ir::Node& n, ir::NodeId id, uint op, uint axis, double rate, double guard) {
+  void distortion(const ir::Node& n, ir::NodeId id, uint op, uint axis, double rate) {
     emit(op, axis, 0, {word(rate)});
     push_point(id);
     node(n.operands[0]);
-    if (guard == 0) {  // unbounded child: no guard
+    if (const ir::DistortionGuard g = ir::guard(n); !g.active()) {  // unbounded child: no guard
       emit(kOpPop, 0, 0, {});
     } else {
-      double radius = guard / analysis::distortion_guard_radius(1.0);
-      emit(kOpPopGuard, 0, 0, {word(radius, guard - radius)});
+      emit(kOpPopGuard, 0, 0, {word(g.sphere_radius, g.threshold())});
     }
     pop_point();
   }
 
   void transform(ir::NodeId id, const ir::Node& n) {
-    const auto& k = n.params;
+    const Mat3 k = ir::transform_linear(n);
+    const ir::Vec3 o = ir::transform_offset(n);
+    const double s = ir::transform_scale(n);
     bool translate = linear_is_identity(n);
     const ir::Node& child = m_.node(n.operands[0]);
     if (ir::is_primitive(child.op)) {  // the common case: one instruction per placed object
-      if (translate) return primitive(id, child, kTransformTranslate, {word(k[9], k[10], k[11], k[12])});
+      if (translate) return primitive(id, child, kTransformTranslate, {word(o.x, o.y, o.z, s)});
       return primitive(id, child, kTransformAffine,
-                       {word(k[0], k[1], k[2], k[9]), word(k[3], k[4], k[5], k[10]), word(k[6], k[7], k[8], k[11]), word(k[12])});
+                       {word(k[0], k[1], k[2], o.x), word(k[3], k[4], k[5], o.y), word(k[6], k[7], k[8], o.z), word(s)});
     }
-    if (translate) emit(kOpPushTranslate, 0, 0, {word(k[9], k[10], k[11])});
-    else emit(kOpPushAffine, 0, 0, {word(k[0], k[1], k[2], k[9]), word(k[3], k[4], k[5], k[10]), word(k[6], k[7], k[8], k[11])});
+    if (translate) emit(kOpPushTranslate, 0, 0, {word(o.x, o.y, o.z)});
+    else emit(kOpPushAffine, 0, 0, {word(k[0], k[1], k[2], o.x), word(k[3], k[4], k[5], o.y), word(k[6], k[7], k[8], o.z)});
     push_point(id);
     node(n.operands[0]);
-    if (k[12] == 1) emit(kOpPop, 0, 0, {});
-    else emit(kOpPopScale, 0, 0, {word(k[12])});
+    if (s == 1) emit(kOpPop, 0, 0, {});
+    else emit(kOpPopScale, 0, 0, {word(s)});
     pop_point();
   }
 
