@@ -32,6 +32,7 @@ add_library(sdfc_compiler STATIC
   lower/property_reader.cpp
   lower/primitives.cpp
   lower/modifiers.cpp
+  lower/settings_blocks.cpp
   lower/lower.cpp
   passes/rewrite.cpp
   passes/fuse_transforms.cpp

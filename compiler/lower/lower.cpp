@@ -6,10 +6,12 @@
 
 #include <fmt/format.h>
 
+#include "ir/node_fields.h"
 #include "ir/affine.h"
 #include "lower/modifiers.h"
 #include "lower/primitives.h"
 #include "lower/property_reader.h"
+#include "lower/settings_blocks.h"
 
 namespace sdfc {
 
@@ -187,46 +189,17 @@ class Lowering {
       diags_.error(DiagnosticCode::MisplacedBlock, child.keyword_span, fmt::format("'{}' cannot appear inside '{}'", child.keyword, b.keyword));
   }
 
+  // The settings blocks (lower/settings_blocks.h); the checks across blocks stay here.
   void camera(const ast::Block& b) {
     if (seen_camera_) diags_.error(DiagnosticCode::DuplicateDefinition, b.keyword_span, "the scene has more than one camera");
     seen_camera_ = true;
     PropertyReader r = reader(b.properties, "camera", scene_scope_);
-    ir::Camera& c = module_.camera;
-    c.position = r.vec3("position", c.position);
-    c.target = r.vec3("target", c.target);
-    c.up = r.vec3("up", c.up, Constraint::NonZero);
-    c.fov_degrees = r.number_in("fov", c.fov_degrees, 0, 180, true, true);
-    r.finish();
-    ir::Vec3 forward{c.target.x - c.position.x, c.target.y - c.position.y, c.target.z - c.position.z};
-    double fl = length(forward);
-    if (!(fl > 0)) {
-      diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "camera 'position' and 'target' are the same point");
-      return;
-    }
-    ir::Vec3 f = normalize(forward), u = normalize(c.up);
-    double cosine = std::abs(f.x * u.x + f.y * u.y + f.z * u.z);
-    if (cosine > 1 - 1e-9) diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "camera 'up' is parallel to the view direction");
+    lower_camera(b, r, module_.camera, diags_);
   }
 
   void render(const ast::Block& b) {
     PropertyReader r = reader(b.properties, "render", scene_scope_);
-    ir::RenderSettings& s = module_.settings;
-    // Every quality knob from the one table, in its order: the preset first,
-    // so the knobs set beside it override it wherever they stand.
-    for (const ir::KnobInfo& k : ir::kKnobs) {
-      std::optional<double> value;
-      if (k.kind == ir::KnobKind::Choice) {
-        const std::size_t index = r.choice(k.name, static_cast<std::size_t>(ir::knob_value(s, k.knob)), k.choices);
-        if (r.has(k.name)) value = static_cast<double>(index);
-      } else {
-        value = r.checked_number(k.name, k.kind == ir::KnobKind::Count ? "one whole number" : "one number",
-                                 [&k](double v) { return ir::knob_value_problem(k, v); });
-      }
-      if (value) ir::set_knob(s, k.knob, *value);
-    }
-    s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
-    r.finish();
-    if (s.epsilon >= s.max_distance) diags_.error(DiagnosticCode::InconsistentValues, b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
+    lower_render(b, r, module_.settings, diags_);
   }
 
   void light(const ast::Block& b) {
@@ -235,28 +208,8 @@ class Lowering {
       lights_refused_ = true;
       return;
     }
-    ir::Light l;
     PropertyReader r = reader(b.properties, b.keyword, scene_scope_);
-    if (b.keyword == "directional_light") {
-      l.kind = ir::LightKind::Directional;
-      l.direction = normalize(r.vec3("direction", {-0.5, -1, 0.5}, Constraint::NonZero));
-    } else {
-      l.kind = ir::LightKind::Point;
-      l.position = r.vec3("position", {0, 5, 0});
-    }
-    l.color = r.vec3("color", l.color, Constraint::NonNegative, true);
-    l.intensity = r.number("intensity", l.intensity, Constraint::NonNegative);
-    // The shader multiplies them: the product must stay a finite 32-bit float.
-    if (double radiance = std::max({l.color.x, l.color.y, l.color.z}) * l.intensity; radiance > ir::kLargestMagnitude) {
-      const ast::Property* at = r.find("intensity") ? r.find("intensity") : r.find("color");
-      diags_.error(DiagnosticCode::ShadingOverflow, at ? at->span : b.keyword_span,
-                   fmt::format("the light's color times its intensity is {:.3g}, beyond what the GPU's 32-bit floats "
-                               "can shade with (keep it <= {:.0e})",
-                               radiance, ir::kLargestMagnitude));
-    }
-    l.shadows = r.on_off("shadows", l.shadows);
-    r.finish();
-    module_.lights.push_back(l);
+    module_.lights.push_back(lower_light(b, r, diags_));
   }
 
   // `param NAME { default V; min A; max B }`: a live value, pushed at run time.
@@ -549,7 +502,7 @@ class Lowering {
       for (int col = 0; col < 3; ++col) linear[row * 3 + col] *= inv[row];
     ir::Node n;
     n.op = ir::Op::Transform;
-    for (int i = 0; i < 9; ++i) n.params[i] = linear[i];
+    ir::set_transform(n, linear, {}, std::min({scale.x, scale.y, scale.z}));
     for (int row = 0; row < 3; ++row) {
       ir::LiveValue offset{0};
       for (int col = 0; col < 3; ++col) {
@@ -557,9 +510,8 @@ class Lowering {
         const ir::LiveValue sum[2] = {offset, ir::fold(module_.exprs, ir::ExprOp::Mul, term)};
         offset = ir::fold(module_.exprs, ir::ExprOp::Add, sum);
       }
-      set_param(n, 9 + row, offset.live() ? Scalar{0, offset.expr} : Scalar{offset.constant});
+      set_param(n, ir::kTransformOffset + row, offset.live() ? Scalar{0, offset.expr} : Scalar{offset.constant});
     }
-    n.params[12] = std::min({scale.x, scale.y, scale.z});
     for (double p : n.params)
       if (!std::isfinite(p)) {
         diags_.error(DiagnosticCode::ValueTooLarge, span, "this object's position, rotation and scale give a non-finite transform");
