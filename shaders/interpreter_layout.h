@@ -98,50 +98,62 @@ const uint kTransformNone = 0u;
 const uint kTransformTranslate = 1u;  // 1 word: vec4(offset, distance scale): q = p + offset
 const uint kTransformAffine = 2u;     // 4 words: vec4(row i of L, offset i) for i = 0..2, vec4(distance scale, 0, 0, 0)
 
-// Binary: pop b, pop a, push op(a, b). Words: none, or vec4(k) / vec4(r) /
-// vec4(r, steps) / vec4 of the two sizes. A smooth operator with k = 0 is
+// The operators: X(Name, opcode, text name), one table for the encoder, its
+// names (the disassembly, scene_encoding.cpp), these constants and the test
+// that the shader handles each (tests/interpreter/encoding_test.cpp).
+//
+// Binary (20-30): pop b, pop a, push op(a, b). Words: none, or vec4(k) /
+// vec4(r) / vec4(r, steps or columns) / vec4 of the two sizes (groove: depth,
+// half width; tongue: height, half width). A smooth operator with k = 0 is
 // encoded as the hard one.
-const uint kOpUnion = 20u;
-const uint kOpIntersect = 21u;
-const uint kOpSubtract = 22u;
-const uint kOpSmoothUnion = 23u;      // k
-const uint kOpSmoothIntersect = 24u;  // k
-const uint kOpSmoothSubtract = 25u;   // k
-const uint kOpChamferUnion = 26u;     // r
-const uint kOpStairsUnion = 27u;      // r, steps
-const uint kOpColumnsUnion = 28u;     // r, columns
-const uint kOpGrooveSubtract = 29u;   // depth, half width
-const uint kOpTongueUnion = 30u;      // height, half width
+// Unary (31-33) on the top value. Words: vec4 of the parameters: round
+// d - r, onion |d| - t, displace d + a sin(f p.x) sin(f p.y) sin(f p.z): (a, f).
+// Push (34-41): save p and move it into a child's frame. Words: vec4s of the
+// parameters: translate vec4(offset, 0): p + offset; affine 3 words vec4(row
+// i of L, offset i); elongate vec4(h, 0); twist vec4(rate, 0, 0, 0), aux =
+// axis (0 x, 1 y, 2 z); bend vec4(rate, 0, 0, 0); repeat vec4(period, 0),
+// vec4(count, 0), 0 = not repeated / unlimited; mirror vec4(flags, 0), 1 =
+// that axis mirrored; polar vec4(sectors, 0, 0, 0), aux = axis.
+// Pop (42-44): restore the saved p; pop_scale then multiplies the top value
+// by s: vec4(s, 0, 0, 0); pop_guard is twist and bend's bounding-sphere guard
+// (analysis/bounds.h): with the restored p, b = |p| - radius, and the top
+// value becomes b where b > threshold: vec4(radius, threshold, 0, 0).
+// skip_unless_closer (45), the union early-out (-O): when the bounding sphere
+// (vec4(centre, radius)) of the operands up to word aux cannot beat the
+// running minimum on top of the value stack, floor · (|p - centre| - radius)
+// >= top (vec4(floor, 0, 0, 0) second), continue at word aux instead.
+#define SDFC_INTERPRETER_OPERATORS(X)              \
+  X(Union, 20u, union)                             \
+  X(Intersect, 21u, intersect)                     \
+  X(Subtract, 22u, subtract)                       \
+  X(SmoothUnion, 23u, smooth_union)                \
+  X(SmoothIntersect, 24u, smooth_intersect)        \
+  X(SmoothSubtract, 25u, smooth_subtract)          \
+  X(ChamferUnion, 26u, chamfer_union)              \
+  X(StairsUnion, 27u, stairs_union)                \
+  X(ColumnsUnion, 28u, columns_union)              \
+  X(GrooveSubtract, 29u, groove_subtract)          \
+  X(TongueUnion, 30u, tongue_union)                \
+  X(Round, 31u, round)                             \
+  X(Onion, 32u, onion)                             \
+  X(Displace, 33u, displace)                       \
+  X(PushTranslate, 34u, push_translate)            \
+  X(PushAffine, 35u, push_affine)                  \
+  X(PushElongate, 36u, push_elongate)              \
+  X(PushTwist, 37u, push_twist)                    \
+  X(PushBend, 38u, push_bend)                      \
+  X(PushRepeat, 39u, push_repeat)                  \
+  X(PushMirror, 40u, push_mirror)                  \
+  X(PushPolar, 41u, push_polar)                    \
+  X(Pop, 42u, pop)                                 \
+  X(PopScale, 43u, pop_scale)                      \
+  X(PopGuard, 44u, pop_guard)                      \
+  X(SkipUnlessCloser, 45u, skip_unless_closer)
+
+#define SDFC_OPCODE_CONSTANT(name, opcode, text) const uint kOp##name = opcode;
+SDFC_INTERPRETER_OPERATORS(SDFC_OPCODE_CONSTANT)
+#undef SDFC_OPCODE_CONSTANT
 const uint kOpLastBinary = 30u;
-
-// Unary on the top value. Words: vec4 of the parameters.
-const uint kOpRound = 31u;     // d - r
-const uint kOpOnion = 32u;     // |d| - t
-const uint kOpDisplace = 33u;  // d + a sin(f p.x) sin(f p.y) sin(f p.z): (a, f)
-
-// Save p and move it into a child's frame. Words: vec4s of the parameters.
-const uint kOpPushTranslate = 34u;  // vec4(offset, 0): p + offset
-const uint kOpPushAffine = 35u;     // 3 words: vec4(row i of L, offset i)
-const uint kOpPushElongate = 36u;   // vec4(h, 0)
-const uint kOpPushTwist = 37u;      // vec4(rate, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
-const uint kOpPushBend = 38u;       // vec4(rate, 0, 0, 0)
-const uint kOpPushRepeat = 39u;     // vec4(period, 0), vec4(count, 0); 0 = not repeated / unlimited
-const uint kOpPushMirror = 40u;     // vec4(flags, 0): 1 = that axis mirrored
-const uint kOpPushPolar = 41u;      // vec4(sectors, 0, 0, 0); aux = axis (0 x, 1 y, 2 z)
-
-// Restore the saved p.
-const uint kOpPop = 42u;
-const uint kOpPopScale = 43u;  // and multiply the top value by s: vec4(s, 0, 0, 0)
-// Twist and bend's bounding-sphere guard (analysis/bounds.h): with the
-// restored p, b = |p| - radius; the top value becomes b where b > threshold.
-// vec4(radius, threshold, 0, 0).
-const uint kOpPopGuard = 44u;
-
-// Union early-out (-O): when the bounding sphere (vec4(centre, radius)) of
-// the operands up to word aux cannot beat the running minimum on top of the
-// value stack, |p - centre| - radius >= top, continue at word aux instead.
-const uint kOpSkipUnlessCloser = 45u;
-
 const uint kOpCount = 46u;
 
 #ifdef __cplusplus

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "backend/interpreter/scene_encoding.h"
@@ -193,6 +194,33 @@ TEST(SceneEncoding, AnalyticNormalsWarnThatTheInterpreterDifferences) {
   EXPECT_NE(o.diagnostics.find("warning: the interpreter backend estimates normals by central differences"), std::string::npos)
       << o.diagnostics;
   EXPECT_EQ(compile_interpreted("sphere { }\n", true).diagnostics.find("normals by central differences"), std::string::npos);
+}
+
+// As fidget's shader_has_all_ops: every opcode of the layout's tables (the
+// primitives, ir::Op's, and SDFC_INTERPRETER_OPERATORS) has its case in the
+// generic shader, and a name in the disassembly.
+TEST(SceneEncoding, TheShaderHandlesEveryOpcode) {
+  struct Opcode {
+    const char* name;
+    interp::uint value;
+  };
+  const Opcode opcodes[] = {
+#define SDFC_PRIMITIVE_OPCODE(op, ...) {"kOp" #op, static_cast<interp::uint>(ir::Op::op)},
+      SDFC_PRIMITIVE_OPS(SDFC_PRIMITIVE_OPCODE)
+#undef SDFC_PRIMITIVE_OPCODE
+#define SDFC_OPERATOR_OPCODE(name, opcode, text) {"kOp" #name, opcode},
+      SDFC_INTERPRETER_OPERATORS(SDFC_OPERATOR_OPCODE)
+#undef SDFC_OPERATOR_OPCODE
+  };
+  ASSERT_EQ(std::size(opcodes), interp::kOpCount);
+  const std::string shader(embedded::file("interpreter.glsl"));
+  for (std::size_t i = 0; i < std::size(opcodes); ++i) {
+    EXPECT_EQ(opcodes[i].value, i) << opcodes[i].name;
+    EXPECT_NE(shader.find(fmt::format("case {}:", opcodes[i].name)), std::string::npos)
+        << "shaders/interpreter.glsl has no case for " << opcodes[i].name;
+    EXPECT_STRNE(interp::opcode_name(opcodes[i].value), "?") << opcodes[i].name;
+  }
+  EXPECT_STREQ(interp::opcode_name(interp::kOpCount), "?");
 }
 
 TEST(SceneEncoding, IsDeterministic) {

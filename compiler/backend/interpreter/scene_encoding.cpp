@@ -382,16 +382,26 @@ std::string check_scene_buffer(std::span<const std::byte> bytes) {
 
 const char* opcode_name(uint op) {
   static constexpr const char* kOperatorNames[] = {
-      "union",          "intersect",     "subtract",      "smooth_union",  "smooth_intersect", "smooth_subtract",
-      "chamfer_union",  "stairs_union",  "columns_union", "groove_subtract", "tongue_union",   "round",
-      "onion",          "displace",      "push_translate", "push_affine",  "push_elongate",    "push_twist",
-      "push_bend",      "push_repeat",   "push_mirror",   "push_polar",    "pop",              "pop_scale",
-      "pop_guard",      "skip_unless_closer",
+#define SDFC_OPCODE_NAME(name, opcode, text) #text,
+      SDFC_INTERPRETER_OPERATORS(SDFC_OPCODE_NAME)
+#undef SDFC_OPCODE_NAME
   };
   static_assert(std::size(kOperatorNames) == kOpCount - kOpLastPrimitive - 1);
   if (op <= kOpLastPrimitive) return ir::op_name(static_cast<ir::Op>(op));
   return op < kOpCount ? kOperatorNames[op - kOpLastPrimitive - 1] : "?";
 }
+
+// The operators' opcodes follow the primitives' one after another, so the
+// names above are theirs by index.
+constexpr bool operators_in_order() {
+  uint expected = kOpLastPrimitive + 1;
+#define SDFC_OPCODE_CHECK(name, opcode, text) \
+  if (opcode != expected++) return false;
+  SDFC_INTERPRETER_OPERATORS(SDFC_OPCODE_CHECK)
+#undef SDFC_OPCODE_CHECK
+  return expected == kOpCount;
+}
+static_assert(operators_in_order());
 
 namespace {
 
