@@ -55,6 +55,7 @@ add_library(sdfc_compiler STATIC
   codegen/grid_build.cpp
   codegen/scene_grid.cpp
   codegen/glsl_codegen.cpp
+  codegen/shader_frame.cpp
   backend/spirv_backend.cpp
   backend/unique_debug_names.cpp
   backend/spirv_instructions.cpp
