@@ -52,6 +52,7 @@ endif()
 include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(io)
+add_subdirectory(shell)
 add_subdirectory(shaders)
 add_subdirectory(compiler)
 add_subdirectory(reference)

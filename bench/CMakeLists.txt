@@ -10,7 +10,7 @@ add_executable(sdfc-bench
   warm_up.cpp)
 target_include_directories(sdfc-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc-bench PRIVATE
-  sdfc_runtime sdfc_compiler sdfc_accuracy sdfc_reference sdfc_shader_files fmt::fmt-header-only CLI11::CLI11
+  sdfc_runtime sdfc_compiler sdfc_accuracy sdfc_reference sdfc_shader_files sdfc_shell fmt::fmt-header-only
   nlohmann_json::nlohmann_json)
 
 if(SDFC_BUILD_TESTS)

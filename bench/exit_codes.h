@@ -1,4 +1,4 @@
-// sdfc-bench's exit codes (cli/exit_codes.h), and the one place that turns an
+// sdfc-bench's exit codes (shell/exit_codes.h), and the one place that turns an
 // escaped exception into one.
 #pragma once
 #include <cstdio>
@@ -6,12 +6,12 @@
 
 #include <fmt/format.h>
 
-#include "cli/exit_codes.h"
+#include "shell/exit_codes.h"
 #include "vulkan_check.h"
 
 namespace sdfc::bench {
 
-// cli/exit_codes.h's; kInputError also when some scene or combination failed to compile or render.
+// shell/exit_codes.h's; kInputError also when some scene or combination failed to compile or render.
 using cli::kInputError;
 using cli::kOk;
 using cli::kUsageError;

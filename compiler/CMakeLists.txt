@@ -81,4 +81,4 @@ target_link_libraries(sdfc_compiler
           SPIRV-Tools-opt SPIRV-Tools-static)
 
 add_executable(sdfc cli/sdfc_main.cpp)
-target_link_libraries(sdfc PRIVATE sdfc_compiler sdfc_io CLI11::CLI11 fmt::fmt-header-only)
+target_link_libraries(sdfc PRIVATE sdfc_compiler sdfc_io sdfc_shell fmt::fmt-header-only)

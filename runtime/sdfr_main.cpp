@@ -16,16 +16,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "backend/interpreter/scene_encoding.h"
-#include "backend/spirv_backend.h"
-#include "backend/spirv_instructions.h"
-#include "cli/error_limit_flag.h"
-#include "cli/exit_codes.h"
-#include "cli/quality_flags.h"
+#include <sdfc/sdfc.h>
+
 #include "compute_pipeline.h"
-#include "driver/compile.h"
-#include "driver/scene_sidecar.h"
-#include "driver/parameter_values.h"
 #include "image_output.h"
 #include "output_file.h"
 #include "interface.h"
@@ -34,8 +27,13 @@
 #include "spirv_file.h"
 #include "vulkan_check.h"
 #include "vulkan_context.h"
+#include "shell/error_limit_flag.h"
+#include "shell/exit_codes.h"
+#include "shell/quality_flags.h"
 
 namespace {
+
+namespace api = sdfc::api;
 
 namespace rt = sdfc::rt;
 
@@ -57,8 +55,8 @@ struct Options {
   int opt_level = 1;
   std::string backend = "specialized";
   std::vector<std::string> parameter_values;  // --param NAME=VALUE
-  sdfc::QualityOverrides quality;             // --quality, --epsilon, ...
-  std::size_t error_limit = sdfc::kDefaultErrorLimit;  // -ferror-limit=N
+  std::vector<std::pair<std::string, std::string>> quality;  // --quality, --epsilon, ...: (knob, value)
+  std::size_t error_limit = api::Options{}.error_limit;     // -ferror-limit=N
   bool stats = false;
 };
 
@@ -95,19 +93,10 @@ std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader, st
   }
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   const auto* begin = reinterpret_cast<const std::byte*>(text.data());
-  sdfc::SidecarRead read = sdfc::read_sidecar(std::span<const std::byte>(begin, text.size()), spirv, path.string(), shader.string());
-  if (!read.error.empty()) {
-    fmt::print(stderr, "error: {}\n", read.error);
-    return {};
-  }
-  const std::string error = read.payload.empty() ? std::string("it holds no scene")
-                            : interpreter        ? sdfc::interp::check_scene_buffer(read.payload)
-                                                 : std::string();
-  if (!error.empty()) {
-    fmt::print(stderr, "error: '{}': {}\n", path.string(), error);
-    return {};
-  }
-  return std::move(read.payload);
+  api::SidecarContents read =
+      api::read_sidecar(std::span<const std::byte>(begin, text.size()), spirv, interpreter, path.string(), shader.string());
+  if (!read.error.empty()) fmt::print(stderr, "error: {}\n", read.error);
+  return std::move(read.scene_buffer);
 }
 
 // The shader (and for the interpreter its scene buffer), or nullopt after
@@ -115,23 +104,22 @@ std::vector<std::byte> load_scene_buffer(const std::filesystem::path& shader, st
 std::optional<Shader> load_shader(const Options& options) {
   const bool interpret = options.backend == "interpret";
   if (options.input.extension() == ".sdf") {
-    sdfc::CompileOptions compile_options;
+    api::Options compile_options;
     compile_options.error_limit = options.error_limit;
     compile_options.optimize = options.opt_level > 0;
-    if (interpret) compile_options.backend = sdfc::Backend::Interpret;
-    compile_options.parameter_values = options.parameter_values;
+    if (interpret) compile_options.backend = api::Backend::Interpret;
+    compile_options.parameters = options.parameter_values;
     compile_options.quality = options.quality;
-    compile_options.instrument_evaluations = *rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations;
-    sdfc::CompileOutput compiled = sdfc::compile_file(options.input.string(), compile_options);
-    fmt::print(stderr, "{}", compiled.diagnostics);
+    compile_options.count_evaluations = *rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations;
+    api::Result compiled = api::compile_file(options.input.string(), compile_options);
+    fmt::print(stderr, "{}", compiled.diagnostics_text);
     if (!compiled.ok) return std::nullopt;
     fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
-    fmt::print("quality {}\n", sdfc::ir::quality_summary(compiled.module->settings));
-    std::vector<float> values = sdfc::parameter_push_values(*compiled.module);
-    Shader shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(values)};
-    if (options.stats && !compile_options.instrument_evaluations) {
-      compile_options.instrument_evaluations = true;
-      sdfc::CompileOutput counted = sdfc::compile_file(options.input.string(), compile_options);
+    fmt::print("quality {}\n", compiled.quality_summary);
+    Shader shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(compiled.parameter_values)};
+    if (options.stats && !compile_options.count_evaluations) {
+      compile_options.count_evaluations = true;
+      api::Result counted = api::compile_file(options.input.string(), compile_options);
       if (!counted.ok) return std::nullopt;  // its diagnostics were the first compile's
       shader.instrumented_spirv = std::move(counted.spirv);
       shader.instrumented_scene_buffer = std::move(counted.scene_buffer);
@@ -139,8 +127,9 @@ std::optional<Shader> load_shader(const Options& options) {
     return shader;
   }
   if (!options.quality.empty()) {
-    fmt::print(stderr, "error: quality flags ({}) need the scene (.sdf): a compiled shader has its settings baked in\n",
-               options.quality.describe());
+    std::string given;
+    for (const auto& [knob, value] : options.quality) given += fmt::format("{}{}={}", given.empty() ? "" : " ", knob, value);
+    fmt::print(stderr, "error: quality flags ({}) need the scene (.sdf): a compiled shader has its settings baked in\n", given);
     return std::nullopt;
   }
   if (*rt::parse_view_mode(options.view) == sdfc::iface::kViewEvaluations) {
@@ -157,18 +146,18 @@ std::optional<Shader> load_shader(const Options& options) {
     return std::nullopt;
   }
   // Drivers may crash rather than fail on a malformed module: reject it here.
-  if (const std::string error = sdfc::backend::validate_spirv(file.words); !error.empty()) {
+  if (const std::string error = api::validate_spirv(file.words); !error.empty()) {
     fmt::print(stderr, "error: '{}' is not a valid SPIR-V module:\n{}", options.input.string(), error);
     return std::nullopt;
   }
-  if (!sdfc::backend::has_sdfc_interface(file.words)) {
+  if (!api::is_sdfc_shader(file.words)) {
     fmt::print(stderr, "error: '{}' is not a shader sdfc wrote: no compute entry point with the output buffer at binding {}\n",
                options.input.string(), sdfc::iface::kOutputBinding);
     return std::nullopt;
   }
   Shader shader{std::move(file.words), {}};
   // The interpreter's shader, or a specialized one with a scene table (large unions as data).
-  if (interpret || sdfc::backend::declares_binding(shader.spirv, sdfc::iface::kSceneBinding)) {
+  if (interpret || api::reads_scene_buffer(shader.spirv)) {
     shader.scene_buffer = load_scene_buffer(options.input, shader.spirv, interpret);
     if (shader.scene_buffer.empty()) return std::nullopt;
   }
@@ -290,7 +279,9 @@ int main(int argc, char** argv) {
                "report march steps and primitive evaluations per pixel (mean, p99), rays out of steps and rays that "
                "left max_distance (renders a steps-view frame and an instrumented build)");
   sdfc::cli::add_quality_flags(app, [&options](const std::string& knob, const std::string& value) {
-    return sdfc::set_quality_knob(options.quality, knob, value);
+    std::string error = api::check_quality_knob(knob, value);
+    if (error.empty()) options.quality.emplace_back(knob, value);
+    return error;
   });
   app.add_option("-O", options.opt_level, "-O0 skips spirv-opt when compiling a .sdf")
       ->capture_default_str()

@@ -30,8 +30,8 @@ add_library(sdfc_viewer STATIC
   viewer.cpp)
 target_include_directories(sdfc_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_viewer
-  PUBLIC sdfc_runtime sdfc_compiler
+  PUBLIC sdfc_runtime sdfc_compiler sdfc_shell
   PRIVATE sdfc_imgui_backends sdfc_shader_files fmt::fmt-header-only nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(sdfview sdfview_main.cpp)
-target_link_libraries(sdfview PRIVATE sdfc_viewer fmt::fmt-header-only CLI11::CLI11)
+target_link_libraries(sdfview PRIVATE sdfc_viewer sdfc_shell fmt::fmt-header-only)

@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "cli/exit_codes.h"
-#include "cli/quality_flags.h"
+#include "shell/exit_codes.h"
+#include "shell/quality_flags.h"
 #include "image_output.h"
 #include "viewer.h"
 #include "vulkan_context.h"

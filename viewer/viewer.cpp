@@ -22,7 +22,7 @@
 #include "renderer.h"
 #include "script.h"
 #include "swapchain.h"
-#include "cli/exit_codes.h"
+#include "shell/exit_codes.h"
 #include "vulkan_check.h"
 #include "window.h"
 

@@ -8,6 +8,9 @@
 
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
+#include "interface.h"
+#include "driver/parameter_values.h"
+#include "backend/spirv_instructions.h"
 #include "diag/diagnostics_json.h"
 #include "driver/compile.h"
 #include "driver/depfile.h"
@@ -119,6 +122,10 @@ Result to_api(CompileOutput&& out, const CompileOptions& options, const Options&
   }
   r.timings = {out.timings.frontend_ms, out.timings.passes_ms, out.timings.codegen_ms,
                out.timings.glslang_ms,  out.timings.spirv_opt_ms, out.timings.spirv_val_ms};
+  if (out.module) {
+    r.quality_summary = ir::quality_summary(out.module->settings);
+    r.parameter_values = parameter_push_values(*out.module);
+  }
   if (r.ok && !api_options.glsl_only && out.module) {
     ReflectionFiles files{api_options.shader_file,
                           r.scene_buffer.empty() || api_options.shader_file.empty() ? "" : api_options.shader_file + ".scene",
@@ -197,6 +204,21 @@ std::string scene_buffer_text(const Result& result) { return interp::disassemble
 
 std::string depfile_rule(std::string_view target, std::string_view scene, const std::vector<std::string>& dependencies) {
   return make_depfile(target, scene, dependencies);
+}
+
+std::string validate_spirv(std::span<const std::uint32_t> words) { return backend::validate_spirv(words); }
+bool is_sdfc_shader(std::span<const std::uint32_t> words) { return backend::has_sdfc_interface(words); }
+bool reads_scene_buffer(std::span<const std::uint32_t> words) { return backend::declares_binding(words, iface::kSceneBinding); }
+
+SidecarContents read_sidecar(std::span<const std::byte> file, std::span<const std::uint32_t> spirv, bool interpreter,
+                             const std::string& sidecar_name, const std::string& shader_name) {
+  SidecarRead read = sdfc::read_sidecar(file, spirv, sidecar_name, shader_name);
+  if (!read.error.empty()) return {{}, std::move(read.error)};
+  const std::string error = read.payload.empty() ? std::string("it holds no scene")
+                            : interpreter        ? interp::check_scene_buffer(read.payload)
+                                                 : std::string();
+  if (!error.empty()) return {{}, fmt::format("'{}': {}", sidecar_name, error)};
+  return {std::move(read.payload), ""};
 }
 
 std::vector<QualityKnob> quality_knobs() {

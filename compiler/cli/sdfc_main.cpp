@@ -9,10 +9,10 @@
 #include <sdfc/sdfc.h>
 
 #include "cli/depfile_flags.h"
-#include "cli/error_limit_flag.h"
-#include "cli/exit_codes.h"
+#include "shell/error_limit_flag.h"
+#include "shell/exit_codes.h"
 #include "cli/glslc_flags.h"
-#include "cli/quality_flags.h"
+#include "shell/quality_flags.h"
 #include "output_file.h"
 
 namespace {

@@ -112,6 +112,11 @@ struct Result {
   double grid_build_ms = 0;  // the time spent building them
   std::size_t grid_bytes = 0;  // their share of scene_buffer
   Timings timings;
+  // The quality knobs in effect, for people: "balanced: epsilon 0.001, 512/512 steps, ...".
+  std::string quality_summary;
+  // What to push for the live parameters, by slot (the reflection's
+  // "parameters"): Options::parameters' values, else the defaults.
+  std::vector<float> parameter_values;
 };
 
 // `name` is the file name the diagnostics give (includes are relative to it).
@@ -137,6 +142,23 @@ std::string spirv_assembly(std::span<const std::uint32_t> words);  // spirv-dis
 std::string scene_buffer_text(const Result& result);               // the interpreter's scene, readable
 // A Make rule: `target` depends on the scene and each of `dependencies`.
 std::string depfile_rule(std::string_view target, std::string_view scene, const std::vector<std::string>& dependencies);
+
+// Loading what sdfc wrote, as a host (sdfr) does before handing it to a driver.
+// "" when `words` is valid SPIR-V for Vulkan 1.1, else spirv-val's message.
+std::string validate_spirv(std::span<const std::uint32_t> words);
+// Whether `words` has a compute entry point with sdfc's output buffer (interface.h).
+bool is_sdfc_shader(std::span<const std::uint32_t> words);
+// Whether the shader reads a scene buffer (the interpreter's scene, or a scene table): its sidecar.
+bool reads_scene_buffer(std::span<const std::uint32_t> words);
+struct SidecarContents {
+  std::vector<std::byte> scene_buffer;  // empty when `error` is set
+  std::string error;                    // why it cannot be used with this shader
+};
+// Checks a sidecar file's bytes against itself and against the shader it
+// belongs to (`interpreter`: and the scene buffer's own layout); the names
+// are for the messages.
+SidecarContents read_sidecar(std::span<const std::byte> file, std::span<const std::uint32_t> spirv, bool interpreter,
+                             const std::string& sidecar_name, const std::string& shader_name);
 
 // "" when `value` is one the quality knob `name` accepts, else why not.
 std::string check_quality_knob(const std::string& name, const std::string& value);

@@ -24,8 +24,9 @@ add_executable(compiler_tests
   grid_test.cpp
   api_test.cpp
   knob_table_test.cpp
+  shell_includes_test.cpp
   scene_helpers.cpp)
-target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_reference GTest::gtest_main nlohmann_json::nlohmann_json SPIRV-Tools-static)
+target_link_libraries(compiler_tests PRIVATE sdfc_compiler sdfc_shell sdfc_reference GTest::gtest_main nlohmann_json::nlohmann_json SPIRV-Tools-static)
 target_include_directories(compiler_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 target_compile_definitions(compiler_tests PRIVATE
   SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -262,5 +262,29 @@ TEST(Api, ThePassListIsThePipelines) {
   for (const api::PassInfo& p : list) EXPECT_TRUE(names.insert(p.name).second) << p.name;
 }
 
+// What a host needs to load what sdfc wrote, through the public API alone (sdfr does).
+TEST(Api, AHostLoadsAShaderAndItsSidecar) {
+  api::Options options;
+  options.backend = api::Backend::Interpret;
+  options.parameters = {"r=1.5"};
+  api::Result r = api::compile_source("param r { default 1; min 0.5; max 2 }\nsphere { radius r }", "ball.sdf", options);
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  EXPECT_NE(r.quality_summary.find("balanced: epsilon"), std::string::npos) << r.quality_summary;
+  ASSERT_EQ(r.parameter_values.size(), 1u);
+  EXPECT_EQ(r.parameter_values[0], 1.5f);
+  EXPECT_EQ(api::validate_spirv(r.spirv), "");
+  EXPECT_TRUE(api::is_sdfc_shader(r.spirv));
+  EXPECT_TRUE(api::reads_scene_buffer(r.spirv));
+  api::SidecarContents read = api::read_sidecar(std::as_bytes(std::span(r.sidecar)), r.spirv, true, "ball.spv.scene", "ball.spv");
+  EXPECT_EQ(read.error, "");
+  EXPECT_EQ(read.scene_buffer, r.scene_buffer);
+  // Another compile's sidecar, or a damaged one, is refused with a reason.
+  std::vector<char> damaged = r.sidecar;
+  damaged.back() ^= 1;
+  EXPECT_NE(api::read_sidecar(std::as_bytes(std::span(damaged)), r.spirv, true, "ball.spv.scene", "ball.spv").error, "");
+  EXPECT_NE(api::validate_spirv(std::vector<std::uint32_t>{1, 2, 3}), "");
+  EXPECT_FALSE(api::reads_scene_buffer(api::compile_source("sphere { }", "s.sdf").spirv));
+}
+
 }  // namespace
 }  // namespace sdfc

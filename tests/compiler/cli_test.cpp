@@ -116,7 +116,7 @@ TEST_F(Cli, FailedCompileLeavesAnExistingOutputUntouched) {
   EXPECT_EQ(test::read_file(path("out.spv")), "previous");
 }
 
-// Exit statuses (cli/exit_codes.h): 1 for the scene's errors, 2 for usage and I/O.
+// Exit statuses (shell/exit_codes.h): 1 for the scene's errors, 2 for usage and I/O.
 TEST_F(Cli, MissingInputAndUnwritableOutputAreErrors) {
   CliRun missing = sdfc(path("nope.sdf"));
   EXPECT_EQ(missing.exit_code, 2);

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sdfc/sdfc.h>
 
-#include "cli/quality_flags.h"
+#include "shell/quality_flags.h"
 #include "driver/compile.h"
 #include "ir/render_quality.h"
 #include "run_command.h"
@@ -70,7 +70,7 @@ TEST(KnobTable, RenderBlockAndEveryFlagParserAcceptTheSameValues) {
         if (!by_api.starts_with(fmt::format("'{}' expects a", k.name)))  // text that is no number: no such thing in a file
           EXPECT_NE(in_file.find(words), std::string::npos) << in_file << "\nvs " << by_api;
       }
-      // The flags every tool adds (cli/quality_flags.h) refuse it as a usage error.
+      // The flags every tool adds (shell/quality_flags.h) refuse it as a usage error.
       CLI::App app;
       cli::add_quality_flags(app, [](const std::string& knob, const std::string& v) { return api::check_quality_knob(knob, v); });
       std::vector<std::string> args = {value, std::string(k.flag)};  // CLI11 parses a reversed vector
