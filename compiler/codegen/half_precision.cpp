@@ -3,12 +3,32 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <string>
+#include <string_view>
 
 namespace sdfc::codegen {
 
 namespace {
 
 constexpr double kHalfMax = 65504;
+
+// length() in half precision squares the components, so it overflows to
+// infinity once they pass 256, and a shape's distance is then infinite (an
+// overestimate the march steps through) wherever p / size is that large:
+// 13 units from a 0.05-wide ellipsoid (the differential tester, seed 8319).
+// With the largest component factored out it overflows only where the length does.
+constexpr std::string_view kHalfLength = R"(// length() without overflow while the length fits half precision.
+float16_t half_length(float16_t v) { return abs(v); }
+float16_t half_length(f16vec2 v) {
+  float16_t s = max(abs(v.x), abs(v.y));
+  return s > 0.0hf ? s * length(v / s) : 0.0hf;
+}
+float16_t half_length(f16vec3 v) {
+  float16_t s = max(abs(v.x), max(abs(v.y), abs(v.z)));
+  return s > 0.0hf ? s * length(v / s) : 0.0hf;
+}
+
+)";
 
 bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -29,6 +49,7 @@ std::string_view half_type(std::string_view word) {
 HalfPrecisionText to_half_precision(std::string_view in) {
   HalfPrecisionText out;
   out.text.reserve(in.size() + in.size() / 4);
+  bool uses_length = false;
   std::size_t i = 0;
   while (i < in.size()) {
     char c = in[i];
@@ -51,6 +72,7 @@ HalfPrecisionText to_half_precision(std::string_view in) {
         continue;
       }
       std::string_view half = half_type(word);
+      if (word == "length") half = "half_length", uses_length = true;
       out.text += half.empty() ? word : half;
       i = end;
     } else if (digit(c) || (c == '.' && i + 1 < in.size() && digit(in[i + 1]))) {
@@ -76,6 +98,7 @@ HalfPrecisionText to_half_precision(std::string_view in) {
       ++i;
     }
   }
+  if (uses_length) out.text = std::string(kHalfLength) + out.text;
   return out;
 }
 
