@@ -142,9 +142,14 @@ TEST(QualityCodegen, AnalyticNormalsOverASceneTableFallBackWithAWarning) {
 TEST(HalfPrecision, RetypesTypesLiteralsAndLiveParametersOnly) {
   codegen::HalfPrecisionText t = codegen::to_half_precision(
       "float f(vec3 p0, mat3 m) { return length(p0.xy) * 1.5 + .5 + 2e-3 + pc.params[3] + float(1u); }  // float 2.0");
-  EXPECT_EQ(t.text,
-            "float16_t f(f16vec3 p0, f16mat3 m) { return length(p0.xy) * 1.5hf + .5hf + 2e-3hf + float16_t(pc.params[3]) + "
-            "float16_t(1u); }  // float 2.0");
+  // length() becomes half_length(), defined first: the largest component
+  // factored out, so it does not overflow where only the squares would (seed 8319).
+  EXPECT_TRUE(t.text.starts_with("// length() without overflow")) << t.text;
+  EXPECT_NE(t.text.find("float16_t half_length(f16vec3 v) {"), std::string::npos) << t.text;
+  EXPECT_TRUE(t.text.ends_with(
+      "float16_t f(f16vec3 p0, f16mat3 m) { return half_length(p0.xy) * 1.5hf + .5hf + 2e-3hf + float16_t(pc.params[3]) + "
+      "float16_t(1u); }  // float 2.0"))
+      << t.text;
   EXPECT_FALSE(t.out_of_range);
   EXPECT_EQ(codegen::to_half_precision("float d = 65504.0;").out_of_range, std::nullopt);
   EXPECT_EQ(codegen::to_half_precision("float d = 65520.0 + 1e30;").out_of_range, "65520.0");
