@@ -40,9 +40,10 @@ for c in chunks:
     for form, r in c.get("forms", {}).items():
         t = total["forms"].setdefault(form, {k: 0 for k in sums + maxima})
         for k in sums: t[k] += r[k]
-        for k in maxima: t[k] = max(t[k], r[k])
+        # null: not a number (a NaN distance was seen), the worst there is
+        for k in maxima: t[k] = max(t[k], float("inf") if r[k] is None else r[k])
     for pair, d in c.get("pairs", {}).items():
-        total["pairs"][pair] = max(total["pairs"].get(pair, 0), d)
+        total["pairs"][pair] = max(total["pairs"].get(pair, 0), float("inf") if d is None else d)
 print(f"{total['scenes']} scenes in {total['seconds'] / 60:.0f} min ({len(chunks)} chunks), {total['failed']} failed")
 print(f"{'form':<10} {'max|d-ref|':>11} {'beyond nbhd':>12} {'of tol.':>9} {'points off':>11} {'normals off':>16} {'materials off':>18} {'image off':>9}")
 for form, t in total["forms"].items():
