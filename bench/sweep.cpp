@@ -17,6 +17,7 @@
 #include "compute_pipeline.h"
 #include "exit_codes.h"
 #include "driver/compile.h"
+#include "driver/reflection.h"
 #include "driver/parameter_values.h"
 #include "image_output.h"
 #include "interface.h"
@@ -121,11 +122,7 @@ nlohmann::json row_json(const Row& r, std::size_t index) {
   nlohmann::json j;
   j["index"] = index;
   j["knobs"] = r.knobs.describe();
-  const ir::RenderSettings& s = r.settings;
-  for (const ir::KnobInfo& k : ir::kKnobs) {
-    if (k.kind == ir::KnobKind::Choice) j["settings"][std::string(k.name)] = ir::knob_value_text(r.settings, k.knob);
-    else j["settings"][std::string(k.name)] = ir::knob_value(r.settings, k.knob);
-  }
+  j["settings"] = quality_knobs_json(r.settings);
   if (!r.error.empty()) {
     j["error"] = r.error;
     return j;

@@ -1,5 +1,7 @@
 #include "viewer.h"
 
+#include "driver/reflection.h"
+
 #include <cmath>
 #include <fstream>
 #include <thread>
@@ -440,11 +442,9 @@ void Viewer::write_status(const std::filesystem::path& path) const {
   j["exhausted_primary"] = frame_.exhausted_primary;
   if (showing_ && showing_->scene.module) {
     const ir::RenderSettings& s = showing_->scene.module->settings;
-    j["quality"] = {{"preset", ir::name_of(s.quality)}, {"summary", ir::quality_summary(s)}};
-    for (const ir::KnobInfo& k : ir::kKnobs) {  // every knob as compiled
-      if (k.kind == ir::KnobKind::Choice) j["quality"][std::string(k.name)] = ir::knob_value_text(s, k.knob);
-      else j["quality"][std::string(k.name)] = ir::knob_value(s, k.knob);
-    }
+    j["quality"] = quality_knobs_json(s);  // every knob as compiled
+    j["quality"]["preset"] = ir::name_of(s.quality);
+    j["quality"]["summary"] = ir::quality_summary(s);
   }
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, choice] : parameter_choices_) params[name] = choice.value;

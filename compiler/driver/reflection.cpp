@@ -139,6 +139,14 @@ json view_modes() {
 
 // Every quality knob of the table, then the look.
 json render(const ir::RenderSettings& s) {
+  json out = quality_knobs_json(s);
+  out["background"] = vec3(s.background);
+  return out;
+}
+
+}  // namespace
+
+json quality_knobs_json(const ir::RenderSettings& s) {
   json out = json::object();
   for (const ir::KnobInfo& k : ir::kKnobs) {
     const double v = ir::knob_value(s, k.knob);
@@ -146,11 +154,8 @@ json render(const ir::RenderSettings& s) {
     else if (k.kind == ir::KnobKind::Count) out[std::string(k.name)] = static_cast<std::uint32_t>(v);
     else out[std::string(k.name)] = v;
   }
-  out["background"] = vec3(s.background);
   return out;
 }
-
-}  // namespace
 
 std::string reflection_json(const ir::Module& m, const CompileOptions& options, const ReflectionFiles& files) {
   json bindings = json::array({output_binding(options.kernel)});

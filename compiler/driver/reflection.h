@@ -5,6 +5,7 @@
 // camera and the scene's bounds. Derived from shaders/interface.h and the
 // compiled module, the sources the shader itself was made from.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -25,5 +26,9 @@ struct ReflectionFiles {
 
 // `module`: the IR the shader was made from (CompileOutput::module of a successful compile).
 std::string reflection_json(const ir::Module& module, const CompileOptions& options, const ReflectionFiles& files);
+
+// Every quality knob by name, as the reflection's "render" object has it: a
+// choice by its name, a count as an integer, a number as it is.
+nlohmann::json quality_knobs_json(const ir::RenderSettings& settings);
 
 }  // namespace sdfc

@@ -46,7 +46,7 @@ std::string too_large_message(std::string_view name, double value) {
 }
 
 std::string knob_value_problem(const KnobInfo& k, double v) {
-  if (!std::isfinite(v) || std::abs(v) > kMaxLength) return "is too large";  // parse_knob_value says more
+  if (!std::isfinite(v) || std::abs(v) > kMaxLength) return "is too large";
   if (k.kind == KnobKind::Count) {
     if (v != std::floor(v) || v < k.low || v > k.high)
       return fmt::format("must be a whole number from {} to {}", number_text(k.low), number_text(k.high));
@@ -103,8 +103,13 @@ std::optional<double> parse_knob_value(const KnobInfo& k, std::string_view text,
     error = fmt::format("'{}' expects a {}, got '{}'", k.name, knob_range_text(k), text);
     return std::nullopt;
   }
+  // Beyond a float's reach: the message every property gives (PropertyReader's).
+  if (!std::isfinite(value) || std::abs(value) > kMaxLength) {
+    error = too_large_message(k.name, value);
+    return std::nullopt;
+  }
   if (std::string problem = knob_value_problem(k, value); !problem.empty()) {
-    error = problem == "is too large" ? too_large_message(k.name, value) : fmt::format("'{}' {} (got {})", k.name, problem, text);
+    error = fmt::format("'{}' {} (got {})", k.name, problem, text);
     return std::nullopt;
   }
   return value;
