@@ -230,15 +230,63 @@ std::optional<BoundingSphere> bounded_part_extent(const ir::Module& m, std::span
   return BoundingSphere{centre, radius};
 }
 
+namespace {
+
+// bounding_spheres() with each hard union tree's sphere fitted to the whole
+// set of its non-union operands' spheres (centred on their box's centre),
+// not built pair by pair: the same however the tree is grouped, so every
+// node above it gets the same sphere at -O (a balanced tree) and -O0 (the
+// chain as written). Looser for two operands, so only the guards use it.
+std::vector<BoundingSphere> grouping_free_spheres(const ir::Module& m) {
+  std::vector<BoundingSphere> s;
+  s.reserve(m.nodes().size());
+  std::vector<std::vector<std::uint32_t>> leaves(m.nodes().size());
+  auto is_tree_union = [&](const ir::Node& n) { return n.op == ir::Op::Union && !n.has_parameters(); };
+  for (std::uint32_t i = 0; i < m.nodes().size(); ++i) {
+    const ir::Node& n = m.nodes()[i];
+    if (!is_tree_union(n)) {
+      s.push_back(node_bounding_sphere(m, n, s));
+      continue;
+    }
+    for (ir::NodeId child : n.operands) {
+      if (is_tree_union(m.node(child)))
+        leaves[i].insert(leaves[i].end(), leaves[child.index].begin(), leaves[child.index].end());
+      else
+        leaves[i].push_back(child.index);
+    }
+    ir::Vec3 low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
+    bool bounded = true;
+    for (std::uint32_t leaf : leaves[i]) {
+      const BoundingSphere& l = s[leaf];
+      bounded = bounded && l.bounded();
+      if (!bounded) break;
+      low = {std::min(low.x, l.center.x - l.radius), std::min(low.y, l.center.y - l.radius), std::min(low.z, l.center.z - l.radius)};
+      high = {std::max(high.x, l.center.x + l.radius), std::max(high.y, l.center.y + l.radius), std::max(high.z, l.center.z + l.radius)};
+    }
+    if (!bounded) {
+      s.push_back(kUnbounded);
+      continue;
+    }
+    const ir::Vec3 centre{(low.x + high.x) / 2, (low.y + high.y) / 2, (low.z + high.z) / 2};
+    double radius = 0;
+    for (std::uint32_t leaf : leaves[i]) radius = std::max(radius, length(minus(s[leaf].center, centre)) + s[leaf].radius);
+    s.push_back({centre, radius});
+  }
+  return s;
+}
+
+}  // namespace
+
 std::vector<double> bounding_radii(const ir::Module& module) {
   std::vector<double> r;
-  for (const BoundingSphere& s : bounding_spheres(module)) r.push_back(s.bounded() ? length(s.center) + s.radius : INFINITY);
-  // A union's radius is its farthest operand's: no larger than its sphere's
-  // reach, and the same however the union tree is grouped, so -O's balanced
-  // tree and -O0's chain give a twist or bend the same guard (and the same
-  // field beyond it: the differential tester, seeds 824 and 228).
+  // Spheres that do not depend on how a union tree is grouped, and a
+  // union's radius its farthest operand's: -O's balanced tree and -O0's
+  // chain give a twist or bend the same guard (and the same field beyond
+  // it: the differential tester, seeds 824, 228 and 5991, the last a
+  // rounded union under a polar repetition under a bend).
   // A blended union's is that plus how far the blend grows the surface, so a
   // blend with k = 0 (kept at -O0, a union at -O) gets the union's.
+  for (const BoundingSphere& s : grouping_free_spheres(module)) r.push_back(s.bounded() ? length(s.center) + s.radius : INFINITY);
   for (std::size_t i = 0; i < module.nodes().size(); ++i) {
     const ir::Node& n = module.nodes()[i];
     const double growth = union_growth(n);

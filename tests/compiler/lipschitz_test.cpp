@@ -9,6 +9,7 @@
 #include "analysis/field.h"
 #include "analysis/lipschitz.h"
 #include "driver/compile.h"
+#include "ir/node_fields.h"
 #include "passes/pipeline.h"
 #include "passes/step_scale.h"
 #include "scene_helpers.h"
@@ -91,6 +92,25 @@ CompileOutput compile(const std::string& source, bool optimize = true) {
   options.optimize = optimize;
   options.stop_after_glsl = true;
   return compile_source("t.sdf", source, options);
+}
+
+// A bend's guard comes from its child's reach; -O regroups the union below
+// a `round` into a balanced tree and -O0 keeps the chain, and the guard (so
+// the field beyond it) must not tell them apart (seed 5991).
+TEST(Bounds, GuardsDoNotDependOnHowAUnionIsGrouped) {
+  const std::string scene =
+      "group { bend 25; round 0.01\n sphere { radius 0.1; position 0.7 0 0 }\n box { size 0.2; position -0.3 0.5 0 }\n"
+      " cone { position 0 -0.6 0.2 }\n sphere { radius 0.05; position 0.1 0.1 0.9 }\n torus { position -0.5 -0.2 -0.4 } }";
+  std::vector<double> guards;
+  for (bool optimize : {true, false}) {
+    CompileOutput out = compile(scene, optimize);
+    ASSERT_TRUE(out.ok) << out.diagnostics;
+    for (const ir::Node& n : out.module->nodes())
+      if (n.op == ir::Op::Bend) guards.push_back(ir::guard(n).radius);
+  }
+  ASSERT_EQ(guards.size(), 2u);
+  EXPECT_GT(guards[0], 0);
+  EXPECT_DOUBLE_EQ(guards[0], guards[1]);
 }
 
 // The early-outs' premise, held against the compiler's own evaluator (which

@@ -4,7 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 
 #include <fmt/format.h>
@@ -15,8 +18,11 @@
 #include "driver/parameter_values.h"
 #include "evaluator.h"
 #include "image_agreement.h"
+#include "image_output.h"
 #include "interface.h"
+#include "ir/affine.h"
 #include "ir/camera_rays.h"
+#include "ir/node_fields.h"
 #include "renderer.h"
 #include "scene_generator.h"
 #include "tracer.h"
@@ -171,6 +177,92 @@ std::vector<bool> normals_defined(const ir::Module& m, const reference::TraceIma
   return out;
 }
 
+// Per pixel of an exhausted-view frame, whether its ray ran out of steps
+// (the shader paints exactly magenta there, over a hit at its closest approach).
+std::vector<bool> exhausted_pixels(const rt::Frame& frame) {
+  std::vector<bool> out(std::size_t{frame.width} * frame.height);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const float* g = &frame.pixels[i * 4];
+    out[i] = g[3] >= 0 && g[0] == 1.0f && g[1] == 0.0f && g[2] == 1.0f;
+  }
+  return out;
+}
+
+// rgb per pixel, enlarged kImageZoom times.
+rt::Rgba8Image zoomed(std::uint32_t width, std::uint32_t height, const std::function<ir::Vec3(std::size_t)>& rgb) {
+  rt::Rgba8Image out{width * kImageZoom, height * kImageZoom, {}};
+  out.pixels.resize(std::size_t{out.width} * out.height * 4);
+  for (std::uint32_t y = 0; y < out.height; ++y)
+    for (std::uint32_t x = 0; x < out.width; ++x) {
+      const ir::Vec3 c = rgb(std::size_t{y / kImageZoom} * width + x / kImageZoom);
+      std::uint8_t* o = &out.pixels[(std::size_t{y} * out.width + x) * 4];
+      o[0] = std::uint8_t(std::clamp(c.x, 0.0, 1.0) * 255 + 0.5), o[1] = std::uint8_t(std::clamp(c.y, 0.0, 1.0) * 255 + 0.5);
+      o[2] = std::uint8_t(std::clamp(c.z, 0.0, 1.0) * 255 + 0.5), o[3] = 255;
+    }
+  return out;
+}
+
+void write_picture(const std::filesystem::path& path, const rt::Rgba8Image& image) {
+  std::filesystem::create_directories(path.parent_path());
+  if (std::string problem = rt::write_png(path, image); !problem.empty())
+    throw std::runtime_error("cannot write " + path.string() + ": " + problem);
+}
+
+// The reference's normal view, as the shaders draw theirs (a miss is black).
+void write_reference_picture(const std::filesystem::path& path, const reference::TraceImage& image) {
+  write_picture(path, zoomed(image.width, image.height, [&](std::size_t i) {
+                  const ir::Vec3& n = image.normal[i];
+                  return image.depth[i] < 0 ? ir::Vec3{} : ir::Vec3{0.5 * n.x + 0.5, 0.5 * n.y + 0.5, 0.5 * n.z + 0.5};
+                }));
+}
+
+// A form's normal view, and the same with its pixels off the reference in
+// magenta and those left out (out of steps) in yellow.
+void write_pictures(const std::string& dir, const std::string& form, const rt::Frame& normals, const std::vector<bool>& off,
+                    const std::vector<bool>& skipped) {
+  auto normal_at = [&](std::size_t i) {
+    const float* g = &normals.pixels[i * 4];
+    return g[3] < 0 ? ir::Vec3{} : ir::Vec3{g[0], g[1], g[2]};
+  };
+  write_picture(std::filesystem::path(dir) / (form + ".png"), zoomed(normals.width, normals.height, normal_at));
+  write_picture(std::filesystem::path(dir) / (form + "-off.png"), zoomed(normals.width, normals.height, [&](std::size_t i) {
+                  return off[i] ? ir::Vec3{1, 0, 1} : skipped[i] ? ir::Vec3{1, 1, 0} : scaled(normal_at(i), 0.5);
+                }));
+}
+
+// What a form's picture must be: the reference tracing that form's tree,
+// converged, and where its normals are defined.
+struct Picture {
+  ir::Module module;
+  reference::TraceImage image;
+  std::vector<bool> normal_defined;
+};
+
+Picture picture_of(ir::Module bound, const RunOptions& options) {
+  Picture p{std::move(bound), {}, {}};
+  p.image = reference::trace(p.module, options.image_width, options.image_height, 0, reference::TraceOptions::converged());
+  p.normal_defined = normals_defined(p.module, p.image);
+  return p;
+}
+
+// The largest factor by which a form's passes divided a distance on its way
+// to the root: the product of the pure divisions (transforms that map p to
+// itself and only scale the distance down, which no scene's `scale` writes:
+// it scales p too) along each path.
+double largest_division(const ir::Module& m) {
+  std::vector<double> below(m.nodes().size(), 1);
+  for (std::size_t i = 0; i < m.nodes().size(); ++i) {
+    const ir::Node& n = m.nodes()[i];
+    double d = 1;
+    for (int k = 0; k < ir::operand_count(n.op); ++k) d = std::max(d, below[n.operands[k].index]);
+    if (n.op == ir::Op::Transform && ir::transform_linear(n) == identity3() && ir::transform_offset(n) == ir::Vec3{} &&
+        !n.has_parameters() && ir::transform_scale(n) > 0 && ir::transform_scale(n) < 1)
+      d /= ir::transform_scale(n);
+    below[i] = d;
+  }
+  return m.root.valid() ? below[m.root.index] : 1;
+}
+
 std::uint64_t hash_text(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
@@ -215,17 +307,25 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
   // The picture, though, is what the scene means with the passes every form
   // runs, local-step-scale included: a divided field reaches the hit
   // tolerance sooner, so rays that graze a divided object within L times the
-  // tolerance hit it in every form. The reference traces that field
-  // (world coordinates, -O0's tree), converged.
-  CompileOutput traced = compile(source, parameters, Backend::Specialized, false, false, codegen::Kernel::Render);
-  if (!traced.ok || !traced.module) {
-    out.compile_error = traced.diagnostics;
-    return out;
+  // tolerance hit it in every form. Each form is held to the reference
+  // tracing its own tree (world coordinates, converged): -O divides on its
+  // balanced union tree, -O0 on the chain as written, and where a ray grazes
+  // a plane at the horizon the two hit it at visibly different depths
+  // (seed 3396). The field checks below hold each division to its bound.
+  std::optional<Picture> pictures[2];  // by the forms' `optimize`
+  for (bool optimize : {false, true}) {
+    CompileOutput traced = compile(source, parameters, Backend::Specialized, optimize, false, codegen::Kernel::Render);
+    if (!traced.ok || !traced.module) {
+      out.compile_error = traced.diagnostics;
+      return out;
+    }
+    pictures[optimize] = picture_of(ir::bind_parameters(*traced.module, values), options);
   }
-  const ir::Module traced_bound = ir::bind_parameters(*traced.module, values);
-  const reference::TraceImage image =
-      reference::trace(traced_bound, options.image_width, options.image_height, 0, reference::TraceOptions::converged());
-  const std::vector<bool> normal_defined = normals_defined(traced_bound, image);
+  const reference::TraceImage& image = pictures[false]->image;
+  if (!options.image_dir.empty()) {
+    write_reference_picture(std::filesystem::path(options.image_dir) / "reference-O0.png", image);
+    write_reference_picture(std::filesystem::path(options.image_dir) / "reference-O.png", pictures[true]->image);
+  }
   const std::vector<ir::Vec3> points = sample_points(m, image, options.uniform_points, hash_text(source));
   std::vector<ReferenceAt> expected;
   expected.reserve(points.size());
@@ -286,12 +386,13 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
     const std::vector<rt::FieldSample>& got = fields.back();
     // The local-step-scale pass (every form runs it; -O on its balanced
     // union tree, -O0 on the chain as written) divides operands' distances
-    // by their Lipschitz bounds (each at most the whole scene's) instead of
-    // the march dividing every step: the same surfaces, a field nearer 0 by at most
-    // the factor by which this form's step scale exceeds the reference's.
-    // Min, max and the transforms keep that order, so the form's value lies
-    // between the reference's and the reference's over that factor.
-    const double divided_by = std::max(1.0, probe.module->settings.step_scale / m.settings.step_scale);
+    // by their Lipschitz bounds instead of the march dividing every step:
+    // the same surfaces, a field nearer 0 by at most the largest product of
+    // divisions on a path to the root. Min, max and the transforms keep that
+    // order, so the form's value lies between the reference's and the
+    // reference's over that factor. (Not the ratio of the step scales: a
+    // division under a bend gains the step less than it divides, seed 5846.)
+    const double divided_by = largest_division(*probe.module);
     // `precision fp16` evaluates the field in half precision (the interpreter
     // ignores it): the tolerance is in half-precision spacings, and normals
     // and materials, which a difference step of 1e-3 and the nearest
@@ -363,7 +464,20 @@ Outcome run_scene(const std::string& source, const std::vector<std::string>& par
       rt::Renderer renderer(context(), pipeline, render.scene_buffer);
       renderer.set_parameters(parameter_push_values(*render.module));
       const rt::Frame normals = renderer.render(options.image_width, options.image_height, iface::kViewNormal);
-      report.image_off_fraction = extremes::agree_with_reference(normals, image, *traced.module, normal_defined).fraction();
+      // A ray that runs out of steps is shaded at its closest approach, by
+      // design and with a warning (sdfr, the viewer's overlay); the
+      // converged reference goes on marching, so where a grazing ray threads
+      // an infinite repetition towards the horizon the two answer different
+      // questions (seeds 2899, 8682). Those pixels are left out and counted.
+      const std::vector<bool> exhausted =
+          exhausted_pixels(renderer.render(options.image_width, options.image_height, iface::kViewExhausted));
+      const Picture& expected_picture = *pictures[form.optimize];
+      const extremes::Agreement agreement = extremes::agree_with_reference(
+          normals, expected_picture.image, expected_picture.module, expected_picture.normal_defined, exhausted);
+      report.image_off_fraction = agreement.fraction();
+      report.image_exhausted_fraction =
+          double(std::count(exhausted.begin(), exhausted.end(), true)) / double(std::max<std::size_t>(1, exhausted.size()));
+      if (!options.image_dir.empty()) write_pictures(options.image_dir, form.name, normals, agreement.off_mask, exhausted);
       if (report.image_off_fraction > kImageOffFraction)
         out.failures.push_back(fmt::format("{}: {:.1f} % of the {}x{} image is more than one pixel off the reference (normal view)",
                                            form.name, 100 * report.image_off_fraction, options.image_width,

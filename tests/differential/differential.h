@@ -24,6 +24,7 @@
 // tolerances (tests/extremes/image_agreement.h).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
@@ -45,7 +46,12 @@ struct RunOptions {
   std::size_t uniform_points = 800;  // in a box around the camera's target
   std::uint32_t image_width = 40, image_height = 30;
   bool images = true;
+  // When set, each form's normal view, the reference's picture and the
+  // pixels off (magenta; left out as out of steps: yellow) are written
+  // there as PNGs, enlarged kImageZoom times (sdfc-difftest --images DIR).
+  std::string image_dir;
 };
+inline constexpr std::uint32_t kImageZoom = 8;
 
 // One form's agreement with the reference.
 struct FormReport {
@@ -57,6 +63,7 @@ struct FormReport {
   double max_field_error = 0;         // |d - d_ref| beyond the neighbourhood's spread
   double max_field_error_scaled = 0;  // the same over its tolerance: > 1 fails
   double image_off_fraction = 0;      // -1 when no image was compared
+  double image_exhausted_fraction = 0;  // pixels whose ray ran out of steps: not compared
 };
 
 struct Outcome {

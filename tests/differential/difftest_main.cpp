@@ -29,7 +29,7 @@ using namespace sdfc::differential;
 namespace {
 
 struct FormTotals {
-  double max_difference = 0, max_field_error = 0, max_scaled = 0, max_image_off = 0;
+  double max_difference = 0, max_field_error = 0, max_scaled = 0, max_image_off = 0, max_image_exhausted = 0;
   std::size_t points = 0, field_failures = 0, normal_failures = 0, normals = 0, material_failures = 0, materials = 0;
   std::size_t scenes_failed = 0;
 };
@@ -55,7 +55,7 @@ std::string header(const std::string& how, const std::vector<std::string>& param
 
 int main(int argc, char** argv) {
   CLI::App app{"sdfc-difftest: generated scenes in every form against the CPU reference"};
-  std::string seeds = "0-99", file, out_dir = "differential-failures", json_path, csv_path;
+  std::string seeds = "0-99", file, out_dir = "differential-failures", json_path, csv_path, image_dir;
   std::int64_t seed = -1;
   std::vector<std::string> params;
   bool reduce = false;
@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
   app.add_option("--invalid-share", invalid_share, "share of deliberately invalid scenes (checked for a diagnostic, never an internal error)");
   app.add_option("--json", json_path, "write the agreement table as JSON");
   app.add_option("--csv", csv_path, "write the agreement table as CSV");
+  app.add_option("--images", image_dir,
+                 "write each scene's pictures there: every form's normal view, the reference's, and the pixels off (magenta; out of steps, not compared: yellow)");
   CLI11_PARSE(app, argc, argv);
 
   struct Job {
@@ -123,7 +125,8 @@ int main(int argc, char** argv) {
       }
       continue;
     }
-    Outcome outcome = run_scene(job.source, job.params);
+    Outcome outcome =
+        run_scene(job.source, job.params, {.image_dir = image_dir.empty() ? "" : (fs::path(image_dir) / job.name).string()});
     ++ran;
     for (const FormReport& r : outcome.forms) {
       FormTotals& t = forms[r.form];
@@ -131,6 +134,7 @@ int main(int argc, char** argv) {
       t.max_field_error = std::max(t.max_field_error, r.max_field_error);
       t.max_scaled = std::max(t.max_scaled, r.max_field_error_scaled);
       t.max_image_off = std::max(t.max_image_off, r.image_off_fraction);
+      t.max_image_exhausted = std::max(t.max_image_exhausted, r.image_exhausted_fraction);
       t.points += r.points, t.field_failures += r.field_failures, t.normal_failures += r.normal_failures;
       t.normals += r.normals_checked, t.material_failures += r.material_failures, t.materials += r.materials_checked;
       t.scenes_failed += r.field_failures + r.normal_failures + r.material_failures > 0 || r.image_off_fraction > kImageOffFraction;
@@ -170,28 +174,29 @@ int main(int argc, char** argv) {
 
   std::printf("\n%zu scenes in %.0f s (%.1f a minute), %zu failed; %zu invalid scenes, %zu refused with a diagnostic\n",
               ran + invalid, seconds, (ran + invalid) / (seconds / 60), failed, invalid, invalid_ok);
-  std::printf("%-10s %12s %12s %10s %10s %14s %14s %10s\n", "form", "max|d-ref|", "beyond nbhd", "of tol.", "points off",
-              "normals off", "materials off", "image off");
+  std::printf("%-10s %12s %12s %10s %10s %14s %14s %10s %10s\n", "form", "max|d-ref|", "beyond nbhd", "of tol.", "points off",
+              "normals off", "materials off", "image off", "no steps");
   nlohmann::json table = {{"scenes", ran}, {"failed", failed}, {"seconds", seconds}, {"invalid", invalid},
                           {"invalid_refused", invalid_ok}};
   std::ofstream csv;
   if (!csv_path.empty()) {
     csv.open(csv_path);
     csv << "form,max_difference,max_field_error,max_of_tolerance,points,field_failures,normals_checked,normal_failures,materials_checked,"
-           "material_failures,max_image_off_fraction,scenes_failed\n";
+           "material_failures,max_image_off_fraction,max_image_exhausted_fraction,scenes_failed\n";
   }
   for (const auto& [form, t] : forms) {
-    std::printf("%-10s %12.3g %12.3g %10.3g %10zu %7zu/%-6zu %7zu/%-6zu %9.2f%%\n", form.c_str(), t.max_difference,
-                t.max_field_error, t.max_scaled,
-                t.field_failures, t.normal_failures, t.normals, t.material_failures, t.materials, 100 * t.max_image_off);
+    std::printf("%-10s %12.3g %12.3g %10.3g %10zu %7zu/%-6zu %7zu/%-6zu %9.2f%% %9.2f%%\n", form.c_str(), t.max_difference,
+                t.max_field_error, t.max_scaled, t.field_failures, t.normal_failures, t.normals, t.material_failures, t.materials,
+                100 * t.max_image_off, 100 * t.max_image_exhausted);
     table["forms"][form] = {{"max_difference", t.max_difference}, {"max_field_error", t.max_field_error}, {"max_of_tolerance", t.max_scaled}, {"points", t.points},
                             {"field_failures", t.field_failures}, {"normals_checked", t.normals},
                             {"normal_failures", t.normal_failures}, {"materials_checked", t.materials},
                             {"material_failures", t.material_failures}, {"max_image_off_fraction", t.max_image_off},
-                            {"scenes_failed", t.scenes_failed}};
+                            {"max_image_exhausted_fraction", t.max_image_exhausted}, {"scenes_failed", t.scenes_failed}};
     if (csv.is_open())
-      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", form, t.max_difference, t.max_field_error, t.max_scaled, t.points, t.field_failures,
-                         t.normals, t.normal_failures, t.materials, t.material_failures, t.max_image_off, t.scenes_failed);
+      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", form, t.max_difference, t.max_field_error, t.max_scaled, t.points,
+                         t.field_failures, t.normals, t.normal_failures, t.materials, t.material_failures, t.max_image_off,
+                         t.max_image_exhausted, t.scenes_failed);
   }
   for (const auto& [pair, diff] : pairs) {
     std::printf("%-22s max |d_a - d_b| %.3g\n", pair.c_str(), diff);

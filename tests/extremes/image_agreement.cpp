@@ -25,13 +25,16 @@ bool near_agreement(std::uint32_t width, std::uint32_t height, std::uint32_t x, 
 }  // namespace
 
 Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage& cpu, const ir::Module& module,
-                               const std::vector<bool>& normal_defined) {
+                               const std::vector<bool>& normal_defined, const std::vector<bool>& skipped) {
   const double angle = reference::pixel_angle(module, cpu.height);
   const double reach = reference::camera_reach(module, module.camera.position);
   Agreement a;
-  a.pixels = std::size_t{gpu.width} * gpu.height;
+  a.off_mask.assign(std::size_t{gpu.width} * gpu.height, false);
   for (std::uint32_t y = 0; y < gpu.height; ++y)
     for (std::uint32_t x = 0; x < gpu.width; ++x) {
+      const std::size_t i = std::size_t{y} * gpu.width + x;
+      if (!skipped.empty() && skipped[i]) continue;
+      ++a.pixels;
       const float* g = &gpu.pixels[(std::size_t{y} * gpu.width + x) * 4];
       const bool hit = g[3] >= 0;
       const double n[3] = {2.0 * g[0] - 1, 2.0 * g[1] - 1, 2.0 * g[2] - 1};
@@ -45,6 +48,7 @@ Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage
         return n[0] * r.x + n[1] * r.y + n[2] * r.z >= kNormalCosine;
       });
       a.off += !ok;
+      a.off_mask[i] = !ok;
     }
   return a;
 }
@@ -52,6 +56,7 @@ Agreement agree_with_reference(const rt::Frame& gpu, const reference::TraceImage
 Agreement agree_in_colour(const rt::Frame& a, const rt::Frame& b) {
   Agreement out;
   out.pixels = std::size_t{a.width} * a.height;
+  out.off_mask.assign(out.pixels, false);
   for (std::uint32_t y = 0; y < a.height; ++y)
     for (std::uint32_t x = 0; x < a.width; ++x) {
       const float* p = &a.pixels[(std::size_t{y} * a.width + x) * 4];
@@ -63,6 +68,7 @@ Agreement agree_in_colour(const rt::Frame& a, const rt::Frame& b) {
         return true;
       });
       out.off += !ok;
+      out.off_mask[std::size_t{y} * a.width + x] = !ok;
     }
   return out;
 }
