@@ -358,6 +358,20 @@ vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance) {
   return radiance * (m.diffuse * n_dot_l + vec3(spec));
 }
 
+// Where a shadow ray starts along the normal: twice the surface delta, clear
+// of the hit tolerance it would otherwise meet at once. In half precision the
+// delta is 16 hit tolerances (64 spacings against 4), and twice it lifted a
+// floor point 14 units from the camera 1.75 above the floor, over the unit
+// box beside it, whose shadow drew as a dash: there the ray starts twice the
+// hit tolerance out (at the primary ray's hit distance, g_hit_t).
+float shadow_offset(vec3 p, float h) {
+#ifdef SDFC_HALF_DISTANCE
+  return 2.0 * hit_tolerance(reach_of(p), g_hit_t);
+#else
+  return 2.0 * h;
+#endif
+}
+
 // 0 when a surface lies between `ro` and distance `max_t` along `rd`, else 1.
 // Hit as the primary ray's tolerance at its hit (g_hit_t), so a shadow ray
 // resolves what the picture shows.
@@ -405,7 +419,7 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   Material mat = scene_material(p);
   vec3 color = vec3(0.12, 0.12, 0.15) * mat.diffuse;
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * h);
+  vec3 shadow_origin = p + n * shadow_offset(p, h);
   {  // light 0: directional
     vec3 l = vec3(0.39405522, 0.78811044, -0.47286624);
     float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;

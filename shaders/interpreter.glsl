@@ -348,6 +348,7 @@ vec3 scene_normal(vec3 p, float h) {
 // Phong with ambient (occluded when the header asks) and hard or soft
 // shadows, as glsl_codegen.cpp's shade(), over the lights in the buffer.
 vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance);
+float shadow_offset(vec3 p, float h);
 float hard_shadow(vec3 ro, vec3 rd, float max_t);
 float soft_shadow(vec3 ro, vec3 rd, float max_t);
 float ambient_occlusion(vec3 p, vec3 n);
@@ -362,7 +363,7 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   vec3 color = occlusion * scene.header.ambient.xyz * mat.diffuse;
   if (light_count == 0u) return color;
   vec3 v = -rd;
-  vec3 shadow_origin = p + n * (2.0 * h);
+  vec3 shadow_origin = p + n * shadow_offset(p, h);
   for (uint i = 0u; i < light_count; ++i) {
     uint at = scene.header.sections.y + i * kLightWords;
     uvec4 info = scene.words[at];

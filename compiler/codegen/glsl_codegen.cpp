@@ -133,7 +133,7 @@ std::string shade_function(const ir::Module& m, const SdfFunctions& sdf) {
   }
   if (!m.lights.empty()) out += "  vec3 v = -rd;\n";
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
-  if (any_shadows) out += "  vec3 shadow_origin = p + n * (2.0 * h);\n";
+  if (any_shadows) out += "  vec3 shadow_origin = p + n * shadow_offset(p, h);\n";
   const char* shadow = shadow_function(m.settings.shadows);
   for (std::size_t i = 0; i < m.lights.size(); ++i) {
     const ir::Light& l = m.lights[i];
@@ -218,7 +218,7 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
   if (!m.lights.empty()) out += snippet("lighting/phong.glsl");
   bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
   if (any_shadows)
-    out += snippet(fmt::format("lighting/{}.glsl", shadow_function(m.settings.shadows)));
+    out += snippet("lighting/shadow_offset.glsl") + snippet(fmt::format("lighting/{}.glsl", shadow_function(m.settings.shadows)));
   if (m.settings.ao_samples > 0) out += snippet("lighting/ambient_occlusion.glsl");
   out += normals;
   out += shade_function(m, sdf) + "\n";

@@ -44,12 +44,9 @@ std::string_view half_type(std::string_view word) {
   return {};
 }
 
-}  // namespace
-
-HalfPrecisionText to_half_precision(std::string_view in) {
-  HalfPrecisionText out;
-  out.text.reserve(in.size() + in.size() / 4);
-  bool uses_length = false;
+// One line of the emitter's text retyped (comments are line comments, so a
+// line is retyped on its own).
+void retype(std::string_view in, HalfPrecisionText& out, bool& uses_length) {
   std::size_t i = 0;
   while (i < in.size()) {
     char c = in[i];
@@ -97,6 +94,47 @@ HalfPrecisionText to_half_precision(std::string_view in) {
       out.text += c;
       ++i;
     }
+  }
+}
+
+// A primitive's half-precision formula squares and multiplies its
+// coordinates over its size, so far from a small shape an intermediate
+// overflows 65504 and the distance comes out infinite or NaN: a pyramid
+// 0.31 wide a few units away, under a smooth blend that then made a NaN
+// (the differential tester, seed 4729). Where the half result is not
+// finite, the 32-bit formula (beside it for the material and the gradient;
+// the line's 32-bit literals pick that overload, the half coordinates
+// widen) gives the distance, within half precision's range: far from the
+// shape, so rare, and a step or two per ray.
+// The emitter writes each primitive as `float dN = sd_NAME(...);`.
+std::string full_precision_fallback(std::string_view line) {
+  const std::size_t start = line.find_first_not_of(' ');
+  constexpr std::string_view kFloat = "float d";
+  if (start == std::string_view::npos || line.substr(start, kFloat.size()) != kFloat) return {};
+  const std::size_t name_end = line.find(" = sd_", start);
+  const std::size_t end = line.find(");", name_end);
+  if (name_end == std::string_view::npos || end == std::string_view::npos) return {};
+  const std::string_view name = line.substr(start + 6, name_end - start - 6);
+  const std::string_view call = line.substr(name_end + 3, end + 1 - name_end - 3);
+  std::string out(start, ' ');
+  out += "if (!(abs(" + std::string(name) + ") <= 65504.0hf)) " + std::string(name) + " = float16_t(clamp(" +
+         std::string(call) + ", -65504.0, 65504.0));\n";
+  return out;
+}
+
+}  // namespace
+
+HalfPrecisionText to_half_precision(std::string_view in) {
+  HalfPrecisionText out;
+  out.text.reserve(in.size() + in.size() / 4);
+  bool uses_length = false;
+  for (std::size_t at = 0; at < in.size();) {
+    std::size_t end = in.find('\n', at);
+    end = end == std::string_view::npos ? in.size() : end + 1;
+    const std::string_view line = in.substr(at, end - at);
+    retype(line, out, uses_length);
+    out.text += full_precision_fallback(line);
+    at = end;
   }
   if (uses_length) out.text = std::string(kHalfLength) + out.text;
   return out;

@@ -157,6 +157,18 @@ TEST(HalfPrecision, RetypesTypesLiteralsAndLiveParametersOnly) {
   EXPECT_EQ(codegen::to_half_precision("floaty vec3x myvec3").text, "floaty vec3x myvec3");
 }
 
+// A primitive's half formula overflows far from a small shape (seed 4729):
+// where its result is not finite, the 32-bit overload (the line's own
+// literals, unsuffixed) gives it, clamped into half precision's range.
+TEST(HalfPrecision, APrimitiveFallsBackTo32BitsWhereItsHalfResultIsNotFinite) {
+  codegen::HalfPrecisionText t = codegen::to_half_precision(
+      "  float d4 = sd_pyramid(p3, 0.31, pc.params[2]);  // line 49\n  float d5 = d4 * 0.25;\n");
+  EXPECT_EQ(t.text,
+            "  float16_t d4 = sd_pyramid(p3, 0.31hf, float16_t(pc.params[2]));  // line 49\n"
+            "  if (!(abs(d4) <= 65504.0hf)) d4 = float16_t(clamp(sd_pyramid(p3, 0.31, pc.params[2]), -65504.0, 65504.0));\n"
+            "  float16_t d5 = d4 * 0.25hf;\n");
+}
+
 // precision fp16: the distance and its snippets in half precision, the
 // 32-bit interface the march calls, everything else (material) in 32 bits.
 TEST(QualityCodegen, HalfPrecisionDistanceBesideA32BitInterface) {

@@ -7,6 +7,7 @@
 // knobs' promises that are counts, not times: over-relaxation takes fewer
 // march steps, the 4-tap normals fewer evaluations.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <string>
@@ -167,6 +168,37 @@ TEST(QualityKnobPrecision, HalfPrecisionDeclaresFloat16AndRendersFinitePixels) {
     const rt::Frame frame = test::render(half, view, kWidth, kHeight);
     EXPECT_EQ(rt::count_non_finite(frame), 0u);
   }
+}
+
+// A shadow ray leaves the surface clear of the hit tolerance. In half
+// precision the normal's step is 16 hit tolerances, and starting twice that
+// out lifted a floor point 14 units from the camera over the unit box beside
+// it: the box's shadow drew as a dash. Tolerance: the pixels the shadow
+// darkens (by more than 0.05 in some channel against the same scene without
+// shadows) in half precision are at least 80 % as many as in 32 bits.
+TEST(QualityKnobPrecision, HalfPrecisionShadowsFallWhereFullPrecisionOnesDo) {
+  if (!test::context().supports_float16()) GTEST_SKIP() << "this device has no shaderFloat16";
+  auto scene = [](const char* shadows) {
+    return fmt::format("camera {{ position 0 2 -14; target 0 0 0; fov 20 }}\npoint_light {{ position 3 6 -4; shadows {} }}\n"
+                       "plane {{ normal 0 1 0; position 0 -1 0 }}\nbox {{ size 1; position 1 0 0 }}\n",
+                       shadows);
+  };
+  auto shadowed_pixels = [&](const char* precision) {
+    CompileOptions options;
+    EXPECT_EQ(set_quality_knob(options.quality, "precision", precision), "");
+    CompileOutput lit = compile_source("scene.sdf", scene("on"), options);
+    CompileOutput unshadowed = compile_source("scene.sdf", scene("off"), options);
+    EXPECT_TRUE(lit.ok && unshadowed.ok) << lit.diagnostics << unshadowed.diagnostics;
+    const rt::Frame a = test::render(lit, iface::kViewShaded, 160, 100);
+    const rt::Frame b = test::render(unshadowed, iface::kViewShaded, 160, 100);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+      count += b.pixels[i] - a.pixels[i] > 0.05f || b.pixels[i + 1] - a.pixels[i + 1] > 0.05f || b.pixels[i + 2] - a.pixels[i + 2] > 0.05f;
+    return count;
+  };
+  const std::size_t full = shadowed_pixels("fp32"), half = shadowed_pixels("fp16");
+  EXPECT_GT(full, 100u);
+  EXPECT_GE(double(half), 0.8 * double(full)) << half << " shadowed pixels in fp16, " << full << " in fp32";
 }
 
 TEST(QualityKnobCounts, PixelRelativeEpsilonStopsSoonerThanATinyAbsoluteOne) {
