@@ -261,12 +261,36 @@ vec3 normal_central(vec3 p, float h) {
 
 vec3 scene_normal(vec3 p, float h) { return normal_central(p, h); }
 
+// The colour at a hit p of a ray along rd, for both back ends: ambient
+// (occluded where the scene has ambient occlusion), then Phong for every
+// light, shadowed where it casts shadows. h: the normal step and shadow
+// offset at p (tolerances.glsl); side: -1 for a ray that started inside a
+// solid, whose normal then faces the viewer. Such a ray casts no shadow rays
+// and takes no occlusion estimate: inside matter every shadow ray would be
+// blocked and the field is negative all around, and the inside faces would
+// show as one flat ambient colour.
+// The scene provides, before or after this: scene_normal(), scene_material(),
+// scene_ambient(), scene_light_count() and scene_light(i) with SDFC_LIGHTS,
+// scene_shadow() with SDFC_SHADOWS, and with SDFC_AMBIENT_OCCLUSION
+// occlusion_normal() (the direction occlusion samples along, given the
+// shading normal n when there are lights). The specialized shader keeps only
+// the sections its scene has, the interpreter every one (codegen::SceneFeatures).
+vec3 scene_ambient();
+uint scene_light_count();
+
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
-  if (pc.view_mode == kViewNormal) return 0.5 * side * scene_normal(p, h) + 0.5;
+  uint lights = scene_light_count();
+  vec3 n = vec3(0.0, 1.0, 0.0);
+  if (lights > 0u || pc.view_mode == kViewNormal) n = side * scene_normal(p, h);
+  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
-  vec3 color = vec3(0.1, 0.1, 0.1) * mat.diffuse;
+  vec3 color = scene_ambient() * mat.diffuse;
   return color;
 }
+
+vec3 scene_ambient() { return vec3(0.1, 0.1, 0.1); }
+const uint kLightCount = 0u;
+uint scene_light_count() { return kLightCount; }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
 // (kCamera*, kEpsilon, kEpsilonPixels, kMaxSteps, kMaxDistance, kNormalDelta,

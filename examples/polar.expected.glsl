@@ -413,26 +413,70 @@ vec3 normal_central(vec3 p, float h) {
 
 vec3 scene_normal(vec3 p, float h) { return normal_central(p, h); }
 
+// A light as shade() reads it, from the specialized shader's constants or
+// the interpreter's buffer. `vector`: towards the light for a directional one,
+// the position for a point light; `radiance`: colour times intensity.
+struct SceneLight {
+  bool directional;
+  bool shadows;
+  vec3 vector;
+  vec3 radiance;
+};
+
+// The colour at a hit p of a ray along rd, for both back ends: ambient
+// (occluded where the scene has ambient occlusion), then Phong for every
+// light, shadowed where it casts shadows. h: the normal step and shadow
+// offset at p (tolerances.glsl); side: -1 for a ray that started inside a
+// solid, whose normal then faces the viewer. Such a ray casts no shadow rays
+// and takes no occlusion estimate: inside matter every shadow ray would be
+// blocked and the field is negative all around, and the inside faces would
+// show as one flat ambient colour.
+// The scene provides, before or after this: scene_normal(), scene_material(),
+// scene_ambient(), scene_light_count() and scene_light(i) with SDFC_LIGHTS,
+// scene_shadow() with SDFC_SHADOWS, and with SDFC_AMBIENT_OCCLUSION
+// occlusion_normal() (the direction occlusion samples along, given the
+// shading normal n when there are lights). The specialized shader keeps only
+// the sections its scene has, the interpreter every one (codegen::SceneFeatures).
+vec3 scene_ambient();
+uint scene_light_count();
+SceneLight scene_light(uint i);
+float scene_shadow(vec3 ro, vec3 rd, float max_t);
+
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
-  vec3 n = side * scene_normal(p, h);
+  uint lights = scene_light_count();
+  vec3 n = vec3(0.0, 1.0, 0.0);
+  if (lights > 0u || pc.view_mode == kViewNormal) n = side * scene_normal(p, h);
   if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
-  vec3 color = vec3(0.12, 0.12, 0.15) * mat.diffuse;
+  vec3 color = scene_ambient() * mat.diffuse;
   vec3 v = -rd;
   vec3 shadow_origin = p + n * shadow_offset(p, h);
-  {  // light 0: directional
-    vec3 l = vec3(0.39405522, 0.78811044, -0.47286624);
-    float lit = side > 0.0 ? hard_shadow(shadow_origin, l, kMaxDistance) : 1.0;
-    color += lit * phong(n, v, l, mat, vec3(1.0, 0.95, 0.85));
-  }
-  {  // light 1: point
-    vec3 to_light = vec3(-3.0, 0.5, 4.5) - p;
-    float dist = length(to_light);
-    vec3 l = to_light / max(dist, 1e-20);
-    color += phong(n, v, l, mat, vec3(0.25, 0.3, 0.5));
+  // Unrolled where the count is a constant (the specialized shader: each
+  // light with its constants folded in); a loop over the buffer otherwise.
+  [[unroll]] for (uint i = 0u; i < lights; ++i) {
+    SceneLight light = scene_light(i);
+    vec3 l = light.vector;
+    float max_t = kMaxDistance;
+    if (!light.directional) {
+      vec3 to_light = light.vector - p;
+      max_t = length(to_light);
+      l = to_light / max(max_t, 1e-20);
+    }
+    float lit = 1.0;
+    if (light.shadows && side > 0.0) lit = scene_shadow(shadow_origin, l, max_t);
+    color += lit * phong(n, v, l, mat, light.radiance);
   }
   return color;
 }
+
+vec3 scene_ambient() { return vec3(0.12, 0.12, 0.15); }
+const uint kLightCount = 2u;
+uint scene_light_count() { return kLightCount; }
+const SceneLight kLights[2] = SceneLight[](
+    SceneLight(true, true, vec3(0.39405522, 0.78811044, -0.47286624), vec3(1.0, 0.95, 0.85)),
+    SceneLight(false, false, vec3(-3.0, 0.5, 4.5), vec3(0.25, 0.3, 0.5)));
+SceneLight scene_light(uint i) { return kLights[i]; }
+float scene_shadow(vec3 ro, vec3 rd, float max_t) { return hard_shadow(ro, rd, max_t); }
 
 // Sphere tracing and the kernel entry point. Expects the generated constants
 // (kCamera*, kEpsilon, kEpsilonPixels, kMaxSteps, kMaxDistance, kNormalDelta,

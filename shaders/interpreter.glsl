@@ -345,45 +345,21 @@ vec3 scene_normal(vec3 p, float h) {
   return normal_central(p, h);
 }
 
-// Phong with ambient (occluded when the header asks) and hard or soft
-// shadows, as glsl_codegen.cpp's shade(), over the lights in the buffer.
-vec3 phong(vec3 n, vec3 v, vec3 l, Material m, vec3 radiance);
-float shadow_offset(vec3 p, float h);
+// What lighting/shade.glsl reads (the specialized shader has them as
+// constants): the lights in the buffer, hard or soft shadows as the header
+// says, occlusion when it asks for samples. Every section of shade() is kept
+// (codegen::SceneFeatures).
 float hard_shadow(vec3 ro, vec3 rd, float max_t);
 float soft_shadow(vec3 ro, vec3 rd, float max_t);
-float ambient_occlusion(vec3 p, vec3 n);
 
-vec3 shade(vec3 p, vec3 rd, float h, float side) {
-  uint light_count = scene.header.counts.z;
-  vec3 n = vec3(0.0, 1.0, 0.0);
-  if (light_count > 0u || pc.view_mode == kViewNormal || kAoSamples > 0u) n = side * scene_normal(p, h);
-  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
-  Material mat = scene_material(p);
-  float occlusion = kAoSamples > 0u && side > 0.0 ? ambient_occlusion(p, n) : 1.0;
-  vec3 color = occlusion * scene.header.ambient.xyz * mat.diffuse;
-  if (light_count == 0u) return color;
-  vec3 v = -rd;
-  vec3 shadow_origin = p + n * shadow_offset(p, h);
-  for (uint i = 0u; i < light_count; ++i) {
-    uint at = scene.header.sections.y + i * kLightWords;
-    uvec4 info = scene.words[at];
-    vec3 vector = scene_vec4(at + 1u).xyz;
-    vec3 radiance = scene_vec4(at + 2u).xyz;
-    vec3 l;
-    float max_t;
-    if (info.x == kLightDirectional) {
-      l = vector;
-      max_t = kMaxDistance;
-    } else {
-      vec3 to_light = vector - p;
-      max_t = length(to_light);
-      l = to_light / max(max_t, 1e-20);
-    }
-    // A ray that started inside a solid casts no shadow rays (glsl_codegen.cpp says why).
-    float lit = 1.0;
-    if (info.y != 0u && side > 0.0)
-      lit = scene.header.options.z == 1u ? soft_shadow(shadow_origin, l, max_t) : hard_shadow(shadow_origin, l, max_t);
-    color += lit * phong(n, v, l, mat, radiance);
-  }
-  return color;
+vec3 scene_ambient() { return scene.header.ambient.xyz; }
+uint scene_light_count() { return scene.header.counts.z; }
+SceneLight scene_light(uint i) {
+  uint at = scene.header.sections.y + i * kLightWords;
+  uvec4 info = scene.words[at];
+  return SceneLight(info.x == kLightDirectional, info.y != 0u, scene_vec4(at + 1u).xyz, scene_vec4(at + 2u).xyz);
 }
+float scene_shadow(vec3 ro, vec3 rd, float max_t) {
+  return scene.header.options.z == 1u ? soft_shadow(ro, rd, max_t) : hard_shadow(ro, rd, max_t);
+}
+vec3 occlusion_normal(vec3 p, float h, vec3 n) { return scene_light_count() > 0u ? n : scene_normal(p, h); }

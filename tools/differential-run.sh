@@ -7,6 +7,7 @@
 # OUT/failures/ with the command that reproduces each.
 #   tools/differential-run.sh                 # seeds 0-10000 into differential-run/
 #   tools/differential-run.sh 0-2000 out/     # a shorter one
+#   tools/differential-run.sh table out/      # only the table, over the chunks already in out/
 # DIFFTEST=path runs that sdfc-difftest binary instead of building one (a
 # snapshot, so that rebuilding the tree during a long run changes nothing).
 set -euo pipefail
@@ -18,8 +19,9 @@ first=${range%-*}
 last=${range#*-}
 chunk=500
 difftest=${DIFFTEST:-$build/tests/differential/sdfc-difftest}
-[[ -n "${DIFFTEST:-}" ]] || cmake --build "$build" --target sdfc-difftest >/dev/null
+[[ -n "${DIFFTEST:-}" || "$range" == table ]] || cmake --build "$build" --target sdfc-difftest >/dev/null
 mkdir -p "$out"
+[[ "$range" == table ]] && first=0 last=0
 for ((a = first; a < last; a += chunk)); do
   b=$((a + chunk < last ? a + chunk : last))
   [[ -s "$out/chunk-$a-$b.json" ]] && continue

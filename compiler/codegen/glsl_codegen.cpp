@@ -109,48 +109,32 @@ std::string occlusion_direction(const ir::Module& m, const SdfFunctions& sdf, co
   return "normal_analytic(p, h)";
 }
 
-std::string shade_function(const ir::Module& m, const SdfFunctions& sdf) {
-  // h: the normal step and shadow offset at p (tolerances.glsl); side: -1 for
-  // a ray that started inside a solid, whose normal then faces the viewer.
-  // Such a ray casts no shadow rays: inside matter every one would be
-  // blocked, and the inside faces would show as one flat ambient colour.
-  std::string out = "vec3 shade(vec3 p, vec3 rd, float h, float side) {\n";
-  if (m.lights.empty()) {
-    // Unlit: the normal only for the normal view.
-    out += "  if (pc.view_mode == kViewNormal) return 0.5 * side * scene_normal(p, h) + 0.5;\n";
-  } else {
-    out += "  vec3 n = side * scene_normal(p, h);\n";
-    out += "  if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;\n";
-  }
-  out += "  Material mat = scene_material(p);\n";
-  if (m.settings.ao_samples > 0) {
-    // Inside a solid the field is negative all around: no occlusion estimate.
-    out += fmt::format("  float occlusion = side > 0.0 ? ambient_occlusion(p, {}) : 1.0;\n",
-                       occlusion_direction(m, sdf, m.lights.empty() ? "scene_normal(p, h)" : "n"));
-    out += fmt::format("  vec3 color = occlusion * {} * mat.diffuse;\n", vec3_literal(m.ambient));
-  } else {
-    out += fmt::format("  vec3 color = {} * mat.diffuse;\n", vec3_literal(m.ambient));
-  }
-  if (!m.lights.empty()) out += "  vec3 v = -rd;\n";
-  bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
-  if (any_shadows) out += "  vec3 shadow_origin = p + n * shadow_offset(p, h);\n";
-  const char* shadow = shadow_function(m.settings.shadows);
-  for (std::size_t i = 0; i < m.lights.size(); ++i) {
-    const ir::Light& l = m.lights[i];
-    ir::Vec3 radiance{l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity};
-    out += fmt::format("  {{  // light {}: {}\n", i, l.kind == ir::LightKind::Directional ? "directional" : "point");
-    if (l.kind == ir::LightKind::Directional) {
-      out += fmt::format("    vec3 l = {};\n", vec3_literal(-l.direction.x, -l.direction.y, -l.direction.z));
-      if (l.shadows) out += fmt::format("    float lit = side > 0.0 ? {}(shadow_origin, l, kMaxDistance) : 1.0;\n", shadow);
-    } else {
-      out += fmt::format("    vec3 to_light = {} - p;\n    float dist = length(to_light);\n    vec3 l = to_light / max(dist, 1e-20);\n",
-                         vec3_literal(l.position));
-      if (l.shadows) out += fmt::format("    float lit = side > 0.0 ? {}(shadow_origin, l, dist) : 1.0;\n", shadow);
+// shade() (lighting/shade.glsl) with only the sections of what the scene
+// has, and what it reads, as this scene's constants.
+std::string scene_lighting(const ir::Module& m, const SdfFunctions& sdf) {
+  const bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
+  const SceneFeatures features{!m.lights.empty(), any_shadows, m.settings.ao_samples > 0};
+  std::string out = (features.lights ? snippet("lighting/scene_light.glsl") : "") + snippet("lighting/shade.glsl", features);
+  out += fmt::format("vec3 scene_ambient() {{ return {}; }}\n", vec3_literal(m.ambient));
+  out += fmt::format("const uint kLightCount = {}u;\nuint scene_light_count() {{ return kLightCount; }}\n", m.lights.size());
+  if (!m.lights.empty()) {
+    out += fmt::format("const SceneLight kLights[{}] = SceneLight[](", m.lights.size());
+    for (std::size_t i = 0; i < m.lights.size(); ++i) {
+      const ir::Light& l = m.lights[i];
+      const bool directional = l.kind == ir::LightKind::Directional;
+      const std::string vector = directional ? vec3_literal(-l.direction.x, -l.direction.y, -l.direction.z) : vec3_literal(l.position);
+      out += fmt::format("{}\n    SceneLight({}, {}, {}, {})", i ? "," : "", directional ? "true" : "false",
+                         l.shadows ? "true" : "false", vector,
+                         vec3_literal(l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity));
     }
-    out += fmt::format("    color += {}phong(n, v, l, mat, {});\n", l.shadows ? "lit * " : "", vec3_literal(radiance));
-    out += "  }\n";
+    out += ");\nSceneLight scene_light(uint i) { return kLights[i]; }\n";
   }
-  out += "  return color;\n}\n";
+  if (any_shadows)
+    out += fmt::format("float scene_shadow(vec3 ro, vec3 rd, float max_t) {{ return {}(ro, rd, max_t); }}\n",
+                       shadow_function(m.settings.shadows));
+  if (m.settings.ao_samples > 0)
+    out += fmt::format("vec3 occlusion_normal(vec3 p, float h, vec3 n) {{ return {}; }}\n",
+                       occlusion_direction(m, sdf, m.lights.empty() ? "scene_normal(p, h)" : "n"));
   return out;
 }
 
@@ -221,7 +205,7 @@ GlslShader generate_shader(const ir::Module& m, const GlslOptions& options) {
     out += snippet("lighting/shadow_offset.glsl") + snippet(fmt::format("lighting/{}.glsl", shadow_function(m.settings.shadows)));
   if (m.settings.ao_samples > 0) out += snippet("lighting/ambient_occlusion.glsl");
   out += normals;
-  out += shade_function(m, sdf) + "\n";
+  out += scene_lighting(m, sdf) + "\n";
   out += entry_point(options.kernel);
   return {std::move(out), std::move(sdf.table_data), std::move(sdf.grids), std::move(note), ""};
 }

@@ -1,5 +1,9 @@
 #include "codegen/shader_frame.h"
 
+#include <algorithm>
+#include <optional>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "embedded_files.h"
@@ -21,6 +25,48 @@ std::string instrumentation_counters(bool instrumented) {
 }
 
 std::string snippet(std::string_view name) { return std::string(embedded::file(name)) + "\n"; }
+
+std::string snippet(std::string_view name, const SceneFeatures& features) {
+  auto feature = [&](std::string_view macro) -> std::optional<bool> {
+    if (macro == "SDFC_LIGHTS") return features.lights;
+    if (macro == "SDFC_SHADOWS") return features.shadows;
+    if (macro == "SDFC_AMBIENT_OCCLUSION") return features.ambient_occlusion;
+    return std::nullopt;
+  };
+  // Per open conditional: whether it is one of ours (resolved here), and
+  // whether its current branch is kept.
+  struct Open {
+    bool ours, kept;
+  };
+  std::vector<Open> open;
+  auto keeping = [&] { return std::all_of(open.begin(), open.end(), [](const Open& o) { return o.kept; }); };
+  const std::string_view text = embedded::file(name);
+  std::string out;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    end = end == std::string_view::npos ? text.size() : end + 1;
+    const std::string_view line = text.substr(at, end - at);
+    at = end;
+    std::string_view directive = line.substr(std::min(line.find_first_not_of(' '), line.size()));
+    while (!directive.empty() && (directive.back() == '\n' || directive.back() == ' ')) directive.remove_suffix(1);
+    if (directive.starts_with("#if")) {
+      const std::optional<bool> ours = directive.starts_with("#ifdef ") ? feature(directive.substr(7)) : std::nullopt;
+      open.push_back({ours.has_value(), ours.value_or(true)});
+      if (ours) continue;
+    } else if (directive.starts_with("#else") && !open.empty() && open.back().ours) {
+      open.back().kept = !open.back().kept;
+      continue;
+    } else if (directive.starts_with("#endif") && !open.empty()) {
+      const bool ours = open.back().ours;
+      open.pop_back();
+      if (ours) continue;
+      if (keeping()) out += line;
+      continue;
+    }
+    if (keeping()) out += line;
+  }
+  return out + "\n";
+}
 
 std::string entry_point(Kernel kernel) { return std::string(embedded::file(kernel == Kernel::FieldProbe ? "probe.glsl" : "march.glsl")); }
 

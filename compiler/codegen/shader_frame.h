@@ -19,6 +19,17 @@ std::string frame_prologue(std::string_view what, bool half_distance = false);
 std::string instrumentation_counters(bool instrumented);
 // One building block from shaders/ ("lighting/phong.glsl"), and a blank line.
 std::string snippet(std::string_view name);
+
+// What a scene has that a shared block's `#ifdef SDFC_LIGHTS` (shadows,
+// ambient occlusion) sections are for: the specialized shader keeps only
+// the sections of its scene, so its text holds only the code the scene uses;
+// the interpreter, which reads the scene at run time, keeps them all.
+struct SceneFeatures {
+  bool lights = true, shadows = true, ambient_occlusion = true;
+};
+// snippet(name) with those sections resolved; any other preprocessor line
+// (SDFC_HALF_DISTANCE, SDFC_INSTRUMENTED) is left as it is.
+std::string snippet(std::string_view name, const SceneFeatures& features);
 // The entry point: march.glsl for a picture, probe.glsl for the field probe.
 std::string entry_point(Kernel kernel);
 

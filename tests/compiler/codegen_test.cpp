@@ -41,9 +41,13 @@ TEST(Codegen, ShadowCodeOnlyForLightsThatCastShadows) {
   std::string no_shadows = glsl_of("directional_light { shadows off }\nsphere { }");
   EXPECT_TRUE(has(no_shadows, "phong("));
   EXPECT_FALSE(has(no_shadows, "hard_shadow"));
+  EXPECT_FALSE(has(no_shadows, "shadow_origin"));
+  // Each light says whether it casts shadows (a constant: the unrolled loop
+  // folds the shadow ray away for a light that does not).
   std::string one_of_two = glsl_of("directional_light { shadows off }\npoint_light { shadows on }\nsphere { }");
-  EXPECT_TRUE(has(one_of_two, "float lit = side > 0.0 ? hard_shadow(shadow_origin, l, dist) : 1.0;"));
-  EXPECT_FALSE(has(one_of_two, "hard_shadow(shadow_origin, l, kMaxDistance)"));
+  EXPECT_TRUE(has(one_of_two, "SceneLight(true, false, vec3("));
+  EXPECT_TRUE(has(one_of_two, "SceneLight(false, true, vec3("));
+  EXPECT_TRUE(has(one_of_two, "if (light.shadows && side > 0.0) lit = scene_shadow(shadow_origin, l, max_t);"));
 }
 
 TEST(Codegen, SingleMaterialSceneHasNoMaterialSelection) {

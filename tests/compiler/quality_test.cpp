@@ -212,20 +212,28 @@ TEST(QualityCodegen, HalfPrecisionOutOfRangeIsAnError) {
 TEST(QualityCodegen, SoftShadowsAndOcclusionOnlyWhereChosen) {
   const std::string lit = "directional_light { shadows on }\nsphere { }";
   std::string hard = glsl_of(lit);
-  EXPECT_TRUE(has(hard, "hard_shadow(shadow_origin"));
+  EXPECT_TRUE(has(hard, "lit = scene_shadow(shadow_origin, l, max_t);"));
+  EXPECT_TRUE(has(hard, "float scene_shadow(vec3 ro, vec3 rd, float max_t) { return hard_shadow(ro, rd, max_t); }"));
   EXPECT_FALSE(has(hard, "soft_shadow"));
   EXPECT_FALSE(has(hard, "ambient_occlusion"));
+  EXPECT_FALSE(has(hard, "occlusion_normal(p"));
   EXPECT_FALSE(has(hard, "kSoftness"));
   std::string soft = glsl_of("render { shadows soft; softness 5; ambient_occlusion 3 }\n" + lit);
-  EXPECT_TRUE(has(soft, "soft_shadow(shadow_origin"));
+  EXPECT_TRUE(has(soft, "float scene_shadow(vec3 ro, vec3 rd, float max_t) { return soft_shadow(ro, rd, max_t); }"));
   EXPECT_FALSE(has(soft, "float hard_shadow("));
   EXPECT_TRUE(has(soft, "const float kSoftness = 5.0;"));
   EXPECT_TRUE(has(soft, "const uint kAoSamples = 3u;"));
+  EXPECT_TRUE(has(soft, "color *= ambient_occlusion(p, occlusion_normal(p, h, n));"));
   // Occlusion samples along the nearest surface's own normal, not the
   // differenced one, which at a concave crease is the faces' bisector.
-  EXPECT_TRUE(has(soft, "ambient_occlusion(p, normal_analytic(p, h))"));
+  EXPECT_TRUE(has(soft, "vec3 occlusion_normal(vec3 p, float h, vec3 n) { return normal_analytic(p, h); }"));
   EXPECT_TRUE(has(soft, "vec4 scene_gradient("));
-  EXPECT_TRUE(has(glsl_of("render { ambient_occlusion 3; normals analytic }\n" + lit), "ambient_occlusion(p, n)"));
+  EXPECT_TRUE(has(glsl_of("render { ambient_occlusion 3; normals analytic }\n" + lit),
+                  "vec3 occlusion_normal(vec3 p, float h, vec3 n) { return n; }"));
+  // Unlit: no light, shadow or occlusion code at all.
+  std::string unlit = glsl_of("sphere { }");
+  for (const char* absent : {"struct SceneLight", "phong(n", "shadow_origin", "ambient_occlusion(p", "occlusion_normal(p"})
+    EXPECT_FALSE(has(unlit, absent)) << absent;
   // Without occlusion, no gradient unless the normals are analytic.
   EXPECT_FALSE(has(hard, "scene_gradient("));
 }

@@ -22,10 +22,12 @@ std::string interpreter_glsl(bool instrumented, codegen::Kernel kernel) {
     out += codegen::snippet(name);
   for (const ir::OpInfo& info : ir::all_ops())
     if (ir::is_primitive(info.op)) out += codegen::snippet(codegen::primitive_snippet(info.op));
-  for (const char* name : {"interpreter.glsl", "tolerances.glsl", "relaxation.glsl", "normals/central.glsl", "normals/forward.glsl",
-                           "normals/tetrahedral.glsl", "lighting/phong.glsl", "lighting/shadow_offset.glsl", "lighting/hard_shadow.glsl",
-                           "lighting/soft_shadow.glsl", "lighting/ambient_occlusion.glsl"})
+  for (const char* name : {"lighting/scene_light.glsl", "interpreter.glsl", "tolerances.glsl", "relaxation.glsl",
+                           "normals/central.glsl", "normals/forward.glsl", "normals/tetrahedral.glsl", "lighting/phong.glsl",
+                           "lighting/shadow_offset.glsl", "lighting/hard_shadow.glsl", "lighting/soft_shadow.glsl",
+                           "lighting/ambient_occlusion.glsl"})
     out += codegen::snippet(name);
+  out += codegen::snippet("lighting/shade.glsl", codegen::SceneFeatures{});
   out += codegen::entry_point(kernel) + "\n";
   return out;
 }
