@@ -56,6 +56,7 @@ add_library(sdfc_compiler STATIC
   codegen/scene_grid.cpp
   codegen/glsl_codegen.cpp
   codegen/shader_frame.cpp
+  codegen/scene_constants.cpp
   backend/spirv_backend.cpp
   backend/unique_debug_names.cpp
   backend/spirv_instructions.cpp

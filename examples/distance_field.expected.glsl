@@ -92,11 +92,12 @@ const float kMaxDistance = 149.3576;
 const float kNormalDelta = 0.001493576;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.05, 0.05, 0.08);
+const vec3 kAmbient = vec3(0.1, 0.1, 0.1);
 const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
+const float kTanHalfFov = 0.52056706;
 const vec3 kCameraForward = vec3(0.0, -0.3939193, 0.91914505);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.91914505, 0.3939193);
-const float kTanHalfFov = 0.52056706;
 const bool kRaysMayStartInside = false;
 const bool kLiveCamera = false;
 
@@ -270,12 +271,11 @@ vec3 scene_normal(vec3 p, float h) { return normal_central(p, h); }
 // blocked and the field is negative all around, and the inside faces would
 // show as one flat ambient colour.
 // The scene provides, before or after this: scene_normal(), scene_material(),
-// scene_ambient(), scene_light_count() and scene_light(i) with SDFC_LIGHTS,
+// kAmbient, scene_light_count() and scene_light(i) with SDFC_LIGHTS,
 // scene_shadow() with SDFC_SHADOWS, and with SDFC_AMBIENT_OCCLUSION
 // occlusion_normal() (the direction occlusion samples along, given the
 // shading normal n when there are lights). The specialized shader keeps only
 // the sections its scene has, the interpreter every one (codegen::SceneFeatures).
-vec3 scene_ambient();
 uint scene_light_count();
 
 vec3 shade(vec3 p, vec3 rd, float h, float side) {
@@ -284,11 +284,10 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   if (lights > 0u || pc.view_mode == kViewNormal) n = side * scene_normal(p, h);
   if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
-  vec3 color = scene_ambient() * mat.diffuse;
+  vec3 color = kAmbient * mat.diffuse;
   return color;
 }
 
-vec3 scene_ambient() { return vec3(0.1, 0.1, 0.1); }
 const uint kLightCount = 0u;
 uint scene_light_count() { return kLightCount; }
 

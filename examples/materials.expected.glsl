@@ -92,11 +92,12 @@ const float kMaxDistance = 60.0;
 const float kNormalDelta = 5e-04;
 const float kStepScale = 1.0;
 const vec3 kBackground = vec3(0.55, 0.65, 0.8);
+const vec3 kAmbient = vec3(0.12, 0.12, 0.15);
 const vec3 kCameraPosition = vec3(0.0, 0.0, 0.0);
+const float kTanHalfFov = 0.46630767;
 const vec3 kCameraForward = vec3(0.0, -0.3047757, 0.95242417);
 const vec3 kCameraRight = vec3(1.0, 0.0, 0.0);
 const vec3 kCameraUp = vec3(0.0, 0.95242417, 0.3047757);
-const float kTanHalfFov = 0.46630767;
 const bool kRaysMayStartInside = false;
 const bool kLiveCamera = false;
 
@@ -358,12 +359,11 @@ struct SceneLight {
 // blocked and the field is negative all around, and the inside faces would
 // show as one flat ambient colour.
 // The scene provides, before or after this: scene_normal(), scene_material(),
-// scene_ambient(), scene_light_count() and scene_light(i) with SDFC_LIGHTS,
+// kAmbient, scene_light_count() and scene_light(i) with SDFC_LIGHTS,
 // scene_shadow() with SDFC_SHADOWS, and with SDFC_AMBIENT_OCCLUSION
 // occlusion_normal() (the direction occlusion samples along, given the
 // shading normal n when there are lights). The specialized shader keeps only
 // the sections its scene has, the interpreter every one (codegen::SceneFeatures).
-vec3 scene_ambient();
 uint scene_light_count();
 SceneLight scene_light(uint i);
 float scene_shadow(vec3 ro, vec3 rd, float max_t);
@@ -374,7 +374,7 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   if (lights > 0u || pc.view_mode == kViewNormal) n = side * scene_normal(p, h);
   if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
-  vec3 color = scene_ambient() * mat.diffuse;
+  vec3 color = kAmbient * mat.diffuse;
   vec3 v = -rd;
   vec3 shadow_origin = p + n * shadow_offset(p, h);
   // Unrolled where the count is a constant (the specialized shader: each
@@ -395,7 +395,6 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   return color;
 }
 
-vec3 scene_ambient() { return vec3(0.12, 0.12, 0.15); }
 const uint kLightCount = 2u;
 uint scene_light_count() { return kLightCount; }
 const SceneLight kLights[2] = SceneLight[](

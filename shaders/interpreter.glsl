@@ -13,24 +13,8 @@ layout(std430, binding = kSceneBinding) restrict readonly buffer Scene {
   uvec4 words[];
 } scene;
 
-// The constants the specialized shader bakes in, read from the header instead.
-#define kMaxSteps (scene.header.counts.x)
-#define kEpsilon (scene.header.march.x)
-#define kMaxDistance (scene.header.march.y)
-#define kNormalDelta (scene.header.march.z)
-#define kStepScale (scene.header.march.w)
-#define kBackground (scene.header.background.xyz)
-#define kCameraPosition (scene.header.camera_position.xyz)
-#define kTanHalfFov (scene.header.camera_position.w)
-#define kCameraForward (scene.header.camera_forward.xyz)
-#define kCameraRight (scene.header.camera_right.xyz)
-#define kCameraUp (scene.header.camera_up.xyz)
-#define kShadowSteps (scene.header.options.x)
-#define kEpsilonPixels (scene.header.quality.x)
-#define kOverRelaxation (scene.header.quality.y)
-#define kSoftness (scene.header.quality.z)
-#define kAoDistance (scene.header.quality.w)
-#define kAoSamples (scene.header.options.w)
+// The constants the specialized shader bakes in are read from the header
+// instead (codegen/scene_constants.h writes their #defines before this file).
 #define kRaysMayStartInside true
 #define kLiveCamera true
 
@@ -352,7 +336,6 @@ vec3 scene_normal(vec3 p, float h) {
 float hard_shadow(vec3 ro, vec3 rd, float max_t);
 float soft_shadow(vec3 ro, vec3 rd, float max_t);
 
-vec3 scene_ambient() { return scene.header.ambient.xyz; }
 uint scene_light_count() { return scene.header.counts.z; }
 SceneLight scene_light(uint i) {
   uint at = scene.header.sections.y + i * kLightWords;

@@ -12,6 +12,7 @@
 #include "codegen/primitive_calls.h"
 #include "codegen/sdf_emitter.h"
 #include "embedded_files.h"
+#include "codegen/scene_constants.h"
 #include "ir/camera_rays.h"
 #include "ir/verifier.h"
 
@@ -20,31 +21,7 @@ namespace sdfc::codegen {
 namespace {
 
 std::string scene_constants(const ir::Module& m, bool camera_outside, bool live_camera) {
-  const ir::RenderSettings& s = m.settings;
-  ir::CameraBasis cam = ir::camera_basis(m.camera);
-  std::string out = "// Scene constants, baked in.\n";
-  out += fmt::format("const uint kMaxSteps = {}u;\n", s.max_steps);
-  out += fmt::format("const uint kShadowSteps = {}u;\n", s.shadow_steps);
-  out += fmt::format("const float kEpsilon = {};\n", float_literal(s.epsilon));
-  out += fmt::format("const float kEpsilonPixels = {};\n", float_literal(s.epsilon_pixels));
-  out += fmt::format("const float kOverRelaxation = {};\n", float_literal(s.omega));
-  if (s.shadows == ir::ShadowKind::Soft) out += fmt::format("const float kSoftness = {};\n", float_literal(s.softness));
-  if (s.ao_samples > 0) {
-    out += fmt::format("const uint kAoSamples = {}u;\n", s.ao_samples);
-    out += fmt::format("const float kAoDistance = {};\n", float_literal(s.ao_distance));
-  }
-  out += fmt::format("const float kMaxDistance = {};\n", float_literal(s.max_distance));
-  // The smallest normal step and shadow-ray offset; tolerances.glsl raises it
-  // with the pixel footprint and the float spacing at the hit.
-  out += fmt::format("const float kNormalDelta = {};\n", float_literal(s.epsilon));
-  // 1 / (the field's Lipschitz bound): each march step is d * kStepScale.
-  out += fmt::format("const float kStepScale = {};\n", float_literal(s.step_scale));
-  out += fmt::format("const vec3 kBackground = {};\n", vec3_literal(s.background));
-  out += fmt::format("const vec3 kCameraPosition = {};\n", vec3_literal(cam.position));
-  out += fmt::format("const vec3 kCameraForward = {};\n", vec3_literal(cam.forward));
-  out += fmt::format("const vec3 kCameraRight = {};\n", vec3_literal(cam.right));
-  out += fmt::format("const vec3 kCameraUp = {};\n", vec3_literal(cam.up));
-  out += fmt::format("const float kTanHalfFov = {};\n", float_literal(cam.tan_half_fov));
+  std::string out = "// Scene constants, baked in.\n" + baked_scene_constants(m);
   // False when the compiler found the camera outside every solid: the march's
   // inside/on-surface handling folds away.
   out += fmt::format("const bool kRaysMayStartInside = {};\n", camera_outside ? "false" : "true");
@@ -115,7 +92,6 @@ std::string scene_lighting(const ir::Module& m, const SdfFunctions& sdf) {
   const bool any_shadows = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return l.shadows; });
   const SceneFeatures features{!m.lights.empty(), any_shadows, m.settings.ao_samples > 0};
   std::string out = (features.lights ? snippet("lighting/scene_light.glsl") : "") + snippet("lighting/shade.glsl", features);
-  out += fmt::format("vec3 scene_ambient() {{ return {}; }}\n", vec3_literal(m.ambient));
   out += fmt::format("const uint kLightCount = {}u;\nuint scene_light_count() {{ return kLightCount; }}\n", m.lights.size());
   if (!m.lights.empty()) {
     out += fmt::format("const SceneLight kLights[{}] = SceneLight[](", m.lights.size());

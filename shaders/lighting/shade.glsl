@@ -7,12 +7,11 @@
 // blocked and the field is negative all around, and the inside faces would
 // show as one flat ambient colour.
 // The scene provides, before or after this: scene_normal(), scene_material(),
-// scene_ambient(), scene_light_count() and scene_light(i) with SDFC_LIGHTS,
+// kAmbient, scene_light_count() and scene_light(i) with SDFC_LIGHTS,
 // scene_shadow() with SDFC_SHADOWS, and with SDFC_AMBIENT_OCCLUSION
 // occlusion_normal() (the direction occlusion samples along, given the
 // shading normal n when there are lights). The specialized shader keeps only
 // the sections its scene has, the interpreter every one (codegen::SceneFeatures).
-vec3 scene_ambient();
 uint scene_light_count();
 #ifdef SDFC_LIGHTS
 SceneLight scene_light(uint i);
@@ -30,7 +29,7 @@ vec3 shade(vec3 p, vec3 rd, float h, float side) {
   if (lights > 0u || pc.view_mode == kViewNormal) n = side * scene_normal(p, h);
   if (pc.view_mode == kViewNormal) return 0.5 * n + 0.5;
   Material mat = scene_material(p);
-  vec3 color = scene_ambient() * mat.diffuse;
+  vec3 color = kAmbient * mat.diffuse;
 #ifdef SDFC_AMBIENT_OCCLUSION
   if (side > 0.0 && kAoSamples > 0u) color *= ambient_occlusion(p, occlusion_normal(p, h, n));
 #endif

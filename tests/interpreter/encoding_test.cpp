@@ -8,10 +8,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
+#include <sstream>
+#include <map>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "backend/interpreter/interpreter_shader.h"
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "driver/scene_sidecar.h"
@@ -125,6 +129,63 @@ TEST(SceneEncoding, HeaderMaterialsAndLightsHoldTheScene) {
   EXPECT_EQ(lamp.x, interp::kLightPoint);
   EXPECT_EQ(lamp.y, 0u);
   EXPECT_EQ(float_word_at(b, h.sections.y + interp::kLightWords + 1).y, 4.0f);
+}
+
+// Every constant the specialized shader bakes in (`const float kEpsilon =
+// 0.002;`) the interpreter reads from a header slot (`#define kEpsilon
+// (scene.header.march.x)`), and the encoder wrote the same value there:
+// read from the two shaders' text and the buffer, not from the table that
+// generates all three (codegen/scene_constants.h).
+TEST(SceneEncoding, TheHeaderHoldsEveryConstantTheSpecializedShaderBakesIn) {
+  std::string scene = kSmallScene;
+  scene.replace(scene.find("render { "), 9, "render { shadows soft; softness 7; ambient_occlusion 3; omega 1.25; ");
+  CompileOutput specialized = test::compile(scene);
+  CompileOutput interpreted = compile_interpreted(scene, false, false);
+  ASSERT_TRUE(specialized.ok && interpreted.ok) << specialized.diagnostics << interpreted.diagnostics;
+  const SceneHeader h = header_of(interpreted.scene_buffer);
+  const std::string interpreter = interp::interpreter_glsl(false);
+  auto slot = [&](const std::string& field, char c) -> std::pair<const float*, const std::uint32_t*> {
+    const std::map<std::string, const vec4*> floats = {{"camera_position", &h.camera_position}, {"camera_forward", &h.camera_forward},
+                                                        {"camera_right", &h.camera_right}, {"camera_up", &h.camera_up},
+                                                        {"march", &h.march}, {"background", &h.background},
+                                                        {"ambient", &h.ambient}, {"quality", &h.quality}};
+    const std::map<std::string, const uvec4*> uints = {{"counts", &h.counts}, {"options", &h.options}};
+    const int i = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : 3;
+    if (auto f = floats.find(field); f != floats.end()) return {&f->second->x + i, nullptr};
+    if (auto u = uints.find(field); u != uints.end()) return {nullptr, &u->second->x + i};
+    return {nullptr, nullptr};
+  };
+  std::size_t checked = 0;
+  const std::size_t section = specialized.glsl.find("// Scene constants, baked in.\n");
+  ASSERT_NE(section, std::string::npos);
+  std::istringstream lines(specialized.glsl.substr(section, specialized.glsl.find("\n\n", section) - section));
+  for (std::string line; std::getline(lines, line);) {
+    char type[16], name[64], value[256];
+    if (std::sscanf(line.c_str(), "const %15s %63s = %255[^;];", type, name, value) != 3) continue;
+    const std::string define = fmt::format("#define {} (scene.header.", name);
+    const std::size_t at = interpreter.find(define);
+    if (std::string(type) == "bool") continue;  // what the specialized shader may fold away
+    ASSERT_NE(at, std::string::npos) << name << " is baked in but the interpreter does not read it from the header";
+    const std::size_t dot = interpreter.find('.', at + define.size());
+    const std::string field = interpreter.substr(at + define.size(), dot - at - define.size());
+    const std::string component = interpreter.substr(dot + 1, interpreter.find(')', dot) - dot - 1);
+    std::vector<double> baked;
+    if (std::string(type) == "vec3") {
+      double x, y, z;
+      ASSERT_EQ(std::sscanf(value, "vec3(%lf, %lf, %lf)", &x, &y, &z), 3) << line;
+      baked = {x, y, z};
+    } else {
+      baked = {std::strtod(value, nullptr)};
+    }
+    for (std::size_t k = 0; k < baked.size(); ++k) {
+      const auto [f, u] = slot(field, component[k]);
+      ASSERT_TRUE(f || u) << name << ": no header slot " << field << "." << component;
+      if (f) EXPECT_EQ(*f, float(baked[k])) << name << " (" << field << "." << component[k] << ")";
+      if (u) EXPECT_EQ(*u, std::uint32_t(baked[k])) << name << " (" << field << "." << component[k] << ")";
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 18u);  // every row, soft shadows and occlusion included
 }
 
 TEST(SceneEncoding, ProgramIsThePostOrderOfTheSdf) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "codegen/primitive_calls.h"
+#include "codegen/scene_constants.h"
 #include "codegen/shader_frame.h"
 #include "ir/op_info.h"
 
@@ -15,6 +16,7 @@ std::string interpreter_glsl(bool instrumented, codegen::Kernel kernel) {
   std::string out = codegen::frame_prologue("The sdfc scene interpreter: one shader for every scene, read from the scene buffer.");
   out += "\n";
   out += codegen::snippet("interpreter_layout.h");
+  out += "// The scene constants, read from the header (codegen/scene_constants.h).\n" + codegen::scene_header_constants() + "\n";
   out += codegen::instrumentation_counters(instrumented);
   for (const char* name : {"material.glsl", "material_mix.glsl", "ops/smooth.glsl", "ops/chamfer.glsl", "ops/stairs.glsl",
                            "ops/columns.glsl", "ops/groove.glsl", "ops/tongue.glsl", "ops/repeat.glsl", "ops/rotate2.glsl",

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "analysis/bounds.h"
+#include "codegen/scene_constants.h"
 #include "interpreter_layout.h"
 #include "ir/camera_rays.h"
 #include "ir/op_info.h"
@@ -48,6 +49,15 @@ uint float_bits(double value) { return std::bit_cast<uint>(static_cast<float>(va
 float bits_float(uint bits) { return std::bit_cast<float>(bits); }
 uvec4 word(double x, double y = 0, double z = 0, double w = 0) { return {float_bits(x), float_bits(y), float_bits(z), float_bits(w)}; }
 uvec4 word(const ir::Vec3& v, double w = 0) { return word(v.x, v.y, v.z, w); }
+
+// A scene constant into its header slot: `component` is x, y, z, w or xyz.
+float& slot(vec4& v, char c) { return c == 'x' ? v.x : c == 'y' ? v.y : c == 'z' ? v.z : v.w; }
+uint& slot(uvec4& v, char c) { return c == 'x' ? v.x : c == 'y' ? v.y : c == 'z' ? v.z : v.w; }
+void write_constant(vec4& field, const char* component, double value) { slot(field, component[0]) = static_cast<float>(value); }
+void write_constant(uvec4& field, const char* component, std::uint32_t value) { slot(field, component[0]) = value; }
+void write_constant(vec4& field, const char*, const ir::Vec3& v) {
+  field.x = static_cast<float>(v.x), field.y = static_cast<float>(v.y), field.z = static_cast<float>(v.z);
+}
 
 int param_count(ir::Op op) {
   int n = 0;
@@ -305,25 +315,19 @@ EncodedScene encode_scene(const ir::Module& module, const EncodeOptions& options
   const uint total_words = program_at + static_cast<uint>(program.words.size());
   SceneHeader header{};
   header.format = {kSceneMagic, kSceneVersion, total_words, 0};
-  header.counts = {s.max_steps, static_cast<uint>(m.materials.size()), static_cast<uint>(m.lights.size()), program.instructions};
+  header.counts = {0, static_cast<uint>(m.materials.size()), static_cast<uint>(m.lights.size()), program.instructions};
   header.sections = {materials_at, lights_at, program_at, static_cast<uint>(program.words.size())};
-  auto vec = [](const uvec4& w) { return vec4{bits_float(w.x), bits_float(w.y), bits_float(w.z), bits_float(w.w)}; };
-  header.camera_position = vec(word(cam.position, cam.tan_half_fov));
-  header.camera_forward = vec(word(cam.forward));
-  header.camera_right = vec(word(cam.right));
-  header.camera_up = vec(word(cam.up));
-  // As glsl_codegen.cpp's constants: normals and shadow-ray offsets scale with
-  // epsilon, but not below what a 32-bit float resolves at unit scale.
-  header.march = vec(word(s.epsilon, s.max_distance, s.epsilon, s.step_scale));
-  header.background = vec(word(s.background));
-  header.ambient = vec(word(m.ambient));
-  header.quality = vec(word(s.epsilon_pixels, s.omega, s.softness, s.ao_distance));
+  // The constants the specialized shader bakes in (codegen/scene_constants.h).
+#define SDFC_ENCODE(name, type, field, component, value, when) write_constant(header.field, #component, value);
+  SDFC_SCENE_CONSTANTS(SDFC_ENCODE)
+#undef SDFC_ENCODE
   static_assert(static_cast<uint>(ir::NormalEstimator::Forward) == 1 && static_cast<uint>(ir::NormalEstimator::Tetrahedral) == 2 &&
                 static_cast<uint>(ir::ShadowKind::Soft) == 1);  // interpreter.glsl's numbers
   // Analytic normals are derived in specialized code (codegen/gradient_emitter.h);
   // the interpreter's preview shows the tetrahedral estimate, the nearest in cost.
   ir::NormalEstimator normals = s.normals == ir::NormalEstimator::Analytic ? ir::NormalEstimator::Tetrahedral : s.normals;
-  header.options = {s.shadow_steps, static_cast<uint>(normals), static_cast<uint>(s.shadows), s.ao_samples};
+  header.options.y = static_cast<uint>(normals);
+  header.options.z = static_cast<uint>(s.shadows);
 
   EncodedScene out;
   out.bytes.reserve(sizeof(SceneHeader) + std::size_t{total_words} * sizeof(uvec4));
