@@ -27,10 +27,15 @@ std::string instrumentation_counters(bool instrumented) {
 std::string snippet(std::string_view name) { return std::string(embedded::file(name)) + "\n"; }
 
 std::string snippet(std::string_view name, const SceneFeatures& features) {
+  return snippet(name, {{"SDFC_LIGHTS", features.lights},
+                        {"SDFC_SHADOWS", features.shadows},
+                        {"SDFC_AMBIENT_OCCLUSION", features.ambient_occlusion}});
+}
+
+std::string snippet(std::string_view name, std::initializer_list<std::pair<std::string_view, bool>> defined) {
   auto feature = [&](std::string_view macro) -> std::optional<bool> {
-    if (macro == "SDFC_LIGHTS") return features.lights;
-    if (macro == "SDFC_SHADOWS") return features.shadows;
-    if (macro == "SDFC_AMBIENT_OCCLUSION") return features.ambient_occlusion;
+    for (const auto& [known, value] : defined)
+      if (macro == known) return value;
     return std::nullopt;
   };
   // Per open conditional: whether it is one of ours (resolved here), and

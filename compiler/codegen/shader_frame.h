@@ -6,7 +6,9 @@
 // through these, so their frames cannot drift apart.
 #pragma once
 #include <string>
+#include <initializer_list>
 #include <string_view>
+#include <utility>
 
 #include "codegen/glsl_codegen.h"
 
@@ -30,6 +32,9 @@ struct SceneFeatures {
 // snippet(name) with those sections resolved; any other preprocessor line
 // (SDFC_HALF_DISTANCE, SDFC_INSTRUMENTED) is left as it is.
 std::string snippet(std::string_view name, const SceneFeatures& features);
+// The same for any macros: each `#ifdef NAME` section (and its `#else`) of a
+// name in `defined` is kept or dropped as its value says.
+std::string snippet(std::string_view name, std::initializer_list<std::pair<std::string_view, bool>> defined);
 // The entry point: march.glsl for a picture, probe.glsl for the field probe.
 std::string entry_point(Kernel kernel);
 

@@ -274,11 +274,11 @@ TEST(SceneEncoding, TheShaderHandlesEveryOpcode) {
 #undef SDFC_OPERATOR_OPCODE
   };
   ASSERT_EQ(std::size(opcodes), interp::kOpCount);
-  const std::string shader(embedded::file("interpreter.glsl"));
+  const std::string shader = interp::interpreter_glsl(false);  // interpreter.glsl and its program loop
   for (std::size_t i = 0; i < std::size(opcodes); ++i) {
     EXPECT_EQ(opcodes[i].value, i) << opcodes[i].name;
     EXPECT_NE(shader.find(fmt::format("case {}:", opcodes[i].name)), std::string::npos)
-        << "shaders/interpreter.glsl has no case for " << opcodes[i].name;
+        << "the interpreter's shader has no case for " << opcodes[i].name;
     EXPECT_STRNE(interp::opcode_name(opcodes[i].value), "?") << opcodes[i].name;
   }
   EXPECT_STREQ(interp::opcode_name(interp::kOpCount), "?");

@@ -24,7 +24,10 @@ std::string interpreter_glsl(bool instrumented, codegen::Kernel kernel) {
     out += codegen::snippet(name);
   for (const ir::OpInfo& info : ir::all_ops())
     if (ir::is_primitive(info.op)) out += codegen::snippet(codegen::primitive_snippet(info.op));
-  for (const char* name : {"lighting/scene_light.glsl", "interpreter.glsl", "tolerances.glsl", "relaxation.glsl",
+  out += codegen::snippet("lighting/scene_light.glsl") + codegen::snippet("interpreter.glsl");
+  out += codegen::snippet("interpreter_program.glsl", {{"SDFC_INTERPRET_MATERIAL", false}});
+  out += codegen::snippet("interpreter_program.glsl", {{"SDFC_INTERPRET_MATERIAL", true}});
+  for (const char* name : {"tolerances.glsl", "relaxation.glsl",
                            "normals/central.glsl", "normals/forward.glsl", "normals/tetrahedral.glsl", "lighting/phong.glsl",
                            "lighting/shadow_offset.glsl", "lighting/hard_shadow.glsl", "lighting/soft_shadow.glsl",
                            "lighting/ambient_occlusion.glsl"})
