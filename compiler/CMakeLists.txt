@@ -51,6 +51,9 @@ add_library(sdfc_compiler STATIC
   codegen/gradient_emitter.cpp
   codegen/half_precision.cpp
   codegen/sdf_emitter.cpp
+  codegen/union_running_min.cpp
+  codegen/union_table.cpp
+  codegen/union_grid.cpp
   codegen/scene_table.cpp
   codegen/grid_build.cpp
   codegen/scene_grid.cpp
