@@ -21,6 +21,7 @@ target_link_libraries(sdfc_imgui_backends PUBLIC PkgConfig::IMGUI glfw Vulkan::V
 add_library(sdfc_viewer STATIC
   file_watcher.cpp
   live_compiler.cpp
+  scene_facts.cpp
   orbit_camera.cpp
   script.cpp
   latency.cpp
@@ -31,7 +32,8 @@ add_library(sdfc_viewer STATIC
 target_include_directories(sdfc_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_viewer
   PUBLIC sdfc_runtime sdfc_compiler sdfc_shell
-  PRIVATE sdfc_imgui_backends sdfc_shader_files fmt::fmt-header-only nlohmann_json::nlohmann_json Threads::Threads)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE sdfc_imgui_backends sdfc_shader_files fmt::fmt-header-only Threads::Threads)
 
 add_executable(sdfview sdfview_main.cpp)
 target_link_libraries(sdfview PRIVATE sdfc_viewer sdfc_shell fmt::fmt-header-only)

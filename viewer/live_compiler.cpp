@@ -35,16 +35,16 @@ std::optional<std::string> read_file(const std::filesystem::path& path) {
 // `out` as the result of a `kind` compile, with the pipeline `make_pipeline`
 // builds from it (which may throw: then the result failed and says why).
 template <typename MakePipeline>
-CompiledScene finish(const CompiledScene& base, ShaderKind kind, CompileOutput& out, MakePipeline make_pipeline) {
+CompiledScene finish(const CompiledScene& base, ShaderKind kind, api::Result& out, MakePipeline make_pipeline) {
   CompiledScene result = base;
   result.kind = kind;
   result.ok = out.ok;
-  result.diagnostics = out.diagnostics;
+  result.diagnostics = out.diagnostics_text;
   result.timings = out.timings;
   if (!out.ok) return result;
   try {
     result.pipeline = make_pipeline(out, result.pipeline_ms);
-    result.module = std::move(out.module);
+    result.facts = scene_facts(out.reflection, out.quality_summary);
     result.scene_buffer = std::move(out.scene_buffer);
   } catch (const std::exception& e) {
     result.ok = false;
@@ -57,7 +57,7 @@ CompiledScene finish(const CompiledScene& base, ShaderKind kind, CompileOutput& 
 }  // namespace
 
 LiveCompiler::LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview,
-                           bool optimize, QualityOverrides quality)
+                           bool optimize, QualityKnobs quality)
     : context_(context), file_(std::move(file)), preview_(preview), optimize_(optimize), quality_(std::move(quality)) {
   // (quality_ is guarded by mutex_; the thread starts below, after it is set.)
   wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
@@ -85,7 +85,7 @@ void LiveCompiler::request(bool instrumented) {
   request_with([&] { instrumented_ = instrumented; });
 }
 
-void LiveCompiler::set_quality(QualityOverrides quality) {
+void LiveCompiler::set_quality(QualityKnobs quality) {
   request_with([&] { quality_ = std::move(quality); });
 }
 
@@ -172,7 +172,7 @@ void LiveCompiler::run() {
 void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_at, bool instrumented,
                            bool from_save) {
   std::map<std::string, double> values = parameter_values_;
-  const QualityOverrides quality = quality_;
+  const QualityKnobs quality = quality_;
   mutex_.unlock();
   struct Relock {
     std::mutex& m;
@@ -191,25 +191,25 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
     return;
   }
 
-  CompileOptions options;
+  api::Options options;
   options.optimize = optimize_;
   options.quality = quality;
-  options.camera_moves = true;
-  options.instrument_evaluations = instrumented;
+  options.live_camera = true;
+  options.count_evaluations = instrumented;
 
   if (preview_) {
     ++compiles_started_;
-    CompileOptions interpret = options;
-    interpret.backend = Backend::Interpret;
-    for (const auto& [name, value] : values) interpret.parameter_values.push_back(fmt::format("{}={}", name, value));
-    CompileOutput out = compile_source(file_.string(), *source, interpret);
+    api::Options interpret = options;
+    interpret.backend = api::Backend::Interpret;
+    for (const auto& [name, value] : values) interpret.parameters.push_back(fmt::format("{}={}", name, value));
+    api::Result out = api::compile_source(*source, file_.string(), interpret);
     watch_included(out.dependencies);
-    if (!out.ok && !interpret.parameter_values.empty()) {
+    if (!out.ok && !interpret.parameters.empty()) {
       // The edit renamed a parameter or narrowed its range: its defaults, then.
-      interpret.parameter_values.clear();
-      out = compile_source(file_.string(), *source, interpret);
+      interpret.parameters.clear();
+      out = api::compile_source(*source, file_.string(), interpret);
     }
-    CompiledScene preview = finish(base, ShaderKind::Interpreter, out, [&](const CompileOutput& o, double& ms) {
+    CompiledScene preview = finish(base, ShaderKind::Interpreter, out, [&](const api::Result& o, double& ms) {
       return interpreter_pipeline(o.spirv, instrumented, ms);
     });
     const bool failed = !preview.ok;
@@ -219,10 +219,10 @@ void LiveCompiler::compile(std::uint64_t generation, Clock::time_point changed_a
   }
 
   ++compiles_started_;
-  CompileOutput out = compile_source(file_.string(), *source, options);
+  api::Result out = api::compile_source(*source, file_.string(), options);
   watch_included(out.dependencies);
   if (out.ok && superseded()) return;  // a newer version is waiting: skip the pipeline
-  CompiledScene specialized = finish(base, ShaderKind::Specialized, out, [&](const CompileOutput& o, double& ms) {
+  CompiledScene specialized = finish(base, ShaderKind::Specialized, out, [&](const api::Result& o, double& ms) {
     const auto start = Clock::now();
     auto pipeline = std::make_shared<const rt::ComputePipeline>(context_, o.spirv, rt::bindings_for(o.scene_buffer));
     ms = ms_since(start);

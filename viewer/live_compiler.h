@@ -19,10 +19,11 @@
 #include <thread>
 #include <vector>
 
+#include <sdfc/sdfc.h>
+
 #include "compute_pipeline.h"
-#include "driver/compile.h"
 #include "file_watcher.h"
-#include "ir/ir.h"
+#include "scene_facts.h"
 
 namespace sdfc::rt {
 class VulkanContext;
@@ -31,6 +32,8 @@ class VulkanContext;
 namespace sdfc::view {
 
 using Clock = std::chrono::steady_clock;
+// Quality knobs by their `render { }` names, over the file's (api::Options::quality).
+using QualityKnobs = std::vector<std::pair<std::string, std::string>>;
 
 enum class ShaderKind { Interpreter, Specialized };
 const char* shader_kind_name(ShaderKind kind);
@@ -45,10 +48,10 @@ struct CompiledScene {
   bool ok = false;
   std::string diagnostics;       // rendered, clang style; warnings too when ok
   // The rest only when ok.
-  std::optional<ir::Module> module;
+  std::optional<SceneFacts> facts;  // from the reflection
   std::shared_ptr<const rt::ComputePipeline> pipeline;
   std::vector<std::byte> scene_buffer;
-  CompileTimings timings;
+  api::Timings timings;
   double pipeline_ms = 0;        // vkCreateComputePipelines; 0 for a cached interpreter pipeline
 };
 
@@ -58,7 +61,7 @@ class LiveCompiler {
   // compile for the interpreter before the specialized shader.
   // `quality`: command-line knobs over the file's render { }.
   LiveCompiler(const rt::VulkanContext& context, std::filesystem::path file, bool preview = true,
-               bool optimize = true, QualityOverrides quality = {});
+               bool optimize = true, QualityKnobs quality = {});
   ~LiveCompiler();  // stops and joins the thread
   LiveCompiler(const LiveCompiler&) = delete;
   LiveCompiler& operator=(const LiveCompiler&) = delete;
@@ -69,7 +72,7 @@ class LiveCompiler {
   void request(bool instrumented);
   // The quality knobs over the file's render { } from the next compile on
   // (the overlay's quality choice); compiles again at once.
-  void set_quality(QualityOverrides quality);
+  void set_quality(QualityKnobs quality);
   // The live parameter values the interpreter bakes into its scene buffer (it
   // has no push constants for them); names or values a new version of the
   // file no longer allows are dropped.
@@ -99,7 +102,7 @@ class LiveCompiler {
   bool optimize_;
 
   std::mutex mutex_;                  // guards the members below it
-  QualityOverrides quality_;
+  QualityKnobs quality_;
   std::vector<CompiledScene> results_;
   std::map<std::string, double> parameter_values_;
   bool requested_ = true;             // compile the first version at once

@@ -7,13 +7,17 @@
 
 #include <glm/geometric.hpp>
 
-#include "ir/camera_rays.h"
+#include <sdfc/sdfc.h>
 
 namespace sdfc::view {
 namespace {
 
-glm::dvec3 to_glm(const ir::Vec3& v) { return {v.x, v.y, v.z}; }
-ir::Vec3 to_ir(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+glm::dvec3 to_glm(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+std::array<double, 3> to_array(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+api::CameraBasis basis_of(const SceneCamera& c) {
+  return api::camera_basis(to_array(c.position), to_array(c.target), to_array(c.up), c.fov_degrees);
+}
 
 // Rodrigues' rotation of v about the unit axis by `radians`.
 glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double radians) {
@@ -26,10 +30,10 @@ constexpr double kPoleMargin = 1.0 * kDegrees;  // the view never looks straight
 
 }  // namespace
 
-OrbitCamera::OrbitCamera(const ir::Camera& start)
-    : target_(to_glm(start.target)),
-      offset_(to_glm(start.position) - to_glm(start.target)),
-      up_(glm::normalize(to_glm(start.up))),
+OrbitCamera::OrbitCamera(const SceneCamera& start)
+    : target_(start.target),
+      offset_(start.position - start.target),
+      up_(glm::normalize(start.up)),
       fov_degrees_(start.fov_degrees) {}
 
 void OrbitCamera::orbit(double yaw_degrees, double pitch_degrees) {
@@ -43,7 +47,7 @@ void OrbitCamera::orbit(double yaw_degrees, double pitch_degrees) {
 }
 
 void OrbitCamera::pan(double right, double up) {
-  const ir::CameraBasis basis = ir::camera_basis(camera());
+  const api::CameraBasis basis = basis_of(camera());
   const double height = 2 * glm::length(offset_) * basis.tan_half_fov;
   target_ += (to_glm(basis.right) * right + to_glm(basis.up) * up) * height;
 }
@@ -53,42 +57,27 @@ void OrbitCamera::zoom(double factor) {
 }
 
 void OrbitCamera::fly(double forward, double right) {
-  const ir::CameraBasis basis = ir::camera_basis(camera());
+  const api::CameraBasis basis = basis_of(camera());
   const double distance = glm::length(offset_);
   target_ += (to_glm(basis.forward) * forward + to_glm(basis.right) * right) * distance;
 }
 
-void OrbitCamera::frame(const analysis::BoundingSphere& sphere) {
+void OrbitCamera::frame(const Sphere& sphere) {
   const double half_fov = fov_degrees_ * kDegrees / 2;
   const double distance = 1.1 * sphere.radius / std::sin(half_fov);
-  target_ = to_glm(sphere.center);
+  target_ = sphere.center;
   offset_ = glm::normalize(offset_) * std::max(distance, 1e-6);
 }
 
-ir::Camera OrbitCamera::camera() const {
-  return {to_ir(target_ + offset_), to_ir(target_), to_ir(up_), fov_degrees_};
-}
+SceneCamera OrbitCamera::camera() const { return {target_ + offset_, target_, up_, fov_degrees_}; }
 
-ir::Camera world_camera(const ir::Module& module) {
-  ir::Camera c = module.camera;
-  c.position = to_ir(to_glm(c.position) + to_glm(module.world_origin));
-  c.target = to_ir(to_glm(c.target) + to_glm(module.world_origin));
-  return c;
-}
-
-rt::LiveCamera live_camera(const ir::Camera& camera, const ir::Vec3& world_origin) {
-  ir::Camera shifted = camera;
-  shifted.position = to_ir(to_glm(camera.position) - to_glm(world_origin));
-  shifted.target = to_ir(to_glm(camera.target) - to_glm(world_origin));
-  const ir::CameraBasis b = ir::camera_basis(shifted);
-  auto f3 = [](const ir::Vec3& v) { return std::array<float, 3>{float(v.x), float(v.y), float(v.z)}; };
+rt::LiveCamera live_camera(const SceneCamera& camera, const glm::dvec3& world_origin) {
+  SceneCamera shifted = camera;
+  shifted.position -= world_origin;
+  shifted.target -= world_origin;
+  const api::CameraBasis b = basis_of(shifted);
+  auto f3 = [](const std::array<double, 3>& v) { return std::array<float, 3>{float(v[0]), float(v[1]), float(v[2])}; };
   return {f3(b.position), f3(b.forward), f3(b.right), f3(b.up), float(b.tan_half_fov)};
-}
-
-std::optional<analysis::BoundingSphere> scene_extent(const ir::Module& module) {
-  std::optional<analysis::BoundingSphere> extent = analysis::bounded_part_extent(module);
-  if (extent) extent->center = to_ir(to_glm(extent->center) + to_glm(module.world_origin));
-  return extent;
 }
 
 }  // namespace sdfc::view

@@ -1,21 +1,20 @@
 // The viewer's camera: it orbits, pans and zooms about a target point, in
 // world coordinates (double), and starts as the scene file's camera. The
 // shader gets it as a live camera (interface.h) in its camera-relative
-// coordinates, through the one camera model of ir/camera_rays.h.
+// coordinates, through the one camera model sdfc's shaders use (api::camera_basis).
 #pragma once
 #include <optional>
 
 #include <glm/vec3.hpp>
 
-#include "analysis/bounds.h"
-#include "ir/ir.h"
 #include "renderer.h"
+#include "scene_facts.h"
 
 namespace sdfc::view {
 
 class OrbitCamera {
  public:
-  explicit OrbitCamera(const ir::Camera& start);
+  explicit OrbitCamera(const SceneCamera& start);
 
   // Turns about the target: `yaw` about the up axis, `pitch` towards it
   // (degrees; the pitch stops short of the poles).
@@ -27,9 +26,9 @@ class OrbitCamera {
   // Moves eye and target along the view (WASD fly), in units of the distance.
   void fly(double forward, double right);
   // Looks at the whole of `sphere` (world coordinates) from the current direction.
-  void frame(const analysis::BoundingSphere& sphere);
+  void frame(const Sphere& sphere);
 
-  ir::Camera camera() const;
+  SceneCamera camera() const;
 
  private:
   glm::dvec3 target_;
@@ -38,17 +37,8 @@ class OrbitCamera {
   double fov_degrees_;
 };
 
-// The module's camera in world coordinates (the IR's is camera-relative:
-// Module::world_origin).
-ir::Camera world_camera(const ir::Module& module);
-
 // `camera` (world coordinates) as the shader's live camera: shifted into the
-// module's camera-relative coordinates (Module::world_origin).
-rt::LiveCamera live_camera(const ir::Camera& camera, const ir::Vec3& world_origin);
-
-// The world-space sphere around everything bounded in the scene: through the
-// root's unions, so an infinite ground plane does not make it unbounded;
-// nullopt when nothing is bounded.
-std::optional<analysis::BoundingSphere> scene_extent(const ir::Module& module);
+// shader's camera-relative coordinates (SceneFacts::world_origin).
+rt::LiveCamera live_camera(const SceneCamera& camera, const glm::dvec3& world_origin);
 
 }  // namespace sdfc::view

@@ -135,18 +135,19 @@ void Overlay::build(const OverlayFacts& f, OverlayControls& c) {
   if (rt::is_heat_view(c.view)) colour_bar(f.heat, c.view == iface::kViewSteps ? "march steps" : "evaluations");
   ImGui::SliderFloat("render scale", &c.render_scale, 0.25f, 1.0f, "%.2f");
   // A preset over the file's knobs: a recompile, as after a save.
+  static const std::vector<std::string> presets = quality_presets();
   ImGui::Combo(
       "quality", &c.quality,
       [](void*, int i, const char** name) {
-        *name = i == 0 ? "as the file says" : ir::kQualityNames[std::size_t(i - 1)].data();
+        *name = i == 0 ? "as the file says" : presets[std::size_t(i - 1)].c_str();
         return true;
       },
-      nullptr, int(ir::kQualityNames.size() + 1));
+      nullptr, int(presets.size() + 1));
 
   if (f.parameters && !f.parameters->empty()) {
     ImGui::Separator();
     for (std::size_t i = 0; i < f.parameters->size() && i < c.parameters.size(); ++i) {
-      const ir::Parameter& p = (*f.parameters)[i];
+      const SceneParameter& p = (*f.parameters)[i];
       ImGui::SliderFloat(p.name.c_str(), &c.parameters[i], float(p.min), float(p.max));
     }
   }

@@ -7,9 +7,10 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 
-#include "driver/compile.h"
+#include <sdfc/sdfc.h>
+
 #include "image_output.h"
-#include "ir/ir.h"
+#include "scene_facts.h"
 
 namespace sdfc::rt {
 class VulkanContext;
@@ -31,16 +32,16 @@ struct OverlayFacts {
   double gpu_ms = -1, frame_ms = 0;  // gpu_ms < 0: not known
   double render_ms = 0, picture_ms = 0, present_ms = 0;  // wall clock: dispatch + wait, to 8 bits, to the window
   std::uint32_t width = 0, height = 0;
-  CompileTimings timings;
+  api::Timings timings;
   double pipeline_ms = 0;
   std::string error;     // the last failed compile's diagnostics; "" when the file compiles
   std::string warnings;  // the showing version's warnings
-  std::string quality;  // the showing version's knobs (ir::quality_summary)
+  std::string quality;  // the showing version's knobs (api::Result::quality_summary)
   std::uint32_t exhausted_primary = 0;
   double exhausted_fraction = 0;
   rt::HeatScale heat;
-  const std::vector<ir::Parameter>* parameters = nullptr;
-  ir::Camera camera;
+  const std::vector<SceneParameter>* parameters = nullptr;
+  SceneCamera camera;
 };
 
 // What the user can change from the overlay; edited in place.
@@ -48,7 +49,7 @@ struct OverlayControls {
   std::uint32_t view = 0;
   float render_scale = 1.0f;      // the render's share of the window's pixels per axis
   std::vector<float> parameters;  // by slot, as pushed
-  // 0: the file's (and the command line's) quality; i > 0: preset ir::kQualityNames[i - 1].
+  // 0: the file's (and the command line's) quality; i > 0: preset quality_presets()[i - 1].
   int quality = 0;
   bool reset_camera = false, frame_scene = false, screenshot = false;  // buttons, one frame each
 };

@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
   app.add_flag("--validation", options.validation, "Khronos validation layer; any message makes the exit code 4");
   sdfc::cli::add_quality_flags(app, [&options](const std::string& knob, const std::string& value) {
-    return sdfc::set_quality_knob(options.quality, knob, value);
+    std::string error = sdfc::api::check_quality_knob(knob, value);
+    if (error.empty()) options.quality.emplace_back(knob, value);
+    return error;
   });
   try {
     app.parse(argc, argv);

@@ -1,6 +1,6 @@
 #include "viewer.h"
 
-#include "driver/reflection.h"
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <fstream>
@@ -92,7 +92,7 @@ class Viewer {
   std::optional<Showing> showing_;
 
   std::optional<OrbitCamera> camera_;
-  std::optional<ir::Camera> file_camera_;
+  std::optional<SceneCamera> file_camera_;
   std::map<std::string, ParameterChoice> parameter_choices_;
   OverlayControls controls_;
   std::uint32_t offscreen_width_, offscreen_height_;
@@ -163,18 +163,18 @@ void Viewer::install(CompiledScene scene) {
   next.pipeline = std::move(scene.pipeline);
   next.renderer = std::make_unique<rt::Renderer>(*context_, *next.pipeline, scene.scene_buffer);
   scene.scene_buffer.clear();
-  const ir::Module& module = *scene.module;
-  const ir::Camera camera = world_camera(module);
+  const SceneFacts& facts = *scene.facts;
+  const SceneCamera& camera = facts.camera;
   // The user's camera stays over an edit unless the file's camera changed.
   if (!camera_ || !file_camera_ || !(camera == *file_camera_)) camera_.emplace(camera);
   file_camera_ = camera;
 
   std::map<std::string, ParameterChoice> choices;
   controls_.parameters.clear();
-  for (const ir::Parameter& p : module.parameters) {
-    ParameterChoice choice{p.value, p.value};
+  for (const SceneParameter& p : facts.parameters) {
+    ParameterChoice choice{p.default_value, p.default_value};
     if (auto old = parameter_choices_.find(p.name); old != parameter_choices_.end() &&
-                                                   old->second.file_default == p.value &&
+                                                   old->second.file_default == p.default_value &&
                                                    old->second.value >= p.min && old->second.value <= p.max)
       choice.value = old->second.value;
     choices[p.name] = choice;
@@ -238,8 +238,8 @@ void Viewer::take_compiles() {
 // The overlay's quality choice (OverlayControls::quality) over the command line's knobs.
 void Viewer::set_quality(int choice) {
   controls_.quality = choice;
-  QualityOverrides quality = options_.quality;
-  if (choice > 0) quality.set(ir::Knob::quality, choice - 1);
+  std::vector<std::pair<std::string, std::string>> quality = options_.quality;
+  if (choice > 0) quality.emplace_back("quality", quality_presets()[std::size_t(choice - 1)]);
   compiler_->set_quality(std::move(quality));
   // As after a save: wait-compile waits for the version this starts.
   generation_at_write_ = std::max(latest_generation_, generation_at_write_.value_or(0));
@@ -310,7 +310,7 @@ void Viewer::handle_input(double frame_seconds) {
 void Viewer::render_and_present() {
   if (controls_.reset_camera && file_camera_) camera_.emplace(*file_camera_);
   if (controls_.frame_scene && camera_ && showing_)
-    if (const auto extent = scene_extent(*showing_->scene.module)) camera_->frame(*extent);
+    if (const auto& extent = showing_->scene.facts->framing) camera_->frame(*extent);
   if (controls_.screenshot) {
     const std::string stem = options_.scene.stem().string();
     screenshot(fmt::format("sdfview-{}-{}.png", stem, ++screenshots_));
@@ -329,7 +329,7 @@ void Viewer::render_and_present() {
     const std::uint32_t shader_view = instrumented ? iface::kViewShaded : display_view_;
     rt::Renderer& renderer = *showing_->renderer;
     renderer.set_parameters(controls_.parameters);
-    renderer.set_camera(live_camera(camera_->camera(), showing_->scene.module->world_origin));
+    renderer.set_camera(live_camera(camera_->camera(), showing_->scene.facts->world_origin));
     const Clock::time_point render_start = Clock::now();
     frame_ = renderer.render(width, height, shader_view, 1, true);
     render_ms_ = ms_since(render_start);
@@ -339,8 +339,8 @@ void Viewer::render_and_present() {
     ++frames_;
   }
   for (std::size_t i = 0; i < controls_.parameters.size(); ++i)
-    if (showing_ && i < showing_->scene.module->parameters.size())
-      parameter_choices_[showing_->scene.module->parameters[i].name].value = controls_.parameters[i];
+    if (showing_ && i < showing_->scene.facts->parameters.size())
+      parameter_choices_[showing_->scene.facts->parameters[i].name].value = controls_.parameters[i];
 
   if (swapchain_) {
     OverlayFacts facts;
@@ -364,8 +364,8 @@ void Viewer::render_and_present() {
       facts.timings = showing_->scene.timings;
       facts.pipeline_ms = showing_->scene.pipeline_ms;
       facts.warnings = showing_->scene.diagnostics;
-      facts.parameters = &showing_->scene.module->parameters;
-      facts.quality = ir::quality_summary(showing_->scene.module->settings);
+      facts.parameters = &showing_->scene.facts->parameters;
+      facts.quality = showing_->scene.facts->quality_summary;
     }
     facts.error = error_;
     facts.exhausted_primary = frame_.exhausted_primary;
@@ -440,17 +440,18 @@ void Viewer::write_status(const std::filesystem::path& path) const {
   j["picture_ms"] = picture_ms_;
   j["present_ms"] = present_ms_;
   j["exhausted_primary"] = frame_.exhausted_primary;
-  if (showing_ && showing_->scene.module) {
-    const ir::RenderSettings& s = showing_->scene.module->settings;
-    j["quality"] = quality_knobs_json(s);  // every knob as compiled
-    j["quality"]["preset"] = ir::name_of(s.quality);
-    j["quality"]["summary"] = ir::quality_summary(s);
+  if (showing_ && showing_->scene.facts) {
+    const SceneFacts& f = *showing_->scene.facts;
+    j["quality"] = f.render;  // every knob as compiled (the reflection's "render")
+    j["quality"].erase("background");
+    j["quality"]["preset"] = f.render["quality"];
+    j["quality"]["summary"] = f.quality_summary;
   }
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, choice] : parameter_choices_) params[name] = choice.value;
   j["parameters"] = params;
   if (camera_) {
-    const ir::Camera c = camera_->camera();
+    const SceneCamera c = camera_->camera();
     j["camera"] = {{"position", {c.position.x, c.position.y, c.position.z}},
                    {"target", {c.target.x, c.target.y, c.target.z}}};
   }
@@ -515,8 +516,8 @@ bool Viewer::step_script() {
         break;
       case StepKind::SetParam: {
         if (!showing_) return fail("set-param before any version of the scene compiled");
-        const auto& params = showing_->scene.module->parameters;
-        auto it = std::ranges::find(params, step.args[0], &ir::Parameter::name);
+        const auto& params = showing_->scene.facts->parameters;
+        auto it = std::ranges::find(params, step.args[0], &SceneParameter::name);
         if (it == params.end()) return fail(fmt::format("the scene has no parameter '{}'", step.args[0]));
         const double value = number(1);
         if (value < it->min || value > it->max)
@@ -533,10 +534,11 @@ bool Viewer::step_script() {
       }
       case StepKind::Quality: {
         // "file": the file's (and the command line's) knobs, else a preset, as the overlay's choice.
-        const std::optional<ir::Quality> preset = ir::parse_quality(step.args[0]);
-        if (step.args[0] != "file" && !preset)
-          return fail(fmt::format("quality must be file, {}", ir::choices_text(ir::kQualityNames)));
-        set_quality(preset ? int(*preset) + 1 : 0);
+        const std::vector<std::string> presets = quality_presets();
+        const auto preset = std::ranges::find(presets, step.args[0]);
+        if (step.args[0] != "file" && preset == presets.end())
+          return fail(fmt::format("quality must be file, {}", fmt::join(presets, ", ")));
+        set_quality(preset == presets.end() ? 0 : int(preset - presets.begin()) + 1);
         break;
       }
       case StepKind::Orbit:

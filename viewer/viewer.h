@@ -6,7 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "driver/quality_overrides.h"
+#include <utility>
+#include <vector>
+
 #include "vulkan_context.h"
 
 namespace sdfc::view {
@@ -28,7 +30,8 @@ struct ViewerOptions {
   std::string view = "shaded";
   Preview preview = Preview::Auto;
   bool optimize = true;
-  QualityOverrides quality;  // --quality, --epsilon, ...: over the file's render { }
+  // --quality, --epsilon, ...: knobs by their render { } names, over the file's (api::Options::quality).
+  std::vector<std::pair<std::string, std::string>> quality;
   rt::DevicePreference device = rt::DevicePreference::Auto;
   bool validation = false;
 };

@@ -9,6 +9,7 @@
 #include "backend/interpreter/scene_encoding.h"
 #include "backend/spirv_backend.h"
 #include "interface.h"
+#include "ir/camera_rays.h"
 #include "driver/parameter_values.h"
 #include "backend/spirv_instructions.h"
 #include "diag/diagnostics_json.h"
@@ -80,6 +81,7 @@ std::string driver_options(const Options& in, CompileOptions& out) {
   out.scene_grids = to_driver(in.scene_grids);
   out.scene_tables = to_driver(in.scene_tables);
   out.instrument_evaluations = in.count_evaluations;
+  out.camera_moves = in.live_camera;
   out.kernel = in.kernel == Kernel::FieldProbe ? codegen::Kernel::FieldProbe : codegen::Kernel::Render;
   out.stop_after_glsl = in.glsl_only;
   out.camera_relative = in.camera_relative;
@@ -242,6 +244,14 @@ std::vector<QualityKnob> quality_knobs() {
 std::string check_quality_knob(const std::string& name, const std::string& value) {
   QualityOverrides scratch;
   return set_quality_knob(scratch, name, value);
+}
+
+CameraBasis camera_basis(std::array<double, 3> position, std::array<double, 3> target, std::array<double, 3> up,
+                         double fov_degrees) {
+  const ir::CameraBasis b = ir::camera_basis(
+      {{position[0], position[1], position[2]}, {target[0], target[1], target[2]}, {up[0], up[1], up[2]}, fov_degrees});
+  auto a = [](const ir::Vec3& v) { return std::array<double, 3>{v.x, v.y, v.z}; };
+  return {a(b.position), a(b.forward), a(b.right), a(b.up), b.tan_half_fov};
 }
 
 std::vector<PassInfo> passes() {

@@ -12,6 +12,7 @@
 //   if (!r.ok) { std::fputs(r.diagnostics_text.c_str(), stderr); return 1; }
 //   upload(r.spirv);  // std::vector<std::uint32_t>; r.reflection: JSON
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -62,6 +63,9 @@ struct Options {
   // A measurement build: the shader counts primitive evaluations and bounding
   // tests per pixel and writes (evaluations, tests, 0, t) in place of the colour.
   bool count_evaluations = false;
+  // A viewer's build: the camera comes from the push constants (interface.h's
+  // live camera, made with camera_basis() below) whenever the host sets one.
+  bool live_camera = false;
   Kernel kernel = Kernel::Render;
   // Names for the reflection's "file" fields: the .spv as the host will load it
   // (its scene buffer's sidecar is this + ".scene").
@@ -180,5 +184,16 @@ struct PassInfo {
   bool always = false;  // part of the meaning: runs at -O0 too
 };
 std::vector<PassInfo> passes();
+
+// The camera model every sdfc shader uses (the reflection's "camera": an eye,
+// a target, an up direction and a vertical field of view), as the basis a
+// host pushes for a live camera: the eye, unit vectors towards the target,
+// screen right and screen up, and tan(fov / 2).
+struct CameraBasis {
+  std::array<double, 3> position{}, forward{}, right{}, up{};
+  double tan_half_fov = 0;
+};
+CameraBasis camera_basis(std::array<double, 3> position, std::array<double, 3> target, std::array<double, 3> up,
+                         double fov_degrees);
 
 }  // namespace sdfc::api

@@ -1,7 +1,9 @@
 // Shells over the public API: a program includes the public header
 // (<sdfc/sdfc.h>), the shells' shared helpers (shell/) and its own folder's
-// files, never the compiler's insides. sdfr is done; sdfview (viewer/) and
-// sdfc-bench (bench/) still reach into the compiler (issue 27, item 4).
+// files, never the compiler's insides: sdfr (runtime/) and sdfview (viewer/),
+// which sees a compiled scene through its reflection (viewer/scene_facts.h).
+// sdfc-bench (bench/) still reaches into the compiler: its sweep holds the
+// CPU reference, which evaluates the IR (issue 27, item 4).
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -22,12 +24,13 @@ std::vector<std::string> compiler_folders() {
   return out;
 }
 
-TEST(ShellIncludes, SdfrUsesOnlyThePublicApi) {
+// Every include in `folder` that names one of the compiler's folders.
+void expect_no_compiler_includes(const std::string& folder, std::size_t at_least) {
   const std::vector<std::string> folders = compiler_folders();
   ASSERT_FALSE(folders.empty());
   const std::regex include(R"(^\s*#\s*include\s*"([^"/]+)/)");
   std::size_t files = 0;
-  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(SDFC_SOURCE_DIR) / "runtime")) {
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(SDFC_SOURCE_DIR) / folder)) {
     if (e.path().extension() != ".cpp" && e.path().extension() != ".h") continue;
     ++files;
     std::ifstream in(e.path());
@@ -37,11 +40,15 @@ TEST(ShellIncludes, SdfrUsesOnlyThePublicApi) {
       std::smatch m;
       if (std::regex_search(line, m, include))
         EXPECT_EQ(std::find(folders.begin(), folders.end(), m[1].str()), folders.end())
-            << e.path().filename().string() << ":" << number << " includes the compiler's " << m[1] << "/: " << line;
+            << folder << "/" << e.path().filename().string() << ":" << number << " includes the compiler's " << m[1]
+            << "/: " << line;
     }
   }
-  EXPECT_GT(files, 5u);
+  EXPECT_GE(files, at_least) << folder;
 }
+
+TEST(ShellIncludes, SdfrUsesOnlyThePublicApi) { expect_no_compiler_includes("runtime", 6); }
+TEST(ShellIncludes, SdfviewUsesOnlyThePublicApi) { expect_no_compiler_includes("viewer", 10); }
 
 }  // namespace
 }  // namespace sdfc

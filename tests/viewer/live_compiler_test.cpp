@@ -8,6 +8,8 @@
 #include <fstream>
 #include <thread>
 
+#include "driver/compile.h"
+#include "ir/render_quality.h"
 #include "live_compiler.h"
 #include "orbit_camera.h"
 #include "renderer.h"
@@ -55,8 +57,8 @@ TEST_F(LiveCompilerTest, PreviewThenSpecializedThenErrorsThenRecovery) {
   EXPECT_EQ(first[1].kind, ShaderKind::Specialized);
   for (const CompiledScene& r : first) {
     EXPECT_TRUE(r.ok) << r.diagnostics;
-    ASSERT_TRUE(r.module && r.pipeline);
-    EXPECT_EQ(r.module->parameters.size(), 1u);
+    ASSERT_TRUE(r.facts && r.pipeline);
+    EXPECT_EQ(r.facts->parameters.size(), 1u);
   }
   EXPECT_FALSE(first[0].scene_buffer.empty()) << "the interpreter reads the scene from a buffer";
   EXPECT_EQ(compiler.compiles_started(), 2u);
@@ -119,22 +121,21 @@ TEST_F(LiveCompilerTest, InstrumentedOnRequest) {
 }
 
 TEST_F(LiveCompilerTest, AQualityChoiceRecompilesAndTheCommandLineKnobsStillWin) {
-  QualityOverrides from_command_line;
-  ASSERT_EQ(set_quality_knob(from_command_line, "omega", "1.2"), "");
+  const QualityKnobs from_command_line = {{"omega", "1.2"}};
   LiveCompiler compiler(context(), file_, /*preview=*/false, /*optimize=*/true, from_command_line);
   std::vector<CompiledScene> first = wait_for(compiler, 1, ShaderKind::Specialized);
-  ASSERT_TRUE(first.back().ok) << first.back().diagnostics;
-  EXPECT_EQ(first.back().module->settings.omega, 1.2);
-  EXPECT_EQ(first.back().module->settings.quality, ir::Quality::Balanced);
-  QualityOverrides draft = from_command_line;
-  draft.set(ir::Knob::quality, static_cast<double>(ir::Quality::Draft));
+  ASSERT_TRUE(first.back().ok && first.back().facts) << first.back().diagnostics;
+  EXPECT_EQ(first.back().facts->render["omega"], 1.2);
+  EXPECT_EQ(first.back().facts->render["quality"], "balanced");
+  QualityKnobs draft = from_command_line;
+  draft.emplace_back("quality", "draft");  // after the knob, as the viewer adds it: the preset still comes first
   compiler.set_quality(draft);
   std::vector<CompiledScene> again = wait_for(compiler, 2, ShaderKind::Specialized);
-  ASSERT_TRUE(again.back().ok) << again.back().diagnostics;
-  const ir::RenderSettings& s = again.back().module->settings;
-  EXPECT_EQ(s.quality, ir::Quality::Draft);
-  EXPECT_EQ(s.max_steps, ir::preset_knobs(ir::Quality::Draft).max_steps);
-  EXPECT_EQ(s.omega, 1.2) << "the command line's knob over the preset";
+  ASSERT_TRUE(again.back().ok && again.back().facts) << again.back().diagnostics;
+  const nlohmann::json& s = again.back().facts->render;
+  EXPECT_EQ(s["quality"], "draft");
+  EXPECT_EQ(s["max_steps"], ir::preset_knobs(ir::Quality::Draft).max_steps);
+  EXPECT_EQ(s["omega"], 1.2) << "the command line's knob over the preset";
 }
 
 // The viewer's shader with the live camera placed at the scene's camera draws
@@ -153,8 +154,8 @@ TEST_F(LiveCompilerTest, LiveCameraAtTheSceneCameraMatchesTheBakedCamera) {
     ASSERT_TRUE(r.ok) << r.diagnostics;
     rt::Renderer renderer(context(), *r.pipeline, r.scene_buffer);
     renderer.set_parameters(std::vector<float>{0.6f});
-    const ir::Camera world = world_camera(*r.module);
-    renderer.set_camera(live_camera(world, r.module->world_origin));
+    const SceneCamera world = r.facts->camera;
+    renderer.set_camera(live_camera(world, r.facts->world_origin));
     const rt::Frame live = renderer.render(64, 48, iface::kViewShaded);
     std::size_t differ = 0;
     for (std::size_t i = 0; i < live.pixels.size(); ++i)
@@ -165,7 +166,7 @@ TEST_F(LiveCompilerTest, LiveCameraAtTheSceneCameraMatchesTheBakedCamera) {
 
     OrbitCamera turned(world);
     turned.orbit(180, 0);
-    renderer.set_camera(live_camera(turned.camera(), r.module->world_origin));
+    renderer.set_camera(live_camera(turned.camera(), r.facts->world_origin));
     const rt::Frame other = renderer.render(64, 48, iface::kViewShaded);
     std::size_t changed = 0;
     for (std::size_t i = 0; i < other.pixels.size(); ++i)
