@@ -16,16 +16,13 @@
 
 #include "compute_pipeline.h"
 #include "exit_codes.h"
-#include "driver/compile.h"
-#include "driver/reflection.h"
-#include "driver/parameter_values.h"
 #include "image_output.h"
 #include "interface.h"
 #include "lists.h"
 #include "render_comparison.h"
 #include "render_stats.h"
 #include "renderer.h"
-#include "shading.h"
+#include "scene_reference.h"
 #include "timing_stats.h"
 #include "vulkan_check.h"
 #include "vulkan_context.h"
@@ -52,10 +49,20 @@ struct SweepOptions {
   std::map<std::string, std::vector<std::string>> axes;
 };
 
+// Knobs by their render { } names, in the knob table's order (api::Options::quality).
+using Knobs = std::vector<std::pair<std::string, std::string>>;
+
+// "epsilon=1e-3 omega=1.5": a row's knobs as given.
+std::string describe(const Knobs& knobs) {
+  std::string out;
+  for (const auto& [name, value] : knobs) out += fmt::format("{}{}={}", out.empty() ? "" : " ", name, value);
+  return out;
+}
+
 struct Row {
-  QualityOverrides knobs;
+  Knobs knobs;
   std::string error;  // compile or device error; the numbers are then unset
-  ir::RenderSettings settings;
+  nlohmann::json settings;  // every knob as compiled (the reflection's "render")
   double gpu_ms = NAN;
   double compile_ms = 0, pipeline_ms = 0;
   rt::RenderStats stats;
@@ -69,22 +76,25 @@ struct Reference {
   accuracy::Image image;
   std::size_t exhausted = 0, shadow_exhausted = 0;
   double cpu_ms = 0;
+  double pixel_angle = 0;  // 2 tan(fov / 2) / height
+  std::string error;       // why there is no picture
 };
 
 // Every combination of the axes' values, the last axis varying fastest.
-std::vector<QualityOverrides> combinations(const SweepOptions& options, std::string& error) {
-  std::vector<QualityOverrides> combos{QualityOverrides{}};
-  for (const ir::KnobInfo& knob : ir::kKnobs) {
-    auto axis = options.axes.find(std::string(knob.name));
+std::vector<Knobs> combinations(const SweepOptions& options, std::string& error) {
+  std::vector<Knobs> combos{Knobs{}};
+  for (const api::QualityKnob& knob : api::quality_knobs()) {
+    auto axis = options.axes.find(knob.name);
     if (axis == options.axes.end()) continue;
-    std::vector<QualityOverrides> next;
-    for (const QualityOverrides& base : combos)
+    std::vector<Knobs> next;
+    for (const Knobs& base : combos)
       for (const std::string& value : axis->second) {
-        QualityOverrides o = base;
-        if (std::string e = set_quality_knob(o, std::string(knob.name), value); !e.empty()) {
+        if (std::string e = api::check_quality_knob(knob.name, value); !e.empty()) {
           error = e;
           return {};
         }
+        Knobs o = base;
+        o.emplace_back(knob.name, value);
         next.push_back(o);
       }
     combos = std::move(next);
@@ -93,9 +103,11 @@ std::vector<QualityOverrides> combinations(const SweepOptions& options, std::str
 }
 
 // What the reference depends on: the look, not the quality knobs.
-std::string reference_key(const ir::RenderSettings& s) {
-  return fmt::format("shadows={} softness={} ambient_occlusion={} ao_distance={} max_distance={}", ir::name_of(s.shadows),
-                     s.softness, s.ao_samples, s.ao_distance, s.max_distance);
+std::string reference_key(const nlohmann::json& render) {
+  return fmt::format("shadows={} softness={} ambient_occlusion={} ao_distance={} max_distance={}",
+                     render["shadows"].get<std::string>(), render["softness"].get<double>(),
+                     render["ambient_occlusion"].get<int>(), render["ao_distance"].get<double>(),
+                     render["max_distance"].get<double>());
 }
 
 double ms_since(std::chrono::steady_clock::time_point start) {
@@ -121,8 +133,8 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 nlohmann::json row_json(const Row& r, std::size_t index) {
   nlohmann::json j;
   j["index"] = index;
-  j["knobs"] = r.knobs.describe();
-  j["settings"] = quality_knobs_json(r.settings);
+  j["knobs"] = describe(r.knobs);
+  j["settings"] = r.settings;
   if (!r.error.empty()) {
     j["error"] = r.error;
     return j;
@@ -163,7 +175,7 @@ void print_table(std::FILE* f, const std::vector<Row>& rows) {
              "mean/p99", "rays", "", "(max)", "mean/p99", "dB", "> 8/255");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    std::string knobs = r.knobs.describe().empty() ? "(the file's settings)" : r.knobs.describe();
+    std::string knobs = r.knobs.empty() ? "(the file's settings)" : describe(r.knobs);
     if (!r.error.empty()) {
       fmt::print(f, "{:>3} {:<52} failed: {}\n", i, knobs, r.error.substr(0, r.error.find('\n')));
       continue;
@@ -214,7 +226,7 @@ void write_outputs(const SweepOptions& options, const std::string& device, const
       std::string error = r.error.substr(0, r.error.find('\n'));
       for (char& c : error)
         if (c == ',' || c == '"') c = ' ';
-      csv << fmt::format("{},\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n", i, r.knobs.describe(), r.gpu_ms,
+      csv << fmt::format("{},\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n", i, describe(r.knobs), r.gpu_ms,
                          r.stats.steps_mean, r.stats.steps_p99, r.stats.evaluations_mean, r.stats.evaluations_p99,
                          r.stats.exhausted_primary, r.stats.exhausted_shadow, r.stats.escaped, a.hit_mismatch_percent,
                          a.depth_mean, a.depth_p99, a.depth_max, a.normal_mean_degrees, a.normal_p99_degrees, a.psnr_db,
@@ -236,22 +248,22 @@ class Sweep {
   Sweep(const SweepOptions& options, const rt::VulkanContext& context, rt::ImageSize size)
       : options_(options), context_(context), size_(size) {}
 
-  Row measure(const QualityOverrides& knobs) {
+  Row measure(const Knobs& knobs) {
     Row row;
     row.knobs = knobs;
-    CompileOptions compile;
+    api::Options compile;
     compile.quality = knobs;
     const auto start = std::chrono::steady_clock::now();
-    CompileOutput out = compile_file(options_.scene.string(), compile);
+    api::Result out = api::compile_file(options_.scene.string(), compile);
     row.compile_ms = ms_since(start);
     if (!out.ok) {
-      row.error = out.diagnostics.empty() ? "compile failed" : out.diagnostics;
+      row.error = out.diagnostics_text.empty() ? "compile failed" : out.diagnostics_text;
       return row;
     }
-    row.settings = out.module->settings;
-    compile.instrument_evaluations = true;
-    CompileOutput counted = compile_file(options_.scene.string(), compile);
-    const std::vector<float> parameters = parameter_push_values(*out.module);
+    row.settings = nlohmann::json::parse(out.reflection)["render"];
+    compile.count_evaluations = true;
+    api::Result counted = api::compile_file(options_.scene.string(), compile);
+    const std::vector<float>& parameters = out.parameter_values;
 
     const rt::ComputePipeline pipeline(context_, out.spirv, rt::bindings_for(out.scene_buffer));
     row.pipeline_ms = pipeline.creation_ms();
@@ -272,12 +284,13 @@ class Sweep {
     }
     row.stats = rt::render_stats(shaded, &steps, evaluations ? &*evaluations : nullptr);
 
-    const ir::Module bound = out.module->parameters.empty()
-                                 ? *out.module
-                                 : ir::bind_parameters(*out.module, ir::default_parameter_values(*out.module));
-    row.reference = reference_for(bound);
+    row.reference = reference_for(knobs, row.settings);
+    if (!references_[row.reference].error.empty()) {
+      row.error = references_[row.reference].error;
+      return row;
+    }
     accuracy::Image image = accuracy::from_frames(shaded, &normals);
-    row.accuracy = accuracy::compare(image, references_[row.reference].image, reference::pixel_angle(bound, h));
+    row.accuracy = accuracy::compare(image, references_[row.reference].image, references_[row.reference].pixel_angle);
     write_image(options_.out / "images" / fmt::format("{:03}.png", index_++), image);
     return row;
   }
@@ -285,16 +298,18 @@ class Sweep {
   const std::vector<Reference>& references() const { return references_; }
 
  private:
-  std::size_t reference_for(const ir::Module& module) {
-    const std::string key = reference_key(module.settings);
+  // The reference of the look `render` has (the knobs that made it, for the file's compile).
+  std::size_t reference_for(const Knobs& knobs, const nlohmann::json& render) {
+    const std::string key = reference_key(render);
     for (std::size_t i = 0; i < references_.size(); ++i)
       if (references_[i].key == key) return i;
     fmt::print(stderr, "  reference ({}): tracing {}x{} in double precision...\n", key, size_.width, size_.height);
     std::fflush(stderr);
     const auto start = std::chrono::steady_clock::now();
-    reference::ShadedImage shaded = reference::shade(module, size_.width, size_.height, options_.threads,
-                                                     reference::TraceOptions::exact(options_.reference_epsilon));
-    Reference ref{key, accuracy::from_reference(shaded), shaded.trace.exhausted, shaded.shadow_exhausted, ms_since(start)};
+    accuracy::SceneReference shaded = accuracy::shade_scene_file(options_.scene.string(), knobs, size_.width, size_.height,
+                                                                 options_.threads, options_.reference_epsilon);
+    Reference ref{key, std::move(shaded.image), shaded.exhausted, shaded.shadow_exhausted, ms_since(start),
+                  shaded.pixel_angle, shaded.error};
     fmt::print(stderr, "  reference done in {:.1f} s; rays out of steps: {} primary, {} shadow\n", ref.cpu_ms / 1000,
                ref.exhausted, ref.shadow_exhausted);
     write_image(options_.out / "images" / fmt::format("reference-{}.png", references_.size()), ref.image);
@@ -311,7 +326,7 @@ class Sweep {
 
 int run(const SweepOptions& options) {
   std::string error;
-  const std::vector<QualityOverrides> combos = combinations(options, error);
+  const std::vector<Knobs> combos = combinations(options, error);
   if (!error.empty()) {
     fmt::print(stderr, "error: {}\n", error);
     return kUsageError;
@@ -327,7 +342,7 @@ int run(const SweepOptions& options) {
   int status = kOk;
   try {
     for (std::size_t i = 0; i < combos.size(); ++i) {
-      fmt::print(stderr, "[{}/{}] {}\n", i + 1, combos.size(), combos[i].describe().empty() ? "(the file's settings)" : combos[i].describe());
+      fmt::print(stderr, "[{}/{}] {}\n", i + 1, combos.size(), combos[i].empty() ? "(the file's settings)" : describe(combos[i]));
       std::fflush(stderr);
       rows.push_back(sweep.measure(combos[i]));
       const Row& r = rows.back();

@@ -1,9 +1,9 @@
 // Shells over the public API: a program includes the public header
 // (<sdfc/sdfc.h>), the shells' shared helpers (shell/) and its own folder's
-// files, never the compiler's insides: sdfr (runtime/) and sdfview (viewer/),
-// which sees a compiled scene through its reflection (viewer/scene_facts.h).
-// sdfc-bench (bench/) still reaches into the compiler: its sweep holds the
-// CPU reference, which evaluates the IR (issue 27, item 4).
+// files, never the compiler's insides: sdfr (runtime/), sdfview (viewer/),
+// which sees a compiled scene through its reflection (viewer/scene_facts.h),
+// and sdfc-bench (bench/), whose sweep takes the CPU reference's picture of
+// the file from accuracy/scene_reference.h (the oracle, which reads the IR).
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -49,6 +49,7 @@ void expect_no_compiler_includes(const std::string& folder, std::size_t at_least
 
 TEST(ShellIncludes, SdfrUsesOnlyThePublicApi) { expect_no_compiler_includes("runtime", 6); }
 TEST(ShellIncludes, SdfviewUsesOnlyThePublicApi) { expect_no_compiler_includes("viewer", 10); }
+TEST(ShellIncludes, SdfcBenchUsesOnlyThePublicApi) { expect_no_compiler_includes("bench", 10); }
 
 }  // namespace
 }  // namespace sdfc
