@@ -84,5 +84,13 @@ target_link_libraries(sdfc_compiler
   PRIVATE Threads::Threads nlohmann_json::nlohmann_json sdfc_shader_files glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)
 
+# What a program outside the compiler may use: the public header and the
+# library behind it, as the installed package's sdfc::compiler offers them.
+# The stages' headers are not on its include path, so a shell (sdfr, sdfview)
+# that includes one does not build.
+add_library(sdfc_api INTERFACE)
+target_include_directories(sdfc_api INTERFACE "${PROJECT_SOURCE_DIR}/include")
+target_link_libraries(sdfc_api INTERFACE "$<LINK_ONLY:sdfc_compiler>")
+
 add_executable(sdfc cli/sdfc_main.cpp)
 target_link_libraries(sdfc PRIVATE sdfc_compiler sdfc_io sdfc_shell fmt::fmt-header-only)

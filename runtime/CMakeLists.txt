@@ -18,4 +18,4 @@ target_link_libraries(sdfc_runtime
 
 add_executable(sdfr sdfr_main.cpp)
 target_link_libraries(sdfr PRIVATE
-  sdfc_runtime sdfc_compiler sdfc_io sdfc_shell sdfc_shader_files fmt::fmt-header-only)
+  sdfc_runtime sdfc_api sdfc_io sdfc_shell sdfc_shader_files fmt::fmt-header-only)

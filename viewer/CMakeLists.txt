@@ -31,7 +31,7 @@ add_library(sdfc_viewer STATIC
   viewer.cpp)
 target_include_directories(sdfc_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sdfc_viewer
-  PUBLIC sdfc_runtime sdfc_compiler sdfc_shell
+  PUBLIC sdfc_runtime sdfc_api sdfc_shell
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE sdfc_imgui_backends sdfc_shader_files fmt::fmt-header-only Threads::Threads)
 

@@ -9,7 +9,7 @@ add_executable(viewer_tests
   latency_test.cpp
   live_compiler_test.cpp)
 target_include_directories(viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
-target_link_libraries(viewer_tests PRIVATE GTest::gtest_main sdfc_viewer sdfc_shader_files)
+target_link_libraries(viewer_tests PRIVATE GTest::gtest_main sdfc_viewer sdfc_compiler sdfc_shader_files)  # the tests hold the viewer against the compiler's own camera model
 gtest_discover_tests(viewer_tests PROPERTIES ENVIRONMENT "SDFC_DEVICE=cpu")
 
 # sdfview itself in a window: under Xvfb (tools/install-deps.sh installs it).
