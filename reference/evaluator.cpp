@@ -20,6 +20,8 @@ namespace sdfc::reference {
 
 namespace {
 
+using ir::at;
+
 using std::cos;
 using std::floor;
 using std::sin;
@@ -125,6 +127,7 @@ Value<T> guarded(const ir::Node& n, const Point<T>& p, Value<T> v) {
 template <class T>
 Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
   const auto& k = n.params;
+  using enum ir::Op;
   switch (n.op) {
     // Hard CSG picks one operand whole: its distance and its material, with
     // the GPU's comparisons and tie side.
@@ -139,33 +142,33 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
     }
     // k = 0 is the hard operator, as the code generator emits it.
     case ir::Op::SmoothUnion: {
-      if (k[0] == 0) return a.distance <= b.distance ? a : b;
-      return smooth_min(a, b, k[0]);
+      if (k[at(SmoothUnion, "k")] == 0) return a.distance <= b.distance ? a : b;
+      return smooth_min(a, b, k[at(SmoothUnion, "k")]);
     }
     case ir::Op::SmoothIntersect: {  // smax(a, b) = -smin(-a, -b)
-      if (k[0] == 0) return a.distance >= b.distance ? a : b;
-      return negated(smooth_min(negated(a), negated(b), k[0]));
+      if (k[at(SmoothIntersect, "k")] == 0) return a.distance >= b.distance ? a : b;
+      return negated(smooth_min(negated(a), negated(b), k[at(SmoothIntersect, "k")]));
     }
     case ir::Op::SmoothSubtract: {  // smax(a, -b) = -smin(-a, b)
-      if (k[0] == 0) return a.distance >= -b.distance ? a : negated(b);
-      return negated(smooth_min(negated(a), b, k[0]));
+      if (k[at(SmoothSubtract, "k")] == 0) return a.distance >= -b.distance ? a : negated(b);
+      return negated(smooth_min(negated(a), b, k[at(SmoothSubtract, "k")]));
     }
     case ir::Op::ChamferUnion: {  // hg_sdf fOpUnionChamfer
       Value<T> v = a.distance <= b.distance ? a : b;
-      v.distance = min(v.distance, (a.distance - T(k[0]) + b.distance) * T(std::sqrt(0.5)));
+      v.distance = min(v.distance, (a.distance - T(k[at(ChamferUnion, "r")]) + b.distance) * T(std::sqrt(0.5)));
       return v;
     }
     case ir::Op::StairsUnion: {  // hg_sdf fOpUnionStairs, whose n = steps + 1 makes `steps` steps
       Value<T> v = a.distance <= b.distance ? a : b;
-      double s = k[0] / (k[1] + 1);
-      T u = b.distance - T(k[0]);
+      double s = k[at(StairsUnion, "r")] / (k[at(StairsUnion, "steps")] + 1);
+      T u = b.distance - T(k[at(StairsUnion, "r")]);
       v.distance = min(v.distance, T(0.5) * (u + a.distance + abs(glsl_mod(u - a.distance + T(s), 2 * s) - T(s))));
       return v;
     }
     case ir::Op::ColumnsUnion: {  // hg_sdf fOpUnionColumns, whose n = columns + 1 makes `columns` columns
       Value<T> v = a.distance <= b.distance ? a : b;
-      if (!(a.distance < T(k[0]) && b.distance < T(k[0]))) return v;
-      double r = k[0], count = k[1] + 1;
+      if (!(a.distance < T(k[at(ColumnsUnion, "r")]) && b.distance < T(k[at(ColumnsUnion, "r")]))) return v;
+      double r = k[at(ColumnsUnion, "r")], count = k[at(ColumnsUnion, "columns")] + 1;
       double column = r * std::sqrt(2.0) / ((count - 1) * 2 + std::sqrt(2.0));
       // (a, b) turned by 45°, moved onto the seam's diagonal, repeated along it.
       T x = (a.distance + b.distance) * T(std::sqrt(0.5)) + T(column * std::sqrt(2.0) - std::sqrt(0.5) * r);
@@ -177,12 +180,12 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
     }
     case ir::Op::GrooveSubtract: {  // hg_sdf fOpGroove: b only shapes a, whose material stays
       Value<T> v = a;
-      v.distance = max(a.distance, min(a.distance + T(k[0]), T(k[1]) - abs(b.distance)));
+      v.distance = max(a.distance, min(a.distance + T(k[at(GrooveSubtract, "depth")]), T(k[at(GrooveSubtract, "half_width")]) - abs(b.distance)));
       return v;
     }
     case ir::Op::TongueUnion: {  // hg_sdf fOpTongue
       Value<T> v = a;
-      v.distance = min(a.distance, max(a.distance - T(k[0]), abs(b.distance) - T(k[1])));
+      v.distance = min(a.distance, max(a.distance - T(k[at(TongueUnion, "height")]), abs(b.distance) - T(k[at(TongueUnion, "half_width")])));
       return v;
     }
     SDFC_PRIMITIVE_CASES SDFC_UNARY_CASES
@@ -228,36 +231,37 @@ template <class T>
 Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
   const ir::Node& n = m.node(id);
   const auto& k = n.params;
+  using enum ir::Op;
   if (ir::is_primitive(n.op)) return {primitive_distance(n, p), n.material, MaterialMix::of(m.materials[n.material])};
   if (is_binary(n.op)) return eval_chain(m, id, p);
   auto child = [&](const Point<T>& q) { return eval(m, n.operands[0], q); };
   switch (n.op) {
     case ir::Op::Round: {
       Value<T> v = child(p);
-      v.distance = v.distance - T(k[0]);
+      v.distance = v.distance - T(k[at(Round, "r")]);
       return v;
     }
     case ir::Op::Onion: {
       Value<T> v = child(p);
-      v.distance = abs(v.distance) - T(k[0]);
+      v.distance = abs(v.distance) - T(k[at(Onion, "t")]);
       return v;
     }
     case ir::Op::Displace: {
       Value<T> v = child(p);
-      T f(k[1]);
-      v.distance = v.distance + T(k[0]) * (sin(f * p.x) * sin(f * p.y) * sin(f * p.z));
+      T f(k[at(Displace, "frequency")]);
+      v.distance = v.distance + T(k[at(Displace, "amplitude")]) * (sin(f * p.x) * sin(f * p.y) * sin(f * p.z));
       return v;
     }
     case ir::Op::Elongate:  // the seed's q = p - clamp(p, -h, h)
-      return child({p.x - clamp(p.x, T(-k[0]), T(k[0])), p.y - clamp(p.y, T(-k[1]), T(k[1])),
-                    p.z - clamp(p.z, T(-k[2]), T(k[2]))});
+      return child({p.x - clamp(p.x, T(-k[at(Elongate, "h", 0)]), T(k[at(Elongate, "h", 0)])), p.y - clamp(p.y, T(-k[at(Elongate, "h", 1)]), T(k[at(Elongate, "h", 1)])),
+                    p.z - clamp(p.z, T(-k[at(Elongate, "h", 2)]), T(k[at(Elongate, "h", 2)]))});
     case ir::Op::Twist: {
       // The slice at coordinate c along `axis` is the child turned by rate·c
       // about that axis, as `rotate` turns it: the child is read at the point
       // turned back, R_axis(-rate·c) p.
-      int axis = static_cast<int>(k[1]);
+      int axis = static_cast<int>(k[at(Twist, "axis")]);
       Point<T> q = p;
-      const T back = -T(k[0]) * axis_of(q, axis);
+      const T back = -T(k[at(Twist, "rate")]) * axis_of(q, axis);
       if (axis == 0) rotate2(q.y, q.z, back);       // rotate about x: +y towards +z
       else if (axis == 1) rotate2(q.z, q.x, back);  // about y: +z towards +x
       else rotate2(q.x, q.y, back);                 // about z: +x towards +y
@@ -265,17 +269,17 @@ Value<T> eval(const ir::Module& m, ir::NodeId id, const Point<T>& p) {
     }
     case ir::Op::Bend: {  // the slice at x turned by rate·x about z, as twist about z: a bar curves up
       Point<T> q = p;
-      rotate2(q.x, q.y, -T(k[0]) * p.x);
+      rotate2(q.x, q.y, -T(k[at(Bend, "rate")]) * p.x);
       return guarded(n, p, child(q));
     }
     case ir::Op::Repeat:
-      return child({repeat_axis(p.x, k[0], k[3]), repeat_axis(p.y, k[1], k[4]), repeat_axis(p.z, k[2], k[5])});
+      return child({repeat_axis(p.x, k[at(Repeat, "period", 0)], k[at(Repeat, "count", 0)]), repeat_axis(p.y, k[at(Repeat, "period", 1)], k[at(Repeat, "count", 1)]), repeat_axis(p.z, k[at(Repeat, "period", 2)], k[at(Repeat, "count", 2)])});
     case ir::Op::Mirror:
-      return child({k[0] != 0 ? abs(p.x) : p.x, k[1] != 0 ? abs(p.y) : p.y, k[2] != 0 ? abs(p.z) : p.z});
+      return child({k[at(Mirror, "axes", 0)] != 0 ? abs(p.x) : p.x, k[at(Mirror, "axes", 1)] != 0 ? abs(p.y) : p.y, k[at(Mirror, "axes", 2)] != 0 ? abs(p.z) : p.z});
     case ir::Op::RepeatPolar: {
-      int axis = static_cast<int>(k[1]);
+      int axis = static_cast<int>(k[at(RepeatPolar, "axis")]);
       Point<T> q = p;
-      polar_fold(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), k[0]);
+      polar_fold(axis_of(q, plane_u(axis)), axis_of(q, plane_v(axis)), k[at(RepeatPolar, "count")]);
       return child(q);
     }
     case ir::Op::Transform: {

@@ -68,29 +68,29 @@ class GradientEmitter {
       case ir::Op::Intersect: return binary(n, at, "{a}.x < {b}.x ? {b} : {a}");
       case ir::Op::Subtract: return binary(n, at, "{a}.x < -{b}.x ? -{b} : {a}");
       case ir::Op::SmoothUnion:
-        if (k[0] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{b}.x < {a}.x ? {b} : {a}");
+        if (k[ir::at(ir::Op::SmoothUnion, "k")] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{b}.x < {a}.x ? {b} : {a}");
         return smooth(n, at, "smooth_min_gradient({a}, {b}, {k})");
       case ir::Op::SmoothIntersect:
-        if (k[0] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{a}.x < {b}.x ? {b} : {a}");
+        if (k[ir::at(ir::Op::SmoothIntersect, "k")] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{a}.x < {b}.x ? {b} : {a}");
         return smooth(n, at, "-smooth_min_gradient(-{a}, -{b}, {k})");
       case ir::Op::SmoothSubtract:
-        if (k[0] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{a}.x < -{b}.x ? -{b} : {a}");
+        if (k[ir::at(ir::Op::SmoothSubtract, "k")] == 0 && n.live[0] == ir::kNotLive) return binary(n, at, "{a}.x < -{b}.x ? -{b} : {a}");
         return smooth(n, at, "-smooth_min_gradient(-{a}, {b}, {k})");
       case ir::Op::ChamferUnion:
         snippets_.insert("gradients/chamfer.glsl");
-        return binary(n, at, fmt::format("chamfer_union_gradient({{a}}, {{b}}, {})", float_literal(k[0])));
+        return binary(n, at, fmt::format("chamfer_union_gradient({{a}}, {{b}}, {})", float_literal(k[ir::at(ir::Op::ChamferUnion, "r")])));
       case ir::Op::StairsUnion:
         snippets_.insert("gradients/stairs.glsl");
-        return binary(n, at, fmt::format("stairs_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+        return binary(n, at, fmt::format("stairs_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[ir::at(ir::Op::StairsUnion, "r")]), float_literal(k[ir::at(ir::Op::StairsUnion, "steps")])));
       case ir::Op::ColumnsUnion:
         snippets_.insert("gradients/columns.glsl");
-        return binary(n, at, fmt::format("columns_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+        return binary(n, at, fmt::format("columns_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[ir::at(ir::Op::ColumnsUnion, "r")]), float_literal(k[ir::at(ir::Op::ColumnsUnion, "columns")])));
       case ir::Op::GrooveSubtract:
         snippets_.insert("gradients/groove.glsl");
-        return binary(n, at, fmt::format("groove_subtract_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+        return binary(n, at, fmt::format("groove_subtract_gradient({{a}}, {{b}}, {}, {})", float_literal(k[ir::at(ir::Op::GrooveSubtract, "depth")]), float_literal(k[ir::at(ir::Op::GrooveSubtract, "half_width")])));
       case ir::Op::TongueUnion:
         snippets_.insert("gradients/tongue.glsl");
-        return binary(n, at, fmt::format("tongue_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[0]), float_literal(k[1])));
+        return binary(n, at, fmt::format("tongue_union_gradient({{a}}, {{b}}, {}, {})", float_literal(k[ir::at(ir::Op::TongueUnion, "height")]), float_literal(k[ir::at(ir::Op::TongueUnion, "half_width")])));
       case ir::Op::Round: {
         std::string c = node(n.operands[0], at);
         return define("vec4", "g", fmt::format("{} - vec4({}, 0.0, 0.0, 0.0)", c, param_text(n, 0)));
@@ -98,7 +98,7 @@ class GradientEmitter {
       case ir::Op::Onion: {
         std::string c = node(n.operands[0], at);
         return define("vec4", "g", fmt::format("({c}.x < 0.0 ? -{c} : {c}) - vec4({t}, 0.0, 0.0, 0.0)", fmt::arg("c", c),
-                                               fmt::arg("t", float_literal(k[0]))));
+                                               fmt::arg("t", float_literal(k[ir::at(ir::Op::Onion, "t")]))));
       }
       case ir::Op::Displace: return displace(n, at);
       case ir::Op::Elongate: {

@@ -43,6 +43,8 @@ Value Emitter::node(ir::NodeId id, const std::string& p) {
 Value Emitter::compute(ir::NodeId id, const std::string& p) {
   const ir::Node& n = m_.node(id);
   const auto& k = n.params;
+  using enum ir::Op;
+  using ir::at;
   std::string where = describe_(id);
   comment_ = where.empty() ? "" : fmt::format("  // {}", where);
   if (ir::is_primitive(n.op)) {
@@ -57,47 +59,47 @@ Value Emitter::compute(ir::NodeId id, const std::string& p) {
     case ir::Op::Subtract: return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
     // k = 0 is the hard operator exactly: the blend would divide by k.
     case ir::Op::SmoothUnion:
-      if (k[0] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "min({a}, {b})", "{a} <= {b}");
+      if (k[at(SmoothUnion, "k")] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "min({a}, {b})", "{a} <= {b}");
       return smooth(n, p, "smooth_min({a}, {b}, {k})", "smooth_weight({a}, {b}, {k})");
     case ir::Op::SmoothIntersect:
-      if (k[0] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "max({a}, {b})", "{a} >= {b}");
+      if (k[at(SmoothIntersect, "k")] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "max({a}, {b})", "{a} >= {b}");
       return smooth(n, p, "-smooth_min(-{a}, -{b}, {k})", "smooth_weight(-{a}, -{b}, {k})");
     case ir::Op::SmoothSubtract:
-      if (k[0] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
+      if (k[at(SmoothSubtract, "k")] == 0 && n.live[0] == ir::kNotLive) return select(n, p, "max({a}, -{b})", "{a} >= -{b}");
       return smooth(n, p, "-smooth_min(-{a}, {b}, {k})", "smooth_weight(-{a}, {b}, {k})");
     case ir::Op::ChamferUnion:
       snippets.insert("ops/chamfer.glsl");
-      return select(n, p, fmt::format("chamfer_union({{a}}, {{b}}, {})", float_literal(k[0])), "{a} <= {b}");
+      return select(n, p, fmt::format("chamfer_union({{a}}, {{b}}, {})", float_literal(k[at(ChamferUnion, "r")])), "{a} <= {b}");
     case ir::Op::StairsUnion:
       snippets.insert("ops/stairs.glsl");
     {
-      const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
+      const std::array<std::string, 2> c{float_literal(k[at(StairsUnion, "r")]), float_literal(k[at(StairsUnion, "steps")])};  // in order (TableCapture)
       return select(n, p, fmt::format("stairs_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
     }
     case ir::Op::ColumnsUnion:
       snippets.insert("ops/columns.glsl");
     {
-      const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};  // in order (TableCapture)
+      const std::array<std::string, 2> c{float_literal(k[at(ColumnsUnion, "r")]), float_literal(k[at(ColumnsUnion, "columns")])};  // in order (TableCapture)
       return select(n, p, fmt::format("columns_union({{a}}, {{b}}, {}, {})", c[0], c[1]), "{a} <= {b}");
     }
     case ir::Op::GrooveSubtract:
       snippets.insert("ops/groove.glsl");
     {
-      const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};
+      const std::array<std::string, 2> c{float_literal(k[at(GrooveSubtract, "depth")]), float_literal(k[at(GrooveSubtract, "half_width")])};
       return shaped_by_second(n, p, fmt::format("groove_subtract({{a}}, {{b}}, {}, {})", c[0], c[1]));
     }
     case ir::Op::TongueUnion:
       snippets.insert("ops/tongue.glsl");
     {
-      const std::array<std::string, 2> c{float_literal(k[0]), float_literal(k[1])};
+      const std::array<std::string, 2> c{float_literal(k[at(TongueUnion, "height")]), float_literal(k[at(TongueUnion, "half_width")])};
       return shaped_by_second(n, p, fmt::format("tongue_union({{a}}, {{b}}, {}, {})", c[0], c[1]));
     }
     case ir::Op::Round: return distance_op(n, p, fmt::format("{{d}} - {}", value(n, 0)));
-    case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[0])));
+    case ir::Op::Onion: return distance_op(n, p, fmt::format("abs({{d}}) - {}", float_literal(k[at(Onion, "t")])));
     case ir::Op::Displace: {
-      std::string f = float_literal(k[1]);
+      std::string f = float_literal(k[at(Displace, "frequency")]);
       return distance_op(n, p, fmt::format("{{d}} + {} * (sin({f} * {p}.x) * sin({f} * {p}.y) * sin({f} * {p}.z))",
-                                           float_literal(k[0]), fmt::arg("f", f), fmt::arg("p", p)));
+                                           float_literal(k[at(Displace, "amplitude")]), fmt::arg("f", f), fmt::arg("p", p)));
     }
     case ir::Op::Elongate: {
       std::string h = elongation(n);

@@ -119,6 +119,7 @@ enum class Op : std::uint8_t {
 #define SDFC_UNARY_CASES SDFC_UNARY_OPS(SDFC_OP_CASE)
 
 constexpr int kMaxParams = 13;
+using Params = std::array<double, kMaxParams>;  // a node's fields, laid out by its op (op_info.h)
 
 // The spacing of 32-bit floats in [1, 2): x's float neighbours are about
 // |x| · kFloatSpacing away. The shader's hit tolerance never goes below
@@ -136,7 +137,7 @@ constexpr double kLargestMagnitude = 1e18;
 struct Node {
   Op op = Op::Sphere;
   std::uint32_t material = 0;  // primitives only: index into Module::materials
-  std::array<double, kMaxParams> params{};
+  Params params{};
   // A live value drives params[i] when live[i] != kNotLive: its value is then
   // (the expression Module::exprs[live[i]]) × params[i], so the lowering's unit
   // conversions (full size → half size, degrees → radians) stay factors.

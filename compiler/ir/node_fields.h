@@ -7,7 +7,23 @@
 
 namespace sdfc::ir {
 
-inline Vec3 vec3_at(const Node& n, int at) { return {n.params[at], n.params[at + 1], n.params[at + 2]}; }
+inline Vec3 vec3_at(const Node& n, int offset) { return {n.params[offset], n.params[offset + 1], n.params[offset + 2]}; }
+
+// The index in Node::params of `op`'s field `name` (and `component` within a
+// vector field), by the op table's names (op_info.h): formulas read their
+// op's fields through this, so reordering a field table moves every reader,
+// and a wrong name or component does not compile.
+consteval int at(Op op, std::string_view name, int component = 0) {
+  int offset = 0;
+  for (const ParamField& f : op_info(op).params) {
+    if (f.name == name) {
+      if (component < 0 || component >= f.width) throw "no such component";  // not a constant expression
+      return offset + component;
+    }
+    offset += f.width;
+  }
+  throw "no such field";
+}
 inline void set_vec3_at(Node& n, int at, const Vec3& v) {
   n.params[at] = v.x, n.params[at + 1] = v.y, n.params[at + 2] = v.z;
 }

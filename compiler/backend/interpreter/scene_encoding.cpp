@@ -65,10 +65,7 @@ int param_count(ir::Op op) {
   return n;
 }
 
-bool linear_is_identity(const ir::Node& n) {
-  const auto& k = n.params;
-  return k[0] == 1 && k[1] == 0 && k[2] == 0 && k[3] == 0 && k[4] == 1 && k[5] == 0 && k[6] == 0 && k[7] == 0 && k[8] == 1;
-}
+bool linear_is_identity(const ir::Node& n) { return ir::transform_linear(n) == identity3(); }
 
 class ProgramEncoder {
  public:
@@ -132,32 +129,34 @@ class ProgramEncoder {
     if (failed_) return;  // one error is enough; stop before a runaway program grows further
     const ir::Node& n = m_.node(id);
     const auto& k = n.params;
+    using enum ir::Op;
+    using ir::at;
     if (ir::is_primitive(n.op)) return primitive(id, n, kTransformNone, {});
     switch (n.op) {
       case ir::Op::Union: return union_chain(id);
       case ir::Op::Intersect: return binary(n, kOpIntersect, {});
       case ir::Op::Subtract: return binary(n, kOpSubtract, {});
       // k = 0 is exactly the hard operator (the blend would divide by k), as in the specialized shader.
-      case ir::Op::SmoothUnion: return k[0] == 0 ? binary(n, kOpUnion, {}) : binary(n, kOpSmoothUnion, {word(k[0])});
+      case ir::Op::SmoothUnion: return k[at(SmoothUnion, "k")] == 0 ? binary(n, kOpUnion, {}) : binary(n, kOpSmoothUnion, {word(k[at(SmoothUnion, "k")])});
       case ir::Op::SmoothIntersect:
-        return k[0] == 0 ? binary(n, kOpIntersect, {}) : binary(n, kOpSmoothIntersect, {word(k[0])});
+        return k[at(SmoothIntersect, "k")] == 0 ? binary(n, kOpIntersect, {}) : binary(n, kOpSmoothIntersect, {word(k[at(SmoothIntersect, "k")])});
       case ir::Op::SmoothSubtract:
-        return k[0] == 0 ? binary(n, kOpSubtract, {}) : binary(n, kOpSmoothSubtract, {word(k[0])});
-      case ir::Op::ChamferUnion: return binary(n, kOpChamferUnion, {word(k[0])});
-      case ir::Op::StairsUnion: return binary(n, kOpStairsUnion, {word(k[0], k[1])});
-      case ir::Op::ColumnsUnion: return binary(n, kOpColumnsUnion, {word(k[0], k[1])});
-      case ir::Op::GrooveSubtract: return binary(n, kOpGrooveSubtract, {word(k[0], k[1])});
-      case ir::Op::TongueUnion: return binary(n, kOpTongueUnion, {word(k[0], k[1])});
-      case ir::Op::Round: return unary(n, kOpRound, word(k[0]));
-      case ir::Op::Onion: return unary(n, kOpOnion, word(k[0]));
-      case ir::Op::Displace: return unary(n, kOpDisplace, word(k[0], k[1]));
-      case ir::Op::Elongate: return domain(n, id, kOpPushElongate, 0, {word(k[0], k[1], k[2])});
+        return k[at(SmoothSubtract, "k")] == 0 ? binary(n, kOpSubtract, {}) : binary(n, kOpSmoothSubtract, {word(k[at(SmoothSubtract, "k")])});
+      case ir::Op::ChamferUnion: return binary(n, kOpChamferUnion, {word(k[at(ChamferUnion, "r")])});
+      case ir::Op::StairsUnion: return binary(n, kOpStairsUnion, {word(k[at(StairsUnion, "r")], k[at(StairsUnion, "steps")])});
+      case ir::Op::ColumnsUnion: return binary(n, kOpColumnsUnion, {word(k[at(ColumnsUnion, "r")], k[at(ColumnsUnion, "columns")])});
+      case ir::Op::GrooveSubtract: return binary(n, kOpGrooveSubtract, {word(k[at(GrooveSubtract, "depth")], k[at(GrooveSubtract, "half_width")])});
+      case ir::Op::TongueUnion: return binary(n, kOpTongueUnion, {word(k[at(TongueUnion, "height")], k[at(TongueUnion, "half_width")])});
+      case ir::Op::Round: return unary(n, kOpRound, word(k[at(Round, "r")]));
+      case ir::Op::Onion: return unary(n, kOpOnion, word(k[at(Onion, "t")]));
+      case ir::Op::Displace: return unary(n, kOpDisplace, word(k[at(Displace, "amplitude")], k[at(Displace, "frequency")]));
+      case ir::Op::Elongate: return domain(n, id, kOpPushElongate, 0, {word(k[at(Elongate, "h", 0)], k[at(Elongate, "h", 1)], k[at(Elongate, "h", 2)])});
       case ir::Op::Twist: return distortion(n, id, kOpPushTwist, static_cast<uint>(ir::twist_axis(n)), k[ir::kTwistRate]);
       case ir::Op::Bend: return distortion(n, id, kOpPushBend, 0, k[ir::kBendRate]);
-      case ir::Op::Repeat: return domain(n, id, kOpPushRepeat, 0, {word(k[0], k[1], k[2]), word(k[3], k[4], k[5])});
+      case ir::Op::Repeat: return domain(n, id, kOpPushRepeat, 0, {word(k[at(Repeat, "period", 0)], k[at(Repeat, "period", 1)], k[at(Repeat, "period", 2)]), word(k[at(Repeat, "count", 0)], k[at(Repeat, "count", 1)], k[at(Repeat, "count", 2)])});
       case ir::Op::Mirror:
-        return domain(n, id, kOpPushMirror, 0, {word(k[0] != 0 ? 1 : 0, k[1] != 0 ? 1 : 0, k[2] != 0 ? 1 : 0)});
-      case ir::Op::RepeatPolar: return domain(n, id, kOpPushPolar, static_cast<uint>(k[1]), {word(k[0])});
+        return domain(n, id, kOpPushMirror, 0, {word(k[at(Mirror, "axes", 0)] != 0 ? 1 : 0, k[at(Mirror, "axes", 1)] != 0 ? 1 : 0, k[at(Mirror, "axes", 2)] != 0 ? 1 : 0)});
+      case ir::Op::RepeatPolar: return domain(n, id, kOpPushPolar, static_cast<uint>(k[at(RepeatPolar, "axis")]), {word(k[at(RepeatPolar, "count")])});
       case ir::Op::Transform: return transform(id, n);
       SDFC_PRIMITIVE_CASES break;
     }
