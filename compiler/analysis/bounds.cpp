@@ -37,24 +37,33 @@ BoundingSphere smaller(const BoundingSphere& a, const BoundingSphere& b) { retur
 // node's centre, its radius is refitted to the farthest operand sphere of the
 // whole union tree below it: still enclosing, never larger, and for a
 // hierarchy of many small objects much smaller, so more of it is skipped.
+// The non-union operands of union node i's tree into operands[i], from its
+// operands' lists (`joins(child)`: a union operand whose list is taken in;
+// operands precede users, so theirs are known). A tree of more than this
+// many (a long unbalanced chain at -O0) counts as one operand, itself, for
+// its users, so the lists stay linear in size: false then.
+constexpr std::size_t kMaxUnionOperands = 4096;
+template <typename Joins>
+bool gather_union_operands(const ir::Module& m, std::uint32_t i, std::vector<std::vector<std::uint32_t>>& operands,
+                           const Joins& joins) {
+  for (ir::NodeId child : m.nodes()[i].operands) {
+    if (joins(child))
+      operands[i].insert(operands[i].end(), operands[child.index].begin(), operands[child.index].end());
+    else
+      operands[i].push_back(child.index);
+  }
+  if (operands[i].size() <= kMaxUnionOperands) return true;
+  operands[i].assign(1, i);
+  return false;
+}
+
 void tighten_union_spheres(const ir::Module& m, std::vector<BoundingSphere>& s) {
-  // The non-union operands of each union tree, by node (operands precede users).
   std::vector<std::vector<std::uint32_t>> operands(m.nodes().size());
-  constexpr std::size_t kMaxOperands = 4096;  // a long unbalanced chain (-O0) keeps its pairwise spheres
+  auto joins = [&](ir::NodeId child) { return m.node(child).op == ir::Op::Union && s[child.index].bounded(); };
   for (std::uint32_t i = 0; i < m.nodes().size(); ++i) {
     const ir::Node& n = m.nodes()[i];
     if (n.op != ir::Op::Union || !s[i].bounded()) continue;
-    for (ir::NodeId child : n.operands) {
-      if (m.node(child).op == ir::Op::Union && s[child.index].bounded())
-        operands[i].insert(operands[i].end(), operands[child.index].begin(), operands[child.index].end());
-      else
-        operands[i].push_back(child.index);
-    }
-    if (operands[i].size() > kMaxOperands) {
-      operands[i].clear();
-      operands[i].push_back(i);  // users treat this subtree as one operand
-      continue;
-    }
+    if (!gather_union_operands(m, i, operands, joins)) continue;  // keeps its pairwise sphere
     double radius = 0;
     for (std::uint32_t leaf : operands[i]) radius = std::max(radius, length(minus(s[leaf].center, s[i].center)) + s[leaf].radius);
     s[i].radius = std::min(s[i].radius, radius);
@@ -242,17 +251,13 @@ std::vector<BoundingSphere> grouping_free_spheres(const ir::Module& m) {
   s.reserve(m.nodes().size());
   std::vector<std::vector<std::uint32_t>> leaves(m.nodes().size());
   auto is_tree_union = [&](const ir::Node& n) { return n.op == ir::Op::Union && !n.has_parameters(); };
+  auto joins = [&](ir::NodeId child) { return is_tree_union(m.node(child)); };
   for (std::uint32_t i = 0; i < m.nodes().size(); ++i) {
     const ir::Node& n = m.nodes()[i];
-    if (!is_tree_union(n)) {
+    // Over the limit the pairwise sphere: as grouped (a rare chain of thousands).
+    if (!is_tree_union(n) || !gather_union_operands(m, i, leaves, joins)) {
       s.push_back(node_bounding_sphere(m, n, s));
       continue;
-    }
-    for (ir::NodeId child : n.operands) {
-      if (is_tree_union(m.node(child)))
-        leaves[i].insert(leaves[i].end(), leaves[child.index].begin(), leaves[child.index].end());
-      else
-        leaves[i].push_back(child.index);
     }
     ir::Vec3 low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
     bool bounded = true;
