@@ -191,6 +191,7 @@ Value<T> combine(const ir::Node& n, const Value<T>& a, const Value<T>& b) {
     SDFC_PRIMITIVE_CASES SDFC_UNARY_CASES
       throw std::logic_error(fmt::format("reference: '{}' is not a binary operator", ir::op_name(n.op)));
   }
+  ir::unhandled_op(n.op);
 }
 
 bool is_binary(ir::Op op) { return ir::operand_count(op) == 2; }

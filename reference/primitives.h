@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "ir/ir.h"
+#include "ir/node_fields.h"
 #include "vec.h"
 
 namespace sdfc::reference {
@@ -111,86 +112,111 @@ T triangle_distance(const Point<T>& p, const Point<double>& a, const Point<doubl
 template <class T>
 T primitive_distance(const ir::Node& n, const Point<T>& p) {
   using namespace shapes;
-  const auto& k = n.params;  // layouts in compiler/ir/op_info.cpp
+  using enum ir::Op;
+  // Each case reads its op's fields by the op table's names (compiler/ir/op_info.h).
+  auto f = [&](int offset) { return n.params[static_cast<std::size_t>(offset)]; };
   switch (n.op) {
-    case ir::Op::Sphere: return length(p) - k[0];
-    case ir::Op::Box: return box(p, k[0], k[1], k[2]);
-    case ir::Op::RoundBox: return box(p, k[0] - k[3], k[1] - k[3], k[2] - k[3]) - k[3];  // a smaller box grown
-    case ir::Op::BoxFrame: {
+    case Sphere: return length(p) - f(ir::at(Sphere, "radius"));
+    case Box: return box(p, f(ir::at(Box, "half_size", 0)), f(ir::at(Box, "half_size", 1)), f(ir::at(Box, "half_size", 2)));
+    case RoundBox: {  // a smaller box grown
+      const double e = f(ir::at(RoundBox, "rounding"));
+      return box(p, f(ir::at(RoundBox, "half_size", 0)) - e, f(ir::at(RoundBox, "half_size", 1)) - e, f(ir::at(RoundBox, "half_size", 2)) - e) - e;
+    }
+    case BoxFrame: {
       // By symmetry the nearest of the 12 bars is one of the three at the (+, +, +) corner.
       Point<T> q{abs(p.x), abs(p.y), abs(p.z)};
-      double e = k[3];
-      T along_x = box(q - at<T>(0, k[1] - e, k[2] - e), k[0], e, e);
-      T along_y = box(q - at<T>(k[0] - e, 0, k[2] - e), e, k[1], e);
-      T along_z = box(q - at<T>(k[0] - e, k[1] - e, 0), e, e, k[2]);
+      const double hx = f(ir::at(BoxFrame, "half_size", 0)), hy = f(ir::at(BoxFrame, "half_size", 1)), hz = f(ir::at(BoxFrame, "half_size", 2));
+      const double e = f(ir::at(BoxFrame, "half_thickness"));
+      T along_x = box(q - at<T>(0, hy - e, hz - e), hx, e, e);
+      T along_y = box(q - at<T>(hx - e, 0, hz - e), e, hy, e);
+      T along_z = box(q - at<T>(hx - e, hy - e, 0), e, e, hz);
       return min(along_x, min(along_y, along_z));
     }
-    case ir::Op::Torus: {
-      T ring = length2(p.x, p.z) - k[0];
-      return length2(ring, p.y) - k[1];
+    case Torus: {
+      T ring = length2(p.x, p.z) - f(ir::at(Torus, "radius"));
+      return length2(ring, p.y) - f(ir::at(Torus, "tube"));
     }
-    case ir::Op::CappedTorus: {
+    case CappedTorus: {
       // The arc covers the directions within the half angle of +z, i.e. z >= |xz| cos.
-      double ra = k[0], sin_half = k[2], cos_half = k[3];
+      const double ra = f(ir::at(CappedTorus, "radius")), sin_half = f(ir::at(CappedTorus, "sin_half_angle")),
+                   cos_half = f(ir::at(CappedTorus, "cos_half_angle"));
       T rho = length2(p.x, p.z);
       T to_arc = p.z >= rho * cos_half ? length2(rho - ra, p.y)                                     // beside it
                                        : length(Point<T>{abs(p.x) - ra * sin_half, p.y, p.z - ra * cos_half});  // its end
-      return to_arc - k[1];
+      return to_arc - f(ir::at(CappedTorus, "tube"));
     }
-    case ir::Op::Link: {
+    case Link: {
       // The tube follows a stadium in the XY plane: the points r1 from the segment |y| <= le on the y axis.
-      T to_segment = length2(p.x, max(abs(p.y) - k[0], T(0)));
-      return length2(to_segment - k[1], p.z) - k[2];
+      T to_segment = length2(p.x, max(abs(p.y) - f(ir::at(Link, "half_length")), T(0)));
+      return length2(to_segment - f(ir::at(Link, "radius")), p.z) - f(ir::at(Link, "tube"));
     }
-    case ir::Op::InfiniteCylinder: return length2(p.x, p.z) - k[0];
-    case ir::Op::Cylinder: return revolved<T, 4>(p, {{{0, k[1]}, {k[0], k[1]}, {k[0], -k[1]}, {0, -k[1]}}});
-    case ir::Op::RoundedCylinder:
-      return revolved<T, 4>(p, {{{0, k[1]}, {k[0], k[1]}, {k[0], -k[1]}, {0, -k[1]}}}) - k[2];
-    case ir::Op::Cone: return revolved<T, 3>(p, {{{0, k[1]}, {k[0], 0}, {0, 0}}});
-    case ir::Op::CappedCone: return revolved<T, 4>(p, {{{0, k[0]}, {k[2], k[0]}, {k[1], -k[0]}, {0, -k[0]}}});
-    case ir::Op::RoundCone: {
+    case InfiniteCylinder: return length2(p.x, p.z) - f(ir::at(InfiniteCylinder, "radius"));
+    case Cylinder: {
+      const double r = f(ir::at(Cylinder, "radius")), h = f(ir::at(Cylinder, "half_height"));
+      return revolved<T, 4>(p, {{{0, h}, {r, h}, {r, -h}, {0, -h}}});
+    }
+    case RoundedCylinder: {
+      const double r = f(ir::at(RoundedCylinder, "core_radius")), h = f(ir::at(RoundedCylinder, "core_half_height"));
+      return revolved<T, 4>(p, {{{0, h}, {r, h}, {r, -h}, {0, -h}}}) - f(ir::at(RoundedCylinder, "rounding"));
+    }
+    case Cone: {
+      const double r = f(ir::at(Cone, "radius")), h = f(ir::at(Cone, "height"));
+      return revolved<T, 3>(p, {{{0, h}, {r, 0}, {0, 0}}});
+    }
+    case CappedCone: {
+      const double h = f(ir::at(CappedCone, "half_height")), bottom = f(ir::at(CappedCone, "bottom_radius")),
+                   top = f(ir::at(CappedCone, "top_radius"));
+      return revolved<T, 4>(p, {{{0, h}, {top, h}, {bottom, -h}, {0, -h}}});
+    }
+    case RoundCone: {
       // The union of the spheres centred (0, y1 + t h) of radius r1 + (r2 - r1) t, t in [0, 1].
       // The nearest is where p - centre makes the side's slope with the axis; the
-      // slope is recomputed here rather than read from k[4], k[5].
-      double r1 = k[0], r2 = k[1], y1 = k[2], h = k[3];
+      // slope is recomputed here rather than read from side_nx, side_ny.
+      const double r1 = f(ir::at(RoundCone, "bottom_radius")), r2 = f(ir::at(RoundCone, "top_radius")), y1 = f(ir::at(RoundCone, "bottom_y")),
+                   h = f(ir::at(RoundCone, "length"));
       double slope = (r1 - r2) / h, cos_slope = std::sqrt(1 - slope * slope);
       T rho = length2(p.x, p.z), y = p.y - y1;
       T t = clamp((y - rho * (slope / cos_slope)) / h, T(0), T(1));
       return length2(rho, y - t * h) - (T(r1) + t * (r2 - r1));
     }
-    case ir::Op::Plane: return p.x * k[0] + p.y * k[1] + p.z * k[2];
-    case ir::Op::HexPrism: {
-      double corner = k[0] * 2 / std::sqrt(3.0);  // corners on ±x, flat sides facing ±z
+    case Plane: return p.x * f(ir::at(Plane, "normal", 0)) + p.y * f(ir::at(Plane, "normal", 1)) + p.z * f(ir::at(Plane, "normal", 2));
+    case HexPrism: {
+      double corner = f(ir::at(HexPrism, "apothem")) * 2 / std::sqrt(3.0);  // corners on ±x, flat sides facing ±z
       std::array<Corner, 6> hexagon;
       for (int i = 0; i < 6; ++i) hexagon[i] = {corner * std::cos(i * std::numbers::pi / 3), corner * std::sin(i * std::numbers::pi / 3)};
-      return extruded(convex_polygon(Point<T>{p.x, p.z, T(0)}, hexagon), p.y, k[1]);
+      return extruded(convex_polygon(Point<T>{p.x, p.z, T(0)}, hexagon), p.y, f(ir::at(HexPrism, "half_height")));
     }
-    case ir::Op::TriPrism: {
+    case TriPrism: {
       // The GLSL's bound: the farthest of the face planes (edge normals at 30°, 150°, 270° in XZ).
       T across = -p.z;
       for (double degrees : {30.0, 150.0}) {
         double a = degrees * std::numbers::pi / 180;
         across = max(across, p.x * std::cos(a) + p.z * std::sin(a));
       }
-      return max(abs(p.y) - k[1], across - k[0]);
+      return max(abs(p.y) - f(ir::at(TriPrism, "half_height")), across - f(ir::at(TriPrism, "apothem")));
     }
-    case ir::Op::Capsule: return segment_distance(p, at<T>(0, -k[0]), at<T>(0, k[0])) - k[1];
-    case ir::Op::Ellipsoid: {
+    case Capsule: {
+      const double half = f(ir::at(Capsule, "half_length"));
+      return segment_distance(p, at<T>(0, -half), at<T>(0, half)) - f(ir::at(Capsule, "radius"));
+    }
+    case Ellipsoid: {
       // The GLSL's bound (see shaders/sdf/ellipsoid.glsl).
-      T squashed = (length(Point<T>{p.x / k[0], p.y / k[1], p.z / k[2]}) - T(1)) * std::min({k[0], k[1], k[2]});
-      return max(squashed, length(p) - std::max({k[0], k[1], k[2]}));
+      const double rx = f(ir::at(Ellipsoid, "radii", 0)), ry = f(ir::at(Ellipsoid, "radii", 1)), rz = f(ir::at(Ellipsoid, "radii", 2));
+      T squashed = (length(Point<T>{p.x / rx, p.y / ry, p.z / rz}) - T(1)) * std::min({rx, ry, rz});
+      return max(squashed, length(p) - std::max({rx, ry, rz}));
     }
-    case ir::Op::Octahedron: {
+    case Octahedron: {
       // By symmetry the nearest face is the one in p's octant; inside, its plane is nearest.
       Point<T> q{abs(p.x), abs(p.y), abs(p.z)};
-      double s = k[0];
+      const double s = f(ir::at(Octahedron, "radius"));
       T plane = (q.x + q.y + q.z - s) / std::sqrt(3.0);
       return plane <= T(0) ? plane : triangle_distance(q, {s, 0, 0}, {0, s, 0}, {0, 0, s});
     }
-    case ir::Op::Pyramid: {
+    case Pyramid: {
       // By symmetry the nearest faces are the +x and +z sides and the base; inside, the nearest face plane.
       Point<T> q{abs(p.x), p.y, abs(p.z)};
-      double w = k[0] / 2, h = k[0] * k[1], slant = std::hypot(h, w);
+      const double base = f(ir::at(Pyramid, "base"));
+      double w = base / 2, h = base * f(ir::at(Pyramid, "height_over_base")), slant = std::hypot(h, w);
       T side_x = (q.x * h + q.y * w - h * w) / slant, side_z = (q.z * h + q.y * w - h * w) / slant;
       T deepest = max(max(side_x, side_z), -q.y);
       if (deepest <= T(0)) return deepest;

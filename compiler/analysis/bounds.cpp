@@ -87,6 +87,7 @@ double union_growth(const ir::Node& n) {
     SDFC_PRIMITIVE_CASES case ir::Op::Intersect: case ir::Op::Subtract: case ir::Op::SmoothIntersect:
     case ir::Op::SmoothSubtract: case ir::Op::GrooveSubtract: case ir::Op::TongueUnion: SDFC_UNARY_CASES return INFINITY;
   }
+  ir::unhandled_op(n.op);
 }
 
 namespace {
@@ -108,16 +109,16 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
     case ir::Op::ColumnsUnion: return grow(enclose(a, b), union_growth(n));
     // A groove only removes from the first operand; a tongue adds at most its height to it.
     case ir::Op::GrooveSubtract: return a;
-    case ir::Op::TongueUnion: return grow(a, k[0]);
+    case ir::Op::TongueUnion: return grow(a, k[ir::at(ir::Op::TongueUnion, "height")]);
     // The result lies inside both operands: either sphere encloses it.
     case ir::Op::Intersect:
     case ir::Op::SmoothIntersect: return smaller(a, b);
     case ir::Op::Subtract:
     case ir::Op::SmoothSubtract: return a;
-    case ir::Op::Round:
-    case ir::Op::Onion: return grow(a, k[0]);
+    case ir::Op::Round: return grow(a, k[ir::at(ir::Op::Round, "r")]);
+    case ir::Op::Onion: return grow(a, k[ir::at(ir::Op::Onion, "t")]);
     case ir::Op::Elongate: return grow(a, length(ir::vec3_at(n, ir::kElongateH)));
-    case ir::Op::Displace: return grow(a, std::abs(k[0]));
+    case ir::Op::Displace: return grow(a, std::abs(k[ir::at(ir::Op::Displace, "amplitude")]));
     // Rotations about axes through the origin and reflections keep |p|:
     // the origin-centred sphere through the child's farthest point encloses them.
     case ir::Op::Mirror: return a.bounded() ? BoundingSphere{{}, length(a.center) + a.radius} : kUnbounded;
@@ -136,7 +137,7 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
       double span2 = 0;
       bool infinite = false;
       for (int axis = 0; axis < 3; ++axis) {
-        if (k[axis] == 0) continue;
+        if (k[ir::kRepeatPeriod + axis] == 0) continue;
         if (k[ir::kRepeatCount + axis] == 0) infinite = true;
         double half = k[ir::kRepeatPeriod + axis] * (k[ir::kRepeatCount + axis] - 1) / 2;
         span2 += half * half;
@@ -163,6 +164,7 @@ BoundingSphere fixed_bounding_sphere(const ir::Node& n, std::span<const Bounding
     }
     SDFC_PRIMITIVE_CASES return kUnbounded;
   }
+  ir::unhandled_op(n.op);
 }
 
 // A live value is taken where it makes the shape largest: sizes at the end of

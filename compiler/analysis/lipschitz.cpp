@@ -46,7 +46,7 @@ NodeLipschitz node_lipschitz(const ir::Node& n, double a, double b, double child
     case ir::Op::RepeatPolar:
       return {a, 1};
     case ir::Op::Displace: {  // |∇ sin(fx)sin(fy)sin(fz)| ≤ f
-      double bound = a + std::abs(k[0]) * k[1];
+      double bound = a + std::abs(k[ir::at(ir::Op::Displace, "amplitude")]) * k[ir::at(ir::Op::Displace, "frequency")];
       return {bound, bound / a};
     }
     case ir::Op::Twist:
@@ -64,6 +64,7 @@ NodeLipschitz node_lipschitz(const ir::Node& n, double a, double b, double child
     }
     SDFC_PRIMITIVE_CASES return {INFINITY, INFINITY};
   }
+  ir::unhandled_op(n.op);
 }
 
 LipschitzBounds lipschitz_bounds(const ir::Module& m) {

@@ -57,20 +57,20 @@ LiveValuesInScope::~LiveValuesInScope() { live_values_in_scope = nullptr; }
 std::string live_expr_text(const ir::LiveExprs& exprs, ir::ExprId id) {
   const ir::Expr& e = exprs.at(id);
   auto arg = [&](int k) { return live_expr_text(exprs, e.args[k]); };
-  switch (e.op) {
-    case ir::ExprOp::Constant: return float_literal(e.value);
-    case ir::ExprOp::Parameter: return fmt::format("pc.params[{}]", e.slot);
-    case ir::ExprOp::Add: return fmt::format("({} + {})", arg(0), arg(1));
-    case ir::ExprOp::Sub: return fmt::format("({} - {})", arg(0), arg(1));
-    case ir::ExprOp::Mul: return fmt::format("({} * {})", arg(0), arg(1));
-    case ir::ExprOp::Div: return fmt::format("({} / {})", arg(0), arg(1));
-    case ir::ExprOp::Neg: return fmt::format("(-{})", arg(0));
-    default: break;
+  const ir::ExprOpInfo& info = ir::expr_info(e.op);
+  // The DSL's operators and functions are GLSL's, with its argument order.
+  switch (info.form) {
+    case ir::ExprForm::Leaf:
+      return e.op == ir::ExprOp::Constant ? float_literal(e.value) : fmt::format("pc.params[{}]", e.slot);
+    case ir::ExprForm::Infix: return fmt::format("({} {} {})", arg(0), info.spelling, arg(1));
+    case ir::ExprForm::Prefix: return fmt::format("({}{})", info.spelling, arg(0));
+    case ir::ExprForm::Call: {
+      std::string out = fmt::format("{}(", info.spelling);
+      for (int k = 0; k < info.arity; ++k) out += (k ? ", " : "") + arg(k);
+      return out + ")";
+    }
   }
-  // The functions have GLSL's names and argument order.
-  std::string out = fmt::format("{}(", ir::expr_function_name(e.op));
-  for (int k = 0; k < ir::expr_arity(e.op); ++k) out += (k ? ", " : "") + arg(k);
-  return out + ")";
+  return "";
 }
 
 std::string param_text(const ir::Node& node, int i) {

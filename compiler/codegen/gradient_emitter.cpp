@@ -110,7 +110,7 @@ class GradientEmitter {
       }
       case ir::Op::Mirror: {
         std::string c[3];
-        for (int i = 0; i < 3; ++i) c[i] = k[i] != 0 ? fmt::format("sign_or_one({}.{})", at.p, "xyz"[i]) : "1.0";
+        for (int i = 0; i < 3; ++i) c[i] = k[ir::kMirrorAxes + i] != 0 ? fmt::format("sign_or_one({}.{})", at.p, "xyz"[i]) : "1.0";
         std::string slope = define("vec3", "s", fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]));
         std::string q = define("vec3", "p", mirrored_point(n, at.p));
         return node(n.operands[0], {q, scale_rows(slope, at.jacobian)});
@@ -198,13 +198,13 @@ class GradientEmitter {
   // d + amplitude * sin(f x) sin(f y) sin(f z), the product rule in the child's space.
   std::string displace(const ir::Node& n, const Point& at) {
     std::string c = node(n.operands[0], at);
-    std::string f = float_literal(n.params[1]);
+    std::string f = float_literal(n.params[ir::at(ir::Op::Displace, "frequency")]);
     std::string w = define("vec3", "w", fmt::format("{} * {}", f, at.p));
     std::string s = define("vec3", "s", fmt::format("sin({})", w));
     std::string co = define("vec3", "c", fmt::format("cos({})", w));
     std::string local = fmt::format("{f} * vec3({c}.x * {s}.y * {s}.z, {s}.x * {c}.y * {s}.z, {s}.x * {s}.y * {c}.z)",
                                     fmt::arg("f", f), fmt::arg("c", co), fmt::arg("s", s));
-    return define("vec4", "g", fmt::format("{} + {} * vec4({s}.x * {s}.y * {s}.z, {})", c, float_literal(n.params[0]),
+    return define("vec4", "g", fmt::format("{} + {} * vec4({s}.x * {s}.y * {s}.z, {})", c, float_literal(n.params[ir::at(ir::Op::Displace, "amplitude")]),
                                            to_world(local, at.jacobian), fmt::arg("s", s)));
   }
 

@@ -72,6 +72,7 @@ const char* gradient_snippet(ir::Op op) {
     case ir::Op::RoundCone: case ir::Op::HexPrism: case ir::Op::TriPrism: case ir::Op::Ellipsoid:
     case ir::Op::Octahedron: case ir::Op::Pyramid: SDFC_BINARY_CASES SDFC_UNARY_CASES return nullptr;
   }
+  ir::unhandled_op(op);
 }
 
 // Every primitive's function is in sdf/<keyword>.glsl; primitives lead the Op enum, so the op indexes the table.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
+#include <cstdio>
+#include <cstdlib>
 
 #include "ir/node_fields.h"
 #include "ir/op_info.h"
@@ -15,6 +17,11 @@ int operand_count(Op op) { return op_info(op).operands; }
 bool is_primitive(Op op) { return operand_count(op) == 0; }
 
 const char* op_name(Op op) { return op_info(op).name; }
+
+void unhandled_op(Op op) {
+  std::fprintf(stderr, "sdfc: internal error: op %d is not one of the IR's ops\n", static_cast<int>(op));
+  std::abort();
+}
 
 std::size_t Module::NodeHash::operator()(const Node& n) const {
   std::uint64_t h = 1469598103934665603ull;

@@ -185,6 +185,9 @@ constexpr double kMaxRepeatCount = 1'000'000;
 int operand_count(Op op);
 bool is_primitive(Op op);
 const char* op_name(Op op);
+// After a switch that handles every op: reached only for a value outside the
+// enum (memory corruption), so it stops the program with the op's number.
+[[noreturn]] void unhandled_op(Op op);
 
 struct Material {
   std::string name;

@@ -11,34 +11,11 @@
 
 namespace sdfc::ir {
 
-int expr_arity(ExprOp op) {
-  switch (op) {
-    case ExprOp::Constant:
-    case ExprOp::Parameter: return 0;
-    case ExprOp::Neg:
-    case ExprOp::Abs:
-    case ExprOp::Sqrt:
-    case ExprOp::Sin:
-    case ExprOp::Cos: return 1;
-    case ExprOp::Clamp:
-    case ExprOp::Mix: return 3;
-    default: return 2;
-  }
-}
-
-const char* expr_function_name(ExprOp op) {
-  switch (op) {
-    case ExprOp::Min: return "min";
-    case ExprOp::Max: return "max";
-    case ExprOp::Abs: return "abs";
-    case ExprOp::Clamp: return "clamp";
-    case ExprOp::Sqrt: return "sqrt";
-    case ExprOp::Sin: return "sin";
-    case ExprOp::Cos: return "cos";
-    case ExprOp::Mix: return "mix";
-    default: return "";
-  }
-}
+static_assert([] {
+  for (std::size_t i = 0; i < std::size(kExprOps); ++i)
+    if (static_cast<std::size_t>(kExprOps[i].op) != i) return false;
+  return true;
+}(), "kExprOps is in enum order");
 
 std::size_t LiveExprs::Hash::operator()(const Expr& e) const {
   std::uint64_t h = 1469598103934665603ull;
@@ -80,8 +57,10 @@ double apply(ExprOp op, const double* a) {
     case ExprOp::Sin: return std::sin(a[0]);
     case ExprOp::Cos: return std::cos(a[0]);
     case ExprOp::Mix: return a[0] + (a[1] - a[0]) * a[2];
-    default: return 0;
+    case ExprOp::Constant:
+    case ExprOp::Parameter: break;  // leaves: their callers read them
   }
+  return NAN;
 }
 
 Interval hull(std::initializer_list<double> v) { return {std::min(v), std::max(v)}; }
@@ -123,18 +102,10 @@ Interval apply(ExprOp op, const Interval* a) {
       Interval t = hull({span.low * a[2].low, span.low * a[2].high, span.high * a[2].low, span.high * a[2].high});
       return {a[0].low + t.low, a[0].high + t.high};
     }
-    default: return {0, 0};
+    case ExprOp::Constant:
+    case ExprOp::Parameter: break;  // leaves: their callers read them
   }
-}
-
-const char* infix(ExprOp op) {
-  switch (op) {
-    case ExprOp::Add: return "+";
-    case ExprOp::Sub: return "-";
-    case ExprOp::Mul: return "*";
-    case ExprOp::Div: return "/";
-    default: return nullptr;
-  }
+  return {-INFINITY, INFINITY};
 }
 
 }  // namespace
@@ -172,18 +143,21 @@ Interval range(const LiveExprs& exprs, ExprId id, std::span<const Parameter> par
 
 std::string describe(const LiveExprs& exprs, ExprId id, std::span<const Parameter> parameters) {
   const Expr& e = exprs.at(id);
-  switch (e.op) {
-    case ExprOp::Constant: return fmt::format("{}", e.value);
-    case ExprOp::Parameter:
+  auto arg = [&](int k) { return describe(exprs, e.args[k], parameters); };
+  const ExprOpInfo& info = expr_info(e.op);
+  switch (info.form) {
+    case ExprForm::Leaf:
+      if (e.op == ExprOp::Constant) return fmt::format("{}", e.value);
       return static_cast<std::size_t>(e.slot) < parameters.size() ? parameters[e.slot].name : fmt::format("param#{}", e.slot);
-    case ExprOp::Neg: return fmt::format("-({})", describe(exprs, e.args[0], parameters));
-    default: break;
+    case ExprForm::Infix: return fmt::format("({} {} {})", arg(0), info.spelling, arg(1));
+    case ExprForm::Prefix: return fmt::format("{}({})", info.spelling, arg(0));
+    case ExprForm::Call: {
+      std::string out = fmt::format("{}(", info.spelling);
+      for (int k = 0; k < info.arity; ++k) out += (k ? ", " : "") + arg(k);
+      return out + ")";
+    }
   }
-  if (const char* op = infix(e.op))
-    return fmt::format("({} {} {})", describe(exprs, e.args[0], parameters), op, describe(exprs, e.args[1], parameters));
-  std::string out = fmt::format("{}(", expr_function_name(e.op));
-  for (int k = 0; k < expr_arity(e.op); ++k) out += (k ? ", " : "") + describe(exprs, e.args[k], parameters);
-  return out + ")";
+  return "";
 }
 
 std::int32_t first_parameter(const LiveExprs& exprs, ExprId id) {

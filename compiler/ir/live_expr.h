@@ -14,12 +14,55 @@ namespace sdfc::ir {
 
 struct Parameter;
 
-enum class ExprOp : std::uint8_t {
-  Constant,   // value
-  Parameter,  // the push constant at `slot`
-  Add, Sub, Mul, Div, Neg,
-  Min, Max, Abs, Clamp, Sqrt, Sin, Cos, Mix,
+// How an op is written, in the DSL and in GLSL alike.
+enum class ExprForm : std::uint8_t {
+  Leaf,    // Constant (value) and Parameter (the push constant at `slot`)
+  Infix,   // (a + b)
+  Prefix,  // (-a)
+  Call,    // min(a, b): the function's DSL and GLSL name
 };
+
+// THE TABLE of live-expression ops: X(Op, arity, form, spelling, the
+// arguments as the arity message names them). The enum, the arities, the
+// spellings and the DSL's function list are generated from it; the switches
+// over ExprOp have no `default:`, so a new op fails to compile until each
+// evaluator handles it.
+#define SDFC_EXPR_OPS(X)                                 \
+  X(Constant, 0, Leaf, "", "")                           \
+  X(Parameter, 0, Leaf, "", "")                          \
+  X(Add, 2, Infix, "+", "")                              \
+  X(Sub, 2, Infix, "-", "")                              \
+  X(Mul, 2, Infix, "*", "")                              \
+  X(Div, 2, Infix, "/", "")                              \
+  X(Neg, 1, Prefix, "-", "")                             \
+  X(Min, 2, Call, "min", "(a, b)")                       \
+  X(Max, 2, Call, "max", "(a, b)")                       \
+  X(Abs, 1, Call, "abs", "(x)")                          \
+  X(Clamp, 3, Call, "clamp", "(x, low, high)")           \
+  X(Sqrt, 1, Call, "sqrt", "(x)")                        \
+  X(Sin, 1, Call, "sin", "(radians)")                    \
+  X(Cos, 1, Call, "cos", "(radians)")                    \
+  X(Mix, 3, Call, "mix", "(a, b, t)")
+
+enum class ExprOp : std::uint8_t {
+#define SDFC_EXPR_ENUM(op, arity, form, spelling, arguments) op,
+  SDFC_EXPR_OPS(SDFC_EXPR_ENUM)
+#undef SDFC_EXPR_ENUM
+};
+
+struct ExprOpInfo {
+  ExprOp op;
+  int arity;
+  ExprForm form;
+  const char* spelling;
+  const char* arguments;
+};
+inline constexpr ExprOpInfo kExprOps[] = {
+#define SDFC_EXPR_INFO(op, arity, form, spelling, arguments) {ExprOp::op, arity, ExprForm::form, spelling, arguments},
+    SDFC_EXPR_OPS(SDFC_EXPR_INFO)
+#undef SDFC_EXPR_INFO
+};
+constexpr const ExprOpInfo& expr_info(ExprOp op) { return kExprOps[static_cast<std::size_t>(op)]; }
 
 // -1 where no expression stands: the value is a plain constant.
 using ExprId = std::int32_t;
@@ -33,12 +76,12 @@ struct Expr {
   friend bool operator==(const Expr&, const Expr&) = default;
 };
 
-int expr_arity(ExprOp op);
+constexpr int expr_arity(ExprOp op) { return expr_info(op).arity; }
 // A live value expands (LiveExprs::expanded_size) to at most this many nodes:
 // `let`s that square each other double it each time.
 constexpr std::uint64_t kMaxExpandedLiveSize = 4096;
 // The DSL and GLSL name of a function (min, sqrt, ...); "" for operators.
-const char* expr_function_name(ExprOp op);
+constexpr const char* expr_function_name(ExprOp op) { return expr_info(op).form == ExprForm::Call ? expr_info(op).spelling : ""; }
 
 struct Interval {
   double low = 0, high = 0;

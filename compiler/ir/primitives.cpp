@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "ir/affine.h"
+#include "ir/node_fields.h"
+
 namespace sdfc::ir {
 
 namespace {
@@ -14,33 +17,57 @@ constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
 
 // Each is the farthest point of the shape from the origin (see op_info.cpp for the layouts).
-double sphere_radius(const Node& n) { return n.params[0]; }
-double box_radius(const Node& n) { return norm3(n.params[0], n.params[1], n.params[2]); }  // a corner
+double sphere_radius(const Node& n) { return n.params[at(Op::Sphere, "radius")]; }
+double box_radius(const Node& n) { return length(vec3_at(n, at(Op::Box, "half_size"))); }  // a corner
 // The rounding replaces the corner by a ball about the shrunk box's corner.
 double round_box_radius(const Node& n) {
-  const auto& k = n.params;
-  return norm3(k[0] - k[3], k[1] - k[3], k[2] - k[3]) + k[3];
+  const Vec3 h = vec3_at(n, at(Op::RoundBox, "half_size"));
+  const double r = n.params[at(Op::RoundBox, "rounding")];
+  return norm3(h.x - r, h.y - r, h.z - r) + r;
 }
-double torus_radius(const Node& n) { return n.params[0] + n.params[1]; }
-double link_radius(const Node& n) { return n.params[0] + n.params[1] + n.params[2]; }  // top of the upper arc
-double cylinder_radius(const Node& n) { return std::hypot(n.params[0], n.params[1]); }  // a rim point
+double torus_radius(const Node& n) { return n.params[at(Op::Torus, "radius")] + n.params[at(Op::Torus, "tube")]; }
+double link_radius(const Node& n) {  // top of the upper arc
+  return n.params[at(Op::Link, "half_length")] + n.params[at(Op::Link, "radius")] + n.params[at(Op::Link, "tube")];
+}
+double cylinder_radius(const Node& n) {  // a rim point
+  return std::hypot(n.params[at(Op::Cylinder, "radius")], n.params[at(Op::Cylinder, "half_height")]);
+}
 // The core cylinder grown by the rounding: the core's farthest point plus it.
-double rounded_cylinder_radius(const Node& n) { return std::hypot(n.params[0], n.params[1]) + n.params[2]; }
-double cone_radius(const Node& n) { return std::max(n.params[0], n.params[1]); }  // base rim or apex
-double capped_cone_radius(const Node& n) { return std::hypot(std::max(n.params[1], n.params[2]), n.params[0]); }
+double rounded_cylinder_radius(const Node& n) {
+  return std::hypot(n.params[at(Op::RoundedCylinder, "core_radius")], n.params[at(Op::RoundedCylinder, "core_half_height")]) +
+         n.params[at(Op::RoundedCylinder, "rounding")];
+}
+double cone_radius(const Node& n) {  // base rim or apex
+  return std::max(n.params[at(Op::Cone, "radius")], n.params[at(Op::Cone, "height")]);
+}
+double capped_cone_radius(const Node& n) {
+  return std::hypot(std::max(n.params[at(Op::CappedCone, "bottom_radius")], n.params[at(Op::CappedCone, "top_radius")]),
+                    n.params[at(Op::CappedCone, "half_height")]);
+}
 // The hull of the two spheres: the farther sphere's far side.
 double round_cone_radius(const Node& n) {
-  const auto& k = n.params;
-  return std::max(std::abs(k[2]) + k[0], std::abs(k[2] + k[3]) + k[1]);
+  const double bottom_y = n.params[at(Op::RoundCone, "bottom_y")];
+  return std::max(std::abs(bottom_y) + n.params[at(Op::RoundCone, "bottom_radius")],
+                  std::abs(bottom_y + n.params[at(Op::RoundCone, "length")]) + n.params[at(Op::RoundCone, "top_radius")]);
 }
 // The corners of the polygon are 2/√3 (hexagon) and 2 (triangle) apothems out.
-double hex_prism_radius(const Node& n) { return std::hypot(n.params[0] * 2 / std::sqrt(3.0), n.params[1]); }
-double tri_prism_radius(const Node& n) { return std::hypot(n.params[0] * 2, n.params[1]); }
-double capsule_radius(const Node& n) { return n.params[0] + n.params[1]; }
-double ellipsoid_radius(const Node& n) { return std::max({n.params[0], n.params[1], n.params[2]}); }
-double octahedron_radius(const Node& n) { return n.params[0]; }
+double hex_prism_radius(const Node& n) {
+  return std::hypot(n.params[at(Op::HexPrism, "apothem")] * 2 / std::sqrt(3.0), n.params[at(Op::HexPrism, "half_height")]);
+}
+double tri_prism_radius(const Node& n) {
+  return std::hypot(n.params[at(Op::TriPrism, "apothem")] * 2, n.params[at(Op::TriPrism, "half_height")]);
+}
+double capsule_radius(const Node& n) { return n.params[at(Op::Capsule, "half_length")] + n.params[at(Op::Capsule, "radius")]; }
+double ellipsoid_radius(const Node& n) {
+  const Vec3 r = vec3_at(n, at(Op::Ellipsoid, "radii"));
+  return std::max({r.x, r.y, r.z});
+}
+double octahedron_radius(const Node& n) { return n.params[at(Op::Octahedron, "radius")]; }
 // A base corner (half the base diagonal) or the apex.
-double pyramid_radius(const Node& n) { return std::max(n.params[0] / std::sqrt(2.0), n.params[0] * n.params[1]); }
+double pyramid_radius(const Node& n) {
+  const double base = n.params[at(Op::Pyramid, "base")];
+  return std::max(base / std::sqrt(2.0), base * n.params[at(Op::Pyramid, "height_over_base")]);
+}
 double unbounded(const Node&) { return kUnbounded; }
 
 // One row per primitive, in enum order (checked below). `exact` follows

@@ -12,39 +12,34 @@ namespace sdfc {
 
 namespace {
 
-struct Function {
-  const char* name;
-  ir::ExprOp op;
-  const char* arguments;  // for the arity message
-};
-
-// The functions of the language, with GLSL's meaning (ir/live_expr.h).
-constexpr Function kFunctions[] = {
-    {"min", ir::ExprOp::Min, "(a, b)"},          {"max", ir::ExprOp::Max, "(a, b)"},
-    {"abs", ir::ExprOp::Abs, "(x)"},             {"clamp", ir::ExprOp::Clamp, "(x, low, high)"},
-    {"sqrt", ir::ExprOp::Sqrt, "(x)"},           {"sin", ir::ExprOp::Sin, "(radians)"},
-    {"cos", ir::ExprOp::Cos, "(radians)"},       {"mix", ir::ExprOp::Mix, "(a, b, t)"},
-};
-
-const Function* find_function(std::string_view name) {
-  for (const Function& f : kFunctions)
-    if (name == f.name) return &f;
+// The functions of the language, with GLSL's meaning: the Call rows of the
+// live-expression table (ir/live_expr.h).
+const ir::ExprOpInfo* find_function(std::string_view name) {
+  for (const ir::ExprOpInfo& f : ir::kExprOps)
+    if (f.form == ir::ExprForm::Call && name == f.spelling) return &f;
   return nullptr;
 }
 
-std::vector<std::string> function_names() {
-  std::vector<std::string> names{"pi"};
-  for (const Function& f : kFunctions) names.emplace_back(f.name);
+// The functions' names, for "did you mean".
+std::vector<std::string> call_names() {
+  std::vector<std::string> names;
+  for (const ir::ExprOpInfo& f : ir::kExprOps)
+    if (f.form == ir::ExprForm::Call) names.emplace_back(f.spelling);
   return names;
 }
 
+// The names an expression may call or read without a `let`.
+std::vector<std::string> function_names() {
+  std::vector<std::string> names = call_names();
+  names.insert(names.begin(), "pi");
+  return names;
+}
+
+// The parser's '+', '-', '*' or '/': the table's infix op of that spelling.
 ir::ExprOp binary_op(char op) {
-  switch (op) {
-    case '+': return ir::ExprOp::Add;
-    case '-': return ir::ExprOp::Sub;
-    case '*': return ir::ExprOp::Mul;
-    default: return ir::ExprOp::Div;
-  }
+  for (const ir::ExprOpInfo& f : ir::kExprOps)
+    if (f.form == ir::ExprForm::Infix && f.spelling[0] == op) return f.op;
+  return ir::ExprOp::Div;  // the parser makes no other
 }
 
 }  // namespace
@@ -161,15 +156,14 @@ std::optional<Components> ExpressionEvaluator::expr(const ast::Expr& e, const Sc
 }
 
 std::optional<Components> ExpressionEvaluator::call(const ast::Expr& e, const Scope& scope) {
-  const Function* f = find_function(e.name);
+  const ir::ExprOpInfo* f = find_function(e.name);
   if (!f) {
-    std::vector<std::string> names;
-    for (const Function& g : kFunctions) names.emplace_back(g.name);
+    std::vector<std::string> names = call_names();
     diags_.error(DiagnosticCode::UnknownFunction, e.name_span, fmt::format("unknown function '{}'{}", e.name, did_you_mean(e.name, names)));
     return std::nullopt;
   }
   if (static_cast<int>(e.args.size()) != ir::expr_arity(f->op)) {
-    diags_.error(DiagnosticCode::WrongValueCount, e.span, fmt::format("'{}' takes {} argument{} {}, but {} {} given", f->name, ir::expr_arity(f->op),
+    diags_.error(DiagnosticCode::WrongValueCount, e.span, fmt::format("'{}' takes {} argument{} {}, but {} {} given", f->spelling, ir::expr_arity(f->op),
                                      ir::expr_arity(f->op) == 1 ? "" : "s", f->arguments, e.args.size(),
                                      e.args.size() == 1 ? "was" : "were"));
     return std::nullopt;

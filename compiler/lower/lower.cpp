@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "ir/node_fields.h"
 #include "ir/affine.h"
+#include "ir/node_fields.h"
 #include "lower/modifiers.h"
 #include "lower/primitives.h"
 #include "lower/property_reader.h"
@@ -332,7 +332,7 @@ class Lowering {
         n.op = how == ast::Combine::Union       ? ir::Op::SmoothUnion
                : how == ast::Combine::Intersect ? ir::Op::SmoothIntersect
                                                 : ir::Op::SmoothSubtract;
-        set_param(n, 0, blend.radius);
+        set_param(n, ir::kBlendK, blend.radius);
         return n;
       case K::Chamfer:
       case K::Stairs:
@@ -341,8 +341,8 @@ class Lowering {
           return std::nullopt;
         }
         n.op = blend.kind == K::Chamfer ? ir::Op::ChamferUnion : ir::Op::StairsUnion;
-        n.params[0] = blend.radius.value;
-        n.params[1] = blend.steps;
+        n.params[ir::kBlendK] = blend.radius.value;
+        n.params[ir::kStepsCount] = blend.steps;
         return n;
       case K::Columns:
       case K::Tongue:
@@ -354,8 +354,12 @@ class Lowering {
           return std::nullopt;
         }
         n.op = blend.kind == K::Columns ? ir::Op::ColumnsUnion : blend.kind == K::Groove ? ir::Op::GrooveSubtract : ir::Op::TongueUnion;
-        n.params[0] = blend.radius.value;
-        n.params[1] = blend.kind == K::Columns ? blend.steps : blend.width / 2;  // the formulas take the half width
+        n.params[ir::kBlendK] = blend.radius.value;
+        static_assert(ir::at(ir::Op::GrooveSubtract, "depth") == ir::kBlendK && ir::at(ir::Op::TongueUnion, "height") == ir::kBlendK);
+        if (blend.kind == K::Columns) n.params[ir::kStepsCount] = blend.steps;
+        else  // the formulas take the half width
+          n.params[blend.kind == K::Groove ? ir::at(ir::Op::GrooveSubtract, "half_width") : ir::at(ir::Op::TongueUnion, "half_width")] =
+              blend.width / 2;
         return n;
       }
     }

@@ -6,9 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "ir/node_fields.h"
+
 namespace sdfc {
 
 namespace {
+
+using ir::at;
+using enum ir::Op;
 
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
@@ -92,19 +97,13 @@ Blend read_blend(PropertyReader& r, Diagnostics& diags) {
   return blend;
 }
 
-// `first` may be a live parameter (scaled by `factor`); the rest are constants.
-void push_live(Modifiers& m, ir::Op op, Scalar first, Span span, double factor = 1, const std::vector<double>& rest = {}) {
+// A modifier of `op` wrapping the object; the caller writes its fields by name.
+ir::Node& push(Modifiers& m, ir::Op op, Span span) {
   Modifier mod;
   mod.node.op = op;
-  set_param(mod.node, 0, first, factor);
-  int i = 1;
-  for (double v : rest) mod.node.params[i++] = v;
   mod.span = span;
   m.wrap.push_back(mod);
-}
-
-void push(Modifiers& m, ir::Op op, const std::vector<double>& params, Span span) {
-  push_live(m, op, Scalar{params[0]}, span, 1, std::vector<double>(params.begin() + 1, params.end()));
+  return m.wrap.back().node;
 }
 
 // `repeat_polar N [axis]`: N sectors about the axis through the parent's
@@ -123,8 +122,8 @@ void read_polar_repetition(PropertyReader& r, Modifiers& m, Diagnostics& diags) 
   if (n == 1) return;
   Modifier mod;
   mod.node.op = ir::Op::RepeatPolar;
-  mod.node.params[0] = n;
-  mod.node.params[1] = polar->axis;
+  mod.node.params[at(RepeatPolar, "count")] = n;
+  mod.node.params[at(RepeatPolar, "axis")] = polar->axis;
   mod.span = p->span;
   m.around.push_back(mod);
 }
@@ -138,20 +137,26 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
   // Innermost first: elongate the shape, round and hollow it, bend and twist
   // it, displace its surface, then repeat and mirror the result.
   if (ir::Vec3 h = r.vec3("elongate", {}, Constraint::NonNegative); h != ir::Vec3{})
-    push(m, ir::Op::Elongate, {h.x, h.y, h.z}, property_span(r, "elongate"));
+    ir::set_vec3_at(push(m, Elongate, property_span(r, "elongate")), at(Elongate, "h"), h);
   if (Scalar radius = r.scalar("round", 0, Constraint::NonNegative); radius.value > 0 || radius.is_live())
-    push_live(m, ir::Op::Round, radius, property_span(r, "round"));
+    set_param(push(m, Round, property_span(r, "round")), at(Round, "r"), radius);
   // Each thickness hollows the previous result again: 'onion 0.2 0.05' nests.
-  for (double t : r.positive_numbers("onion")) push(m, ir::Op::Onion, {t}, property_span(r, "onion"));
+  for (double t : r.positive_numbers("onion")) push(m, Onion, property_span(r, "onion")).params[at(Onion, "t")] = t;
   if (Scalar degrees = r.scalar("bend", 0); degrees.value != 0 || degrees.is_live())
-    push_live(m, ir::Op::Bend, degrees, property_span(r, "bend"), kRadiansPerDegree);
-  if (auto twist = r.number_and_axis("twist", 1); twist && twist->number != 0)
-    push(m, ir::Op::Twist, {twist->number * kRadiansPerDegree, static_cast<double>(twist->axis)}, property_span(r, "twist"));
+    set_param(push(m, Bend, property_span(r, "bend")), at(Bend, "rate"), degrees, kRadiansPerDegree);
+  if (auto twist = r.number_and_axis("twist", 1); twist && twist->number != 0) {
+    ir::Node& n = push(m, Twist, property_span(r, "twist"));
+    n.params[at(Twist, "rate")] = twist->number * kRadiansPerDegree;
+    n.params[at(Twist, "axis")] = twist->axis;
+  }
   if (auto values = r.numbers("displace", 2, "an amplitude and a frequency"); values.size() == 2) {
     if (!(values[1] > 0))
       diags.error(DiagnosticCode::ValueOutOfRange, property_span(r, "displace"), fmt::format("displacement frequency must be greater than 0 (got {})", values[1]));
-    else if (values[0] != 0)
-      push(m, ir::Op::Displace, {values[0], values[1]}, property_span(r, "displace"));
+    else if (values[0] != 0) {
+      ir::Node& n = push(m, Displace, property_span(r, "displace"));
+      n.params[at(Displace, "amplitude")] = values[0];
+      n.params[at(Displace, "frequency")] = values[1];
+    }
   }
   ir::Vec3 period = r.vec3("repeat", {}, Constraint::NonNegative);
   ir::Vec3 count = r.vec3("repeat_count", {}, Constraint::NonNegative);
@@ -167,10 +172,13 @@ Modifiers read_modifiers(PropertyReader& r, Diagnostics& diags) {
                     fmt::format("'repeat_count' on the {} axis needs a 'repeat' period on that axis", "xyz"[axis]));
     }
   }
-  if (period != ir::Vec3{})
-    push(m, ir::Op::Repeat, {period.x, period.y, period.z, count.x, count.y, count.z}, property_span(r, "repeat"));
+  if (period != ir::Vec3{}) {
+    ir::Node& n = push(m, Repeat, property_span(r, "repeat"));
+    ir::set_vec3_at(n, at(Repeat, "period"), period);
+    ir::set_vec3_at(n, at(Repeat, "count"), count);
+  }
   if (auto axes = r.axes("mirror"); axes != ir::Vec3{})
-    push(m, ir::Op::Mirror, {axes.x, axes.y, axes.z}, property_span(r, "mirror"));
+    ir::set_vec3_at(push(m, Mirror, property_span(r, "mirror")), at(Mirror, "axes"), axes);
   read_polar_repetition(r, m, diags);
   return m;
 }

@@ -29,8 +29,10 @@ std::string describe_value(const ast::Value& v) {
   switch (v.kind) {
     case ast::Value::Kind::Number: return fmt::format("the number {}", v.number);
     case ast::Value::Kind::Name: return fmt::format("the name '{}'", v.name);
-    default: return "an expression";
+    case ast::Value::Kind::Invalid:
+    case ast::Value::Kind::Expression: break;
   }
+  return "an expression";
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ bool is_distance_op(ir::Op op) {
     SDFC_PRIMITIVE_CASES case ir::Op::Elongate: case ir::Op::Displace: case ir::Op::Twist: case ir::Op::Bend:
     case ir::Op::Repeat: case ir::Op::Mirror: case ir::Op::RepeatPolar: case ir::Op::Transform: return false;
   }
+  ir::unhandled_op(op);
 }
 
 // Along this axis, what shift c_axis of the point the operator takes modulo
@@ -42,16 +43,17 @@ AxisShift axis_shift(const ir::Node& n, int axis) {
   const auto& k = n.params;
   switch (n.op) {
     case ir::Op::Repeat:
-      if (k[axis] == 0) return AxisShift::Through;
+      if (k[ir::kRepeatPeriod + axis] == 0) return AxisShift::Through;
       return k[ir::kRepeatCount + axis] == 0 && n.live[ir::kRepeatPeriod + axis] == ir::kNotLive ? AxisShift::AboveModulo : AxisShift::Above;
-    case ir::Op::Mirror: return k[axis] == 0 ? AxisShift::Through : AxisShift::Above;
+    case ir::Op::Mirror: return k[ir::kMirrorAxes + axis] == 0 ? AxisShift::Through : AxisShift::Above;
     // A turn about the axis: a shift along it commutes, one across it does not.
     case ir::Op::RepeatPolar: return axis == static_cast<int>(k[ir::kPolarAxis]) ? AxisShift::Through : AxisShift::Above;
     case ir::Op::Elongate:
-      return k[axis] == 0 && n.live[axis] == ir::kNotLive ? AxisShift::Through : AxisShift::Above;
+      return k[ir::kElongateH + axis] == 0 && n.live[ir::kElongateH + axis] == ir::kNotLive ? AxisShift::Through : AxisShift::Above;
     SDFC_PRIMITIVE_CASES SDFC_BINARY_CASES case ir::Op::Round: case ir::Op::Onion: case ir::Op::Displace:
     case ir::Op::Twist: case ir::Op::Bend: case ir::Op::Transform: return AxisShift::Above;  // twist, bend, displacement: every coordinate matters
   }
+  ir::unhandled_op(n.op);
 }
 
 // The shift a (constant) transform's operand sees: q = L (p + c) + o = L p + (L c + o).
@@ -209,7 +211,7 @@ class Shifter {
   // shift, smaller coordinates in the shader.
   static ir::Vec3 along_what_matters(const ir::Node& n, ir::Vec3 c) {
     if (n.op == ir::Op::Plane && !n.has_parameters()) {
-      ir::Vec3 normal{n.params[0], n.params[1], n.params[2]};
+      const ir::Vec3 normal = ir::vec3_at(n, ir::at(ir::Op::Plane, "normal"));
       double along = c.x * normal.x + c.y * normal.y + c.z * normal.z;
       return {normal.x * along, normal.y * along, normal.z * along};
     }

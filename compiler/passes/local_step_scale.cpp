@@ -30,6 +30,7 @@ bool keeps_zero_set(ir::Op op) {
     case ir::Op::GrooveSubtract: case ir::Op::TongueUnion: case ir::Op::Round: case ir::Op::Onion:
     case ir::Op::Displace: return false;
   }
+  ir::unhandled_op(op);
 }
 
 // Worth dividing by: finite and more than rounding above 1.

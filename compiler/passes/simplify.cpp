@@ -31,7 +31,8 @@ ir::Module fold_constants(const ir::Module& module) {
       case ir::Op::Round: {
         const ir::Node& inner = out.node(n.operands[0]);
         if (inner.op == ir::Op::Round && !inner.has_parameters()) {
-          n.params[0] += inner.params[0];
+          constexpr int r = ir::at(ir::Op::Round, "r");
+          n.params[r] += inner.params[r];
           n.operands[0] = inner.operands[0];
         }
         break;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "ir/live_expr.h"
+#include "ir/node_fields.h"
 #include "scene_helpers.h"
 #include "syntax/parser.h"
 
@@ -30,7 +31,7 @@ ast::File parsed(const std::string& text) {
 double radius_of(const std::string& expr, const std::string& before = "") {
   ir::Module m = module_from(before + "sphere { radius " + expr + " }\n");
   for (const ir::Node& n : m.nodes())
-    if (n.op == ir::Op::Sphere) return n.params[0];
+    if (n.op == ir::Op::Sphere) return ir::sphere_radius(n);
   ADD_FAILURE() << "no sphere";
   return NAN;
 }
@@ -87,14 +88,12 @@ TEST(Expressions, VectorsAreComponentWise) {
   bool saw_offset = false, saw_box = false;
   for (const ir::Node& n : m.nodes()) {
     if (n.op == ir::Op::Transform) {
-      EXPECT_DOUBLE_EQ(n.params[9], -2);
-      EXPECT_DOUBLE_EQ(n.params[10], -4);
-      EXPECT_DOUBLE_EQ(n.params[11], -5);
+      EXPECT_EQ(ir::transform_offset(n), (ir::Vec3{-2, -4, -5}));
       saw_offset = true;
     }
     if (n.op == ir::Op::Box) {
-      EXPECT_DOUBLE_EQ(n.params[0], 0.25);
-      EXPECT_DOUBLE_EQ(n.params[2], 0.75);
+      EXPECT_DOUBLE_EQ(ir::box_half_size(n).x, 0.25);
+      EXPECT_DOUBLE_EQ(ir::box_half_size(n).z, 0.75);
       saw_box = true;
     }
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "ir/node_fields.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "scene_helpers.h"
@@ -12,7 +13,7 @@ ir::Module two_spheres() {
   m.materials.push_back({"default"});
   ir::Node s;
   s.op = ir::Op::Sphere;
-  s.params[0] = 1;
+  s.params[ir::at(ir::Op::Sphere, "radius")] = 1;
   ir::NodeId a = m.add(s);
   ir::Node u;
   u.op = ir::Op::Union;
@@ -25,17 +26,17 @@ TEST(Ir, HashConsingMergesIdenticalNodes) {
   ir::Module m;
   ir::Node s;
   s.op = ir::Op::Sphere;
-  s.params[0] = 2;
+  s.params[ir::at(ir::Op::Sphere, "radius")] = 2;
   ir::NodeId a = m.add(s), b = m.add(s);
   EXPECT_EQ(a, b);
-  s.params[0] = 3;
+  s.params[ir::at(ir::Op::Sphere, "radius")] = 3;
   EXPECT_NE(m.add(s), a);
   // -0 and +0 are the same parameter.
   ir::Node p;
   p.op = ir::Op::Plane;
-  p.params = {0.0, 1.0, -0.0};
+  ir::set_vec3_at(p, ir::at(ir::Op::Plane, "normal"), {0.0, 1.0, -0.0});
   ir::Node q = p;
-  q.params[2] = 0.0;
+  q.params[ir::at(ir::Op::Plane, "normal", 2)] = 0.0;
   EXPECT_EQ(m.add(p), m.add(q));
   EXPECT_EQ(m.nodes().size(), 3u);
 }
@@ -44,7 +45,7 @@ TEST(Ir, MaterialDistinguishesPrimitives) {
   ir::Module m;
   ir::Node s;
   s.op = ir::Op::Sphere;
-  s.params[0] = 1;
+  s.params[ir::at(ir::Op::Sphere, "radius")] = 1;
   ir::NodeId a = m.add(s);
   s.material = 1;
   EXPECT_NE(m.add(s), a);
@@ -65,7 +66,7 @@ TEST(Ir, VerifierRejectsBrokenInvariants) {
   bad_size.materials.push_back({"default"});
   ir::Node s;
   s.op = ir::Op::Sphere;
-  s.params[0] = -1;
+  s.params[ir::at(ir::Op::Sphere, "radius")] = -1;
   bad_size.root = bad_size.add(s);
   auto errors = ir::verify(bad_size);
   ASSERT_EQ(errors.size(), 1u);
@@ -85,8 +86,8 @@ ir::Module polar(double count, double axis) {
   ir::Module m = two_spheres();
   ir::Node n;
   n.op = ir::Op::RepeatPolar;
-  n.params[0] = count;
-  n.params[1] = axis;
+  n.params[ir::kPolarCount] = count;
+  n.params[ir::kPolarAxis] = axis;
   n.operands[0] = m.root;
   m.root = m.add(n);
   return m;
@@ -109,7 +110,7 @@ TEST(Ir, VerifierChecksPolarRepetition) {
   live.parameters.push_back({"n", 4, 2, 8});
   const ir::ExprId n_live = ir::parameter_value(live.exprs, 0).expr;
   live.rebind_nodes([&](ir::Node& n) {
-    if (n.op == ir::Op::RepeatPolar) n.live[0] = n_live, n.params[0] = 1;
+    if (n.op == ir::Op::RepeatPolar) n.live[ir::kPolarCount] = n_live, n.params[ir::kPolarCount] = 1;
   });
   EXPECT_FALSE(ir::verify(live).empty());
 }

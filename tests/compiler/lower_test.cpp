@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "ir/node_fields.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "scene_helpers.h"
@@ -17,7 +18,7 @@ TEST(Lower, DefaultsAreDocumentedValues) {
   ir::Module m = module_from("sphere { }");
   EXPECT_TRUE(ir::verify(m).empty());
   EXPECT_EQ(root(m).op, ir::Op::Sphere);
-  EXPECT_EQ(root(m).params[0], 1.0);
+  EXPECT_EQ(ir::sphere_radius(root(m)), 1.0);
   EXPECT_EQ(m.settings.max_steps, 512u);
   EXPECT_EQ(m.settings.epsilon, 0.001);
   EXPECT_EQ(m.settings.max_distance, 100.0);
@@ -28,11 +29,9 @@ TEST(Lower, DefaultsAreDocumentedValues) {
 
 TEST(Lower, BoxSizeIsFullSizeAndSingleNumberMeansCube) {
   ir::Module m = module_from("box { size 2 }");
-  EXPECT_EQ(root(m).params[0], 1.0);
-  EXPECT_EQ(root(m).params[2], 1.0);
+  EXPECT_EQ(ir::box_half_size(root(m)), (ir::Vec3{1, 1, 1}));
   ir::Module m2 = module_from("box { size 2 4 6 }");
-  EXPECT_EQ(root(m2).params[1], 2.0);
-  EXPECT_EQ(root(m2).params[2], 3.0);
+  EXPECT_EQ(ir::box_half_size(root(m2)), (ir::Vec3{1, 2, 3}));
 }
 
 // The seed's parent–child rule: children join their parent first, in order,
@@ -65,20 +64,18 @@ TEST(Lower, ParentTransformAppliesToChildren) {
   // transform(+1,2,3) of transform(+1,0,0) of sphere, before fusion.
   const ir::Node& outer = root(m);
   ASSERT_EQ(outer.op, ir::Op::Transform);
-  EXPECT_EQ(outer.params[9], -1.0);
-  EXPECT_EQ(outer.params[10], -2.0);
-  EXPECT_EQ(outer.params[11], -3.0);
+  EXPECT_EQ(ir::transform_offset(outer), (ir::Vec3{-1, -2, -3}));
   const ir::Node& inner = m.node(outer.operands[0]);
   ASSERT_EQ(inner.op, ir::Op::Transform);
-  EXPECT_EQ(inner.params[9], -1.0);
+  EXPECT_EQ(ir::transform_offset(inner).x, -1.0);
 }
 
 TEST(Lower, ScaleStoresInverseMapAndDistanceFactor) {
   ir::Module m = module_from("sphere { scale 2 }");
   const ir::Node& t = root(m);
   ASSERT_EQ(t.op, ir::Op::Transform);
-  EXPECT_EQ(t.params[0], 0.5);
-  EXPECT_EQ(t.params[12], 2.0);
+  EXPECT_EQ(ir::transform_linear(t)[0], 0.5);
+  EXPECT_EQ(ir::transform_scale(t), 2.0);
 }
 
 TEST(Lower, MaterialsAreInheritedAndOnlyUsedOnesKept) {

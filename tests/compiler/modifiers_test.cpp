@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "driver/compile.h"
+#include "ir/node_fields.h"
 #include "ir/verifier.h"
 #include "passes/zero_blends.h"
 #include "scene_helpers.h"
@@ -34,13 +35,14 @@ TEST(Modifiers, BlendsLowerToTheirOperators) {
     ir::Module m = module_from(c.source);
     EXPECT_TRUE(ir::verify(m).empty()) << c.source;
     EXPECT_EQ(m.node(m.root).op, c.op) << c.source;
-    EXPECT_EQ(m.node(m.root).params[0], c.p0) << c.source;
+    EXPECT_EQ(m.node(m.root).params[ir::kBlendK], c.p0) << c.source;
   }
-  EXPECT_EQ(module_from("sphere { }\nbox { blend stairs 0.3 4 }").node(ir::NodeId{2}).params[1], 4.0);
-  EXPECT_EQ(module_from("sphere { }\nbox { blend columns 0.4 3 }").node(ir::NodeId{2}).params[1], 3.0);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend stairs 0.3 4 }").node(ir::NodeId{2}).params[ir::kStepsCount], 4.0);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend columns 0.4 3 }").node(ir::NodeId{2}).params[ir::kStepsCount], 3.0);
   // Groove and tongue widths are full widths; the IR keeps the half the formula takes.
-  EXPECT_EQ(module_from("sphere { }\nsubtract box { blend groove 0.1 0.3 }").node(ir::NodeId{2}).params[1], 0.15);
-  EXPECT_EQ(module_from("sphere { }\nbox { blend tongue 0.2 0.5 }").node(ir::NodeId{2}).params[1], 0.25);
+  EXPECT_EQ(module_from("sphere { }\nsubtract box { blend groove 0.1 0.3 }").node(ir::NodeId{2}).params[ir::at(ir::Op::GrooveSubtract, "half_width")],
+            0.15);
+  EXPECT_EQ(module_from("sphere { }\nbox { blend tongue 0.2 0.5 }").node(ir::NodeId{2}).params[ir::at(ir::Op::TongueUnion, "half_width")], 0.25);
 }
 
 TEST(Modifiers, ModifiersWrapInsideTheTransformInTheDocumentedOrder) {
@@ -65,10 +67,11 @@ TEST(Modifiers, NonUniformScaleKeepsTheSmallestScaleAsDistanceFactor) {
   ir::Module m = module_from("sphere { scale 2 1 0.5 }");
   const ir::Node& t = m.node(m.root);
   ASSERT_EQ(t.op, ir::Op::Transform);
-  EXPECT_EQ(t.params[0], 0.5);
-  EXPECT_EQ(t.params[4], 1.0);
-  EXPECT_EQ(t.params[8], 2.0);
-  EXPECT_EQ(t.params[12], 0.5);
+  const auto linear = ir::transform_linear(t);
+  EXPECT_EQ(linear[0], 0.5);
+  EXPECT_EQ(linear[4], 1.0);
+  EXPECT_EQ(linear[8], 2.0);
+  EXPECT_EQ(ir::transform_scale(t), 0.5);
 }
 
 TEST(Modifiers, BadModifierValuesAreCompileErrors) {
@@ -136,13 +139,13 @@ TEST(Modifiers, PolarRepetitionWrapsTheObjectsTransform) {
   ir::Module m = module_from("sphere { position 2 0 0; repeat_polar 6; mirror x }");
   const ir::Node& r = m.node(m.root);
   ASSERT_EQ(r.op, ir::Op::RepeatPolar);
-  EXPECT_EQ(r.params[0], 6.0);
-  EXPECT_EQ(r.params[1], 1.0);  // y by default
+  EXPECT_EQ(r.params[ir::kPolarCount], 6.0);
+  EXPECT_EQ(r.params[ir::kPolarAxis], 1.0);  // y by default
   EXPECT_EQ(m.node(r.operands[0]).op, ir::Op::Transform);
   EXPECT_EQ(m.node(m.node(r.operands[0]).operands[0]).op, ir::Op::Mirror);
   for (auto [axis, index] : {std::pair{"x", 0.0}, {"y", 1.0}, {"z", 2.0}}) {
     ir::Module a = module_from(std::string("box { repeat_polar 3 ") + axis + " }");
-    EXPECT_EQ(a.node(a.root).params[1], index) << axis;
+    EXPECT_EQ(a.node(a.root).params[ir::kPolarAxis], index) << axis;
     EXPECT_TRUE(ir::verify(a).empty());
   }
   // A live position is placed inside it too.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ir/node_fields.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "passes/fuse_transforms.h"
@@ -31,7 +32,7 @@ TEST(FuseTransforms, ChainBecomesOneAffineMap) {
   ASSERT_EQ(count(fused, ir::Op::Transform), 1);
   const ir::Node& t = fused.node(fused.root);
   ASSERT_EQ(t.op, ir::Op::Transform);
-  EXPECT_DOUBLE_EQ(t.params[12], 2.0);
+  EXPECT_DOUBLE_EQ(ir::transform_scale(t), 2.0);
   // World point (1,2,3) + R(2*(1,0,0)): the sphere's centre must map to the local origin.
   // rotate 90 about Y maps +x to -z, so the centre is (1, 2, 3 - 2).
   double cx = 1, cy = 2, cz = 1;
@@ -267,11 +268,11 @@ TEST(FoldConstants, IdempotentUnionsNestedRoundsAndUniformScales) {
   ASSERT_EQ(r.op, ir::Op::Union);
   const ir::Node& rounded = out.node(r.operands[0]);
   ASSERT_EQ(rounded.op, ir::Op::Round);
-  EXPECT_NEAR(rounded.params[0], 0.3, 1e-15);
+  EXPECT_NEAR(rounded.params[ir::at(ir::Op::Round, "r")], 0.3, 1e-15);
   EXPECT_EQ(out.node(rounded.operands[0]).op, ir::Op::Box);
   const ir::Node& sphere = out.node(r.operands[1]);
   ASSERT_EQ(sphere.op, ir::Op::Sphere);
-  EXPECT_EQ(sphere.params[0], 2.0);
+  EXPECT_EQ(ir::sphere_radius(sphere), 2.0);
   for (double x = -3; x < 3; x += 0.31) EXPECT_NEAR(reference::distance(m, {x, 0.2, 0.1}), reference::distance(out, {x, 0.2, 0.1}), 1e-12);
   ir::Module same = module_from("sphere { position 1 0 0 }\nunion sphere { position 1 0 0 }");
   EXPECT_EQ(passes::fold_constants(same).node(passes::fold_constants(same).root).op, ir::Op::Transform);

@@ -3,6 +3,7 @@
 // error at its place.
 #include <gtest/gtest.h>
 
+#include "ir/node_fields.h"
 #include "ir/printer.h"
 #include "scene_helpers.h"
 
@@ -52,7 +53,7 @@ TEST(Shapes, ArgumentsSeeTheSceneAndEarlierArguments) {
   const ir::Module m = module_from("let base = 2\nshape s(r = base / 4, d = r * 2) { sphere { radius r; position d 0 0 } }\ns { }\n");
   double radius = 0;
   for (const ir::Node& n : m.nodes())
-    if (n.op == ir::Op::Sphere) radius = n.params[0];
+    if (n.op == ir::Op::Sphere) radius = ir::sphere_radius(n);
   EXPECT_DOUBLE_EQ(radius, 0.5);
 }
 

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "evaluator.h"
+#include "ir/node_fields.h"
 #include "ir/primitives.h"
 #include "scenes.h"
 
@@ -354,15 +355,17 @@ TEST(CatalogueDerivedParameters, AreConsistent) {
     ir::Module m = scene("round_cone { height 1.2; bottom_radius 0.35; top_radius 0.15 }");
     return m.node(m.root);
   }();
-  EXPECT_NEAR(cone.params[4] * cone.params[4] + cone.params[5] * cone.params[5], 1, 1e-15);
-  EXPECT_NEAR(cone.params[5], (0.35 - 0.15) / cone.params[3], 1e-15);
-  EXPECT_NEAR(cone.params[3], 1.2 - 0.35 - 0.15, 1e-15);
+  const double nx = cone.params[ir::at(ir::Op::RoundCone, "side_nx")], ny = cone.params[ir::at(ir::Op::RoundCone, "side_ny")];
+  const double length = cone.params[ir::at(ir::Op::RoundCone, "length")];
+  EXPECT_NEAR(nx * nx + ny * ny, 1, 1e-15);
+  EXPECT_NEAR(ny, (0.35 - 0.15) / length, 1e-15);
+  EXPECT_NEAR(length, 1.2 - 0.35 - 0.15, 1e-15);
   ir::Node arc = [] {
     ir::Module m = scene("capped_torus { angle 120 }");
     return m.node(m.root);
   }();
-  EXPECT_NEAR(arc.params[2], std::sqrt(3.0) / 2, 1e-15);
-  EXPECT_NEAR(arc.params[3], 0.5, 1e-15);
+  EXPECT_NEAR(arc.params[ir::at(ir::Op::CappedTorus, "sin_half_angle")], std::sqrt(3.0) / 2, 1e-15);
+  EXPECT_NEAR(arc.params[ir::at(ir::Op::CappedTorus, "cos_half_angle")], 0.5, 1e-15);
 }
 
 }  // namespace
