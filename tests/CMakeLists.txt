@@ -17,7 +17,8 @@ if(SDFC_SANITIZE)
   add_subdirectory(sanitizers)
 endif()
 # examples/consumer built against sdfc installed into a fresh prefix, run on the
-# Vulkan device, and its incremental rebuilds checked (tools/test-consumer.sh).
+# Vulkan device, and its incremental rebuilds checked; then sdfr and sdfview
+# built against that prefix alone (tests/shells) and run (tools/test-consumer.sh).
 # Not in sanitizer builds: their libraries need the sanitizer runtime at every link.
 if(NOT SDFC_SANITIZE AND NOT SDFC_FUZZ)
   add_test(NAME consumer_builds_from_installed_package
