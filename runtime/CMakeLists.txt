@@ -1,6 +1,7 @@
 # The thin Vulkan runtime: device setup, one compute pipeline, dispatch + readback, PNG output.
 add_library(sdfc_runtime STATIC
   compute_pipeline.cpp
+  frame_sequence.cpp
   image_output.cpp
   keep_libraries_loaded.cpp
   render_stats.cpp

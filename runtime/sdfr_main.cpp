@@ -1,10 +1,12 @@
 // sdfr: renders a scene (.sdf, compiled in-process) or a compiled shader (.spv)
 // to a PNG. Only parses flags and reports; the work is in sdfc_runtime.
 #include <charconv>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -13,12 +15,15 @@
 #include <string_view>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <sdfc/sdfc.h>
 
 #include "compute_pipeline.h"
+#include "frame_sequence.h"
 #include "image_output.h"
 #include "output_file.h"
 #include "interface.h"
@@ -58,6 +63,8 @@ struct Options {
   std::vector<std::pair<std::string, std::string>> quality;  // --quality, --epsilon, ...: (knob, value)
   std::size_t error_limit = api::Options{}.error_limit;     // -ferror-limit=N
   bool stats = false;
+  std::optional<double> time;  // --time SECONDS
+  bool animate = false;        // --animate: every frame of the scene's animation
 };
 
 // A CLI11 check from one of the parse_* functions: "" when it accepts the text.
@@ -77,6 +84,7 @@ struct Shader {
   // --stats of a scene: the instrumented build (evaluations per pixel); empty otherwise.
   std::vector<std::uint32_t> instrumented_spirv;
   std::vector<std::byte> instrumented_scene_buffer;
+  api::Animation animation;  // the scene's animation block (frames == 0: none)
 };
 
 // The scene buffer sdfc wrote beside a compiled shader (<shader>.scene): the
@@ -117,6 +125,18 @@ std::optional<Shader> load_shader(const Options& options) {
     fmt::print("compile: {:.3f} ms\n", compiled.timings.total_ms());
     fmt::print("quality {}\n", compiled.quality_summary);
     Shader shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(compiled.parameter_values)};
+    shader.animation = compiled.animation;
+    if ((options.time || options.animate) && compiled.animation.frames == 0) {
+      fmt::print(stderr, "error: {} needs a scene that moves: '{}' has no 'animation {{ duration SECONDS }}' block\n",
+                 options.animate ? "--animate" : "--time", options.input.string());
+      return std::nullopt;
+    }
+    if (options.time && !(*options.time >= 0 && *options.time <= compiled.animation.duration)) {
+      fmt::print(stderr, "error: --time {} is outside the scene's animation, [0, {}] seconds\n", *options.time,
+                 compiled.animation.duration);
+      return std::nullopt;
+    }
+    if (options.time) shader.parameters = api::parameters_at_time(shader.animation, shader.parameters, *options.time);
     if (options.stats && !compile_options.count_evaluations) {
       compile_options.count_evaluations = true;
       api::Result counted = api::compile_file(options.input.string(), compile_options);
@@ -136,8 +156,9 @@ std::optional<Shader> load_shader(const Options& options) {
     fmt::print(stderr, "error: --view evaluations needs the scene (.sdf): it renders an instrumented build of it\n");
     return std::nullopt;
   }
-  if (!options.parameter_values.empty()) {
-    fmt::print(stderr, "error: --param needs the scene (.sdf): a compiled shader does not record its parameters\n");
+  if (!options.parameter_values.empty() || options.time || options.animate) {
+    fmt::print(stderr, "error: {} needs the scene (.sdf): a compiled shader does not record its parameters\n",
+               !options.parameter_values.empty() ? "--param" : options.time ? "--time" : "--animate");
     return std::nullopt;
   }
   rt::SpirvFile file = rt::load_spirv_file(options.input);
@@ -217,6 +238,58 @@ int render_to_png(const rt::VulkanContext& context, const Shader& shader, const 
   return kOk;
 }
 
+// "[=========>          ] 12/30 frames" on a terminal; elsewhere a line at every tenth.
+void show_progress(std::uint32_t done, std::uint32_t total) {
+  if (isatty(STDERR_FILENO)) {
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(kWidth * done / total);
+    fmt::print(stderr, "\r[{:=>{}}{:>{}}] {}/{} frames{}", filled > 0 ? ">" : "", filled, "", kWidth - filled, done, total,
+               done == total ? "\n" : "");
+  } else if (done == total || (done * 10 / total) != ((done - 1) * 10 / total)) {
+    fmt::print(stderr, "frame {}/{}\n", done, total);
+  }
+}
+
+// Every frame of the scene's animation, one pipeline for all: only the clock changes.
+int render_animation(const rt::VulkanContext& context, const Shader& shader, const Options& options, rt::ImageSize size) {
+  const api::Animation& a = shader.animation;
+  std::string error;
+  std::unique_ptr<rt::FrameSequence> sequence = rt::FrameSequence::open(options.output, {size.width, size.height, a.fps, a.loop}, error);
+  if (!sequence) {
+    fmt::print(stderr, "error: {}\n", error);
+    return kUsageError;
+  }
+  const rt::ComputePipeline pipeline(context, shader.spirv, rt::bindings_for(shader.scene_buffer));
+  fmt::print("pipeline creation: {:.3f} ms\n", pipeline.creation_ms());
+  rt::Renderer renderer(context, pipeline, shader.scene_buffer);
+  const std::uint32_t view = *rt::parse_view_mode(options.view);  // validated by CLI11
+  const auto start = std::chrono::steady_clock::now();
+  double gpu_ms = 0;
+  std::uint64_t exhausted = 0, non_finite = 0;
+  for (std::uint32_t i = 0; i < a.frames; ++i) {
+    renderer.set_parameters(api::parameters_at_frame(a, shader.parameters, i));
+    const rt::Frame frame = renderer.render(size.width, size.height, view);
+    if (!frame.gpu_ms.empty()) gpu_ms += frame.median_gpu_ms();
+    exhausted += frame.exhausted_primary;
+    non_finite += rt::count_non_finite(frame);
+    if (std::string e = sequence->add(i, rt::to_rgba8(frame, view)); !e.empty()) {
+      fmt::print(stderr, "\nerror: frame {}: {}\n", i, e);
+      return kUsageError;
+    }
+    show_progress(i + 1, a.frames);
+  }
+  if (std::string e = sequence->finish(); !e.empty()) {
+    fmt::print(stderr, "error: {}\n", e);
+    return kUsageError;
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print("animation: {} frames ({} s at {} fps{}) in {:.2f} s -> {}\n", a.frames, a.duration, a.fps, a.loop ? ", looping" : "",
+             wall_s, sequence->description());
+  fmt::print("gpu time: {:.3f} ms in all, {:.3f} ms a frame\n", gpu_ms, gpu_ms / a.frames);
+  fmt::print("exhausted rays: {} primary over all frames\n", exhausted);
+  if (non_finite > 0) fmt::print(stderr, "warning: the shader wrote {} non-finite values\n", non_finite);
+  return kOk;
+}
 
 int run(const Options& options) {
   const rt::ImageSize size = *rt::parse_image_size(options.size);  // validated by CLI11
@@ -236,7 +309,7 @@ int run(const Options& options) {
   fmt::print("device: {}\n", context.device_name());
   int status = kOk;
   try {
-    status = render_to_png(context, *shader, options, size);
+    status = options.animate ? render_animation(context, *shader, options, size) : render_to_png(context, *shader, options, size);
   } catch (...) {
     rt::report_validation(context);  // often says why the driver call failed
     throw;
@@ -252,7 +325,7 @@ int main(int argc, char** argv) {
   app.add_option("input", options.input, "scene.sdf, or any other file as a SPIR-V binary")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("-o,--output", options.output, "PNG file to write")->required();
+  app.add_option("-o,--output", options.output, "PNG file to write (with --animate: frames/%04d.png, or a clip)")->required();
   app.add_option("--size", options.size, "image size WxH")
       ->capture_default_str()
       ->check(accepted_by(rt::parse_image_size, "WxH with positive integers, e.g. 512x512"));
@@ -275,6 +348,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"specialized", "interpret"}));
   app.add_option("--param", options.parameter_values,
                  "NAME=VALUE: a live parameter's value for this render (repeatable; within its declared range)");
+  app.add_option("--time", options.time,
+                 "render the scene's animation at this instant, in seconds (within its 'animation { duration }')");
+  app.add_flag("--animate", options.animate,
+               "render every frame of the scene's animation: -o frames/%04d.png (numbered PNGs), or -o clip.mp4 / clip.gif "
+               "(encoded by ffmpeg)")
+      ->excludes("--time")
+      ->excludes("--frames");
   app.add_flag("--stats", options.stats,
                "report march steps and primitive evaluations per pixel (mean, p99), rays out of steps and rays that "
                "left max_distance (renders a steps-view frame and an instrumented build)");

@@ -19,6 +19,7 @@ packages=(
   libglfw3-dev libimgui-dev
   xvfb xauth
   python3-matplotlib python3-jsonschema
+  ffmpeg  # sdfr --animate -o clip.mp4 / clip.gif
   clang libclang-rt-14-dev
 )
 

@@ -2,6 +2,8 @@
 // results out, and keeps every exception on this side of the boundary.
 #include <sdfc/sdfc.h>
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include <fmt/format.h>
@@ -26,6 +28,20 @@ namespace sdfc::api {
 static_assert(kSidecarHeaderBytes == sdfc::kSidecarHeaderBytes);
 
 namespace {
+
+Animation animation_of(const ir::Module& m) {
+  Animation a;
+  if (!m.animation.declared()) return a;
+  a.duration = m.animation.duration;
+  a.fps = m.animation.fps;
+  a.loop = m.animation.loop;
+  a.frames = m.animation.frames();
+  for (std::size_t slot = 0; slot < m.parameters.size(); ++slot) {
+    if (m.parameters[slot].role == ir::ParameterRole::Time) a.time_slot = static_cast<int>(slot);
+    if (m.parameters[slot].role == ir::ParameterRole::Frame) a.frame_slot = static_cast<int>(slot);
+  }
+  return a;
+}
 
 backend::TargetEnv to_driver(TargetEnv env) {
   switch (env) {
@@ -127,6 +143,7 @@ Result to_api(CompileOutput&& out, const CompileOptions& options, const Options&
   if (out.module) {
     r.quality_summary = ir::quality_summary(out.module->settings);
     r.parameter_values = parameter_push_values(*out.module);
+    r.animation = animation_of(*out.module);
   }
   if (r.ok && !api_options.glsl_only && out.module) {
     ReflectionFiles files{api_options.shader_file,
@@ -194,6 +211,32 @@ std::string diagnostics_sarif(const Result& result) {
 }
 
 bool is_spirv_format(std::string_view format) { return spirv_format_from_name(format).has_value(); }
+
+namespace {
+void set_clock(const Animation& a, std::vector<float>& values, double seconds, double frame) {
+  auto set = [&](int slot, double v) {
+    if (slot >= 0 && static_cast<std::size_t>(slot) < values.size()) values[static_cast<std::size_t>(slot)] = static_cast<float>(v);
+  };
+  set(a.time_slot, seconds);
+  set(a.frame_slot, frame);
+}
+}  // namespace
+
+std::vector<float> parameters_at_frame(const Animation& a, std::vector<float> values, std::uint32_t frame) {
+  if (a.frames == 0) return values;
+  frame = std::min(frame, a.frames - 1);
+  set_clock(a, values, std::min(frame / a.fps, a.duration), frame);
+  return values;
+}
+
+std::vector<float> parameters_at_time(const Animation& a, std::vector<float> values, double seconds) {
+  if (a.frames == 0) return values;
+  seconds = std::clamp(seconds, 0.0, a.duration);
+  // The frame the instant falls in (a hair of slack: 1.5 s at 30 fps is frame 45, not 44).
+  const double frame = std::min(std::floor(seconds * a.fps + 1e-9), static_cast<double>(a.frames - 1));
+  set_clock(a, values, seconds, frame);
+  return values;
+}
 
 std::string format_spirv(std::span<const std::uint32_t> words, std::string_view format) {
   std::optional<SpirvFormat> f = spirv_format_from_name(format);

@@ -62,10 +62,10 @@ std::string live_expr_text(const ir::LiveExprs& exprs, ir::ExprId id) {
   switch (info.form) {
     case ir::ExprForm::Leaf:
       return e.op == ir::ExprOp::Constant ? float_literal(e.value) : fmt::format("pc.params[{}]", e.slot);
-    case ir::ExprForm::Infix: return fmt::format("({} {} {})", arg(0), info.spelling, arg(1));
-    case ir::ExprForm::Prefix: return fmt::format("({}{})", info.spelling, arg(0));
+    case ir::ExprForm::Infix: return fmt::format("({} {} {})", arg(0), info.glsl, arg(1));
+    case ir::ExprForm::Prefix: return fmt::format("({}{})", info.glsl, arg(0));
     case ir::ExprForm::Call: {
-      std::string out = fmt::format("{}(", info.spelling);
+      std::string out = fmt::format("{}(", info.glsl);
       for (int k = 0; k < info.arity; ++k) out += (k ? ", " : "") + arg(k);
       return out + ")";
     }

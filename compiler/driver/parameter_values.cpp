@@ -34,6 +34,8 @@ std::string assign_parameters(ir::Module& module, std::span<const std::string> a
       return fmt::format("--param '{}': no such parameter{}", name,
                          suggestion.empty() ? "" : fmt::format("; did you mean '{}'?", suggestion));
     }
+    if (parameter->role != ir::ParameterRole::User)
+      return fmt::format("--param {}: '{}' is the animation's clock; give the instant with --time SECONDS", name, name);
     double value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))

@@ -84,6 +84,15 @@ json scene_binding(const ReflectionFiles& files) {
   return b;
 }
 
+const char* role_name(ir::ParameterRole role) {
+  switch (role) {
+    case ir::ParameterRole::User: return "user";
+    case ir::ParameterRole::Time: return "time";
+    case ir::ParameterRole::Frame: return "frame";
+  }
+  return "user";
+}
+
 json parameters(const ir::Module& m) {
   json list = json::array();
   for (std::size_t slot = 0; slot < m.parameters.size(); ++slot) {
@@ -93,9 +102,16 @@ json parameters(const ir::Module& m) {
                     {"offset", offsetof(PushConstants, params) + slot * sizeof(float)},
                     {"default", p.value},
                     {"min", p.min},
-                    {"max", p.max}});
+                    {"max", p.max},
+                    {"role", role_name(p.role)}});
   }
   return list;
+}
+
+// What a renderer steps through: push frame / fps as `time` and the frame as `frame`.
+json animation(const ir::Animation& a) {
+  if (!a.declared()) return nullptr;
+  return {{"duration", a.duration}, {"fps", a.fps}, {"loop", a.loop}, {"frames", a.frames()}};
 }
 
 json materials(const ir::Module& m) {
@@ -180,6 +196,7 @@ std::string reflection_json(const ir::Module& m, const CompileOptions& options, 
       {"push_constants", push_constants()},
       {"view_modes", view_modes()},
       {"parameters", parameters(m)},
+      {"animation", animation(m.animation)},
       {"materials", materials(m)},
       {"camera", {{"position", vec3(plus(m.camera.position, m.world_origin))},
                   {"target", vec3(plus(m.camera.target, m.world_origin))},

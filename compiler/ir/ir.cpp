@@ -53,6 +53,7 @@ Module copy_without_nodes(const Module& m) {
   Module out;
   out.materials = m.materials;
   out.parameters = m.parameters;
+  out.animation = m.animation;
   out.exprs = m.exprs;
   out.lights = m.lights;
   out.camera = m.camera;

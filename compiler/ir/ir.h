@@ -2,6 +2,7 @@
 // SDF nodes are hash-consed, so identical subtrees are one node. Everything
 // downstream of the lowering (passes, codegen, the CPU reference) sees only this.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -161,12 +162,35 @@ struct Node {
 
 // A `param` declaration: a value that stays a push constant, so it can change
 // without recompiling (the viewer's sliders). Everything else is baked in.
+// What drives a parameter: the user (a `param`, or a viewer's slider), or the
+// clock (`time` in seconds and `frame`, from the scene's `animation`).
+enum class ParameterRole : std::uint8_t { User, Time, Frame };
+
 struct Parameter {
   std::string name;
   double value = 0;  // the default; the runtime may push another in [min, max]
   double min = 0, max = 0;
+  ParameterRole role = ParameterRole::User;
   friend bool operator==(const Parameter&, const Parameter&) = default;
 };
+
+// `animation { duration 4; fps 30; loop on }`: the interval `time` takes,
+// which every analysis of a value that reads it covers, and the frames a
+// renderer steps through.
+struct Animation {
+  double duration = 0;  // seconds; 0: no animation block (`time` is then an unknown name)
+  double fps = 30;
+  bool loop = true;  // the last instant is the first again: left out of the frames
+  bool declared() const { return duration > 0; }
+  // Frames to render, at time frame / fps.
+  std::uint32_t frames() const {
+    const auto n = static_cast<std::uint32_t>(std::llround(duration * fps));
+    return loop ? std::max(n, 1u) : n + 1;
+  }
+  friend bool operator==(const Animation&, const Animation&) = default;
+};
+constexpr double kMaxAnimationSeconds = 86'400;  // a day
+constexpr double kMaxAnimationFps = 1'000;
 
 constexpr std::size_t kMaxParameters = 16;  // floats in the push-constant block (interface.h)
 // Beyond these a scene is refused with an error, before it can take minutes
@@ -255,6 +279,7 @@ class Module {
   NodeId root;
   std::vector<Material> materials;
   std::vector<Parameter> parameters;  // slot i is the push constant params[i]
+  Animation animation;
   LiveExprs exprs;                    // what the nodes' live fields compute from the parameters
   std::vector<Light> lights;
   Camera camera;

@@ -42,6 +42,11 @@ ExprId LiveExprs::add(const Expr& e) {
 
 namespace {
 
+double smoothstep(double edge0, double edge1, double x) {
+  const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
 double apply(ExprOp op, const double* a) {
   switch (op) {
     case ExprOp::Add: return a[0] + a[1];
@@ -57,6 +62,15 @@ double apply(ExprOp op, const double* a) {
     case ExprOp::Sin: return std::sin(a[0]);
     case ExprOp::Cos: return std::cos(a[0]);
     case ExprOp::Mix: return a[0] + (a[1] - a[0]) * a[2];
+    case ExprOp::Floor: return std::floor(a[0]);
+    case ExprOp::Fract: return a[0] - std::floor(a[0]);
+    case ExprOp::Mod: return a[0] - a[1] * std::floor(a[0] / a[1]);
+    case ExprOp::Sign: return a[0] > 0 ? 1 : a[0] < 0 ? -1 : 0;
+    case ExprOp::Step: return a[1] < a[0] ? 0 : 1;
+    case ExprOp::Smoothstep: return smoothstep(a[0], a[1], a[2]);
+    case ExprOp::Pow: return std::pow(a[0], a[1]);
+    case ExprOp::Exp: return std::exp(a[0]);
+    case ExprOp::Atan2: return std::atan2(a[0], a[1]);
     case ExprOp::Constant:
     case ExprOp::Parameter: break;  // leaves: their callers read them
   }
@@ -75,6 +89,30 @@ Interval sine_range(Interval x) {
     r.low = std::min(r.low, peak), r.high = std::max(r.high, peak);
   }
   return r;
+}
+
+// mod(x, y) = x - y floor(x / y): within [0, y) for y > 0, (y, 0] for y < 0;
+// a fixed period that x does not cross a multiple of shifts x's interval.
+Interval modulo_range(Interval x, Interval y) {
+  if (y.low == y.high && y.low != 0) {
+    const double k = std::floor(x.low / y.low);
+    if (std::floor(x.high / y.low) == k) {
+      Interval r{x.low - k * y.low, x.high - k * y.low};
+      return r.low <= r.high ? r : Interval{r.high, r.low};
+    }
+  }
+  if (y.low > 0) return {0, y.high};
+  if (y.high < 0) return {y.low, 0};
+  return {-INFINITY, INFINITY};  // a period that may be 0 (refused where it is written)
+}
+
+// atan2(y, x) over a box without the origin: the angle is continuous unless
+// the box meets the negative x axis (the branch cut at ±pi); elsewhere a
+// convex region's extreme angles, seen from outside it, are at its corners.
+Interval angle_range(Interval y, Interval x) {
+  const double pi = std::numbers::pi;
+  if (x.low < 0 && y.low <= 0 && y.high >= 0) return {-pi, pi};
+  return hull({std::atan2(y.low, x.low), std::atan2(y.low, x.high), std::atan2(y.high, x.low), std::atan2(y.high, x.high)});
 }
 
 Interval apply(ExprOp op, const Interval* a) {
@@ -102,6 +140,31 @@ Interval apply(ExprOp op, const Interval* a) {
       Interval t = hull({span.low * a[2].low, span.low * a[2].high, span.high * a[2].low, span.high * a[2].high});
       return {a[0].low + t.low, a[0].high + t.high};
     }
+    case ExprOp::Floor: return {std::floor(a[0].low), std::floor(a[0].high)};
+    case ExprOp::Fract: {
+      const double whole = std::floor(a[0].low);
+      if (std::floor(a[0].high) != whole) return {0, 1};
+      return {a[0].low - whole, a[0].high - whole};
+    }
+    case ExprOp::Mod: return modulo_range(a[0], a[1]);
+    case ExprOp::Sign: return {a[0].low > 0 ? 1.0 : a[0].low < 0 ? -1.0 : 0.0, a[0].high > 0 ? 1.0 : a[0].high < 0 ? -1.0 : 0.0};
+    case ExprOp::Step:
+      if (a[1].low >= a[0].high) return {1, 1};
+      if (a[1].high < a[0].low) return {0, 0};
+      return {0, 1};
+    case ExprOp::Smoothstep:
+      // Rising in x for fixed edges; with moving edges, anywhere in [0, 1].
+      if (a[0].low != a[0].high || a[1].low != a[1].high) return {0, 1};
+      return {smoothstep(a[0].low, a[1].low, a[2].low), smoothstep(a[0].low, a[1].low, a[2].high)};
+    case ExprOp::Pow:
+      // For base >= 0 (a negative base is refused where it is written),
+      // base^e = exp(e ln base), and e ln base is bilinear in (e, ln base):
+      // its extremes are at the box's corners.
+      if (a[0].low < 0) return {-INFINITY, INFINITY};
+      return hull({std::pow(a[0].low, a[1].low), std::pow(a[0].low, a[1].high), std::pow(a[0].high, a[1].low),
+                   std::pow(a[0].high, a[1].high)});
+    case ExprOp::Exp: return {std::exp(a[0].low), std::exp(a[0].high)};
+    case ExprOp::Atan2: return angle_range(a[0], a[1]);
     case ExprOp::Constant:
     case ExprOp::Parameter: break;  // leaves: their callers read them
   }

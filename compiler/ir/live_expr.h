@@ -22,30 +22,40 @@ enum class ExprForm : std::uint8_t {
   Call,    // min(a, b): the function's DSL and GLSL name
 };
 
-// THE TABLE of live-expression ops: X(Op, arity, form, spelling, the
-// arguments as the arity message names them). The enum, the arities, the
-// spellings and the DSL's function list are generated from it; the switches
-// over ExprOp have no `default:`, so a new op fails to compile until each
-// evaluator handles it.
-#define SDFC_EXPR_OPS(X)                                 \
-  X(Constant, 0, Leaf, "", "")                           \
-  X(Parameter, 0, Leaf, "", "")                          \
-  X(Add, 2, Infix, "+", "")                              \
-  X(Sub, 2, Infix, "-", "")                              \
-  X(Mul, 2, Infix, "*", "")                              \
-  X(Div, 2, Infix, "/", "")                              \
-  X(Neg, 1, Prefix, "-", "")                             \
-  X(Min, 2, Call, "min", "(a, b)")                       \
-  X(Max, 2, Call, "max", "(a, b)")                       \
-  X(Abs, 1, Call, "abs", "(x)")                          \
-  X(Clamp, 3, Call, "clamp", "(x, low, high)")           \
-  X(Sqrt, 1, Call, "sqrt", "(x)")                        \
-  X(Sin, 1, Call, "sin", "(radians)")                    \
-  X(Cos, 1, Call, "cos", "(radians)")                    \
-  X(Mix, 3, Call, "mix", "(a, b, t)")
+// THE TABLE of live-expression ops: X(Op, arity, form, DSL spelling, GLSL
+// spelling, the arguments as the arity message names them). The enum, the
+// arities, the spellings and the DSL's function list are generated from it;
+// the switches over ExprOp have no `default:`, so a new op fails to compile
+// until each evaluator (value, interval, domain check) handles it. Every
+// function has GLSL's meaning (mod is x - y floor(x / y)).
+#define SDFC_EXPR_OPS(X)                                                  \
+  X(Constant, 0, Leaf, "", "", "")                                        \
+  X(Parameter, 0, Leaf, "", "", "")                                       \
+  X(Add, 2, Infix, "+", "+", "")                                          \
+  X(Sub, 2, Infix, "-", "-", "")                                          \
+  X(Mul, 2, Infix, "*", "*", "")                                          \
+  X(Div, 2, Infix, "/", "/", "")                                          \
+  X(Neg, 1, Prefix, "-", "-", "")                                         \
+  X(Min, 2, Call, "min", "min", "(a, b)")                                 \
+  X(Max, 2, Call, "max", "max", "(a, b)")                                 \
+  X(Abs, 1, Call, "abs", "abs", "(x)")                                    \
+  X(Clamp, 3, Call, "clamp", "clamp", "(x, low, high)")                   \
+  X(Sqrt, 1, Call, "sqrt", "sqrt", "(x)")                                 \
+  X(Sin, 1, Call, "sin", "sin", "(radians)")                              \
+  X(Cos, 1, Call, "cos", "cos", "(radians)")                              \
+  X(Mix, 3, Call, "mix", "mix", "(a, b, t)")                              \
+  X(Floor, 1, Call, "floor", "floor", "(x)")                              \
+  X(Fract, 1, Call, "fract", "fract", "(x)")                              \
+  X(Mod, 2, Call, "mod", "mod", "(x, period)")                            \
+  X(Sign, 1, Call, "sign", "sign", "(x)")                                 \
+  X(Step, 2, Call, "step", "step", "(edge, x)")                           \
+  X(Smoothstep, 3, Call, "smoothstep", "smoothstep", "(edge0, edge1, x)") \
+  X(Pow, 2, Call, "pow", "pow", "(base, exponent)")                       \
+  X(Exp, 1, Call, "exp", "exp", "(x)")                                    \
+  X(Atan2, 2, Call, "atan2", "atan", "(y, x)")
 
 enum class ExprOp : std::uint8_t {
-#define SDFC_EXPR_ENUM(op, arity, form, spelling, arguments) op,
+#define SDFC_EXPR_ENUM(op, arity, form, spelling, glsl, arguments) op,
   SDFC_EXPR_OPS(SDFC_EXPR_ENUM)
 #undef SDFC_EXPR_ENUM
 };
@@ -54,11 +64,12 @@ struct ExprOpInfo {
   ExprOp op;
   int arity;
   ExprForm form;
-  const char* spelling;
+  const char* spelling;  // in the DSL
+  const char* glsl;      // in the shader
   const char* arguments;
 };
 inline constexpr ExprOpInfo kExprOps[] = {
-#define SDFC_EXPR_INFO(op, arity, form, spelling, arguments) {ExprOp::op, arity, ExprForm::form, spelling, arguments},
+#define SDFC_EXPR_INFO(op, arity, form, spelling, glsl, arguments) {ExprOp::op, arity, ExprForm::form, spelling, glsl, arguments},
     SDFC_EXPR_OPS(SDFC_EXPR_INFO)
 #undef SDFC_EXPR_INFO
 };

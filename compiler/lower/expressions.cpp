@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -66,7 +67,8 @@ std::vector<std::string> Scope::names() const {
   return out;
 }
 
-bool is_builtin_name(std::string_view name) { return name == "pi" || find_function(name); }
+// `time` and `frame` are the clock's (an `animation` block binds them).
+bool is_builtin_name(std::string_view name) { return name == "pi" || name == "time" || name == "frame" || find_function(name); }
 
 ir::Interval ExpressionEvaluator::range(const ir::LiveValue& v) const {
   if (!v.live()) return {v.constant, v.constant};
@@ -113,6 +115,13 @@ std::optional<Components> ExpressionEvaluator::expr(const ast::Expr& e, const Sc
       if (const Components* c = scope.find(e.name)) return *c;
       if (find_function(e.name)) {
         diags_.error(DiagnosticCode::WrongValueKind, e.span, fmt::format("'{}' is a function: call it as '{}(...)'", e.name, e.name));
+        return std::nullopt;
+      }
+      if (e.name == "time" || e.name == "frame") {
+        diags_.error(DiagnosticCode::UnknownName, e.span,
+                     fmt::format("'{}' needs an 'animation' block, e.g. 'animation {{ duration 4; fps 30 }}': the compiler checks "
+                                 "every value that moves over its whole time range",
+                                 e.name));
         return std::nullopt;
       }
       std::vector<std::string> candidates = scope.names();
@@ -210,35 +219,80 @@ std::optional<Components> ExpressionEvaluator::apply(ir::ExprOp op, const std::v
 bool ExpressionEvaluator::check_domain(ir::ExprOp op, const std::vector<ir::LiveValue>& args, const ast::Expr& at) {
   const ast::Expr& operand = at.kind == ast::Expr::Kind::Call || at.kind == ast::Expr::Kind::Negate ? at.args[0]
                                                                                                      : at.args.back();
-  if (op == ir::ExprOp::Div) {
-    ir::Interval r = range(args[1]);
-    if (!args[1].live() && args[1].constant == 0) {
-      diags_.error(DiagnosticCode::DivisionByZero, at.args[1].span, "division by zero");
+  // "which is 0 for some values of parameter 'k' (it ranges over [a, b])"
+  auto over_range = [&](const ir::LiveValue& v, std::string_view what) {
+    const ir::Interval r = range(v);
+    return fmt::format("'{}', which is {} for some values of parameter '{}' (it ranges over [{}, {}])", describe(v), what,
+                       parameter_name(v), r.low, r.high);
+  };
+  auto nonzero = [&](const ir::LiveValue& v, const ast::Expr& where, std::string_view role) {
+    if (!v.live() && v.constant == 0) {
+      diags_.error(DiagnosticCode::DivisionByZero, where.span, fmt::format("{} by zero", role));
       return false;
     }
-    if (args[1].live() && r.contains(0)) {
-      diags_.error(DiagnosticCode::DivisionByZero, at.args[1].span, fmt::format("division by '{}', which is 0 for some values of parameter '{}' (it ranges over [{}, {}])",
-                                                describe(args[1]), parameter_name(args[1]), r.low, r.high));
+    if (v.live() && range(v).contains(0)) {
+      diags_.error(DiagnosticCode::DivisionByZero, where.span, fmt::format("{} by {}", role, over_range(v, "0")));
       return false;
     }
-  }
-  if (op == ir::ExprOp::Sqrt) {
-    ir::Interval r = range(args[0]);
-    if (r.low < 0) {
-      if (!args[0].live()) diags_.error(DiagnosticCode::DomainError, operand.span, fmt::format("square root of a negative number ({})", r.low));
-      else
-        diags_.error(DiagnosticCode::DomainError, operand.span, fmt::format("square root of '{}', which is negative for some values of parameter '{}' "
-                                               "(it ranges over [{}, {}])",
-                                               describe(args[0]), parameter_name(args[0]), r.low, r.high));
-      return false;
+    return true;
+  };
+  // "square root of a negative number (-1)", or "square root of 'k - 1', which is negative for some values ..."
+  auto domain_error = [&](const ast::Expr& where, const ir::LiveValue& v, std::string_view constant_text, std::string_view of,
+                          std::string_view what) {
+    diags_.error(DiagnosticCode::DomainError, where.span, v.live() ? fmt::format("{} {}", of, over_range(v, what))
+                                                                   : fmt::format("{} ({})", constant_text, v.constant));
+    return false;
+  };
+  switch (op) {
+    case ir::ExprOp::Div: return nonzero(args[1], at.args[1], "division");
+    case ir::ExprOp::Mod: return nonzero(args[1], at.args[1], "'mod'");
+    case ir::ExprOp::Sqrt:
+      if (range(args[0]).low < 0) return domain_error(operand, args[0], "square root of a negative number", "square root of", "negative");
+      return true;
+    case ir::ExprOp::Pow: {
+      // GLSL's pow is undefined below 0, and at 0 for exponents <= 0.
+      const ir::Interval base = range(args[0]), exponent = range(args[1]);
+      if (base.low < 0) return domain_error(at.args[0], args[0], "'pow' of a negative base", "'pow' of the base", "negative");
+      if (base.low == 0 && exponent.low <= 0) {
+        diags_.error(DiagnosticCode::DomainError, at.span,
+                     "'pow' of a base that may be 0 with an exponent that may be 0 or less (GLSL leaves it undefined)");
+        return false;
+      }
+      return true;
     }
-  }
-  if (op == ir::ExprOp::Clamp) {
-    ir::Interval low = range(args[1]), high = range(args[2]);
-    if (low.high > high.low) {
-      diags_.error(DiagnosticCode::InconsistentValues, at.span, "'clamp' needs its low bound below its high bound");
-      return false;
+    case ir::ExprOp::Exp:
+      if (range(args[0]).high > std::log(static_cast<double>(std::numeric_limits<float>::max())))
+        return domain_error(operand, args[0], "'exp' beyond a 32-bit float (above e^88.7)", "'exp' of",
+                            "above 88.7 (beyond a 32-bit float)");
+      return true;
+    case ir::ExprOp::Atan2: {
+      const ir::Interval y = range(args[0]), x = range(args[1]);
+      if (y.contains(0) && x.contains(0)) {
+        diags_.error(DiagnosticCode::DomainError, at.span,
+                     fmt::format("'atan2' of y and x that may both be 0 (y over [{}, {}], x over [{}, {}]): the angle is undefined there",
+                                 y.low, y.high, x.low, x.high));
+        return false;
+      }
+      return true;
     }
+    case ir::ExprOp::Clamp:
+      if (range(args[1]).high > range(args[2]).low) {
+        diags_.error(DiagnosticCode::InconsistentValues, at.span, "'clamp' needs its low bound below its high bound");
+        return false;
+      }
+      return true;
+    case ir::ExprOp::Smoothstep:
+      if (range(args[0]).high >= range(args[1]).low) {
+        diags_.error(DiagnosticCode::InconsistentValues, at.span,
+                     "'smoothstep' needs edge0 below edge1 for every value (GLSL leaves it undefined otherwise)");
+        return false;
+      }
+      return true;
+    case ir::ExprOp::Constant: case ir::ExprOp::Parameter: case ir::ExprOp::Add: case ir::ExprOp::Sub:
+    case ir::ExprOp::Mul: case ir::ExprOp::Neg: case ir::ExprOp::Min: case ir::ExprOp::Max: case ir::ExprOp::Abs:
+    case ir::ExprOp::Sin: case ir::ExprOp::Cos: case ir::ExprOp::Mix: case ir::ExprOp::Floor: case ir::ExprOp::Fract:
+    case ir::ExprOp::Sign: case ir::ExprOp::Step:
+      return true;
   }
   return true;
 }

@@ -17,7 +17,8 @@ namespace sdfc {
 
 namespace {
 
-const std::vector<std::string> kSceneKeywords = {"camera", "render", "material", "param", "directional_light", "point_light"};
+const std::vector<std::string> kSceneKeywords = {"camera",           "render",     "material", "param",
+                                                  "directional_light", "point_light", "animation"};
 // Words that start something else: no shape, let or param may take them.
 const std::vector<std::string> kReservedWords = {"union", "intersect", "subtract", "shape", "let", "include", "group"};
 
@@ -40,6 +41,7 @@ class Lowering {
   explicit Lowering(Diagnostics& diags) : diags_(diags) {}
 
   std::optional<ir::Module> run(const ast::File& file) {
+    collect_animation(file.blocks);
     collect_parameters(file.blocks);
     collect_lets(file.lets);
     collect_shapes(file.shapes);
@@ -162,7 +164,7 @@ class Lowering {
 
   void scene_block(const ast::Block& b) {
     if (b.combine) diags_.error(DiagnosticCode::MisplacedCombine, b.combine_span, fmt::format("'{}' applies to objects, not to '{}'", ast::combine_keyword(*b.combine), b.keyword));
-    if (b.keyword == "material" || b.keyword == "param") return;  // collected up front
+    if (b.keyword == "material" || b.keyword == "param" || b.keyword == "animation") return;  // collected up front
     if (!b.label.empty()) diags_.error(DiagnosticCode::BadBlockName, b.label_span, fmt::format("'{}' takes no name", b.keyword));
     reject_children(b);
     if (b.keyword == "camera" || b.keyword == "render") {
@@ -210,6 +212,36 @@ class Lowering {
     }
     PropertyReader r = reader(b.properties, b.keyword, scene_scope_);
     module_.lights.push_back(lower_light(b, r, diags_));
+  }
+
+  // `animation { duration D; fps F; loop on }`: `time` (seconds, over [0, D])
+  // and `frame` become live values the renderer pushes, like parameters.
+  void collect_animation(const std::vector<ast::Block>& blocks) {
+    const ast::Block* first = nullptr;
+    for (const ast::Block& b : blocks) {
+      if (b.keyword != "animation") continue;
+      if (first) {
+        diags_.error(DiagnosticCode::DuplicateDefinition, b.keyword_span, "a second 'animation' block; a scene has at most one");
+        diags_.note(first->keyword_span, "the first 'animation' block is here");
+        continue;
+      }
+      first = &b;
+      reject_children(b);
+      if (!b.label.empty()) diags_.error(DiagnosticCode::BadBlockName, b.label_span, "'animation' takes no name");
+      const Scope no_names;  // constants only: the range every analysis covers
+      PropertyReader r = reader(b.properties, "animation", no_names);
+      lower_animation(b, r, module_.animation, diags_);
+      if (!module_.animation.declared()) continue;
+      const ir::Animation& a = module_.animation;
+      add_clock_parameter({"time", 0, 0, a.duration, ir::ParameterRole::Time}, b.keyword_span);
+      add_clock_parameter({"frame", 0, 0, static_cast<double>(a.frames() - 1), ir::ParameterRole::Frame}, b.keyword_span);
+    }
+  }
+
+  void add_clock_parameter(const ir::Parameter& p, Span at) {
+    module_.parameters.push_back(p);
+    const auto slot = static_cast<std::int32_t>(module_.parameters.size() - 1);
+    scene_scope_.bind(p.name, {ir::parameter_value(module_.exprs, slot)}, at);
   }
 
   // `param NAME { default V; min A; max B }`: a live value, pushed at run time.

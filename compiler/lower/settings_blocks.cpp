@@ -45,6 +45,20 @@ void lower_render(const ast::Block& b, PropertyReader& r, ir::RenderSettings& s,
   if (s.epsilon >= s.max_distance) diags.error(DiagnosticCode::InconsistentValues, b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
 }
 
+void lower_animation(const ast::Block& b, PropertyReader& r, ir::Animation& a, Diagnostics& diags) {
+  if (!r.has("duration")) {
+    diags.error(DiagnosticCode::MissingValue, b.keyword_span, "'animation' needs a 'duration' in seconds, e.g. 'animation { duration 4 }'");
+    r.finish();
+    return;
+  }
+  const std::size_t errors_before = diags.error_count();
+  a.duration = r.number_in("duration", 1, 0, ir::kMaxAnimationSeconds, true, false);
+  a.fps = r.number_in("fps", a.fps, 0, ir::kMaxAnimationFps, true, false);
+  a.loop = r.on_off("loop", a.loop);
+  r.finish();
+  if (diags.error_count() != errors_before) a.duration = 0;
+}
+
 ir::Light lower_light(const ast::Block& b, PropertyReader& r, Diagnostics& diags) {
   ir::Light l;
   if (b.keyword == "directional_light") {

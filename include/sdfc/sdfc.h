@@ -92,6 +92,16 @@ struct Timings {
   double total_ms() const { return frontend_ms + passes_ms + codegen_ms + glslang_ms + spirv_opt_ms + spirv_val_ms; }
 };
 
+// The scene's `animation { duration; fps; loop }`: what a renderer steps
+// through. A scene without one has frames == 0.
+struct Animation {
+  double duration = 0;  // seconds: `time` ranges over [0, duration]
+  double fps = 0;
+  bool loop = false;        // the last instant is the first: not a frame of its own
+  std::uint32_t frames = 0;  // frame i shows time i / fps
+  int time_slot = -1, frame_slot = -1;  // where `time` and `frame` are in Result::parameter_values
+};
+
 struct Result {
   bool ok = false;
   bool unreadable_input = false;  // the file could not be read: an I/O error, not the scene's
@@ -121,7 +131,14 @@ struct Result {
   // What to push for the live parameters, by slot (the reflection's
   // "parameters"): Options::parameters' values, else the defaults.
   std::vector<float> parameter_values;
+  Animation animation;
 };
+
+// `values` (Result::parameter_values) with the clock at frame `frame` (time
+// frame / fps), or at `seconds` (clamped to the duration; `frame` is the one
+// the instant falls in). Unchanged for a scene without an animation.
+std::vector<float> parameters_at_frame(const Animation& animation, std::vector<float> values, std::uint32_t frame);
+std::vector<float> parameters_at_time(const Animation& animation, std::vector<float> values, double seconds);
 
 // `name` is the file name the diagnostics give (includes are relative to it).
 Result compile_source(std::string_view source, std::string_view name, const Options& options = {}) noexcept;

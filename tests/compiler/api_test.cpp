@@ -203,6 +203,57 @@ TEST(Api, ReflectionListsTheParametersMaterialsCameraAndBounds) {
   EXPECT_GE(doc["bounds"]["box_max"][0].get<double>(), 5.0 - 1e-9);
 }
 
+// `animation { }` makes `time` and `frame` live values the host pushes: the
+// reflection and Result::animation say where, and parameters_at_frame /
+// parameters_at_time fill them in.
+TEST(Api, AnAnimationsClockIsTwoParametersTheHostSteps) {
+  api::Result r = api::compile_source(
+      "param size { default 1; min 0.5; max 2 }\nanimation { duration 2; fps 15 }\n"
+      "sphere { radius size; position 0 abs(sin(time * pi)) 0 }\nbox { position 3 0 mod(frame, 4) }\n",
+      "a.sdf");
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  json doc = json::parse(r.reflection);
+  ASSERT_EQ(doc["parameters"].size(), 3u);
+  EXPECT_EQ(doc["parameters"][0]["role"], "time");
+  EXPECT_EQ(doc["parameters"][0]["max"], 2.0);
+  EXPECT_EQ(doc["parameters"][1]["role"], "frame");
+  EXPECT_EQ(doc["parameters"][1]["max"], 29.0) << "a loop of 2 s at 15 fps: frames 0 to 29 (the 30th is the first again)";
+  EXPECT_EQ(doc["parameters"][2]["role"], "user");
+  EXPECT_EQ(doc["animation"]["frames"], 30);
+  EXPECT_TRUE(doc["animation"]["loop"].get<bool>());
+  ASSERT_EQ(r.animation.frames, 30u);
+  EXPECT_EQ(r.animation.time_slot, 0);
+  EXPECT_EQ(r.animation.frame_slot, 1);
+  EXPECT_NE(r.glsl.find("pc.params[0]"), std::string::npos) << "time stays live in the shader";
+
+  const std::vector<float> at7 = api::parameters_at_frame(r.animation, r.parameter_values, 7);
+  EXPECT_FLOAT_EQ(at7[0], 7.0f / 15);
+  EXPECT_FLOAT_EQ(at7[1], 7);
+  EXPECT_FLOAT_EQ(at7[2], 1) << "a user parameter keeps its value";
+  const std::vector<float> late = api::parameters_at_frame(r.animation, r.parameter_values, 99);
+  EXPECT_FLOAT_EQ(late[1], 29) << "clamped to the last frame";
+  const std::vector<float> at_1_2 = api::parameters_at_time(r.animation, r.parameter_values, 1.2);
+  EXPECT_FLOAT_EQ(at_1_2[0], 1.2f);
+  EXPECT_FLOAT_EQ(at_1_2[1], 18) << "1.2 s at 15 fps falls in frame 18, not 17";
+
+  // Played once, the last instant is a frame of its own.
+  api::Result once = api::compile_source("animation { duration 2; fps 15; loop off }\nsphere { position time 0 0 }\n", "b.sdf");
+  ASSERT_TRUE(once.ok) << once.diagnostics_text;
+  EXPECT_EQ(once.animation.frames, 31u);
+  EXPECT_FLOAT_EQ(api::parameters_at_frame(once.animation, once.parameter_values, 30)[0], 2.0f);
+
+  // The clock is not a --param.
+  api::Options options;
+  options.parameters = {"time=1"};
+  api::Result refused = api::compile_source("animation { duration 2 }\nsphere { position time 0 0 }\n", "c.sdf", options);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.diagnostics_text.find("give the instant with --time"), std::string::npos) << refused.diagnostics_text;
+
+  api::Result still = api::compile_source("sphere { }\n", "d.sdf");
+  EXPECT_EQ(still.animation.frames, 0u);
+  EXPECT_TRUE(json::parse(still.reflection)["animation"].is_null());
+}
+
 TEST(Api, ReflectionFramesTheObjectsOnAGroundPlane) {
   api::Result r = api::compile_source("camera { position 1003 2 -10; target 1003 1 0 }\nplane { normal 0 1 0 }\nsphere { radius 1; position 1003 1 0 }\n", "floor.sdf");
   ASSERT_TRUE(r.ok) << r.diagnostics_text;

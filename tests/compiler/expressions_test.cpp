@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
 #include "ir/live_expr.h"
@@ -165,6 +167,49 @@ TEST(LiveRange, IntervalArithmeticCoversEveryValue) {
   EXPECT_DOUBLE_EQ(s.high, 1);
 }
 
+// Every op of the live-expression table (ir/live_expr.h), on boxes of argument
+// ranges from a fixed generator: each value at sampled arguments lies in the
+// interval the analyses use. A new op is covered as soon as it has a row.
+TEST(LiveRange, EveryOpsIntervalHoldsItsValues) {
+  std::uint64_t state = 12345;
+  auto uniform = [&](double low, double high) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return low + (high - low) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int ops_checked = 0;
+  for (const ir::ExprOpInfo& info : ir::kExprOps) {
+    if (info.form == ir::ExprForm::Leaf) continue;
+    ++ops_checked;
+    std::size_t values_checked = 0;
+    for (int box = 0; box < 200; ++box) {
+      ir::Module m;
+      std::vector<ir::LiveValue> args;
+      for (int k = 0; k < info.arity; ++k) {
+        // Mostly wide boxes; a quarter of them points (a fixed period, fixed edges).
+        const double a = uniform(-4, 4), b = box % 4 == 0 ? a : uniform(-4, 4);
+        m.parameters.push_back({fmt::format("p{}", k), a, std::min(a, b), std::max(a, b)});
+        args.push_back(ir::parameter_value(m.exprs, k));
+      }
+      const ir::LiveValue v = ir::fold(m.exprs, info.op, args);
+      ASSERT_TRUE(v.live()) << info.spelling;
+      const ir::Interval r = ir::range(m.exprs, v.expr, m.parameters);
+      for (int sample = 0; sample < 40; ++sample) {
+        std::vector<double> x;
+        for (const ir::Parameter& p : m.parameters) x.push_back(sample == 0 ? p.min : sample == 1 ? p.max : uniform(p.min, p.max));
+        const double y = ir::evaluate(m.exprs, v.expr, x);
+        if (!std::isfinite(y)) continue;  // outside the op's domain: refused where it is written
+        ++values_checked;
+        const double slack = 1e-12 * (1 + std::abs(y));
+        ASSERT_TRUE(y >= r.low - slack && y <= r.high + slack)
+            << info.spelling << " = " << y << " outside [" << r.low << ", " << r.high << "] at "
+            << ir::describe(m.exprs, v.expr, m.parameters) << " with " << fmt::format("{}", fmt::join(x, ", "));
+      }
+    }
+    EXPECT_GT(values_checked, 1000u) << info.spelling << ": too few samples inside its domain";
+  }
+  EXPECT_EQ(ops_checked, static_cast<int>(std::size(ir::kExprOps)) - 2);  // all but the two leaves
+}
+
 struct BadExpression {
   const char* source;
   const char* message;
@@ -191,6 +236,22 @@ TEST(ExpressionDiagnostics, EachNamesTheProblemAtItsPlace) {
       {"sphere { radius (1 + 2 }", "expected a value or ')', found '}'"},
       {"sphere { radius sin }", "'sin' is a function: call it as 'sin(...)'"},
       {"sphere { radius 1e20 * 1e20 }", "'radius' value 1e+40 is too large"},
+      {"sphere { radius 1 + mod(2, 0) }", "'mod' by zero"},
+      {"param r { default 1; min 0; max 2 }\nsphere { radius 1 + mod(2, r) }", "'mod' by 'r', which is 0 for some values of parameter 'r'"},
+      {"sphere { radius pow(-2, 0.5) }", "'pow' of a negative base (-2)"},
+      {"param r { default 1; min 0; max 2 }\nsphere { radius 1 + pow(r, -1) }", "'pow' of a base that may be 0 with an exponent that may be 0 or less"},
+      {"sphere { radius exp(100) }", "'exp' beyond a 32-bit float"},
+      {"param r { default 1; min -1; max 1 }\nsphere { radius 4 + atan2(r, r) }", "'atan2' of y and x that may both be 0"},
+      {"sphere { radius 0.5 + smoothstep(1, 1, 0.5) }", "'smoothstep' needs edge0 below edge1"},
+      {"sphere { position 0 time 0 }", "test.sdf:1:21: error: 'time' needs an 'animation' block"},
+      {"sphere { position 0 frame 0 }", "'frame' needs an 'animation' block"},
+      {"let time = 2\nsphere { }", "'time' is a built-in name"},
+      {"animation { duration 1 }\nsphere { radius 0.75 - time }", "'(0.75 - time)' can take values in [-0.25, 0.75] as parameter 'time' varies"},
+      {"animation { fps 30 }\nsphere { }", "'animation' needs a 'duration' in seconds"},
+      {"animation { duration 0 }\nsphere { }", "'duration'"},
+      {"animation { duration 1; fps 0 }\nsphere { }", "'fps'"},
+      {"animation { duration 1 }\nanimation { duration 2 }\nsphere { }", "test.sdf:2:1: error: a second 'animation' block"},
+      {"animation a { duration 1 }\nsphere { }", "'animation' takes no name"},
   };
   for (const BadExpression& c : cases) {
     const std::string text = errors_of(c.source);

@@ -67,8 +67,9 @@ TEST(KnobTable, RenderBlockAndEveryFlagParserAcceptTheSameValues) {
       // The same words (the file's says where, and names what it found).
       if (!by_api.empty() && !in_file.empty()) {
         const std::string words = by_api.substr(0, std::min(by_api.find(" (got"), by_api.find(", got")));
-        if (!by_api.starts_with(fmt::format("'{}' expects a", k.name)))  // text that is no number: no such thing in a file
+        if (!by_api.starts_with(fmt::format("'{}' expects a", k.name))) {  // text that is no number: no such thing in a file
           EXPECT_NE(in_file.find(words), std::string::npos) << in_file << "\nvs " << by_api;
+        }
       }
       // The flags every tool adds (shell/quality_flags.h) refuse it as a usage error.
       CLI::App app;

@@ -73,7 +73,7 @@ TEST_P(Extreme, MeetsItsBoundOrSaysWhy) {
   ASSERT_TRUE(after.ok && after.module) << after.diagnostics;
   row.warned = after.diagnostics.find("warning:") != std::string::npos;
   const bool warned_as_expected = !c.message.empty() && after.diagnostics.find(c.message) != std::string::npos;
-  if (c.expect == Expect::Warn) EXPECT_TRUE(warned_as_expected) << "expected a warning with '" << c.message << "':\n" << after.diagnostics;
+  if (c.expect == Expect::Warn) { EXPECT_TRUE(warned_as_expected) << "expected a warning with '" << c.message << "':\n" << after.diagnostics; }
 
   CompileOutput before = compile_case(c, false);
   ASSERT_TRUE(before.ok && before.module) << before.diagnostics;
@@ -102,7 +102,7 @@ TEST_P(Extreme, MeetsItsBoundOrSaysWhy) {
   if (c.expect == Expect::Match) {
     EXPECT_EQ(cpu.exhausted, 0u) << "the reference must converge";
     EXPECT_LE(row.off_reference, c.bound) << "pixels more than one pixel off the reference";
-    if (!c.same_as.empty()) EXPECT_LE(row.off_origin, c.bound) << "pixels more than one pixel off the scene at the origin";
+    if (!c.same_as.empty()) { EXPECT_LE(row.off_origin, c.bound) << "pixels more than one pixel off the scene at the origin"; }
     EXPECT_LE(row.exhausted, rt::Frame::kExhaustedWarningFraction) << "primary rays out of steps";
     const bool met = row.off_reference <= c.bound && (c.same_as.empty() || row.off_origin <= c.bound) &&
                      row.exhausted <= rt::Frame::kExhaustedWarningFraction && cpu.exhausted == 0 && row.non_finite == 0;

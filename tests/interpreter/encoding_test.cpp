@@ -180,8 +180,8 @@ TEST(SceneEncoding, TheHeaderHoldsEveryConstantTheSpecializedShaderBakesIn) {
     for (std::size_t k = 0; k < baked.size(); ++k) {
       const auto [f, u] = slot(field, component[k]);
       ASSERT_TRUE(f || u) << name << ": no header slot " << field << "." << component;
-      if (f) EXPECT_EQ(*f, float(baked[k])) << name << " (" << field << "." << component[k] << ")";
-      if (u) EXPECT_EQ(*u, std::uint32_t(baked[k])) << name << " (" << field << "." << component[k] << ")";
+      if (f) { EXPECT_EQ(*f, float(baked[k])) << name << " (" << field << "." << component[k] << ")"; }
+      if (u) { EXPECT_EQ(*u, std::uint32_t(baked[k])) << name << " (" << field << "." << component[k] << ")"; }
     }
     ++checked;
   }

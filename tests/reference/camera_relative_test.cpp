@@ -116,7 +116,7 @@ TEST(LocalStepScale, SameSurfaceAndAValidBound) {
     for (const ir::Vec3& p : random_points(1200, 3, 11)) {
       ir::Vec3 q = p + ir::Vec3{0, 0, 6.5};  // around the objects (camera-relative: they are ~6 in front)
       double d = distance(local, q), u = distance(unreduced, q);
-      if (std::abs(u) > 1e-9) EXPECT_EQ(d > 0, u > 0) << objects << "\nthe surface moved at " << q.x << " " << q.y << " " << q.z;
+      if (std::abs(u) > 1e-9) { EXPECT_EQ(d > 0, u > 0) << objects << "\nthe surface moved at " << q.x << " " << q.y << " " << q.z; }
       if (d <= 0) continue;
       for (const ir::Vec3& direction : random_points(12, 1, checked + 3)) {
         if (norm(direction) < 1e-3) continue;

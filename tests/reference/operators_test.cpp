@@ -104,7 +104,7 @@ TEST(Operators, ColumnsOnlyAddNearTheSeamAndStandNOfThemAlongIt) {
     for (const ir::Vec3& p : samples(300, 3)) {
       double d = distance(m, p), hard = std::min(p.x, p.y);
       EXPECT_LE(d, hard + 1e-12);
-      if (p.x >= r || p.y >= r) EXPECT_EQ(d, hard);
+      if (p.x >= r || p.y >= r) { EXPECT_EQ(d, hard); }
     }
     // Along a line parallel to the seam's chamfer, at the columns' outer
     // edge, the empty stretches between solid ones are the gaps between the
@@ -157,7 +157,7 @@ TEST(Operators, GrooveCutsItsDepthAndWidthIntoTheFirstShape) {
   for (double x : {-0.5, 0.35, 2.0}) EXPECT_NEAR(distance(m, {x, -0.1, 0}), -0.1, 1e-12) << x;  // beside it: the floor
   for (const ir::Vec3& p : samples(300, 3)) {
     EXPECT_GE(distance(m, p), p.y - 1e-12);  // only removes from the floor
-    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) EXPECT_EQ(distance(m, p), p.y);  // farther from the groove than the floor
+    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) { EXPECT_EQ(distance(m, p), p.y); }  // farther from the groove than the floor
   }
   EXPECT_EQ(m.node(m.root).op, ir::Op::GrooveSubtract);
 }
@@ -173,7 +173,7 @@ TEST(Operators, TongueAddsItsHeightAndWidthToTheFirstShape) {
   for (double x : {-0.5, 0.35, 2.0}) EXPECT_NEAR(distance(m, {x, 0.1, 0}), 0.1, 1e-12) << x;
   for (const ir::Vec3& p : samples(300, 3)) {
     EXPECT_LE(distance(m, p), p.y + 1e-12);  // only adds to the floor
-    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) EXPECT_EQ(distance(m, p), p.y);  // farther from the tongue than the floor
+    if (std::abs(p.x) >= 0.2 + std::abs(p.y)) { EXPECT_EQ(distance(m, p), p.y); }  // farther from the tongue than the floor
   }
   EXPECT_EQ(m.node(m.root).op, ir::Op::TongueUnion);
 }

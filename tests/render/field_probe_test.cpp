@@ -3,6 +3,7 @@
 // CPU reference's, for both back ends and for a scene table.
 #include <array>
 #include <cmath>
+#include <set>
 #include <string>
 
 #include <fmt/format.h>
@@ -108,6 +109,46 @@ TEST(FieldProbe, ASceneTableToo) {
   ASSERT_TRUE(out.ok) << out.diagnostics;
   EXPECT_FALSE(out.scene_buffer.empty()) << "150 spheres should become a scene table or grid";
   expect_probe_matches_reference(scene, Backend::Specialized, /*near_only=*/true);
+}
+
+// Every op of the live-expression table as the shader computes it (its GLSL
+// text, on lavapipe) against the compiler's own double-precision value of it,
+// the one the analyses and the reference use: the radius of a sphere,
+// 2 + 0.2 f(a), probed from 3 units away at values of `a` across its range.
+TEST(FieldProbe, EveryLiveFunctionMeansInTheShaderWhatTheCompilerComputes) {
+  const char* const kCases[] = {
+      "a + 0.5", "a - 0.5", "a * 0.5", "a / 3", "-a", "min(a, 0.3)", "max(a, 0.3)", "abs(a)", "clamp(a, -1, 1)",
+      "sqrt(a + 2)", "sin(a)", "cos(a)", "mix(0, 1, a)", "floor(a)", "fract(a)", "mod(a, 0.7)", "sign(a)",
+      "step(0.25, a)", "smoothstep(-1, 1, a)", "pow(a + 2.5, 1.5)", "exp(a)", "atan2(a, 1.5)",
+  };
+  const double kValues[] = {-1.9, -0.77, -0.25, 0, 0.25, 0.6, 1.3, 1.99};
+  std::set<ir::ExprOp> covered;
+  double worst = 0;
+  for (const char* f : kCases) {
+    SCOPED_TRACE(f);
+    CompileOutput out = compile_probe(fmt::format("param a {{ default 0; min -2; max 2 }}\nsphere {{ radius 2 + 0.2 * ({}) }}\n", f),
+                                      Backend::Specialized);
+    ASSERT_TRUE(out.ok && out.module) << out.diagnostics;
+    for (std::size_t i = 0; i < out.module->exprs.size(); ++i) covered.insert(out.module->exprs.at(static_cast<ir::ExprId>(i)).op);
+    rt::ComputePipeline pipeline(context(), out.spirv, rt::bindings_for(out.scene_buffer));
+    rt::Renderer renderer(context(), pipeline, out.scene_buffer);
+    const ir::Vec3 o = out.module->world_origin;
+    const std::vector<std::array<float, 3>> point = {{float(3 - o.x), float(-o.y), float(-o.z)}};
+    for (double a : kValues) {
+      const float pushed = float(a);
+      renderer.set_parameters(std::vector<float>{pushed});
+      const std::vector<rt::FieldSample> got = renderer.probe(point, 1e-3f);
+      ASSERT_EQ(got.size(), 1u);
+      const ir::Module bound = ir::bind_parameters(*out.module, {double(pushed)});
+      const double want = reference::evaluate(bound, {point[0][0], point[0][1], point[0][2]}).distance;
+      worst = std::max(worst, std::abs(got[0].distance - want));
+      EXPECT_NEAR(got[0].distance, want, 2e-6 * (1 + std::abs(want))) << "at a = " << a;
+    }
+  }
+  for (const ir::ExprOpInfo& info : ir::kExprOps)
+    EXPECT_TRUE(covered.count(info.op)) << "no case reads '" << info.spelling << "': add one above";
+  std::printf("%zu live functions at %zu values each: max |shader - compiler| %.3g\n", std::size(kCases), std::size(kValues), worst);
+  EXPECT_TRUE(context().validation_messages().empty());
 }
 
 TEST(FieldProbe, ReflectionDescribesTheKernel) {
