@@ -1,5 +1,6 @@
 #include "overlay.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -144,10 +145,20 @@ void Overlay::build(const OverlayFacts& f, OverlayControls& c) {
       },
       nullptr, int(presets.size() + 1));
 
-  if (f.parameters && !f.parameters->empty()) {
+  if (f.animation) {
+    ImGui::Separator();
+    ImGui::Checkbox("play (space)", &c.playing);
+    ImGui::SameLine();
+    text(fmt::format("frame {} / {} at {} fps{} (the window keeps {:.0f} fps)", f.frame, f.animation->frames, f.animation->fps,
+                     f.animation->loop ? ", looping" : "", f.frame_ms > 0 ? 1000 / f.frame_ms : 0.0));
+    // Dragging the timeline pauses: the picture stays where it was let go.
+    if (ImGui::SliderFloat("time", &c.time, 0.0f, float(f.animation->duration), "%.3f s")) c.playing = false;
+  }
+  if (f.parameters && std::ranges::any_of(*f.parameters, [](const SceneParameter& p) { return p.role == "user"; })) {
     ImGui::Separator();
     for (std::size_t i = 0; i < f.parameters->size() && i < c.parameters.size(); ++i) {
       const SceneParameter& p = (*f.parameters)[i];
+      if (p.role != "user") continue;  // the clock's: the timeline above
       ImGui::SliderFloat(p.name.c_str(), &c.parameters[i], float(p.min), float(p.max));
     }
   }

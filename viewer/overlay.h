@@ -41,6 +41,8 @@ struct OverlayFacts {
   double exhausted_fraction = 0;
   rt::HeatScale heat;
   const std::vector<SceneParameter>* parameters = nullptr;
+  const SceneAnimation* animation = nullptr;  // the timeline, when the scene moves
+  std::uint32_t frame = 0;                     // the animation's frame showing
   SceneCamera camera;
 };
 
@@ -49,6 +51,8 @@ struct OverlayControls {
   std::uint32_t view = 0;
   float render_scale = 1.0f;      // the render's share of the window's pixels per axis
   std::vector<float> parameters;  // by slot, as pushed
+  float time = 0;                 // the animation's clock, seconds (the timeline scrubs it)
+  bool playing = false;
   // 0: the file's (and the command line's) quality; i > 0: preset quality_presets()[i - 1].
   int quality = 0;
   bool reset_camera = false, frame_scene = false, screenshot = false;  // buttons, one frame each

@@ -24,7 +24,10 @@ SceneFacts scene_facts(const std::string& reflection, std::string quality_summar
   f.world_origin = vec3(j.at("world_origin"));
   for (const nlohmann::json& p : j.at("parameters"))
     f.parameters.push_back({p.at("name").get<std::string>(), p.at("default").get<double>(), p.at("min").get<double>(),
-                            p.at("max").get<double>()});
+                            p.at("max").get<double>(), p.value("role", "user")});
+  if (const nlohmann::json& a = j.at("animation"); !a.is_null())
+    f.animation = SceneAnimation{a.at("duration").get<double>(), a.at("fps").get<double>(), a.at("loop").get<bool>(),
+                                 a.at("frames").get<std::uint32_t>()};
   if (const nlohmann::json& bounds = j.at("bounds"); bounds.contains("framing"))
     f.framing = Sphere{vec3(bounds["framing"].at("center")), bounds["framing"].at("radius").get<double>()};
   f.render = j.at("render");

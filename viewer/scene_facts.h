@@ -3,6 +3,7 @@
 // the live parameters, what a camera frames and the knobs as compiled. The
 // viewer sees the scene through the public API only (include/sdfc/sdfc.h).
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,14 @@ struct SceneCamera {
 struct SceneParameter {
   std::string name;
   double default_value = 0, min = 0, max = 0;
+  std::string role = "user";  // "user" (a slider), or the clock's "time" / "frame"
+};
+
+// The scene's `animation` block: what the viewer plays.
+struct SceneAnimation {
+  double duration = 0, fps = 30;
+  bool loop = true;
+  std::uint32_t frames = 1;
 };
 
 struct Sphere {
@@ -35,6 +44,7 @@ struct SceneFacts {
   SceneCamera camera;                      // the file's, in world coordinates
   glm::dvec3 world_origin{0, 0, 0};        // the shader's coordinates are relative to this point
   std::vector<SceneParameter> parameters;  // in push-constant order
+  std::optional<SceneAnimation> animation;  // none: the scene does not move
   std::optional<Sphere> framing;           // around everything bounded (world coordinates); none when nothing is
   nlohmann::json render;                   // every quality knob as compiled, and the background
   std::string quality_summary;             // one line for people (api::Result::quality_summary)

@@ -27,6 +27,8 @@ constexpr StepSpec kSteps[] = {
     {"screenshot", StepKind::Screenshot, 1, 1, 1},
     {"status", StepKind::Status, 1, 1, 1},
     {"set-param", StepKind::SetParam, 2, 2, 1},
+    {"set-time", StepKind::SetTime, 1, 1, 0},
+    {"play", StepKind::Play, 0, 0, 0},
     {"view", StepKind::View, 1, 1, 1},
     {"quality", StepKind::Quality, 1, 1, 1},
     {"orbit", StepKind::Orbit, 2, 2, 0},

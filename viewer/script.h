@@ -28,7 +28,7 @@
 namespace sdfc::view {
 
 enum class StepKind {
-  WaitFrames, WaitCompile, WriteFile, WritePartial, Screenshot, Status, SetParam, View, Quality,
+  WaitFrames, WaitCompile, WriteFile, WritePartial, Screenshot, Status, SetParam, SetTime, Play, View, Quality,
   Orbit, Pan, Zoom, ResetCamera, FrameScene, Resize, Quit,
 };
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--script", script, "run the steps in this file (see README: Live editing)")
       ->check(CLI::ExistingFile);
   app.add_option("--screenshot", screenshot, "write the view as a PNG once the specialized shader shows, then quit");
+  app.add_option("--time", options.time, "start the scene's animation at this instant (seconds), paused");
   app.add_flag("--offscreen", options.offscreen, "no window: render into an image (with --script or --screenshot)");
   app.add_option("--latency-json", latency_json, "write the edit-to-frame latencies as JSON on quitting");
   app.add_option("--preview", preview,

@@ -71,6 +71,10 @@ class Viewer {
   void install(CompiledScene scene);
   void handle_input(double frame_seconds);
   void render_and_present();
+  // The animation's clock: advanced by the last frame's time while playing,
+  // written into the time and frame parameters.
+  void run_clock();
+  std::uint32_t clock_frame() const;
   // Runs script steps; false when the script quits. Sets failed_ on a bad step.
   bool step_script();
   bool compile_settled() const;
@@ -96,6 +100,8 @@ class Viewer {
   std::map<std::string, ParameterChoice> parameter_choices_;
   OverlayControls controls_;
   std::uint32_t offscreen_width_, offscreen_height_;
+  double time_ = 0;  // seconds into the scene's animation
+  bool playing_ = false;
 
   std::string error_;  // the last failed compile's diagnostics
   std::uint64_t error_generation_ = 0;
@@ -126,6 +132,9 @@ Viewer::Viewer(const ViewerOptions& options)
   const std::optional<std::uint32_t> view = rt::parse_view_mode(options.view);
   if (!view) throw std::invalid_argument(fmt::format("--view must be {} (got '{}')", rt::kViewModeNames, options.view));
   controls_.view = *view;
+  time_ = options.time.value_or(0);
+  playing_ = !options.offscreen && !options.time;
+  controls_.time = float(time_), controls_.playing = playing_;
   if (options.script) {
     script_ = parse_script(*options.script);
     if (!script_.ok()) throw std::invalid_argument(script_.error);
@@ -296,6 +305,7 @@ void Viewer::handle_input(double frame_seconds) {
     if (key == GLFW_KEY_R) controls_.reset_camera = true;
     if (key == GLFW_KEY_F) controls_.frame_scene = true;
     if (key == GLFW_KEY_P) controls_.screenshot = true;
+    if (key == GLFW_KEY_SPACE) controls_.playing = !controls_.playing;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
     if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(iface::kViewCount)) set_view(std::uint32_t(key - GLFW_KEY_1));
   }
@@ -307,7 +317,37 @@ void Viewer::handle_input(double frame_seconds) {
   }
 }
 
+std::uint32_t Viewer::clock_frame() const {
+  const SceneAnimation& a = *showing_->scene.facts->animation;
+  return std::uint32_t(std::min(std::floor(time_ * a.fps + 1e-9), double(a.frames - 1)));
+}
+
+void Viewer::run_clock() {
+  if (!showing_ || !showing_->scene.facts->animation) return;
+  const SceneAnimation& a = *showing_->scene.facts->animation;
+  // The overlay's timeline and play box, as the user left them last frame.
+  if (swapchain_) time_ = controls_.time, playing_ = controls_.playing;
+  if (playing_) {
+    time_ += frame_ms_ / 1000;
+    if (a.loop) {
+      time_ = std::fmod(time_, a.duration);
+    } else if (time_ >= a.duration) {
+      time_ = a.duration;  // played once: stop at the end
+      playing_ = false;
+    }
+  }
+  time_ = std::clamp(time_, 0.0, a.duration);
+  const auto& params = showing_->scene.facts->parameters;
+  for (std::size_t i = 0; i < params.size() && i < controls_.parameters.size(); ++i) {
+    if (params[i].role == "time") controls_.parameters[i] = float(time_);
+    if (params[i].role == "frame") controls_.parameters[i] = float(clock_frame());
+  }
+  controls_.time = float(time_);
+  controls_.playing = playing_;
+}
+
 void Viewer::render_and_present() {
+  run_clock();
   if (controls_.reset_camera && file_camera_) camera_.emplace(*file_camera_);
   if (controls_.frame_scene && camera_ && showing_)
     if (const auto& extent = showing_->scene.facts->framing) camera_->frame(*extent);
@@ -365,6 +405,10 @@ void Viewer::render_and_present() {
       facts.pipeline_ms = showing_->scene.pipeline_ms;
       facts.warnings = showing_->scene.diagnostics;
       facts.parameters = &showing_->scene.facts->parameters;
+      if (const auto& animation = showing_->scene.facts->animation) {
+        facts.animation = &*animation;
+        facts.frame = clock_frame();
+      }
       facts.quality = showing_->scene.facts->quality_summary;
     }
     facts.error = error_;
@@ -450,6 +494,8 @@ void Viewer::write_status(const std::filesystem::path& path) const {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, choice] : parameter_choices_) params[name] = choice.value;
   j["parameters"] = params;
+  if (showing_ && showing_->scene.facts->animation)
+    j["animation"] = {{"time", time_}, {"frame", clock_frame()}, {"playing", playing_}};
   if (camera_) {
     const SceneCamera c = camera_->camera();
     j["camera"] = {{"position", {c.position.x, c.position.y, c.position.z}},
@@ -519,6 +565,7 @@ bool Viewer::step_script() {
         const auto& params = showing_->scene.facts->parameters;
         auto it = std::ranges::find(params, step.args[0], &SceneParameter::name);
         if (it == params.end()) return fail(fmt::format("the scene has no parameter '{}'", step.args[0]));
+        if (it->role != "user") return fail(fmt::format("'{}' is the animation's clock: use set-time SECONDS", it->name));
         const double value = number(1);
         if (value < it->min || value > it->max)
           return fail(fmt::format("'{}' = {} is outside its range [{}, {}]", it->name, value, it->min, it->max));
@@ -526,6 +573,21 @@ bool Viewer::step_script() {
         parameter_choices_[it->name].value = value;
         break;
       }
+      case StepKind::SetTime: {  // the clock at an instant, paused there
+        if (!showing_) return fail("set-time before any version of the scene compiled");
+        const auto& animation = showing_->scene.facts->animation;
+        if (!animation) return fail("set-time: the scene has no 'animation' block");
+        const double value = number(0);
+        if (value < 0 || value > animation->duration)
+          return fail(fmt::format("set-time {} is outside the animation, [0, {}] seconds", value, animation->duration));
+        time_ = value, playing_ = false;
+        controls_.time = float(value), controls_.playing = false;
+        run_clock();
+        break;
+      }
+      case StepKind::Play:
+        playing_ = controls_.playing = true;
+        break;
       case StepKind::View: {
         const std::optional<std::uint32_t> view = rt::parse_view_mode(step.args[0]);
         if (!view) return fail(fmt::format("view must be {}", rt::kViewModeNames));

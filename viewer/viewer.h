@@ -34,6 +34,9 @@ struct ViewerOptions {
   std::vector<std::pair<std::string, std::string>> quality;
   rt::DevicePreference device = rt::DevicePreference::Auto;
   bool validation = false;
+  // Start the scene's animation at this instant, paused (else at 0, playing
+  // in a window; offscreen the clock stands still unless a script moves it).
+  std::optional<double> time;
 };
 
 // Runs until the window closes, the script quits or the screenshot is

@@ -265,6 +265,48 @@ TEST_F(ViewerWindow, ScreenshotFlagWritesTheViewAndQuits) {
   EXPECT_LE(differing_pixels(shot, load(at("ref.png")), kTolerance), 160 * 120 * kDifferingShare);
 }
 
+// The viewer's clock: --time starts it at an instant, set-time moves it; the
+// picture is the one sdfr renders at that instant, and the sphere moves.
+TEST_F(ViewerWindow, TheAnimationsClockShowsTheInstantSdfrRenders) {
+  write(at("moving.sdf"), "animation { duration 2; fps 10 }\ncamera { position 0 0 -5; target 0 0 0 }\n"
+                          "sphere { radius 0.6; position 1.5 * sin(time * pi) 0 0 }\n");
+  ASSERT_EQ(run(fmt::format("SDFC_DEVICE=cpu '{}' '{}' --offscreen --size 160x120 --validation --time 0.5 --screenshot '{}' > /dev/null",
+                            SDFVIEW_PATH, at("moving.sdf").string(), at("half.png").string())),
+            0);
+  ASSERT_EQ(sdfr(at("moving.sdf"), at("ref_half.png"), "--time 0.5"), 0);
+  ASSERT_EQ(sdfr(at("moving.sdf"), at("ref_start.png"), "--time 0"), 0);
+  const Png half = load(at("half.png"));
+  EXPECT_LE(differing_pixels(half, load(at("ref_half.png")), kTolerance), 160 * 120 * kDifferingShare);
+  EXPECT_GT(differing_pixels(half, load(at("ref_start.png")), kTolerance), 160 * 120 / 20) << "the sphere moved";
+
+  write(at("script.txt"), fmt::format("wait-compile\nset-time 1.5\nwait-frames 2\nstatus {}\nscreenshot {}\nquit\n",
+                                      at("status.json").string(), at("late.png").string()));
+  ASSERT_EQ(run(fmt::format("SDFC_DEVICE=cpu '{}' '{}' --offscreen --size 160x120 --validation --script '{}' > /dev/null",
+                            SDFVIEW_PATH, at("moving.sdf").string(), at("script.txt").string())),
+            0);
+  const nlohmann::json status = read_status(at("status.json"));
+  EXPECT_EQ(status["animation"]["time"], 1.5);
+  EXPECT_EQ(status["animation"]["frame"], 15);
+  EXPECT_FALSE(status["animation"]["playing"].get<bool>());
+  ASSERT_EQ(sdfr(at("moving.sdf"), at("ref_late.png"), "--time 1.5"), 0);
+  EXPECT_LE(differing_pixels(load(at("late.png")), load(at("ref_late.png")), kTolerance), 160 * 120 * kDifferingShare);
+
+  // In a window, `play` runs the clock by the frames' own times.
+  write(at("play.txt"), fmt::format("wait-compile\nset-time 0\nplay\nwait-frames 6\nstatus {}\nquit\n", at("played.json").string()));
+  ASSERT_EQ(run(fmt::format("SDFC_DEVICE=cpu '{}' '{}' --size 160x120 --validation --script '{}' > /dev/null", SDFVIEW_PATH,
+                            at("moving.sdf").string(), at("play.txt").string())),
+            0);
+  const nlohmann::json played = read_status(at("played.json"));
+  EXPECT_TRUE(played["animation"]["playing"].get<bool>());
+  EXPECT_GT(played["animation"]["time"].get<double>(), 0.0) << "six frames later the clock has moved";
+
+  write(at("bad.txt"), "wait-compile\nset-param time 1\nquit\n");
+  EXPECT_EQ(run(fmt::format("SDFC_DEVICE=cpu '{}' '{}' --offscreen --size 64x48 --script '{}' > /dev/null 2>&1", SDFVIEW_PATH,
+                            at("moving.sdf").string(), at("bad.txt").string())),
+            1)
+      << "the clock is set with set-time, not set-param";
+}
+
 TEST_F(ViewerWindow, AFileThatNeverCompilesIsAnErrorForScreenshot) {
   write(at("scene.sdf"), kBroken);
   EXPECT_EQ(run(fmt::format("SDFC_DEVICE=cpu '{}' '{}' --size 64x48 --screenshot '{}' > /dev/null 2>&1", SDFVIEW_PATH,
