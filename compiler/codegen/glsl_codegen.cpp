@@ -30,19 +30,59 @@ std::string scene_constants(const ir::Module& m, bool camera_outside, bool live_
   return out;
 }
 
-std::string material_literal(const ir::Material& mat) {
-  return fmt::format("Material({}, {}, {})", vec3_literal(mat.diffuse), float_literal(mat.specular), float_literal(mat.shininess));
+template <std::size_t N>
+bool any_live(const std::array<ir::ExprId, N>& live) {
+  return std::any_of(live.begin(), live.end(), [](ir::ExprId e) { return e != ir::kNotLive; });
+}
+
+// A material's or light's field as GLSL: its live expression, or the literal.
+std::string field_text(const ir::Module& m, ir::ExprId live, double value) {
+  return live == ir::kNotLive ? float_literal(value) : live_expr_text(m.exprs, live);
+}
+std::string vec3_text(const ir::Module& m, const ir::ExprId* live, const ir::Vec3& v) {
+  const std::array<std::string, 3> c{field_text(m, live[0], v.x), field_text(m, live[1], v.y), field_text(m, live[2], v.z)};
+  return fmt::format("vec3({}, {}, {})", c[0], c[1], c[2]);
+}
+
+std::string material_literal(const ir::Module& m, const ir::Material& mat) {
+  if (!any_live(mat.live))
+    return fmt::format("Material({}, {}, {})", vec3_literal(mat.diffuse), float_literal(mat.specular), float_literal(mat.shininess));
+  const std::array<std::string, 3> f{vec3_text(m, &mat.live[ir::kMaterialDiffuse], mat.diffuse),
+                                     field_text(m, mat.live[ir::kMaterialSpecular], mat.specular),
+                                     field_text(m, mat.live[ir::kMaterialShininess], mat.shininess)};
+  return fmt::format("Material({}, {}, {})", f[0], f[1], f[2]);
 }
 
 std::string material_name(std::uint32_t index) { return fmt::format("kMaterial{}", index); }
 
-// One constant per material; scene_material() picks or blends them.
+// One constant per material; scene_material() picks or blends them. A live
+// one reads the parameters, which no GLSL constant may: a macro instead.
 std::string material_constants(const ir::Module& m) {
   std::string out;
-  for (std::size_t i = 0; i < m.materials.size(); ++i)
-    out += fmt::format("const Material {} = {};  // {}\n", material_name(static_cast<std::uint32_t>(i)),
-                       material_literal(m.materials[i]), comment_safe(m.materials[i].name));
+  for (std::size_t i = 0; i < m.materials.size(); ++i) {
+    const ir::Material& mat = m.materials[i];
+    const std::string name = material_name(static_cast<std::uint32_t>(i));
+    out += any_live(mat.live) ? fmt::format("#define {} {}  // {} (live)\n", name, material_literal(m, mat), comment_safe(mat.name))
+                              : fmt::format("const Material {} = {};  // {}\n", name, material_literal(m, mat), comment_safe(mat.name));
+  }
   return out;
+}
+
+// shade()'s view of a light: towards it (directional) or its position, and colour × intensity.
+std::string light_literal(const ir::Module& m, const ir::Light& l) {
+  const bool directional = l.kind == ir::LightKind::Directional;
+  std::string vector, radiance;
+  if (!any_live(l.live)) {
+    vector = directional ? vec3_literal(-l.direction.x, -l.direction.y, -l.direction.z) : vec3_literal(l.position);
+    radiance = vec3_literal(l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity);
+  } else {
+    const std::string v = vec3_text(m, &l.live[ir::kLightVector], directional ? l.direction : l.position);
+    vector = directional ? fmt::format("(-normalize({}))", v) : v;  // a live direction has any length
+    const std::array<std::string, 2> c{vec3_text(m, &l.live[ir::kLightColor], l.color),
+                                       field_text(m, l.live[ir::kLightIntensity], l.intensity)};
+    radiance = fmt::format("({} * {})", c[0], c[1]);
+  }
+  return fmt::format("SceneLight({}, {}, {}, {})", directional ? "true" : "false", l.shadows ? "true" : "false", vector, radiance);
 }
 
 const char* shadow_function(ir::ShadowKind kind) { return kind == ir::ShadowKind::Soft ? "soft_shadow" : "hard_shadow"; }
@@ -94,16 +134,18 @@ std::string scene_lighting(const ir::Module& m, const SdfFunctions& sdf) {
   std::string out = (features.lights ? snippet("lighting/scene_light.glsl") : "") + snippet("lighting/shade.glsl", features);
   out += fmt::format("const uint kLightCount = {}u;\nuint scene_light_count() {{ return kLightCount; }}\n", m.lights.size());
   if (!m.lights.empty()) {
-    out += fmt::format("const SceneLight kLights[{}] = SceneLight[](", m.lights.size());
-    for (std::size_t i = 0; i < m.lights.size(); ++i) {
-      const ir::Light& l = m.lights[i];
-      const bool directional = l.kind == ir::LightKind::Directional;
-      const std::string vector = directional ? vec3_literal(-l.direction.x, -l.direction.y, -l.direction.z) : vec3_literal(l.position);
-      out += fmt::format("{}\n    SceneLight({}, {}, {}, {})", i ? "," : "", directional ? "true" : "false",
-                         l.shadows ? "true" : "false", vector,
-                         vec3_literal(l.color.x * l.intensity, l.color.y * l.intensity, l.color.z * l.intensity));
+    // Constants, unless a light is live: then the list is built where it is read.
+    const bool live = std::any_of(m.lights.begin(), m.lights.end(), [](const ir::Light& l) { return any_live(l.live); });
+    std::string list = "SceneLight[](";
+    for (std::size_t i = 0; i < m.lights.size(); ++i) list += fmt::format("{}\n    {}", i ? "," : "", light_literal(m, m.lights[i]));
+    list += ")";
+    if (live) {
+      out += fmt::format("SceneLight scene_light(uint i) {{\n  SceneLight lights[{}] = {};\n  return lights[i];\n}}\n",
+                         m.lights.size(), list);
+    } else {
+      out += fmt::format("const SceneLight kLights[{}] = {};\nSceneLight scene_light(uint i) {{ return kLights[i]; }}\n",
+                         m.lights.size(), list);
     }
-    out += ");\nSceneLight scene_light(uint i) { return kLights[i]; }\n";
   }
   if (any_shadows)
     out += fmt::format("float scene_shadow(vec3 ro, vec3 rd, float max_t) {{ return {}(ro, rd, max_t); }}\n",

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "ir/affine.h"
 #include "ir/node_fields.h"
 #include "ir/op_info.h"
 #include "ir/primitives.h"
@@ -63,6 +64,30 @@ Module copy_without_nodes(const Module& m) {
   return out;
 }
 
+double& material_field(Material& m, int i) {
+  if (i < kMaterialSpecular) return i == 0 ? m.diffuse.x : i == 1 ? m.diffuse.y : m.diffuse.z;
+  return i == kMaterialSpecular ? m.specular : m.shininess;
+}
+
+double& light_field(Light& l, int i) {
+  Vec3& v = i < kLightColor ? (l.kind == LightKind::Directional ? l.direction : l.position) : l.color;
+  if (i == kLightIntensity) return l.intensity;
+  const int c = i % 3;
+  return c == 0 ? v.x : c == 1 ? v.y : v.z;
+}
+
+namespace {
+// Each live field of a material or light to its value; a live direction is normalized as the shader does.
+template <class T, class Field>
+void bind_fields(T& t, Field field, const Module& m, const std::vector<double>& values) {
+  for (int i = 0; i < static_cast<int>(t.live.size()); ++i)
+    if (t.live[i] != kNotLive) {
+      field(t, i) = evaluate(m.exprs, t.live[i], values);
+      t.live[i] = kNotLive;
+    }
+}
+}  // namespace
+
 Module bind_parameters(const Module& m, const std::vector<double>& values) {
   Module out = m;
   out.parameters.clear();  // nothing is live any more
@@ -73,6 +98,13 @@ Module bind_parameters(const Module& m, const std::vector<double>& values) {
         n.live[i] = kNotLive;
       }
   });
+  for (Material& mat : out.materials) bind_fields(mat, material_field, m, values);
+  for (Light& l : out.lights) {
+    const bool live_direction = l.kind == LightKind::Directional &&
+                                std::any_of(l.live.begin(), l.live.begin() + 3, [](ExprId e) { return e != kNotLive; });
+    bind_fields(l, light_field, m, values);
+    if (live_direction) l.direction = sdfc::normalize(l.direction);  // never 0: the lowering checks its range
+  }
   return out;
 }
 

@@ -218,19 +218,31 @@ struct Material {
   Vec3 diffuse{0.8, 0.8, 0.8};
   double specular = 0.5;   // weight of the specular highlight
   double shininess = 32;   // Phong exponent
+  // Where a field is live, the expression the shader computes for it (the
+  // value above is then the one at the parameters' defaults): diffuse x y z,
+  // specular, shininess (kMaterialDiffuse, ...).
+  std::array<ExprId, 5> live{kNotLive, kNotLive, kNotLive, kNotLive, kNotLive};
   friend bool operator==(const Material&, const Material&) = default;
 };
+inline constexpr int kMaterialDiffuse = 0, kMaterialSpecular = 3, kMaterialShininess = 4;
+// Field i of a material or light, in the order of its `live` array.
+double& material_field(Material& m, int i);
+double& light_field(struct Light& l, int i);
 
 enum class LightKind : std::uint8_t { Directional, Point };
 
 struct Light {
   LightKind kind = LightKind::Directional;
-  Vec3 direction{0, -1, 0};  // directional: unit vector the light travels along
+  Vec3 direction{0, -1, 0};  // directional: unit vector the light travels along (a live one: any length, normalized by the shader)
   Vec3 position;             // point
   Vec3 color{1, 1, 1};
   double intensity = 1;
   bool shadows = true;
+  // Live fields, as Material::live: the direction (or the position) x y z,
+  // the colour x y z, the intensity (kLightVector, ...).
+  std::array<ExprId, 7> live{kNotLive, kNotLive, kNotLive, kNotLive, kNotLive, kNotLive, kNotLive};
 };
+inline constexpr int kLightVector = 0, kLightColor = 3, kLightIntensity = 6;
 
 struct Camera {
   Vec3 position{0, 1, -5};

@@ -61,12 +61,18 @@ class Verifier {
     const Material& mat = m_.materials[i];
     if (!finite(mat.diffuse) || !std::isfinite(mat.specular) || !(mat.shininess > 0) || !std::isfinite(mat.shininess))
       fail(fmt::format("material #{} has a bad value", i));
+    for (ExprId live : mat.live)
+      if (live != kNotLive && !live_expression_valid(live)) fail(fmt::format("material #{}: live value #{} is not a valid expression", i, live));
   }
   void light(std::size_t i) {
     const Light& l = m_.lights[i];
-    if (l.kind == LightKind::Directional && !unit(l.direction)) fail(fmt::format("light #{} direction is not unit length", i));
+    const bool live_direction = l.live[kLightVector] != kNotLive || l.live[kLightVector + 1] != kNotLive || l.live[kLightVector + 2] != kNotLive;
+    if (l.kind == LightKind::Directional && !live_direction && !unit(l.direction))
+      fail(fmt::format("light #{} direction is not unit length", i));
     if (!finite(l.position) || !finite(l.color) || !std::isfinite(l.intensity))
       fail(fmt::format("light #{} has a non-finite value", i));
+    for (ExprId live : l.live)
+      if (live != kNotLive && !live_expression_valid(live)) fail(fmt::format("light #{}: live value #{} is not a valid expression", i, live));
   }
   void node(std::uint32_t i) {
     const Node& n = m_.nodes()[i];

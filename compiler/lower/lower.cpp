@@ -80,10 +80,18 @@ class Lowering {
   // light's radiance: the products must stay finite 32-bit floats, or the
   // pixels they shade come out infinite or NaN.
   void check_shading_range(const std::string& name, const DeclaredMaterial& decl) {
-    const ir::Material& m = decl.material;
+    ir::Material m = decl.material;
+    // Live fields at the top of their ranges.
+    auto highest = [&](ir::ExprId live, double value) {
+      return live == ir::kNotLive ? value : ir::range(module_.exprs, live, module_.parameters).high;
+    };
+    for (int i = 0; i < static_cast<int>(m.live.size()); ++i) ir::material_field(m, i) = highest(m.live[i], ir::material_field(m, i));
     const double reflect = std::max({m.diffuse.x, m.diffuse.y, m.diffuse.z, m.specular});
     double light = std::max({module_.ambient.x, module_.ambient.y, module_.ambient.z});
-    for (const ir::Light& l : module_.lights) light = std::max(light, std::max({l.color.x, l.color.y, l.color.z}) * l.intensity);
+    for (ir::Light l : module_.lights) {
+      for (int i = ir::kLightColor; i < static_cast<int>(l.live.size()); ++i) ir::light_field(l, i) = highest(l.live[i], ir::light_field(l, i));
+      light = std::max(light, std::max({l.color.x, l.color.y, l.color.z}) * l.intensity);
+    }
     if (reflect * light > ir::kLargestMagnitude)
       diags_.error(DiagnosticCode::ShadingOverflow, decl.label_span, fmt::format("material '{}' lit by the scene's light shades to {:.3g}, beyond what the GPU's "
                                                 "32-bit floats can hold (keep colours times light <= {:.0e})",
@@ -298,9 +306,13 @@ class Lowering {
       PropertyReader r = reader(b.properties, fmt::format("material '{}'", b.label), scene_scope_);
       ir::Material m;
       m.name = b.label;
-      m.diffuse = r.vec3("diffuse", m.diffuse, Constraint::NonNegative, true);
-      m.specular = r.number("specular", m.specular, Constraint::NonNegative);
-      m.shininess = r.number("shininess", m.shininess, Constraint::Positive);
+      // Every field may be live (a colour on a slider, or over time).
+      const std::array<Scalar, 3> diffuse = r.live_vec3("diffuse", m.diffuse, Constraint::NonNegative, true);
+      const Scalar specular = r.scalar("specular", m.specular, Constraint::NonNegative);
+      const Scalar shininess = r.scalar("shininess", m.shininess, Constraint::Positive);
+      for (int i = 0; i < 3; ++i) ir::material_field(m, ir::kMaterialDiffuse + i) = diffuse[i].value, m.live[ir::kMaterialDiffuse + i] = diffuse[i].live;
+      m.specular = specular.value, m.live[ir::kMaterialSpecular] = specular.live;
+      m.shininess = shininess.value, m.live[ir::kMaterialShininess] = shininess.live;
       r.finish();
       declared_materials_[b.label] = {m, b.label_span};
     }

@@ -247,7 +247,18 @@ std::array<Scalar, 3> PropertyReader::live_vec3(std::string_view name, ir::Vec3 
     if (s) out[i] = *s;
     ok = ok && s;
   }
-  return ok ? out : fallback3;
+  if (!ok) return fallback3;
+  // A direction: never the zero vector, for any values of its parameters.
+  if (constraint == Constraint::NonZero &&
+      std::all_of(out.begin(), out.end(), [&](const Scalar& s) { return range_of(s).contains(0); })) {
+    const Span whole = Span::cover(p->values.front().span, p->values.back().span);
+    const bool live = std::any_of(out.begin(), out.end(), [](const Scalar& s) { return s.is_live(); });
+    diags_.error(live ? DiagnosticCode::LiveValueOutOfRange : DiagnosticCode::ValueOutOfRange, whole,
+                 live ? fmt::format("'{}' can reach the zero vector as its parameters vary (each component can be 0)", name)
+                      : fmt::format("'{}' must not be the zero vector", name));
+    return fallback3;
+  }
+  return out;
 }
 
 double PropertyReader::number(std::string_view name, double fallback, Constraint constraint) {

@@ -61,17 +61,29 @@ void lower_animation(const ast::Block& b, PropertyReader& r, ir::Animation& a, D
 
 ir::Light lower_light(const ast::Block& b, PropertyReader& r, Diagnostics& diags) {
   ir::Light l;
+  // Every field may be live: the shader reads the expression, the IR keeps the value at the defaults.
+  auto put = [&](int at, const std::array<Scalar, 3>& v) {
+    for (int i = 0; i < 3; ++i) ir::light_field(l, at + i) = v[i].value, l.live[at + i] = v[i].live;
+  };
   if (b.keyword == "directional_light") {
     l.kind = ir::LightKind::Directional;
-    l.direction = normalize(r.vec3("direction", {-0.5, -1, 0.5}, Constraint::NonZero));
+    const std::array<Scalar, 3> direction = r.live_vec3("direction", {-0.5, -1, 0.5}, Constraint::NonZero);
+    put(ir::kLightVector, direction);
+    // A live direction stays as written: the shader normalizes it (and bind_parameters does).
+    if (std::none_of(direction.begin(), direction.end(), [](const Scalar& d) { return d.is_live(); }))
+      l.direction = normalize(l.direction);
   } else {
     l.kind = ir::LightKind::Point;
-    l.position = r.vec3("position", {0, 5, 0});
+    put(ir::kLightVector, r.live_vec3("position", {0, 5, 0}));
   }
-  l.color = r.vec3("color", l.color, Constraint::NonNegative, true);
-  l.intensity = r.number("intensity", l.intensity, Constraint::NonNegative);
-  // The shader multiplies them: the product must stay a finite 32-bit float.
-  if (double radiance = std::max({l.color.x, l.color.y, l.color.z}) * l.intensity; radiance > ir::kLargestMagnitude) {
+  const std::array<Scalar, 3> color = r.live_vec3("color", l.color, Constraint::NonNegative, true);
+  put(ir::kLightColor, color);
+  const Scalar intensity = r.scalar("intensity", l.intensity, Constraint::NonNegative);
+  l.intensity = intensity.value, l.live[ir::kLightIntensity] = intensity.live;
+  // The shader multiplies them: the product must stay a finite 32-bit float, for every value in range.
+  double brightest = 0;
+  for (const Scalar& c : color) brightest = std::max(brightest, r.range_of(c).high);
+  if (double radiance = brightest * r.range_of(intensity).high; radiance > ir::kLargestMagnitude) {
     const ast::Property* at = r.find("intensity") ? r.find("intensity") : r.find("color");
     diags.error(DiagnosticCode::ShadingOverflow, at ? at->span : b.keyword_span,
                  fmt::format("the light's color times its intensity is {:.3g}, beyond what the GPU's 32-bit floats "

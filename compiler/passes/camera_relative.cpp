@@ -265,8 +265,16 @@ ir::Module make_camera_relative(const ir::Module& module, PassContext& context) 
   out.root = Shifter(module, out, context).shift(module.root, c);
   out.camera.position = {};
   out.camera.target = minus(module.camera.target, c);
-  for (ir::Light& light : out.lights)
-    if (light.kind == ir::LightKind::Point) light.position = minus(light.position, c);
+  for (ir::Light& light : out.lights) {
+    if (light.kind != ir::LightKind::Point) continue;
+    light.position = minus(light.position, c);
+    const double shift[3] = {c.x, c.y, c.z};
+    for (int i = 0; i < 3; ++i)  // a live position: the expression minus the shift
+      if (ir::ExprId& live = light.live[ir::kLightVector + i]; live != ir::kNotLive) {
+        const ir::LiveValue args[2] = {{0, live}, {shift[i]}};
+        live = ir::fold(out.exprs, ir::ExprOp::Sub, args).expr;
+      }
+  }
   out.world_origin = {module.world_origin.x + c.x, module.world_origin.y + c.y, module.world_origin.z + c.z};
   // Drop what the shift made unreachable; topological order and hash-consing.
   return rewrite(out, [](ir::Module& into, const ir::Node& node, Span origin) { return into.add(node, origin); });

@@ -7,6 +7,6 @@ target_link_libraries(sdfc_render_test_support PUBLIC sdfc_runtime sdfc_referenc
 target_compile_definitions(sdfc_render_test_support PUBLIC SDFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(render_tests render_test.cpp feature_render_test.cpp quality_knob_test.cpp analytic_normals_test.cpp
-                            field_probe_test.cpp shading_artefacts_test.cpp)
+                            field_probe_test.cpp shading_artefacts_test.cpp live_shading_test.cpp)
 target_link_libraries(render_tests PRIVATE sdfc_render_test_support sdfc_accuracy GTest::gtest_main)
 gtest_discover_tests(render_tests PROPERTIES ENVIRONMENT "SDFC_DEVICE=cpu" DISCOVERY_TIMEOUT 60)
