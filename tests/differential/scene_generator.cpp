@@ -739,11 +739,16 @@ Val Generator::live_param(Q v, Sign sign, const std::string& what) {
       out.s = l.name;
       break;
     }
-    default: {  // max(P, c): the same range, through a function
+    default: {  // max(P, c), or mod(P, c) with c beyond P's range: the same range, through a function
       ParamDef& p = new_param(lo, hi);
-      if (sign == Sign::Any) out.s = "clamp(" + p.name + ", " + plain(lo - 1000) + ", " + plain(hi + 1000) + ")";
-      else out.s = "max(" + p.name + ", " + plain(lo / 2) + ")";
-      feat("expr:live-function");
+      if (lo >= 0 && r_.chance(33)) {
+        out.s = "mod(" + p.name + ", " + plain(hi + 1000) + ")";
+        feat("expr:live-mod");
+      } else {
+        if (sign == Sign::Any) out.s = "clamp(" + p.name + ", " + plain(lo - 1000) + ", " + plain(hi + 1000) + ")";
+        else out.s = "max(" + p.name + ", " + plain(lo / 2) + ")";
+        feat("expr:live-function");
+      }
       break;
     }
   }
@@ -2094,7 +2099,8 @@ bool Generator::inject_kind(int kind) {
       if (indep.empty()) return false;
       Block* b = any_of(indep);
       Prop* p = indep_prop(b);
-      static const char* calls[] = {"tan(0.5)", "pow(2, 2)", "log(2)", "exp(0)", "sinh(1)", "floor(1.5)"};
+      // None of them the language's (pow, exp and floor are, since the motion functions).
+      static const char* calls[] = {"tan(0.5)", "cbrt(8)", "log(2)", "exp2(0)", "sinh(1)", "ceil(1.5)"};
       std::string c = calls[r_.below(6)];
       p->text = (p->flags & kIndepVec) ? "0.5 " + c + " 0.5" : c;
       invalid("unknown-function", c);
