@@ -6,10 +6,12 @@
 // and encoded another.
 //   X(name, type, header field, component, value, in the specialized shader when)
 // `value` and `when` read `s` (the render settings), `cam` (the camera's
-// basis) and `m` (the module). kRaysMayStartInside and kLiveCamera are not
+// basis) and `m` (the module); live(v, ids) is a colour that may read the
+// parameters (a `#define` of its expressions, not a constant, then). kRaysMayStartInside and kLiveCamera are not
 // here: they say what the specialized shader may fold away, and the
 // interpreter keeps both true.
 #pragma once
+#include <array>
 #include <string>
 
 #include "ir/camera_rays.h"
@@ -30,8 +32,8 @@
   X(kNormalDelta, Float, march, z, s.epsilon, true)                                                     \
   /* 1 / (the field's Lipschitz bound): each march step is d * kStepScale. */                           \
   X(kStepScale, Float, march, w, s.step_scale, true)                                                    \
-  X(kBackground, Vec3, background, xyz, s.background, true)                                             \
-  X(kAmbient, Vec3, ambient, xyz, m.ambient, true)                                                      \
+  X(kBackground, Vec3, background, xyz, live(s.background, m.background_live), true)                    \
+  X(kAmbient, Vec3, ambient, xyz, live(m.ambient, m.ambient_live), true)                                \
   X(kCameraPosition, Vec3, camera_position, xyz, cam.position, true)                                    \
   X(kTanHalfFov, Float, camera_position, w, cam.tan_half_fov, true)                                     \
   X(kCameraForward, Vec3, camera_forward, xyz, cam.forward, true)                                       \
@@ -39,6 +41,14 @@
   X(kCameraUp, Vec3, camera_up, xyz, cam.up, true)
 
 namespace sdfc::codegen {
+
+// A colour of the table that may read the parameters: its value at the
+// defaults (what the interpreter's header holds) and its live components.
+struct LiveVec3 {
+  ir::Vec3 value;
+  const std::array<ir::ExprId, 3>* live;
+};
+inline LiveVec3 live(const ir::Vec3& value, const std::array<ir::ExprId, 3>& ids) { return {value, &ids}; }
 
 // The specialized shader's `const` lines for the module's constants.
 std::string baked_scene_constants(const ir::Module& m);

@@ -60,6 +60,8 @@ Module copy_without_nodes(const Module& m) {
   out.camera = m.camera;
   out.settings = m.settings;
   out.ambient = m.ambient;
+  out.ambient_live = m.ambient_live;
+  out.background_live = m.background_live;
   out.world_origin = m.world_origin;
   return out;
 }
@@ -99,6 +101,13 @@ Module bind_parameters(const Module& m, const std::vector<double>& values) {
       }
   });
   for (Material& mat : out.materials) bind_fields(mat, material_field, m, values);
+  auto bind_vec3 = [&](Vec3& v, std::array<ExprId, 3>& live) {
+    double* c[3] = {&v.x, &v.y, &v.z};
+    for (int i = 0; i < 3; ++i)
+      if (live[i] != kNotLive) *c[i] = evaluate(m.exprs, live[i], values), live[i] = kNotLive;
+  };
+  bind_vec3(out.ambient, out.ambient_live);
+  bind_vec3(out.settings.background, out.background_live);
   for (Light& l : out.lights) {
     const bool live_direction = l.kind == LightKind::Directional &&
                                 std::any_of(l.live.begin(), l.live.begin() + 3, [](ExprId e) { return e != kNotLive; });

@@ -297,6 +297,10 @@ class Module {
   Camera camera;
   RenderSettings settings;
   Vec3 ambient{0.1, 0.1, 0.1};
+  // Live components of the ambient light and of settings.background (as
+  // Material::live: the values are then those at the parameters' defaults).
+  std::array<ExprId, 3> ambient_live{kNotLive, kNotLive, kNotLive};
+  std::array<ExprId, 3> background_live{kNotLive, kNotLive, kNotLive};
   // World coordinates = these coordinates + world_origin. The camera-relative
   // pass moves the origin to the camera, so the shader's floats are small
   // where the picture needs them; zero straight from the front end.

@@ -56,6 +56,9 @@ class Verifier {
     if (!finite(c.position) || !finite(c.target) || !finite(c.up)) fail("camera is not finite");
     if (!(c.fov_degrees > 0 && c.fov_degrees < 180)) fail("camera fov outside (0, 180)");
     if (!finite(m_.ambient)) fail("ambient is not finite");
+    for (const auto* live : {&m_.ambient_live, &m_.background_live})
+      for (ExprId e : *live)
+        if (e != kNotLive && !live_expression_valid(e)) fail(fmt::format("ambient or background: live value #{} is not a valid expression", e));
   }
   void material(std::size_t i) {
     const Material& mat = m_.materials[i];

@@ -87,7 +87,8 @@ class Lowering {
     };
     for (int i = 0; i < static_cast<int>(m.live.size()); ++i) ir::material_field(m, i) = highest(m.live[i], ir::material_field(m, i));
     const double reflect = std::max({m.diffuse.x, m.diffuse.y, m.diffuse.z, m.specular});
-    double light = std::max({module_.ambient.x, module_.ambient.y, module_.ambient.z});
+    double light = 0;
+    for (int i = 0; i < 3; ++i) light = std::max(light, highest(module_.ambient_live[i], i == 0 ? module_.ambient.x : i == 1 ? module_.ambient.y : module_.ambient.z));
     for (ir::Light l : module_.lights) {
       for (int i = ir::kLightColor; i < static_cast<int>(l.live.size()); ++i) ir::light_field(l, i) = highest(l.live[i], ir::light_field(l, i));
       light = std::max(light, std::max({l.color.x, l.color.y, l.color.z}) * l.intensity);
@@ -166,7 +167,7 @@ class Lowering {
 
   void scene_properties(const std::vector<ast::Property>& props) {
     PropertyReader r = reader(props, "the scene", scene_scope_);
-    module_.ambient = r.vec3("ambient", module_.ambient, Constraint::NonNegative, true);
+    put_live(module_.ambient, module_.ambient_live, r.live_vec3("ambient", module_.ambient, Constraint::NonNegative, true));
     r.finish();
   }
 
@@ -209,7 +210,7 @@ class Lowering {
 
   void render(const ast::Block& b) {
     PropertyReader r = reader(b.properties, "render", scene_scope_);
-    lower_render(b, r, module_.settings, diags_);
+    lower_render(b, r, module_.settings, module_.background_live, diags_);
   }
 
   void light(const ast::Block& b) {

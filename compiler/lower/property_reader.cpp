@@ -86,6 +86,11 @@ bool PropertyReader::arity(const ast::Property& p, std::size_t want, std::string
   return false;
 }
 
+void put_live(ir::Vec3& value, std::array<ir::ExprId, 3>& live, const std::array<Scalar, 3>& s) {
+  value = {s[0].value, s[1].value, s[2].value};
+  for (int i = 0; i < 3; ++i) live[i] = s[i].live;
+}
+
 void set_param(ir::Node& node, int i, const Scalar& s, double factor) {
   node.live[i] = s.live;
   node.params[i] = s.is_live() ? factor : s.value * factor;

@@ -29,6 +29,8 @@ struct Scalar {
 // Writes s into node.params[i] as value × factor, or as a live expression
 // with that factor (the factor carries unit conversions such as full → half size).
 void set_param(ir::Node& node, int i, const Scalar& s, double factor = 1);
+// A live vector outside the SDF nodes (a colour): the values at the defaults, and the expressions.
+void put_live(ir::Vec3& value, std::array<ir::ExprId, 3>& live, const std::array<Scalar, 3>& s);
 
 class PropertyReader {
  public:

@@ -26,7 +26,8 @@ void lower_camera(const ast::Block& b, PropertyReader& r, ir::Camera& c, Diagnos
   if (cosine > 1 - 1e-9) diags.error(DiagnosticCode::InconsistentValues, b.keyword_span, "camera 'up' is parallel to the view direction");
 }
 
-void lower_render(const ast::Block& b, PropertyReader& r, ir::RenderSettings& s, Diagnostics& diags) {
+void lower_render(const ast::Block& b, PropertyReader& r, ir::RenderSettings& s, std::array<ir::ExprId, 3>& background_live,
+                  Diagnostics& diags) {
   // Every quality knob from the one table, in its order: the preset first,
   // so the knobs set beside it override it wherever they stand.
   for (const ir::KnobInfo& k : ir::kKnobs) {
@@ -40,7 +41,7 @@ void lower_render(const ast::Block& b, PropertyReader& r, ir::RenderSettings& s,
     }
     if (value) ir::set_knob(s, k.knob, *value);
   }
-  s.background = r.vec3("background", s.background, Constraint::NonNegative, true);
+  put_live(s.background, background_live, r.live_vec3("background", s.background, Constraint::NonNegative, true));
   r.finish();
   if (s.epsilon >= s.max_distance) diags.error(DiagnosticCode::InconsistentValues, b.keyword_span, "render 'epsilon' must be smaller than 'max_distance'");
 }

@@ -12,7 +12,8 @@
 namespace sdfc {
 
 void lower_camera(const ast::Block& b, PropertyReader& r, ir::Camera& camera, Diagnostics& diags);
-void lower_render(const ast::Block& b, PropertyReader& r, ir::RenderSettings& settings, Diagnostics& diags);
+void lower_render(const ast::Block& b, PropertyReader& r, ir::RenderSettings& settings, std::array<ir::ExprId, 3>& background_live,
+                  Diagnostics& diags);
 ir::Light lower_light(const ast::Block& b, PropertyReader& r, Diagnostics& diags);
 // `animation { duration; fps; loop }`; leaves `animation` undeclared after an error.
 void lower_animation(const ast::Block& b, PropertyReader& r, ir::Animation& animation, Diagnostics& diags);

@@ -85,6 +85,15 @@ TEST(LiveShading, ALightsDirectionColourAndIntensity) {
                        -2, 2);
 }
 
+TEST(LiveShading, TheAmbientLightAndTheBackground) {
+  expect_live_is_baked("ambient", "camera {{ position 0 1.2 -4; target 0 0.3 0 }}\nambient {v} 0.1 0.2\nplane {{ }}\n"
+                                  "directional_light {{ direction -0.4 -1 0.3 }}\nsphere {{ radius 0.8; position 0 0.8 0 }}\n",
+                       0, 0.6);
+  expect_live_is_baked("background", "camera {{ position 0 1.2 -4; target 0 0.3 0 }}\nrender {{ background 0.2 {v} 0.4 }}\n"
+                                     "directional_light {{ direction -0.4 -1 0.3 }}\nsphere {{ radius 0.8; position 0 0.8 0 }}\n",
+                       0, 1);
+}
+
 TEST(LiveShading, ValuesThatCouldGoWrongAreRefusedOverTheirRange) {
   struct Bad {
     const char* source;

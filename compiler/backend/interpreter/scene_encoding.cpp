@@ -58,6 +58,8 @@ void write_constant(uvec4& field, const char* component, std::uint32_t value) { 
 void write_constant(vec4& field, const char*, const ir::Vec3& v) {
   field.x = static_cast<float>(v.x), field.y = static_cast<float>(v.y), field.z = static_cast<float>(v.z);
 }
+// A live colour: the module is bound by then, so its value is the one to write.
+void write_constant(vec4& field, const char* component, const codegen::LiveVec3& v) { write_constant(field, component, v.value); }
 
 int param_count(ir::Op op) {
   int n = 0;
@@ -317,6 +319,7 @@ EncodedScene encode_scene(const ir::Module& module, const EncodeOptions& options
   header.counts = {0, static_cast<uint>(m.materials.size()), static_cast<uint>(m.lights.size()), program.instructions};
   header.sections = {materials_at, lights_at, program_at, static_cast<uint>(program.words.size())};
   // The constants the specialized shader bakes in (codegen/scene_constants.h).
+  using codegen::live;  // the table's live colours: bound by now, so their values
 #define SDFC_ENCODE(name, type, field, component, value, when) write_constant(header.field, #component, value);
   SDFC_SCENE_CONSTANTS(SDFC_ENCODE)
 #undef SDFC_ENCODE
