@@ -126,6 +126,14 @@ std::optional<Shader> load_shader(const Options& options) {
     fmt::print("quality {}\n", compiled.quality_summary);
     Shader shader{std::move(compiled.spirv), std::move(compiled.scene_buffer), std::move(compiled.parameter_values)};
     shader.animation = compiled.animation;
+    // The interpreter's scene buffer holds every live value baked at its
+    // default: its clock would stand still at 0.
+    if ((options.time || options.animate) && interpret) {
+      fmt::print(stderr, "error: {} needs the specialized shader: the interpreter bakes live values, time included, into its "
+                         "scene buffer (drop --backend interpret)\n",
+                 options.animate ? "--animate" : "--time");
+      return std::nullopt;
+    }
     if ((options.time || options.animate) && compiled.animation.frames == 0) {
       fmt::print(stderr, "error: {} needs a scene that moves: '{}' has no 'animation {{ duration SECONDS }}' block\n",
                  options.animate ? "--animate" : "--time", options.input.string());

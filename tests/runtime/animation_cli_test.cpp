@@ -90,6 +90,7 @@ TEST_F(AnimationCli, MistakesAreClearErrorsThatWriteNothing) {
       {"--time 1.5 -o " + at("late.png"), "--time 1.5 is outside the scene's animation, [0, 1] seconds"},
       {"--time 0.5 --animate -o " + at("f%d.png"), "excludes"},
       {"--param time=0.5 -o " + at("p.png"), "'time' is the animation's clock; give the instant with --time SECONDS"},
+      {"--backend interpret --animate -o " + at("i%d.png"), "--animate needs the specialized shader"},
   };
   for (const Bad& c : cases) {
     test::Finished r = sdfr(c.flags);
